@@ -1,0 +1,23 @@
+# The executables, thin over the libraries: coart (CLI), coart-studio (GUI), coart-bench (benchmarks).
+
+add_executable(coart)
+target_sources(coart PRIVATE
+  coart/main.cpp
+  coart/Commands.h
+  coart/CmdTemplate.cpp
+  coart/CmdDemo.cpp)
+target_link_libraries(coart PRIVATE coart::core coart::db CLI11::CLI11)
+coart_target_warnings(coart)
+
+add_executable(coart-studio studio/main.cpp)
+target_link_libraries(coart-studio PRIVATE coart::ui)
+coart_target_warnings(coart-studio)
+
+if(COART_BUILD_BENCH)
+  add_executable(coart-bench)
+  target_sources(coart-bench PRIVATE
+    bench/main.cpp
+    bench/BenchTrain.cpp)
+  target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
+  coart_target_warnings(coart-bench)
+endif()

@@ -1,0 +1,11 @@
+#pragma once
+// Each `coart` subcommand registers itself on the CLI11 app through one of these; its callback throws
+// coart::Error for bad input, which main() turns into a one-line message and exit code 1.
+#include <CLI/CLI.hpp>
+
+namespace coart::cli {
+
+void addTemplateCommand(CLI::App& app);
+void addDemoCommand(CLI::App& app);
+
+} // namespace coart::cli

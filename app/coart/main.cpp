@@ -1,0 +1,30 @@
+// coart — the CoArt Studio command line. Everything the studio can do is possible from here.
+#include "app/coart/Commands.h"
+#include "core/Error.h"
+#include "db/SqliteVersion.h"
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"coart — co-articulation region analysis for control of 2D characters"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("coart 0.1.0 (SQLite ") + coart::db::sqliteVersion() + ")");
+    coart::cli::addTemplateCommand(app);
+    coart::cli::addDemoCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        // One line, naming the command: what went wrong and where.
+        std::string command;
+        for (const CLI::App* sub = &app; !sub->get_subcommands().empty();) {
+            sub = sub->get_subcommands().front();
+            command += " " + sub->get_name();
+        }
+        std::cerr << "coart" << command << ": " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,28 @@
+# Third-party packages, all from Debian (see `make deps`). Imported targets only, so their headers come in
+# as system headers and project warnings stay about project code.
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg SvgWidgets Multimedia MultimediaWidgets Test)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)            # Eigen3::Eigen
+find_package(dlib REQUIRED)                            # dlib::dlib
+find_package(SQLite3 REQUIRED)                         # SQLite::SQLite3
+find_package(SQLiteCpp REQUIRED)                       # SQLiteCpp
+find_package(nlohmann_json 3 REQUIRED)                 # nlohmann_json::nlohmann_json
+find_package(CLI11 REQUIRED)                           # CLI11::CLI11
+if(COART_BUILD_BENCH)
+  find_package(benchmark REQUIRED)                     # benchmark::benchmark
+endif()
+
+# OpenCV per module. Debian's OpenCVConfig.cmake only ships with the big libopencv-dev metapackage, and
+# a bare ${OpenCV_LIBS} would drag in highgui (which links Qt5). So: imported targets named like OpenCV's.
+set(COART_OPENCV_MODULES core imgproc imgcodecs videoio photo)
+find_package(OpenCV 4 QUIET COMPONENTS ${COART_OPENCV_MODULES})
+if(NOT OpenCV_FOUND)
+  find_path(COART_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  foreach(m ${COART_OPENCV_MODULES})
+    find_library(COART_OPENCV_${m} opencv_${m} REQUIRED)
+    add_library(opencv_${m} SHARED IMPORTED)
+    set_target_properties(opencv_${m} PROPERTIES
+      IMPORTED_LOCATION "${COART_OPENCV_${m}}"
+      INTERFACE_INCLUDE_DIRECTORIES "${COART_OPENCV_INCLUDE}")
+  endforeach()
+endif()

@@ -1,0 +1,66 @@
+#include "core/analyze/RegionClassifier.h"
+
+#include "core/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coart {
+
+RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eigen::VectorXd>& x)
+{
+    if (x.size() != model.dimension())
+        throw Error("region \"" + model.region + "\": sample has " + std::to_string(x.size()) +
+                    " values, the model expects " + std::to_string(model.dimension()));
+    if (!x.allFinite())
+        throw Error("region \"" + model.region + "\": sample contains NaN or Inf");
+
+    RegionState s;
+    const Eigen::VectorXd c = model.M * (x - model.neutralMean);
+    s.energy = std::sqrt(std::max(0.0, c.dot(model.gram * c)));
+    const double tau = model.gate.threshold;
+    const double norm = c.norm();
+    if (s.energy <= tau || !(norm > 0)) {
+        s.confidence = tau > 0 ? 1.0 - s.energy / tau : 1.0;
+        return s;
+    }
+    const Eigen::VectorXd sigma = c / norm;
+
+    double best = -2, second = -2;
+    for (std::size_t i = 0; i < model.entries.size(); ++i) {
+        const auto& e = model.entries[i];
+        Eigen::Index omega = 0;
+        const double alpha = (e.phi.transpose() * sigma).maxCoeff(&omega); // eqs 3–4
+        if (alpha > best) {
+            second = best;
+            best = alpha;
+            s.entry = static_cast<int>(i);
+            s.state = static_cast<int>(omega);
+        } else if (alpha > second) {
+            second = alpha;
+        }
+    }
+    const auto& winner = model.entries[static_cast<std::size_t>(s.entry)];
+    s.level = winner.levels[s.state];
+    s.score = best;
+    // Near the gate the direction of ĉ is mostly noise; a close runner-up means the muscle is ambiguous.
+    const double gateMargin = tau > 0 ? std::min(1.0, (s.energy - tau) / tau) : 1.0;
+    const double separation = model.entries.size() > 1 ? std::clamp((best - second) * 4.0, 0.0, 1.0) : 1.0;
+    s.confidence = std::clamp(best, 0.0, 1.0) * gateMargin * (0.5 + 0.5 * separation);
+    return s;
+}
+
+void applyRegionState(const RegionModel& model, const RegionState& state, std::vector<double>& levels)
+{
+    for (const auto& e : model.entries)
+        for (int m : e.muscles)
+            if (m >= 0 && static_cast<std::size_t>(m) < levels.size())
+                levels[static_cast<std::size_t>(m)] = 0.0;
+    if (state.neutral())
+        return;
+    for (int m : model.entries[static_cast<std::size_t>(state.entry)].muscles)
+        if (m >= 0 && static_cast<std::size_t>(m) < levels.size())
+            levels[static_cast<std::size_t>(m)] = state.level;
+}
+
+} // namespace coart

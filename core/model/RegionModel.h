@@ -1,0 +1,50 @@
+#pragma once
+// RegionModel — what training learns for one co-articulation region and analysis uses (paper §5.1):
+// the neutral mean, the signature basis B_j, its SVD back-substitution matrix M_j (eq. 5) and the muscle signature
+// sets Φ_i = ψ(X_i, B_j) of every muscle (and pseudo-muscle, §5.1.1) acting on the region, plus the neutral gate.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace coart {
+
+enum class BasisKind { Ica, Pca };
+const char* basisKindName(BasisKind kind);     ///< "ica" / "pca"
+BasisKind basisKindFromName(const std::string& name); ///< throws coart::Error on anything else
+
+/// One classifiable entry of a region: a muscle, or a pseudo-muscle recorded as a co-articulation gesture.
+struct SignatureEntry {
+    std::string name;         ///< the muscle's name, or the pseudo-muscle's (e.g. "sad")
+    std::vector<int> muscles; ///< one muscle index; two or more for a pseudo-muscle
+    Eigen::MatrixXd phi;      ///< k x n, unit columns ψ(x_t, B), ordered neutral → peak (the states)
+    Eigen::VectorXd levels;   ///< n actuation levels in (0, 1], non-decreasing, the last is 1
+};
+
+/// The neutral gate (beyond the paper): a sample whose in-basis energy ‖B ĉ‖ is within the spread of the neutral
+/// clip is neutral, rather than the arbitrary direction of a tiny ĉ.
+struct NeutralGate {
+    double threshold = 0;   ///< energies at or below are neutral
+    double neutralMean = 0; ///< mean energy of the neutral training samples
+    double neutralStd = 0;  ///< their standard deviation
+};
+
+struct RegionModel {
+    std::string region;
+    BasisKind basis = BasisKind::Ica;
+    Eigen::VectorXd neutralMean; ///< d, the neutral sample mean that every x is centred on
+    Eigen::MatrixXd B;           ///< d x k signature basis (columns: independent or principal components)
+    Eigen::MatrixXd M;           ///< k x d, M = V D⁺ Uᵀ (eq. 5), so ĉ = M (x − neutralMean)
+    Eigen::MatrixXd gram;        ///< k x k, Bᵀ B, so ‖B ĉ‖² = ĉᵀ gram ĉ
+    std::vector<SignatureEntry> entries;
+    NeutralGate gate;
+
+    int dimension() const { return static_cast<int>(neutralMean.size()); }
+    int components() const { return static_cast<int>(B.cols()); }
+};
+
+/// Throws coart::Error naming the region when shapes disagree, a matrix has a non-finite value, an entry has no
+/// states or its signatures are not unit length. Used before a stored model is trusted.
+void validateRegionModel(const RegionModel& model);
+
+} // namespace coart

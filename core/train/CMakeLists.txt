@@ -1,0 +1,4 @@
+target_sources(coart_core PRIVATE
+  Pca.h Pca.cpp
+  FastIca.h FastIca.cpp
+  SignatureBasis.h SignatureBasis.cpp)

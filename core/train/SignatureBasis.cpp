@@ -1,0 +1,175 @@
+#include "core/train/SignatureBasis.h"
+
+#include "core/Error.h"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+
+namespace coart {
+
+Eigen::MatrixXd backSubstitution(const Eigen::MatrixXd& B, double rankTolerance, int* rank)
+{
+    if (B.size() == 0)
+        throw Error("back-substitution: empty basis");
+    if (!B.allFinite())
+        throw Error("back-substitution: basis has NaN or Inf");
+    // Eq. 5: B = U D Vᵀ, M = V D⁻¹ Uᵀ, with D⁻¹ taken as the pseudo-inverse so a rank-deficient B is safe.
+    Eigen::BDCSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Eigen::VectorXd& d = svd.singularValues();
+    const double cutoff = rankTolerance * (d.size() ? d[0] : 0.0);
+    Eigen::VectorXd dInv = Eigen::VectorXd::Zero(d.size());
+    int kept = 0;
+    for (Eigen::Index i = 0; i < d.size(); ++i)
+        if (d[i] > cutoff && d[i] > 0) {
+            dInv[i] = 1.0 / d[i];
+            ++kept;
+        }
+    if (rank)
+        *rank = kept;
+    if (kept == 0)
+        throw Error("back-substitution: basis has rank 0");
+    return svd.matrixV() * dInv.asDiagonal() * svd.matrixU().transpose();
+}
+
+Eigen::MatrixXd signatures(const Eigen::MatrixXd& M, const Eigen::MatrixXd& centred, const std::string& who)
+{
+    Eigen::MatrixXd c = M * centred; // ĉ for every column (eq. 2 by least squares)
+    for (Eigen::Index t = 0; t < c.cols(); ++t) {
+        const double norm = c.col(t).norm();
+        if (!(norm > 0) || !std::isfinite(norm))
+            throw Error(who + ": sample " + std::to_string(t) +
+                        " has no component in the signature basis (it is identical to neutral)");
+        c.col(t) /= norm; // σ = ĉ / ‖ĉ‖
+    }
+    return c;
+}
+
+RegionModel trainRegion(const RegionTrainingSet& set, const BasisOptions& o, RegionTrainingReport* report)
+{
+    const std::string who = "region \"" + set.region + "\"";
+    const Eigen::Index d = set.neutral.rows();
+    if (set.neutral.cols() == 0 || d == 0)
+        throw Error(who + ": no neutral samples");
+    if (!set.neutral.allFinite())
+        throw Error(who + ": neutral samples contain NaN or Inf");
+    if (set.entries.empty())
+        throw Error(who + ": no muscles to train");
+    Eigen::Index total = 0;
+    for (const auto& e : set.entries) {
+        const std::string ewho = who + ", " + e.name;
+        if (e.muscles.empty())
+            throw Error(ewho + ": no muscle indices");
+        if (e.samples.cols() == 0)
+            throw Error(ewho + ": no training samples (empty X_i)");
+        if (e.samples.rows() != d)
+            throw Error(ewho + ": samples have " + std::to_string(e.samples.rows()) + " pixels, neutral has " +
+                        std::to_string(d));
+        if (!e.samples.allFinite())
+            throw Error(ewho + ": samples contain NaN or Inf");
+        if (e.levels.size() != 0) {
+            if (e.levels.size() != e.samples.cols())
+                throw Error(ewho + ": " + std::to_string(e.levels.size()) + " levels for " +
+                            std::to_string(e.samples.cols()) + " samples");
+            if (!e.levels.allFinite() || (e.levels.array() <= 0).any() || (e.levels.array() > 1).any())
+                throw Error(ewho + ": levels must be in (0, 1]");
+        }
+        total += e.samples.cols();
+    }
+    if (total < 2)
+        throw Error(who + ": needs at least 2 training samples, got " + std::to_string(total));
+
+    RegionModel model;
+    model.region = set.region;
+    model.basis = o.kind;
+    model.neutralMean = set.neutral.rowwise().mean();
+
+    // S_j = ∪ X_i, centred on the neutral mean.
+    Eigen::MatrixXd S(d, total);
+    Eigen::Index col = 0;
+    for (const auto& e : set.entries) {
+        S.middleCols(col, e.samples.cols()) = e.samples.colwise() - model.neutralMean;
+        col += e.samples.cols();
+    }
+
+    // k from the energy of S about neutral; this is also the PCA basis.
+    PcaOptions po;
+    po.centre = false;
+    po.varianceToKeep = o.varianceToKeep;
+    po.maxComponents = o.maxComponents;
+    po.rankTolerance = o.rankTolerance * o.rankTolerance; // eigenvalues are squared singular values
+    PcaResult principal;
+    try {
+        principal = pca(S, po);
+    } catch (const Error& e) {
+        throw Error(who + ": training samples do not differ from neutral (" + e.what() + ")");
+    }
+    const int k = static_cast<int>(principal.components.cols());
+
+    RegionTrainingReport rep;
+    rep.region = set.region;
+    rep.basis = o.kind;
+    rep.samples = static_cast<int>(total);
+    rep.dimension = static_cast<int>(d);
+    rep.components = k;
+    rep.rank = principal.rank;
+    rep.explained = principal.explained;
+
+    if (o.kind == BasisKind::Pca) {
+        model.B = principal.components;
+    } else {
+        // Eq. 1, S = A B with independent basis images: the images are the mixtures (rows of Sᵀ), the pixels the
+        // samples, so the independent sources are images (Bartlett's "architecture I").
+        FastIcaOptions io = o.ica;
+        io.components = std::min<int>(k, static_cast<int>(total) - 1);
+        if (io.components < 1)
+            io.components = 1;
+        FastIcaResult ica;
+        try {
+            ica = fastIca(S.transpose(), io);
+        } catch (const Error& e) {
+            throw Error(who + ": " + e.what());
+        }
+        model.B = ica.sources.transpose();
+        rep.icaIterations = ica.iterations;
+        rep.components = static_cast<int>(model.B.cols());
+    }
+
+    int rank = 0;
+    model.M = backSubstitution(model.B, o.rankTolerance, &rank);
+    model.gram = model.B.transpose() * model.B;
+
+    col = 0;
+    for (const auto& e : set.entries) {
+        SignatureEntry entry;
+        entry.name = e.name;
+        entry.muscles = e.muscles;
+        entry.phi = signatures(model.M, S.middleCols(col, e.samples.cols()), who + ", " + e.name);
+        if (e.levels.size())
+            entry.levels = e.levels;
+        else
+            entry.levels = Eigen::VectorXd::LinSpaced(e.samples.cols(), 1, static_cast<double>(e.samples.cols())) /
+                           static_cast<double>(e.samples.cols());
+        col += e.samples.cols();
+        model.entries.push_back(std::move(entry));
+    }
+
+    // Neutral gate: the spread of in-basis energy ‖B ĉ‖ over the neutral clip.
+    const Eigen::MatrixXd c = model.M * (set.neutral.colwise() - model.neutralMean);
+    Eigen::VectorXd energy(c.cols());
+    for (Eigen::Index t = 0; t < c.cols(); ++t)
+        energy[t] = std::sqrt(std::max(0.0, c.col(t).dot(model.gram * c.col(t))));
+    model.gate.neutralMean = energy.mean();
+    model.gate.neutralStd =
+        energy.size() > 1 ? std::sqrt((energy.array() - energy.mean()).square().sum() / (energy.size() - 1)) : 0.0;
+    model.gate.threshold = std::max(0.0, model.gate.neutralMean + o.gateSigmas * model.gate.neutralStd);
+    rep.gateThreshold = model.gate.threshold;
+
+    validateRegionModel(model);
+    if (report)
+        *report = rep;
+    return model;
+}
+
+} // namespace coart

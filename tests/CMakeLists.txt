@@ -1,0 +1,22 @@
+# One QtTest executable per module, registered with CTest and labelled by layer.
+#   coart_add_test(NAME LABEL label SOURCES ... LIBS ...)
+function(coart_add_test name)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} Qt6::Test)
+  coart_target_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;COART_SOURCE_DIR=${PROJECT_SOURCE_DIR};COART_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+endfunction()
+
+coart_add_test(test_model LABEL core SOURCES test_model.cpp LIBS coart::core)
+coart_add_test(test_train LABEL core SOURCES test_train.cpp LIBS coart::core)
+coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core)
+coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
+coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
+add_dependencies(test_cli coart)

@@ -1,0 +1,136 @@
+// core/analyze: the region classifier (eqs 2–4), the neutral gate and pseudo-muscles, on generated regions.
+#include "core/Error.h"
+#include "core/analyze/RegionClassifier.h"
+#include "core/analyze/ToyEvaluation.h"
+#include "core/synth/ToyRegion.h"
+#include "core/train/SignatureBasis.h"
+
+#include <QtTest>
+
+using namespace coart;
+
+class TestAnalyze : public QObject {
+    Q_OBJECT
+private slots:
+    void classifiesTrainingAndHeldOutSamples_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<int>("muscles");
+        QTest::newRow("ica, 1 muscle") << int(BasisKind::Ica) << 1;
+        QTest::newRow("ica, 3 muscles") << int(BasisKind::Ica) << 3;
+        QTest::newRow("pca, 3 muscles") << int(BasisKind::Pca) << 3;
+        QTest::newRow("ica, 4 muscles") << int(BasisKind::Ica) << 4;
+    }
+    void classifiesTrainingAndHeldOutSamples()
+    {
+        QFETCH(int, kind);
+        QFETCH(int, muscles);
+        ToyEvaluationOptions o;
+        o.muscles = muscles;
+        o.basis.kind = BasisKind(kind);
+        const ToyEvaluationResult r = evaluateToyClassifier(o);
+        qInfo("k=%d, training exact %d/%d, held-out muscle %d/%d, state±1 %d/%d, neutral %d/%d, level MAE %.3f",
+              r.report.components, r.trainingExact, r.trainingSamples, r.heldOutMuscleRight, r.heldOutActive,
+              r.heldOutStateWithin1, r.heldOutActive, r.heldOutNeutralRight, r.heldOutNeutral, r.meanLevelError);
+        // Every training sample is its own best signature (σ·Φ(n) = 1 for itself).
+        QCOMPARE(r.trainingExact, r.trainingSamples);
+        QVERIFY(r.heldOutMuscleRight >= 0.97 * r.heldOutActive);
+        QVERIFY(r.heldOutStateWithin1 >= 0.90 * r.heldOutActive);
+        // A 3σ gate lets through the odd neutral frame whose noise is unusually large.
+        QVERIFY(r.heldOutNeutralRight >= 0.95 * r.heldOutNeutral);
+        QVERIFY(r.meanLevelError < 0.1);
+    }
+
+    void neutralGate()
+    {
+        const ToyRegion region({20, 20}, 2, 11);
+        std::mt19937_64 rng(1);
+        RegionTrainingSet set = trainingSet(region, rng);
+        const RegionModel gated = trainRegion(set);
+        BasisOptions open;
+        open.gateSigmas = -1e9; // threshold far below zero: the gate never closes
+        RegionModel ungated = trainRegion(set, open);
+        ungated.gate.threshold = 0;
+        int gatedNeutral = 0, ungatedNeutral = 0;
+        for (int i = 0; i < 50; ++i) {
+            const Eigen::VectorXd x = region.sample({0, 0}, 0.01, rng);
+            const RegionState g = classifyRegion(gated, x);
+            gatedNeutral += g.neutral();
+            QVERIFY(g.confidence >= 0 && g.confidence <= 1);
+            ungatedNeutral += classifyRegion(ungated, x).neutral();
+        }
+        QVERIFY2(gatedNeutral >= 48, qPrintable(QString::number(gatedNeutral)));
+        // Without the gate, a neutral frame's tiny ĉ points somewhere arbitrary and is read as a muscle state.
+        QCOMPARE(ungatedNeutral, 0);
+        // A clear actuation passes the gate.
+        const RegionState s = classifyRegion(gated, region.sample({0, 0.8}, 0.01, rng));
+        QCOMPARE(s.entry, 1);
+        QVERIFY(s.level > 0.6 && s.level < 1.0);
+        QVERIFY(s.confidence > 0.3);
+    }
+
+    void pseudoMuscle()
+    {
+        // A co-articulation gesture (both muscles together, like the paper's "sad") trained as a third entry.
+        const ToyRegion region({20, 20}, 2, 17);
+        std::mt19937_64 rng(3);
+        RegionTrainingSet set = trainingSet(region, rng);
+        Eigen::MatrixXd both(region.dimension(), 12);
+        for (int t = 0; t < 12; ++t) {
+            const double v = (t + 1) / 12.0;
+            both.col(t) = region.sample({v, v}, 0.01, rng);
+        }
+        set.entries.push_back({"sad", {0, 1}, both, {}});
+        const RegionModel model = trainRegion(set);
+        const RegionState s = classifyRegion(model, region.sample({0.75, 0.75}, 0.01, rng));
+        QCOMPARE(model.entries[static_cast<std::size_t>(s.entry)].name, std::string("sad"));
+        QVERIFY(std::abs(s.level - 0.75) <= 1.5 / 12);
+        std::vector<double> levels(4, 0.9);
+        applyRegionState(model, s, levels);
+        QCOMPARE(levels[0], s.level);
+        QCOMPARE(levels[1], s.level);
+        QCOMPARE(levels[2], 0.9); // muscles outside the region are untouched
+        // A pure muscle still wins over the pseudo-muscle when only it acts.
+        const RegionState p = classifyRegion(model, region.sample({0.0, 0.8}, 0.01, rng));
+        QCOMPARE(p.entry, 1);
+        applyRegionState(model, p, levels);
+        QCOMPARE(levels[0], 0.0);
+        QCOMPARE(levels[1], p.level);
+        applyRegionState(model, RegionState{}, levels);
+        QCOMPARE(levels[1], 0.0);
+    }
+
+    void badSamples()
+    {
+        const ToyRegion region({16, 16}, 1, 5);
+        std::mt19937_64 rng(1);
+        const RegionModel model = trainRegion(trainingSet(region, rng, 1));
+        QVERIFY_THROWS_EXCEPTION(Error, classifyRegion(model, Eigen::VectorXd::Zero(10)));
+        Eigen::VectorXd x = region.sample({0.5}, 0.0, rng);
+        x[4] = std::numeric_limits<double>::quiet_NaN();
+        QVERIFY_THROWS_EXCEPTION(Error, classifyRegion(model, x));
+        RegionModel broken = model;
+        broken.M.resize(2, 3);
+        QVERIFY_THROWS_EXCEPTION(Error, validateRegionModel(broken));
+        broken = model;
+        broken.entries[0].phi *= 2;
+        QVERIFY_THROWS_EXCEPTION(Error, validateRegionModel(broken));
+    }
+
+private:
+    static RegionTrainingSet trainingSet(const ToyRegion& region, std::mt19937_64& rng, int muscles = 2)
+    {
+        RegionTrainingSet set;
+        set.region = "toy";
+        set.neutral.resize(region.dimension(), 30);
+        const std::vector<double> relaxed(static_cast<std::size_t>(region.muscles()), 0.0);
+        for (int t = 0; t < 30; ++t)
+            set.neutral.col(t) = region.sample(relaxed, 0.01, rng);
+        for (int m = 0; m < muscles; ++m)
+            set.entries.push_back({"m" + std::to_string(m), {m}, region.gesture(m, 12, 0.01, rng), {}});
+        return set;
+    }
+};
+
+QTEST_APPLESS_MAIN(TestAnalyze)
+#include "test_analyze.moc"
