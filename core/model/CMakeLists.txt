@@ -4,4 +4,5 @@ target_sources(coart_core PRIVATE
   TemplateJson.h TemplateJson.cpp
   RegionMask.h RegionMask.cpp
   RegionSampler.h RegionSampler.cpp
-  RegionModel.h RegionModel.cpp)
+  RegionModel.h RegionModel.cpp
+  ActorModel.h)

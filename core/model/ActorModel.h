@@ -1,0 +1,31 @@
+#pragma once
+// ActorModel — everything training learns about one actor and analysis needs to reproduce it: the template with
+// the masks actually used, the normalisation settings (aligner, lighting, canonical size) and one RegionModel per
+// region. Stored in the project file as versioned blobs (db/), produced by core/train, consumed by core/analyze.
+#include "core/model/FaceTemplate.h"
+#include "core/model/RegionModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace coart {
+
+struct NormalisationSettings {
+    std::string aligner = "landmarks"; ///< "landmarks" | "markers" (core/face)
+    std::string lighting = "laplacian"; ///< "laplacian" | "log" | "dog" | "none" (core/face)
+    cv::Size canonicalSize{160, 200};   ///< the canonical face frame
+};
+
+struct ActorModel {
+    std::string actor;
+    FaceTemplate faceTemplate;          ///< regions and masks as trained (may refine the project's template)
+    NormalisationSettings normalisation;
+    BasisKind basis = BasisKind::Ica;
+    nlohmann::json trainingParameters;  ///< every option training used (for reproduction and the report)
+    nlohmann::json report;              ///< the training report (per-region components, accuracy, ranges)
+    std::vector<RegionModel> regions;   ///< parallel to faceTemplate.regions
+};
+
+} // namespace coart
