@@ -120,15 +120,7 @@ private slots:
 private:
     static RegionTrainingSet trainingSet(const ToyRegion& region, std::mt19937_64& rng, int muscles = 2)
     {
-        RegionTrainingSet set;
-        set.region = "toy";
-        set.neutral.resize(region.dimension(), 30);
-        const std::vector<double> relaxed(static_cast<std::size_t>(region.muscles()), 0.0);
-        for (int t = 0; t < 30; ++t)
-            set.neutral.col(t) = region.sample(relaxed, 0.01, rng);
-        for (int m = 0; m < muscles; ++m)
-            set.entries.push_back({"m" + std::to_string(m), {m}, region.gesture(m, 12, 0.01, rng), {}});
-        return set;
+        return makeToyTrainingSet(region, 30, 12, 0.01, rng, muscles);
     }
 };
 

@@ -1,5 +1,6 @@
 // core/train: PCA whitening, FastICA, the back-substitution matrix of eq. 5 and region training's errors.
 #include "core/Error.h"
+#include "core/analyze/ToyEvaluation.h"
 #include "core/synth/ToyRegion.h"
 #include "core/train/FastIca.h"
 #include "core/train/Pca.h"
@@ -278,14 +279,7 @@ private:
     {
         const ToyRegion region({16, 16}, 2, 4);
         std::mt19937_64 rng(2);
-        RegionTrainingSet set;
-        set.region = "toy";
-        set.neutral.resize(256, 20);
-        for (int t = 0; t < 20; ++t)
-            set.neutral.col(t) = region.sample({0, 0}, 0.01, rng);
-        for (int m = 0; m < 2; ++m)
-            set.entries.push_back({"m" + std::to_string(m), {m}, region.gesture(m, 15, 0.01, rng), {}});
-        return set;
+        return makeToyTrainingSet(region, 20, 15, 0.01, rng);
     }
 };
 

@@ -1,5 +1,6 @@
 // Benchmarks of the foundation: training one region and classifying region samples (issue: foundation §6).
 #include "core/analyze/RegionClassifier.h"
+#include "core/analyze/ToyEvaluation.h"
 #include "core/synth/ToyRegion.h"
 #include "core/train/SignatureBasis.h"
 
@@ -13,15 +14,7 @@ using namespace coart;
 RegionTrainingSet standardRegion(const ToyRegion& region)
 {
     std::mt19937_64 rng(11);
-    RegionTrainingSet set;
-    set.region = "bench";
-    set.neutral.resize(region.dimension(), 30);
-    const std::vector<double> relaxed(static_cast<std::size_t>(region.muscles()), 0.0);
-    for (int t = 0; t < 30; ++t)
-        set.neutral.col(t) = region.sample(relaxed, 0.01, rng);
-    for (int m = 0; m < region.muscles(); ++m)
-        set.entries.push_back({"m" + std::to_string(m), {m}, region.gesture(m, 25, 0.01, rng), {}});
-    return set;
+    return makeToyTrainingSet(region, 30, 25, 0.01, rng);
 }
 
 void BM_TrainRegion(benchmark::State& state)

@@ -7,19 +7,28 @@
 
 namespace coart {
 
+RegionTrainingSet makeToyTrainingSet(const ToyRegion& region, int neutralFrames, int framesPerGesture, double noise,
+                                     std::mt19937_64& rng, int muscles)
+{
+    RegionTrainingSet set;
+    set.region = "toy";
+    set.neutral.resize(region.dimension(), neutralFrames);
+    const std::vector<double> relaxed(static_cast<std::size_t>(region.muscles()), 0.0);
+    for (int t = 0; t < neutralFrames; ++t)
+        set.neutral.col(t) = region.sample(relaxed, noise, rng);
+    const int count = muscles < 0 ? region.muscles() : muscles;
+    for (int m = 0; m < count; ++m)
+        set.entries.push_back({"m" + std::to_string(m), {m}, region.gesture(m, framesPerGesture, noise, rng), {}});
+    return set;
+}
+
 ToyEvaluationResult evaluateToyClassifier(const ToyEvaluationOptions& o)
 {
     const ToyRegion region({o.width, o.height}, o.muscles, o.seed);
     std::mt19937_64 rng(o.seed + 1);
 
-    RegionTrainingSet set;
-    set.region = "toy";
-    set.neutral.resize(region.dimension(), o.neutralFrames);
+    const RegionTrainingSet set = makeToyTrainingSet(region, o.neutralFrames, o.framesPerGesture, o.trainNoise, rng);
     const std::vector<double> relaxed(static_cast<std::size_t>(o.muscles), 0.0);
-    for (int t = 0; t < o.neutralFrames; ++t)
-        set.neutral.col(t) = region.sample(relaxed, o.trainNoise, rng);
-    for (int m = 0; m < o.muscles; ++m)
-        set.entries.push_back({"muscle-" + std::to_string(m), {m}, region.gesture(m, o.framesPerGesture, o.trainNoise, rng), {}});
 
     ToyEvaluationResult r;
     const RegionModel model = trainRegion(set, o.basis, &r.report);

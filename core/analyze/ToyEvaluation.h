@@ -4,8 +4,11 @@
 #include "core/train/SignatureBasis.h"
 
 #include <cstdint>
+#include <random>
 
 namespace coart {
+
+class ToyRegion;
 
 struct ToyEvaluationOptions {
     int width = 24, height = 24;  ///< region patch size
@@ -32,5 +35,10 @@ struct ToyEvaluationResult {
 };
 
 ToyEvaluationResult evaluateToyClassifier(const ToyEvaluationOptions& options);
+
+/// A training set for `region`: `neutralFrames` neutral samples, then one bounded gesture of `framesPerGesture`
+/// samples for each of the first `muscles` muscles (all when < 0), named "m0", "m1", …
+RegionTrainingSet makeToyTrainingSet(const ToyRegion& region, int neutralFrames, int framesPerGesture,
+                                     double noise, std::mt19937_64& rng, int muscles = -1);
 
 } // namespace coart
