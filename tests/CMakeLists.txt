@@ -20,3 +20,9 @@ coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core
 coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
 coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_cli coart)
+
+# Canonical-frame test actor shared by the actor-level tests.
+add_library(coart_testsupport STATIC support/ToyFace.h support/ToyFace.cpp)
+target_link_libraries(coart_testsupport PUBLIC coart::core)
+coart_target_warnings(coart_testsupport)
+coart_add_test(test_actor LABEL core SOURCES test_actor.cpp LIBS coart_testsupport)

@@ -1,3 +1,6 @@
 target_sources(coart_core PRIVATE
   RegionClassifier.h RegionClassifier.cpp
-  ToyEvaluation.h ToyEvaluation.cpp)
+  ToyEvaluation.h ToyEvaluation.cpp
+  CoarticulationSeparation.h CoarticulationSeparation.cpp
+  FrameAnalyzer.h FrameAnalyzer.cpp
+  Evaluation.h Evaluation.cpp)

@@ -38,6 +38,8 @@ void validateRegionModel(const RegionModel& m)
             throw Error(ewho + "no muscles");
         if (e.phi.rows() != k || e.phi.cols() == 0 || e.levels.size() != e.phi.cols())
             throw Error(ewho + "signature set has the wrong shape");
+        if (e.norms.size() != 0 && (e.norms.size() != e.phi.cols() || !e.norms.allFinite() || (e.norms.array() <= 0).any()))
+            throw Error(ewho + "bad signature norms");
         if (!e.phi.allFinite() || !e.levels.allFinite())
             throw Error(ewho + "non-finite signatures");
         for (Eigen::Index n = 0; n < e.phi.cols(); ++n)

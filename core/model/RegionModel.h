@@ -19,6 +19,7 @@ struct SignatureEntry {
     std::vector<int> muscles; ///< one muscle index; two or more for a pseudo-muscle
     Eigen::MatrixXd phi;      ///< k x n, unit columns ψ(x_t, B), ordered neutral → peak (the states)
     Eigen::VectorXd levels;   ///< n actuation levels in (0, 1], non-decreasing, the last is 1
+    Eigen::VectorXd norms;    ///< n, ‖ĉ‖ of each state's training sample, so ĉ_n = norms[n] Φ(n) (may be empty)
 };
 
 /// The neutral gate (beyond the paper): a sample whose in-basis energy ‖B ĉ‖ is within the spread of the neutral

@@ -1,4 +1,6 @@
 target_sources(coart_core PRIVATE
   Pca.h Pca.cpp
   FastIca.h FastIca.cpp
-  SignatureBasis.h SignatureBasis.cpp)
+  SignatureBasis.h SignatureBasis.cpp
+  BoundedGesture.h BoundedGesture.cpp
+  ActorTrainer.h ActorTrainer.cpp)

@@ -146,6 +146,7 @@ RegionModel trainRegion(const RegionTrainingSet& set, const BasisOptions& o, Reg
         entry.name = e.name;
         entry.muscles = e.muscles;
         entry.phi = signatures(model.M, S.middleCols(col, e.samples.cols()), who + ", " + e.name);
+        entry.norms = (model.M * S.middleCols(col, e.samples.cols())).colwise().norm().transpose();
         if (e.levels.size())
             entry.levels = e.levels;
         else

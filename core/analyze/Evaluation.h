@@ -1,0 +1,40 @@
+#pragma once
+// Evaluation — predicted muscle curves against ground truth (the synthetic actor's), with the metrics
+// `coart eval` reports.
+#include "core/model/FaceTemplate.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace coart {
+
+struct RegionMetrics {
+    int activePairs = 0, activeRight = 0;   ///< frames where the truth has a muscle >= 0.2 / strongest matched
+    int neutralPairs = 0, neutralRight = 0; ///< frames where all true levels < 0.05 / all predicted < 0.1
+    double mae = 0;                         ///< mean |predicted − true| over the region's muscles and frames
+};
+
+struct EvaluationMetrics {
+    int frames = 0;
+    double actuationMae = 0;          ///< mean |predicted − true| over frames x muscles
+    double activeMuscleAccuracy = 0;  ///< over frame x region pairs with a true muscle >= 0.2
+    double neutralAccuracy = 0;       ///< over frame x region pairs with every true level < 0.05
+    std::vector<double> perMuscleMae;
+    std::vector<RegionMetrics> perRegion;
+};
+
+inline constexpr double kActiveLevel = 0.2;
+inline constexpr double kTrueNeutralLevel = 0.05;
+inline constexpr double kPredictedNeutralLevel = 0.1;
+
+/// `predicted` and `truth`: one vector of template-muscle levels per frame, the same number of frames and
+/// muscles. Throws coart::Error when they differ or are empty.
+EvaluationMetrics evaluateCurves(const FaceTemplate& t, const std::vector<std::vector<double>>& predicted,
+                                 const std::vector<std::vector<double>>& truth);
+
+/// The JSON object `coart eval` prints: frames, actuation_mae, active_muscle_accuracy, neutral_accuracy,
+/// per_muscle_mae (by muscle name), per_region (by region name).
+nlohmann::json evaluationToJson(const FaceTemplate& t, const EvaluationMetrics& m);
+
+} // namespace coart

@@ -1,0 +1,49 @@
+#pragma once
+// FrameAnalyzer — one normalised canonical frame → the actor's muscle vector and per-region states (paper §4:
+// "CR's are analyzed in a new image and a CR state vector is extracted"). Stateless per frame; temporal smoothing
+// and hold-on-loss are TemporalFilter's job.
+#include "core/analyze/CoarticulationSeparation.h"
+#include "core/analyze/RegionClassifier.h"
+#include "core/model/ActorModel.h"
+#include "core/model/RegionSampler.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace coart {
+
+enum class SeparationMode {
+    Single,   ///< the paper's rule: one active muscle per region (§5.1.1)
+    Separate, ///< co-articulation separation: up to two muscles per region (CoarticulationSeparation.h)
+};
+const char* separationModeName(SeparationMode mode);          ///< "single" / "separate"
+SeparationMode separationModeFromName(const std::string& name); ///< throws coart::Error otherwise
+
+struct FrameAnalysis {
+    std::vector<double> levels;       ///< one actuation level in [0,1] per template muscle
+    std::vector<RegionState> regions; ///< per template region: strongest entry, state, score, confidence
+    bool found = true;                ///< the aligner found the face (false: a held or empty result)
+};
+
+class FrameAnalyzer {
+public:
+    /// Validates every region model against its mask; throws coart::Error naming the region when they disagree.
+    explicit FrameAnalyzer(ActorModel model, SeparationMode mode = SeparationMode::Single);
+
+    /// `normalised`: the lighting-normalised canonical frame (CV_32FC1 of the model's canonical size).
+    FrameAnalysis analyze(const cv::Mat& normalised) const;
+    /// All muscles relaxed, every region neutral: the state before the first frame.
+    FrameAnalysis neutral() const;
+
+    const ActorModel& model() const { return model_; }
+    SeparationMode mode() const { return mode_; }
+
+private:
+    ActorModel model_;
+    std::vector<RegionSampler> samplers_;
+    SeparationMode mode_;
+};
+
+} // namespace coart

@@ -1,0 +1,48 @@
+#pragma once
+// Training an actor (paper §5): the clips of a session, already aligned and lighting-normalised into canonical
+// frames → per region the neutral samples and the bounded gesture of every muscle (and pseudo-muscle) acting on
+// it → one RegionModel per region → an ActorModel, with a training report that includes a cross-validated
+// accuracy over the training frames.
+#include "core/model/ActorModel.h"
+#include "core/train/BoundedGesture.h"
+#include "core/train/SignatureBasis.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace coart {
+
+/// One clip of a training session in canonical form.
+struct TrainingClip {
+    std::string name;            ///< for messages and the report
+    std::string gesture;         ///< "neutral", a template gesture, or a co-articulation gesture's name
+    std::vector<int> muscles;    ///< muscles the clip actuates (empty for neutral)
+    std::vector<cv::Mat> frames; ///< lighting-normalised canonical frames, CV_32FC1 of the template's size
+    std::vector<bool> found;     ///< per frame: the aligner found the face (empty: all found)
+    std::optional<FrameRange> range; ///< a bounded range given by the user or the manifest (overrides detection)
+};
+
+struct ActorTrainingOptions {
+    BasisOptions basis;
+    BoundedGestureOptions bounded;
+    NormalisationSettings normalisation; ///< recorded in the model; the frames must already be normalised so
+    int crossValidationFolds = 5;        ///< 0: no cross-validated report
+    bool compareBases = false;           ///< also cross-validate the other basis (ICA vs PCA) for the report
+};
+
+/// Progress: fraction in [0,1] and a stage name; return false to cancel (training then throws coart::Error
+/// "training cancelled" and nothing is produced).
+using TrainingProgress = std::function<bool(double fraction, const std::string& stage)>;
+
+/// Throws coart::Error naming the clip or region: no neutral clip, a clip with no usable frames or frames of the
+/// wrong size/type, a gesture clip without motion, a region no clip actuates, or a failed basis.
+ActorModel trainActor(const std::string& actor, const FaceTemplate& faceTemplate,
+                      const std::vector<TrainingClip>& clips, const ActorTrainingOptions& options = {},
+                      const TrainingProgress& progress = {});
+
+} // namespace coart

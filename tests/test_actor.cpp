@@ -1,0 +1,217 @@
+// core/train + core/analyze at the actor level: bounded gestures, training a whole session, frame analysis,
+// co-articulation separation and the evaluation metrics — on the canonical-frame ToyFace.
+#include "core/Error.h"
+#include "core/analyze/Evaluation.h"
+#include "core/analyze/FrameAnalyzer.h"
+#include "core/model/RegionMask.h"
+#include "core/train/ActorTrainer.h"
+#include "core/train/BoundedGesture.h"
+#include "tests/support/ToyFace.h"
+
+#include <QtTest>
+
+using namespace coart;
+using coart::test::ToyFace;
+
+namespace {
+
+// Random multi-region performance frames: each region independently neutral or one of its muscles active.
+struct Performance {
+    std::vector<cv::Mat> frames;
+    std::vector<std::vector<double>> truth;
+};
+Performance performance(const ToyFace& face, int frames, double noise, std::mt19937_64& rng, bool coarticulate = false)
+{
+    const FaceTemplate& t = face.faceTemplate();
+    Performance p;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int f = 0; f < frames; ++f) {
+        std::vector<double> levels(t.muscles.size(), 0.0);
+        for (const auto& r : t.regions) {
+            if (u(rng) < 0.3)
+                continue; // neutral region
+            const std::size_t pick = static_cast<std::size_t>(u(rng) * r.muscles.size()) % r.muscles.size();
+            levels[static_cast<std::size_t>(r.muscles[pick])] = 0.25 + 0.75 * u(rng);
+            if (coarticulate && r.muscles.size() > 1) {
+                const std::size_t other = (pick + 1) % r.muscles.size();
+                levels[static_cast<std::size_t>(r.muscles[other])] = 0.4 + 0.6 * u(rng);
+            }
+        }
+        p.frames.push_back(face.render(levels, noise, rng));
+        p.truth.push_back(levels);
+    }
+    return p;
+}
+
+std::vector<std::vector<double>> analyse(const FrameAnalyzer& a, const std::vector<cv::Mat>& frames)
+{
+    std::vector<std::vector<double>> out;
+    for (const auto& f : frames)
+        out.push_back(a.analyze(f).levels);
+    return out;
+}
+
+} // namespace
+
+class TestActor : public QObject {
+    Q_OBJECT
+private slots:
+    void boundedGestureFindsOnsetAndPeak()
+    {
+        const ToyFace face(defaultTemplate(), 3);
+        std::mt19937_64 rng(1);
+        const auto& t = face.faceTemplate();
+        const TrainingClip neutral = face.clip("neutral", "neutral", {}, 25, 0, 0, 0, 0.01, rng);
+        // Smile: 6 neutral frames, 15 rising, a 6-frame hold and a release, so the peak is not the last frame.
+        const TrainingClip smile = face.clip("smile", "smile", {9, 10}, 6, 15, 6, 6, 0.01, rng);
+        const RegionSampler sampler("mouth-left", regionMask(t.regions[6], t.canonicalSize));
+        auto samples = [&](const TrainingClip& c) {
+            Eigen::MatrixXd X(sampler.dimension(), static_cast<Eigen::Index>(c.frames.size()));
+            for (std::size_t f = 0; f < c.frames.size(); ++f)
+                X.col(static_cast<Eigen::Index>(f)) = sampler.sample(c.frames[f]);
+            return X;
+        };
+        const NeutralEnergy n = neutralEnergy(samples(neutral));
+        const BoundedGestureResult b = findBoundedGesture(samples(smile), n, "smile");
+        qInfo("bounded range [%d, %d], truth [6, 20]", b.range.first, b.range.peak);
+        QVERIFY(std::abs(b.range.first - 6) <= 2);
+        QVERIFY(std::abs(b.range.peak - 20) <= 1);
+        // A clip with no motion in the region is an error naming it.
+        try {
+            findBoundedGesture(samples(neutral), n, "clip \"still\"");
+            QFAIL("no error");
+        } catch (const Error& e) {
+            QVERIFY2(QString(e.what()).contains("clip \"still\": no motion"), e.what());
+        }
+    }
+
+    void trainAndAnalyseASession_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::newRow("ica") << int(BasisKind::Ica);
+        QTest::newRow("pca") << int(BasisKind::Pca);
+    }
+    void trainAndAnalyseASession()
+    {
+        QFETCH(int, kind);
+        const ToyFace face(defaultTemplate(), 5);
+        std::mt19937_64 rng(2);
+        ActorTrainingOptions o;
+        o.basis.kind = BasisKind(kind);
+        o.crossValidationFolds = 4;
+        int calls = 0;
+        const ActorModel model = trainActor("toy", face.faceTemplate(), face.session(0.01, rng), o,
+                                            [&](double f, const std::string&) {
+                                                ++calls;
+                                                return f >= 0 && f <= 1;
+                                            });
+        QVERIFY(calls >= 9);
+        QCOMPARE(model.regions.size(), std::size_t(9));
+        QCOMPARE(model.report["regions"].size(), std::size_t(9));
+        const double cvAccuracy = model.report["summary"]["cross_validation"]["accuracy"].get<double>();
+        qInfo("cross-validated accuracy %.3f, actuation MAE %.3f", cvAccuracy,
+              model.report["summary"]["cross_validation"]["actuation_mae"].get<double>());
+        QVERIFY(cvAccuracy > 0.9);
+        // Every bounded range found lies inside the true rise [4, 17] of its clip.
+        for (const auto& r : model.report["regions"])
+            for (const auto& e : r["entries"]) {
+                QVERIFY(e["range"][0].get<int>() >= 3 && e["range"][1].get<int>() <= 18);
+                QVERIFY2(e["range"][1].get<int>() >= 15, e.dump().c_str());
+            }
+
+        const FrameAnalyzer analyzer(model);
+        const Performance p = performance(face, 60, 0.01, rng);
+        const EvaluationMetrics m = evaluateCurves(face.faceTemplate(), analyse(analyzer, p.frames), p.truth);
+        qInfo("held-out performance: MAE %.3f, active muscle %.3f, neutral %.3f", m.actuationMae,
+              m.activeMuscleAccuracy, m.neutralAccuracy);
+        QVERIFY(m.activeMuscleAccuracy >= 0.9);
+        QVERIFY(m.neutralAccuracy >= 0.95);
+        QVERIFY(m.actuationMae <= 0.08);
+    }
+
+    void separationBeatsTheSingleRuleOnCoarticulation()
+    {
+        const ToyFace face(defaultTemplate(), 8);
+        std::mt19937_64 rng(4);
+        ActorTrainingOptions o;
+        o.crossValidationFolds = 0;
+        const ActorModel model = trainActor("toy", face.faceTemplate(), face.session(0.01, rng), o);
+        const Performance p = performance(face, 60, 0.01, rng, true);
+        const FrameAnalyzer single(model, SeparationMode::Single), separate(model, SeparationMode::Separate);
+        const EvaluationMetrics ms = evaluateCurves(face.faceTemplate(), analyse(single, p.frames), p.truth);
+        const EvaluationMetrics mp = evaluateCurves(face.faceTemplate(), analyse(separate, p.frames), p.truth);
+        qInfo("co-articulated frames: MAE single %.3f, separate %.3f", ms.actuationMae, mp.actuationMae);
+        QVERIFY(mp.actuationMae < 0.8 * ms.actuationMae);
+        // On pure actuations separation does not invent a second muscle.
+        const Performance pure = performance(face, 40, 0.01, rng, false);
+        const EvaluationMetrics pp = evaluateCurves(face.faceTemplate(), analyse(separate, pure.frames), pure.truth);
+        const EvaluationMetrics ps = evaluateCurves(face.faceTemplate(), analyse(single, pure.frames), pure.truth);
+        qInfo("pure frames: MAE single %.3f, separate %.3f", ps.actuationMae, pp.actuationMae);
+        QVERIFY(pp.actuationMae <= ps.actuationMae + 0.02);
+    }
+
+    void trainingErrorsNameTheClip()
+    {
+        const ToyFace face(defaultTemplate(), 5);
+        std::mt19937_64 rng(2);
+        const std::vector<TrainingClip> good = face.session(0.01, rng);
+        auto expectError = [&](std::vector<TrainingClip> clips, const char* fragment) {
+            try {
+                trainActor("toy", face.faceTemplate(), clips);
+                QFAIL(qPrintable(QString("no error for ") + fragment));
+            } catch (const Error& e) {
+                QVERIFY2(QString(e.what()).contains(fragment), e.what());
+            }
+        };
+        expectError({}, "no clips");
+        expectError({good.begin() + 1, good.end()}, "no neutral clip");
+        auto clips = good;
+        clips[3].frames[2] = cv::Mat1f(10, 10, 0.f);
+        expectError(clips, "clip \"eye-blink\", frame 2");
+        clips = good;
+        clips.erase(clips.begin() + 9); // no snarl: the nose region has no clip
+        expectError(clips, "region \"nose\": no clip");
+        clips = good;
+        clips[4].frames.assign(clips[4].frames.size(), clips[0].frames[0]); // smile without motion
+        expectError(clips, "clip \"smile\", region \"mouth-left\": no motion");
+        clips = good;
+        clips[2].found.assign(clips[2].frames.size(), false);
+        expectError(clips, "clip \"eye-squint\": the face was not found");
+    }
+
+    void cancellation()
+    {
+        const ToyFace face(defaultTemplate(), 5);
+        std::mt19937_64 rng(2);
+        try {
+            trainActor("toy", face.faceTemplate(), face.session(0.01, rng), {},
+                       [](double f, const std::string&) { return f < 0.3; });
+            QFAIL("not cancelled");
+        } catch (const Error& e) {
+            QCOMPARE(QString(e.what()), QString("training cancelled"));
+        }
+    }
+
+    void evaluationMetrics()
+    {
+        FaceTemplate t = defaultTemplate();
+        std::vector<std::vector<double>> truth(2, std::vector<double>(16, 0.0)), pred = truth;
+        truth[0][9] = 0.8;  // mouth-left: zygomaticus active
+        pred[0][9] = 0.6;   // right muscle, off by 0.2
+        truth[1][4] = 0.5;  // eye-left: squint …
+        pred[1][6] = 0.5;   // … read as a blink: wrong muscle
+        pred[1][15] = 0.3;  // chin falsely active
+        const EvaluationMetrics m = evaluateCurves(t, pred, truth);
+        QCOMPARE(m.frames, 2);
+        QVERIFY(std::abs(m.actuationMae - (0.2 + 0.5 + 0.5 + 0.3) / 32.0) < 1e-12);
+        QCOMPARE(m.activeMuscleAccuracy, 0.5);            // 1 of 2 active pairs
+        QVERIFY(std::abs(m.neutralAccuracy - 15.0 / 16.0) < 1e-12); // 16 neutral pairs, chin at frame 1 wrong
+        QVERIFY(std::abs(m.perMuscleMae[9] - 0.1) < 1e-12);
+        const auto j = evaluationToJson(t, m);
+        QCOMPARE(j["per_region"]["chin"]["neutral_accuracy"].get<double>(), 0.5);
+        QVERIFY_THROWS_EXCEPTION(Error, evaluateCurves(t, pred, {truth[0]}));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestActor)
+#include "test_actor.moc"
