@@ -5,10 +5,16 @@
 #include "core/analyze/FrameAnalyzer.h"
 #include "core/model/RegionMask.h"
 #include "core/train/ActorTrainer.h"
+#include "core/analyze/TemporalFilter.h"
 #include "core/train/BoundedGesture.h"
+#include "core/train/RoiProposal.h"
+
+#include <opencv2/imgproc.hpp>
 #include "tests/support/ToyFace.h"
 
 #include <QtTest>
+
+#include <set>
 
 using namespace coart;
 using coart::test::ToyFace;
@@ -190,6 +196,124 @@ private slots:
         } catch (const Error& e) {
             QCOMPARE(QString(e.what()), QString("training cancelled"));
         }
+    }
+
+    void regionProposalFindsTheRegionsOfInfluence()
+    {
+        const ToyFace face(defaultTemplate(), 6);
+        const FaceTemplate& t = face.faceTemplate();
+        std::mt19937_64 rng(7);
+        const std::vector<TrainingClip> clips = face.session(0.01, rng);
+        std::vector<cv::Mat> neutral = clips[0].frames;
+        std::vector<GesturePeak> peaks;
+        for (std::size_t c = 1; c < clips.size(); ++c)
+            peaks.push_back({clips[c].muscles, {clips[c].frames.begin() + 16, clips[c].frames.begin() + 19}});
+        const RoiProposal p = proposeRegions(t, neutral, peaks);
+        const std::vector<double> relaxed(16, 0.0);
+        const cv::Mat1f rest = face.render(relaxed, 0.0, rng);
+        for (int m = 0; m < 16; ++m) {
+            // The true region of influence: where the noiseless face changes at full actuation.
+            std::vector<double> levels = relaxed;
+            levels[static_cast<std::size_t>(m)] = 1.0;
+            const cv::Mat1b truth = cv::abs(face.render(levels, 0.0, rng) - rest) > 0.05;
+            const cv::Mat1b& roi = p.muscleRois[static_cast<std::size_t>(m)];
+            QVERIFY(!roi.empty());
+            // Recall: the proposal covers the skin that moved. Precision: what it adds lies next to that skin
+            // (the difference image is blurred, so the proposal is a little generous by design).
+            cv::Mat1b near;
+            cv::dilate(truth, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {9, 9}));
+            const double recall = double(cv::countNonZero(roi & truth)) / cv::countNonZero(truth);
+            const double precision = double(cv::countNonZero(roi & near)) / cv::countNonZero(roi);
+            qInfo("muscle %2d: recall %.2f, precision (4 px) %.2f", m, recall, precision);
+            QVERIFY2(recall > 0.8 && precision > 0.8, qPrintable(QString("muscle %1").arg(m)));
+        }
+        // Proposals lie within their template regions (plus the attribution margin) and the contiguous
+        // components cover every muscle.
+        for (std::size_t j = 0; j < t.regions.size(); ++j) {
+            cv::Mat1b near;
+            cv::dilate(regionMask(t.regions[j], t.canonicalSize), near,
+                       cv::getStructuringElement(cv::MORPH_ELLIPSE, {17, 17}));
+            const cv::Mat1b& proposed = p.regionMasks[j];
+            QVERIFY2(cv::countNonZero(proposed & near) >= 0.95 * cv::countNonZero(proposed), t.regions[j].name.c_str());
+            QVERIFY(p.overlapWithTemplate[j] > 0.0);
+        }
+        std::set<int> covered;
+        for (const auto& c : p.components)
+            covered.insert(c.muscles.begin(), c.muscles.end());
+        QCOMPARE(covered.size(), std::size_t(16));
+
+        // Training on the proposed regions works end to end.
+        ActorTrainingOptions o;
+        o.useProposedRegions = true;
+        o.crossValidationFolds = 0;
+        const ActorModel model = trainActor("toy", t, clips, o);
+        QCOMPARE(cv::countNonZero(model.faceTemplate.regions[6].mask != model.proposedTemplate.regions[6].mask), 0);
+        const FrameAnalyzer analyzer(model);
+        std::vector<double> smile = relaxed;
+        smile[9] = 0.9;
+        const FrameAnalysis a = analyzer.analyze(face.render(smile, 0.01, rng));
+        QVERIFY(a.levels[9] > 0.7);
+        QCOMPARE(a.levels[11], 0.0);
+    }
+
+    void temporalFilter()
+    {
+        const FaceTemplate t = defaultTemplate();
+        TemporalFilter filter(t);
+        auto frame = [&](int muscle, double level) {
+            FrameAnalysis a;
+            a.levels.assign(16, 0.0);
+            a.regions.assign(9, RegionState{});
+            if (muscle >= 0) {
+                a.levels[static_cast<std::size_t>(muscle)] = level;
+                a.regions[static_cast<std::size_t>(t.regionOfMuscle(muscle))].entry = 0;
+            }
+            return a;
+        };
+        // Mouth (alpha 0.5, 2 frames to switch): a one-frame glitch of another muscle is ignored.
+        for (int i = 0; i < 10; ++i)
+            filter.update(frame(9, 0.8));
+        QVERIFY(std::abs(filter.update(frame(9, 0.8)).levels[9] - 0.8) < 1e-3);
+        FrameAnalysis g = filter.update(frame(13, 0.8));
+        QCOMPARE(g.levels[13], 0.0);
+        QVERIFY(g.levels[9] > 0.79); // held while the switch is pending
+        filter.update(frame(9, 0.8));
+        // A persistent change switches after two frames and rises smoothly.
+        filter.update(frame(13, 0.8));
+        FrameAnalysis s = filter.update(frame(13, 0.8));
+        QVERIFY(s.levels[13] > 0.3 && s.levels[13] < 0.8);
+        QVERIFY(s.levels[9] < 0.5);
+        // Eyes follow at once (a blink must not be smoothed away).
+        const FrameAnalysis blink = filter.update(frame(6, 1.0));
+        QCOMPARE(blink.levels[6], 1.0);
+        // Smoothing reduces jitter of a steady actuation.
+        TemporalFilter steady(t);
+        std::mt19937_64 rng(3);
+        std::normal_distribution<double> n(0.0, 0.05);
+        double rawVar = 0, outVar = 0;
+        for (int i = 0; i < 200; ++i) {
+            const double raw = 0.6 + n(rng);
+            const double out = steady.update(frame(0, raw)).levels[0];
+            if (i >= 20) {
+                rawVar += (raw - 0.6) * (raw - 0.6);
+                outVar += (out - 0.6) * (out - 0.6);
+            }
+        }
+        QVERIFY(outVar < 0.6 * rawVar);
+        // Lost tracking: hold the last pose for holdFrames frames, then relax towards neutral; recover after.
+        TemporalFilterOptions o;
+        o.holdFrames = 5;
+        TemporalFilter lostFilter(t, o);
+        for (int i = 0; i < 5; ++i)
+            lostFilter.update(frame(15, 0.7));
+        const double held = lostFilter.update(frame(15, 0.7)).levels[15];
+        for (int i = 0; i < 5; ++i) {
+            const FrameAnalysis l = lostFilter.lost();
+            QVERIFY(!l.found);
+            QCOMPARE(l.levels[15], held);
+        }
+        QVERIFY(lostFilter.lost().levels[15] < held);
+        QVERIFY(lostFilter.update(frame(15, 0.7)).found);
     }
 
     void evaluationMetrics()

@@ -1,11 +1,15 @@
 // core/analyze: the region classifier (eqs 2–4), the neutral gate and pseudo-muscles, on generated regions.
 #include "core/Error.h"
+#include "core/analyze/Curves.h"
 #include "core/analyze/RegionClassifier.h"
 #include "core/analyze/ToyEvaluation.h"
 #include "core/synth/ToyRegion.h"
 #include "core/train/SignatureBasis.h"
 
+#include <QTemporaryDir>
 #include <QtTest>
+
+#include <fstream>
 
 using namespace coart;
 
@@ -115,6 +119,62 @@ private slots:
         broken = model;
         broken.entries[0].phi *= 2;
         QVERIFY_THROWS_EXCEPTION(Error, validateRegionModel(broken));
+    }
+
+    void curvesRoundTrip()
+    {
+        const FaceTemplate t = defaultTemplate();
+        std::vector<CurveFrame> frames;
+        for (int f = 0; f < 3; ++f) {
+            CurveFrame c;
+            c.frame = f;
+            c.time = f / 30.0;
+            c.analysis.levels.assign(16, 0.0);
+            c.analysis.levels[9] = 0.25 * (f + 1);
+            c.analysis.regions.assign(9, RegionState{});
+            c.analysis.regions[6].entry = 0;
+            c.analysis.regions[6].state = f;
+            c.analysis.regions[6].confidence = 0.5;
+            c.analysis.found = f != 1;
+            frames.push_back(c);
+        }
+        const std::vector<std::vector<std::string>> entries(9, std::vector<std::string>{"first"});
+        QTemporaryDir dir;
+        const std::string csv = dir.filePath("c.csv").toStdString();
+        writeCurvesFile(csv, t, entries, frames);
+        const CurveTable table = readCurvesCsv(csv, t);
+        QCOMPARE(table.levels.size(), std::size_t(3));
+        QCOMPARE(table.levels[2][9], 0.75);
+        QVERIFY(std::abs(table.times[1] - 1 / 30.0) < 1e-4);
+        const std::string text = curvesToCsv(t, entries, frames);
+        QVERIFY(text.find("mouth-left.entry,mouth-left.state,mouth-left.confidence") != std::string::npos);
+        QVERIFY(text.find(",first,2,0.50000") != std::string::npos);
+        const nlohmann::json j = curvesToJson(t, entries, frames);
+        QCOMPARE(j["frames"][1]["found"].get<bool>(), false);
+        QCOMPARE(j["frames"][0]["regions"][0]["entry"].get<std::string>(), std::string("neutral"));
+        QVERIFY_THROWS_EXCEPTION(Error, writeCurvesFile(dir.filePath("c.txt").toStdString(), t, entries, frames));
+
+        auto expectError = [&](const std::string& content, const char* fragment) {
+            const std::string bad = dir.filePath("bad.csv").toStdString();
+            std::ofstream(bad) << content;
+            try {
+                readCurvesCsv(bad, t);
+                QFAIL("no error");
+            } catch (const Error& e) {
+                QVERIFY2(QString(e.what()).contains(fragment), e.what());
+                QVERIFY2(QString(e.what()).startsWith(QString::fromStdString(bad)), e.what());
+            }
+        };
+        std::string header = "frame,time";
+        for (const auto& m : t.muscles)
+            header += "," + m.name;
+        std::string row = "0,0";
+        for (int m = 0; m < 16; ++m)
+            row += ",0.1";
+        expectError("frame,time,mentalis\n0,0,1\n", "no column for muscle");
+        expectError(header + "\n" + row + "\n1,x" + row.substr(3) + "\n", "line 3: not a number");
+        expectError(header + "\n" + row.substr(0, row.size() - 3) + "1.5\n", "line 2: level 1.5 outside");
+        expectError(header + "\n0,0,0.1\n", "line 2: 3 cells");
     }
 
 private:

@@ -3,4 +3,6 @@ target_sources(coart_core PRIVATE
   ToyEvaluation.h ToyEvaluation.cpp
   CoarticulationSeparation.h CoarticulationSeparation.cpp
   FrameAnalyzer.h FrameAnalyzer.cpp
-  Evaluation.h Evaluation.cpp)
+  Evaluation.h Evaluation.cpp
+  TemporalFilter.h TemporalFilter.cpp
+  Curves.h Curves.cpp)

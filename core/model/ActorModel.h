@@ -26,6 +26,9 @@ struct ActorModel {
     nlohmann::json trainingParameters;  ///< every option training used (for reproduction and the report)
     nlohmann::json report;              ///< the training report (per-region components, accuracy, ranges)
     std::vector<RegionModel> regions;   ///< parallel to faceTemplate.regions
+    /// Region masks proposed from the actor's own difference images (§3), for the studio to review and merge;
+    /// empty regions when no proposal was made. Training uses faceTemplate, which may be this proposal.
+    FaceTemplate proposedTemplate;
 };
 
 } // namespace coart

@@ -24,9 +24,9 @@ ToyRegion::ToyRegion(cv::Size size, int muscles, std::uint64_t seed) : size_(siz
     const double w = size.width, h = size.height;
     for (int m = 0; m < muscles; ++m) {
         Crease c;
-        c.start = {w * (0.2 + 0.6 * u(rng)), h * (0.2 + 0.6 * u(rng))};
+        c.start = {w * (0.3 + 0.4 * u(rng)), h * (0.3 + 0.4 * u(rng))}; // central, so creases stay in oval masks
         const double dir = 2 * 3.14159265358979323846 * u(rng);
-        c.travel = {0.3 * w * std::cos(dir), 0.3 * h * std::sin(dir)};
+        c.travel = {0.2 * w * std::cos(dir), 0.2 * h * std::sin(dir)};
         c.angle = 3.14159265358979323846 * u(rng);
         c.length = 0.25 * w + 0.25 * w * u(rng);
         c.width = 0.04 * w + 0.04 * w * u(rng);

@@ -112,12 +112,60 @@ json crossValidate(const RegionTrainingSet& set, const BasisOptions& basis, int 
     return j;
 }
 
+// §3: difference images of each gesture's peak frames against neutral. The peak frames of a clip are the frame
+// farthest from the neutral mean and its neighbours (whole-frame energy, independent of any region mask).
+RoiProposal proposeFromClips(const FaceTemplate& t, const std::vector<TrainingClip>& clips, const RoiProposalOptions& o)
+{
+    std::vector<cv::Mat> neutral;
+    for (const auto& c : clips)
+        if (c.gesture == "neutral")
+            for (std::size_t f = 0; f < c.frames.size(); ++f)
+                if (c.found.empty() || c.found[f])
+                    neutral.push_back(c.frames[f]);
+    if (neutral.size() < 2)
+        throw Error("region proposal: the neutral clip needs at least 2 frames with a face");
+    cv::Mat1f mean(t.canonicalSize, 0.f);
+    for (const auto& f : neutral) {
+        if (f.size() != t.canonicalSize || f.type() != CV_32FC1)
+            throw Error("region proposal: neutral frames must be canonical single-channel float frames");
+        mean += f;
+    }
+    mean /= double(neutral.size());
+    std::vector<GesturePeak> peaks;
+    for (const auto& c : clips) {
+        if (c.gesture == "neutral")
+            continue;
+        int best = -1;
+        double bestEnergy = -1;
+        for (std::size_t f = 0; f < c.frames.size(); ++f) {
+            if (!c.found.empty() && !c.found[f])
+                continue;
+            if (c.frames[f].size() != t.canonicalSize || c.frames[f].type() != CV_32FC1)
+                throw Error("clip \"" + c.name + "\", frame " + std::to_string(f) +
+                            ": not a canonical single-channel float frame");
+            const double e = cv::norm(c.frames[f], mean, cv::NORM_L2);
+            if (e > bestEnergy) {
+                bestEnergy = e;
+                best = static_cast<int>(f);
+            }
+        }
+        GesturePeak g;
+        g.muscles = c.muscles;
+        for (int f = std::max(0, best - 1); f <= std::min<int>(static_cast<int>(c.frames.size()) - 1, best + 1); ++f)
+            if (c.found.empty() || c.found[static_cast<std::size_t>(f)])
+                g.frames.push_back(c.frames[static_cast<std::size_t>(f)]);
+        peaks.push_back(std::move(g));
+    }
+    return proposeRegions(t, neutral, peaks, o);
+}
+
 } // namespace
 
-ActorModel trainActor(const std::string& actor, const FaceTemplate& t, const std::vector<TrainingClip>& clips,
-                      const ActorTrainingOptions& o, const TrainingProgress& progress)
+ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTemplate,
+                      const std::vector<TrainingClip>& clips, const ActorTrainingOptions& o,
+                      const TrainingProgress& progress)
 {
-    validateTemplate(t);
+    validateTemplate(projectTemplate);
     auto report = [&](double fraction, const std::string& stage) {
         if (progress && !progress(fraction, stage))
             throw Error("training cancelled");
@@ -134,7 +182,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& t, const std
             throw Error("clip \"" + c.name + "\": the face was not found in any frame");
         anyNeutral = anyNeutral || c.gesture == "neutral";
         for (int m : c.muscles)
-            if (m < 0 || static_cast<std::size_t>(m) >= t.muscles.size())
+            if (m < 0 || static_cast<std::size_t>(m) >= projectTemplate.muscles.size())
                 throw Error("clip \"" + c.name + "\": unknown muscle index " + std::to_string(m));
         if (c.gesture != "neutral" && c.muscles.empty())
             throw Error("clip \"" + c.name + "\": gesture \"" + c.gesture + "\" actuates no muscles");
@@ -143,6 +191,17 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& t, const std
         throw Error("actor \"" + actor + "\": the session has no neutral clip");
 
     ActorModel model;
+    json proposalReport = json::array();
+    if (o.proposeRegions || o.useProposedRegions) {
+        report(0.0, "proposing regions");
+        const RoiProposal proposal = proposeFromClips(projectTemplate, clips, o.roi);
+        model.proposedTemplate = applyProposal(projectTemplate, proposal);
+        for (std::size_t j = 0; j < projectTemplate.regions.size(); ++j)
+            proposalReport.push_back({{"region", projectTemplate.regions[j].name},
+                                      {"area", cv::countNonZero(proposal.regionMasks[j])},
+                                      {"overlap_with_template", proposal.overlapWithTemplate[j]}});
+    }
+    const FaceTemplate& t = o.useProposedRegions ? model.proposedTemplate : projectTemplate;
     model.actor = actor;
     model.faceTemplate = t;
     model.normalisation = o.normalisation;
@@ -163,7 +222,8 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& t, const std
                                 {"peak_fraction", o.bounded.peakFraction},
                                 {"aligner", o.normalisation.aligner},
                                 {"lighting", o.normalisation.lighting},
-                                {"canonical_size", {t.canonicalSize.width, t.canonicalSize.height}}};
+                                {"canonical_size", {t.canonicalSize.width, t.canonicalSize.height}},
+                                {"use_proposed_regions", o.useProposedRegions}};
     json regionsReport = json::array();
 
     const double regionShare = 1.0 / double(t.regions.size());
@@ -246,6 +306,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& t, const std
                   {"rank", rep.rank},
                   {"explained", rep.explained},
                   {"ica_iterations", rep.icaIterations},
+                  {"ica_attempts", rep.icaAttempts},
                   {"gate_threshold", rep.gateThreshold},
                   {"entries", entriesReport}};
         if (o.crossValidationFolds >= 2) {
@@ -275,7 +336,11 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& t, const std
         if (n > 0)
             summary[key] = {{"held_out", n}, {"accuracy", acc / n}, {"actuation_mae", mae / n}};
     }
-    model.report = {{"actor", actor}, {"regions", regionsReport}, {"summary", summary}};
+    model.report = {{"actor", actor},
+                    {"regions", regionsReport},
+                    {"summary", summary},
+                    {"proposed_regions", proposalReport},
+                    {"trained_on", o.useProposedRegions ? "proposed regions" : "template regions"}};
     report(1.0, "done");
     return model;
 }

@@ -5,6 +5,7 @@
 // accuracy over the training frames.
 #include "core/model/ActorModel.h"
 #include "core/train/BoundedGesture.h"
+#include "core/train/RoiProposal.h"
 #include "core/train/SignatureBasis.h"
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,9 @@ struct ActorTrainingOptions {
     NormalisationSettings normalisation; ///< recorded in the model; the frames must already be normalised so
     int crossValidationFolds = 5;        ///< 0: no cross-validated report
     bool compareBases = false;           ///< also cross-validate the other basis (ICA vs PCA) for the report
+    bool proposeRegions = true;          ///< propose region masks from the actor's difference images (§3)
+    bool useProposedRegions = false;     ///< train on the proposed masks instead of the template's
+    RoiProposalOptions roi;
 };
 
 /// Progress: fraction in [0,1] and a stage name; return false to cancel (training then throws coart::Error

@@ -3,4 +3,5 @@ target_sources(coart_core PRIVATE
   FastIca.h FastIca.cpp
   SignatureBasis.h SignatureBasis.cpp
   BoundedGesture.h BoundedGesture.cpp
-  ActorTrainer.h ActorTrainer.cpp)
+  ActorTrainer.h ActorTrainer.cpp
+  RoiProposal.h RoiProposal.cpp)

@@ -125,12 +125,28 @@ RegionModel trainRegion(const RegionTrainingSet& set, const BasisOptions& o, Reg
         io.components = std::min<int>(k, static_cast<int>(total) - 1);
         if (io.components < 1)
             io.components = 1;
+        // The fixed-point iteration can cycle between nearly equally non-Gaussian directions; a fresh start
+        // (another seed, then the other orthogonalisation) almost always converges. Never accept an unconverged one.
         FastIcaResult ica;
-        try {
-            ica = fastIca(S.transpose(), io);
-        } catch (const Error& e) {
-            throw Error(who + ": " + e.what());
+        std::string failures;
+        bool converged = false;
+        for (int attempt = 0; attempt < 4 && !converged; ++attempt) {
+            FastIcaOptions tryOptions = io;
+            tryOptions.seed = io.seed + static_cast<std::uint64_t>(attempt);
+            if (attempt == 3)
+                tryOptions.orthogonalization = io.orthogonalization == IcaOrthogonalization::Symmetric
+                                                   ? IcaOrthogonalization::Deflation
+                                                   : IcaOrthogonalization::Symmetric;
+            try {
+                ica = fastIca(S.transpose(), tryOptions);
+                converged = true;
+                rep.icaAttempts = attempt + 1;
+            } catch (const Error& e) {
+                failures += std::string(failures.empty() ? "" : "; ") + e.what();
+            }
         }
+        if (!converged)
+            throw Error(who + ": " + failures);
         model.B = ica.sources.transpose();
         rep.icaIterations = ica.iterations;
         rep.components = static_cast<int>(model.B.cols());

@@ -43,6 +43,7 @@ struct RegionTrainingReport {
     int rank = 0;             ///< numerical rank of S_j (about the neutral mean)
     double explained = 0;     ///< energy fraction the k components keep
     int icaIterations = 0;    ///< 0 for PCA
+    int icaAttempts = 0;      ///< starts FastICA needed (another seed when one cycles without converging)
     double gateThreshold = 0;
 };
 

@@ -1,0 +1,175 @@
+#include "core/analyze/Curves.h"
+
+#include "core/Error.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace coart {
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line)
+{
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream in(line);
+    while (std::getline(in, cell, ','))
+        cells.push_back(cell);
+    if (!line.empty() && line.back() == ',')
+        cells.emplace_back();
+    return cells;
+}
+
+std::string entryName(const std::vector<std::vector<std::string>>& entries, std::size_t region, int entry)
+{
+    if (entry < 0)
+        return "neutral";
+    if (region < entries.size() && static_cast<std::size_t>(entry) < entries[region].size())
+        return entries[region][static_cast<std::size_t>(entry)];
+    return std::to_string(entry);
+}
+
+} // namespace
+
+std::vector<std::vector<std::string>> entryNames(const ActorModel& model)
+{
+    std::vector<std::vector<std::string>> names;
+    for (const auto& r : model.regions) {
+        names.emplace_back();
+        for (const auto& e : r.entries)
+            names.back().push_back(e.name);
+    }
+    return names;
+}
+
+std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std::string>>& entries,
+                        const std::vector<CurveFrame>& frames)
+{
+    std::ostringstream out;
+    out << "frame,time,found";
+    for (const auto& m : t.muscles)
+        out << ',' << m.name;
+    for (const auto& r : t.regions)
+        out << ',' << r.name << ".entry," << r.name << ".state," << r.name << ".confidence";
+    out << '\n' << std::fixed;
+    for (const auto& f : frames) {
+        out << f.frame << ',' << std::setprecision(4) << f.time << ',' << (f.analysis.found ? 1 : 0);
+        out << std::setprecision(5);
+        for (double v : f.analysis.levels)
+            out << ',' << v;
+        for (std::size_t j = 0; j < f.analysis.regions.size(); ++j) {
+            const RegionState& s = f.analysis.regions[j];
+            out << ',' << entryName(entries, j, s.entry) << ',' << s.state << ',' << s.confidence;
+        }
+        out << '\n';
+    }
+    return out.str();
+}
+
+nlohmann::json curvesToJson(const FaceTemplate& t, const std::vector<std::vector<std::string>>& entries,
+                            const std::vector<CurveFrame>& frames)
+{
+    nlohmann::json j;
+    j["format"] = "coart-curves";
+    j["version"] = 1;
+    j["muscles"] = nlohmann::json::array();
+    for (const auto& m : t.muscles)
+        j["muscles"].push_back(m.name);
+    j["regions"] = nlohmann::json::array();
+    for (const auto& r : t.regions)
+        j["regions"].push_back(r.name);
+    j["frames"] = nlohmann::json::array();
+    for (const auto& f : frames) {
+        nlohmann::json regions = nlohmann::json::array();
+        for (std::size_t r = 0; r < f.analysis.regions.size(); ++r) {
+            const RegionState& s = f.analysis.regions[r];
+            regions.push_back({{"entry", entryName(entries, r, s.entry)},
+                               {"state", s.state},
+                               {"level", s.level},
+                               {"confidence", s.confidence}});
+        }
+        j["frames"].push_back({{"frame", f.frame},
+                               {"time", f.time},
+                               {"found", f.analysis.found},
+                               {"levels", f.analysis.levels},
+                               {"regions", regions}});
+    }
+    return j;
+}
+
+void writeCurvesFile(const std::filesystem::path& path, const FaceTemplate& t,
+                     const std::vector<std::vector<std::string>>& entries, const std::vector<CurveFrame>& frames)
+{
+    const std::string ext = path.extension().string();
+    std::string text;
+    if (ext == ".csv")
+        text = curvesToCsv(t, entries, frames);
+    else if (ext == ".json")
+        text = curvesToJson(t, entries, frames).dump(1) + "\n";
+    else
+        throw Error(path.string() + ": curves must be written as .csv or .json");
+    std::ofstream out(path, std::ios::binary);
+    if (!(out << text) || !out.flush())
+        throw Error(path.string() + ": cannot write the curves file");
+}
+
+CurveTable readCurvesCsv(const std::filesystem::path& path, const FaceTemplate& t)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw Error(path.string() + ": cannot open the curves file");
+    std::string line;
+    if (!std::getline(in, line))
+        throw Error(path.string() + ": empty curves file");
+    const std::vector<std::string> header = splitCsv(line);
+    auto column = [&](const std::string& name) {
+        for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == name)
+                return static_cast<int>(i);
+        return -1;
+    };
+    const int frameCol = column("frame"), timeCol = column("time");
+    if (frameCol < 0 || timeCol < 0)
+        throw Error(path.string() + ": line 1: the header needs \"frame\" and \"time\" columns");
+    std::vector<int> muscleCols;
+    for (const auto& m : t.muscles) {
+        const int c = column(m.name);
+        if (c < 0)
+            throw Error(path.string() + ": line 1: no column for muscle \"" + m.name + "\"");
+        muscleCols.push_back(c);
+    }
+    CurveTable table;
+    int lineNo = 1;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.empty())
+            continue;
+        const std::vector<std::string> cells = splitCsv(line);
+        if (cells.size() < header.size())
+            throw Error(path.string() + ": line " + std::to_string(lineNo) + ": " + std::to_string(cells.size()) +
+                        " cells, the header has " + std::to_string(header.size()));
+        try {
+            std::size_t used = 0;
+            table.frames.push_back(std::stoi(cells[static_cast<std::size_t>(frameCol)], &used));
+            table.times.push_back(std::stod(cells[static_cast<std::size_t>(timeCol)]));
+            std::vector<double> levels;
+            for (int c : muscleCols) {
+                const double v = std::stod(cells[static_cast<std::size_t>(c)]);
+                if (!(v >= 0 && v <= 1))
+                    throw Error("level " + cells[static_cast<std::size_t>(c)] + " outside [0,1]");
+                levels.push_back(v);
+            }
+            table.levels.push_back(std::move(levels));
+        } catch (const Error& e) {
+            throw Error(path.string() + ": line " + std::to_string(lineNo) + ": " + e.what());
+        } catch (const std::exception&) {
+            throw Error(path.string() + ": line " + std::to_string(lineNo) + ": not a number");
+        }
+    }
+    return table;
+}
+
+} // namespace coart

@@ -1,0 +1,45 @@
+#pragma once
+// Muscle curves — the per-frame output of analysis as a table (CSV) or JSON: frame, time, whether the face was
+// found, the template's muscle levels by name, and per region its state (entry, state index, confidence).
+// Other tools (renderers, 3D rigs, plotting scripts) read these files; the format is in docs/curves-format.md.
+#include "core/analyze/FrameAnalyzer.h"
+#include "core/model/FaceTemplate.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace coart {
+
+/// One analysed frame with its time stamp.
+struct CurveFrame {
+    int frame = 0;
+    double time = 0; ///< seconds
+    FrameAnalysis analysis;
+};
+
+/// Names of the entries per region (for the state columns), from the actor model that produced the frames.
+std::vector<std::vector<std::string>> entryNames(const ActorModel& model);
+
+/// CSV: header `frame,time,found,<muscle names…>,<region>.entry,<region>.state,<region>.confidence…`.
+std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std::string>>& entries,
+                        const std::vector<CurveFrame>& frames);
+nlohmann::json curvesToJson(const FaceTemplate& t, const std::vector<std::vector<std::string>>& entries,
+                            const std::vector<CurveFrame>& frames);
+/// Writes CSV or JSON by the file's extension (.csv / .json); throws coart::Error naming the file otherwise or
+/// when it cannot be written.
+void writeCurvesFile(const std::filesystem::path& path, const FaceTemplate& t,
+                     const std::vector<std::vector<std::string>>& entries, const std::vector<CurveFrame>& frames);
+
+/// Muscle levels per frame read back from a curves CSV (or any CSV with `frame`, `time` and a column per
+/// template muscle name; other columns are ignored). Throws coart::Error naming the file and line.
+struct CurveTable {
+    std::vector<int> frames;
+    std::vector<double> times;
+    std::vector<std::vector<double>> levels; ///< per row, one per template muscle
+};
+CurveTable readCurvesCsv(const std::filesystem::path& path, const FaceTemplate& t);
+
+} // namespace coart
