@@ -5,4 +5,7 @@ target_sources(coart_core PRIVATE
   RegionMask.h RegionMask.cpp
   RegionSampler.h RegionSampler.cpp
   RegionModel.h RegionModel.cpp
+  HeadPose.h
+  SessionManifest.h SessionManifest.cpp
+  TruthCsv.h TruthCsv.cpp
   ActorModel.h)

@@ -1,2 +1,13 @@
 target_sources(coart_core PRIVATE
-  ToyRegion.h ToyRegion.cpp)
+  ToyRegion.h ToyRegion.cpp
+  SynthRandom.h
+  SynthIdentity.h SynthIdentity.cpp
+  FaceGeometry.h FaceGeometry.cpp
+  NeutralFace.h NeutralFace.cpp
+  MuscleEffects.h MuscleEffects.cpp
+  PoseTransform.h PoseTransform.cpp
+  FaceRenderer.h FaceRenderer.cpp
+  ContactSheet.h ContactSheet.cpp
+  SmoothMotion.h SmoothMotion.cpp
+  SessionGenerator.h SessionGenerator.cpp
+  PerformanceGenerator.h PerformanceGenerator.cpp)

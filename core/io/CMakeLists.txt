@@ -1,0 +1,2 @@
+target_sources(coart_core PRIVATE
+  VideoWriter.h VideoWriter.cpp)

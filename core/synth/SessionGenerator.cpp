@@ -1,0 +1,184 @@
+#include "core/synth/SessionGenerator.h"
+
+#include "core/Error.h"
+#include "core/io/VideoWriter.h"
+#include "core/model/FaceTemplate.h"
+#include "core/synth/SmoothMotion.h"
+#include "core/synth/SynthRandom.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coart {
+
+namespace {
+
+using synthrandom::uniform;
+
+// Ease-in-out (smootherstep): starts and ends with zero velocity, as a real contraction does.
+double easeCurve(double t)
+{
+    t = std::clamp(t, 0.0, 1.0);
+    return t * t * t * (t * (6 * t - 15) + 10);
+}
+
+int frames(double seconds, double fps) { return std::max(1, static_cast<int>(std::lround(seconds * fps))); }
+
+PlannedClip planGesture(const SessionGesture& g, int clip, const SessionOptions& o)
+{
+    std::mt19937_64 rng(synthrandom::mix(o.seed, 1000 + static_cast<std::uint64_t>(clip)));
+    PlannedClip p;
+    p.gesture = g;
+    const SmoothMotion motion(rng(), MotionAmplitude{});
+    const bool neutral = g.muscles.empty();
+    const int lead = frames(uniform(rng, 0.15, 0.3), o.fps);
+    const int ramp = frames(uniform(rng, 0.5, 0.8), o.fps);
+    const int hold = frames(uniform(rng, 0.2, 0.5), o.fps);
+    const int release = uniform(rng) < 0.6 ? frames(uniform(rng, 0.3, 0.5), o.fps) : 0;
+    const int total = neutral ? frames(1.5, o.fps) : lead + ramp + hold + release;
+    // Each muscle of the gesture peaks a little differently and may start a frame or two late (left and right
+    // are never perfectly in step), but all reach their peak by the end of the ramp.
+    struct Drive {
+        int muscle;
+        double peak;
+        int delay;
+    };
+    std::vector<Drive> drives;
+    for (int m : g.muscles)
+        drives.push_back({m, uniform(rng, 0.85, 1.0), static_cast<int>(uniform(rng, 0, 2.99))});
+    const double t0 = uniform(rng, 0, 100); // where in the drift this clip starts
+    for (int f = 0; f < total; ++f) {
+        SynthFrame s;
+        const double time = t0 + f / o.fps;
+        s.pose = motion.pose(time);
+        s.light = motion.light(time);
+        s.noise = o.noise;
+        s.markers = o.markers;
+        s.noiseSeed = synthrandom::mix(o.seed, (static_cast<std::uint64_t>(clip) << 20) + static_cast<std::uint64_t>(f));
+        for (const Drive& d : drives) {
+            double level;
+            if (f < lead + d.delay)
+                level = 0;
+            else if (f < lead + ramp)
+                level = easeCurve((f - lead - d.delay + 1.0) / (ramp - d.delay));
+            else if (f < lead + ramp + hold)
+                level = 1;
+            else
+                level = 1 - easeCurve((f - lead - ramp - hold + 1.0) / (release + 1.0)) * 0.9;
+            s.levels[static_cast<std::size_t>(d.muscle)] = std::clamp(level * d.peak, 0.0, 1.0);
+        }
+        p.frames.push_back(s);
+    }
+    if (!neutral) {
+        // True bounded range: first frame with any gesture muscle above 0 → first frame of maximum actuation.
+        auto actuation = [&](const SynthFrame& s) {
+            double a = 0;
+            for (int m : g.muscles)
+                a += s.levels[static_cast<std::size_t>(m)];
+            return a;
+        };
+        int first = -1, peak = 0;
+        double best = -1;
+        for (int f = 0; f < total; ++f) {
+            const double a = actuation(p.frames[static_cast<std::size_t>(f)]);
+            if (first < 0 && a > 0)
+                first = f;
+            if (a > best + 1e-12) {
+                best = a;
+                peak = f;
+            }
+        }
+        p.bounded = {std::max(0, first), peak};
+    } else {
+        p.bounded = {0, 0};
+    }
+    return p;
+}
+
+} // namespace
+
+void validateSynthOutput(cv::Size size, double fps, double noise)
+{
+    if (size.width <= 0 || size.height <= 0 || size.width > 4096 || size.height > 4096)
+        throw Error("--size " + std::to_string(size.width) + "x" + std::to_string(size.height) + " is invalid (each side must be 1..4096)");
+    if (size.width < 32 || size.height < 32)
+        throw Error("--size " + std::to_string(size.width) + "x" + std::to_string(size.height) + " is too small for a face (at least 32x32)");
+    if (!(fps > 0 && fps <= 240))
+        throw Error("--fps " + std::to_string(fps) + " is outside (0, 240]");
+    if (!(noise >= 0 && noise <= 64))
+        throw Error("noise " + std::to_string(noise) + " is outside [0, 64]");
+}
+
+std::vector<SessionGesture> sessionGestures(bool coarticulation)
+{
+    const FaceTemplate t = defaultTemplate();
+    std::vector<SessionGesture> out;
+    for (const auto& g : t.gestures)
+        out.push_back({g.name, g.muscles});
+    if (coarticulation) {
+        // Muscles of one region acting together (the paper's "sad": centre frontalis + corrugator), which the
+        // classifier must resolve into its single-muscle signatures.
+        out.push_back({"sad", {1, 3}});
+        out.push_back({"wince", {4, 5, 6, 7}});
+        out.push_back({"smile-pinch", {9, 10, 11, 12}});
+        out.push_back({"grimace", {9, 10, 13, 14}});
+    }
+    return out;
+}
+
+std::vector<PlannedClip> planSession(const SessionOptions& o)
+{
+    validateSynthOutput(o.size, o.fps, o.noise);
+    std::vector<PlannedClip> clips;
+    clips.push_back(planGesture({"neutral", {}}, 0, o));
+    int index = 1;
+    for (const auto& g : sessionGestures(o.coarticulation))
+        clips.push_back(planGesture(g, index++, o));
+    return clips;
+}
+
+SessionManifest generateSession(const SessionOptions& o, const std::filesystem::path& dir)
+{
+    const std::vector<PlannedClip> plan = planSession(o);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir, ec))
+        throw Error(dir.string() + ": cannot create the output folder");
+    const FaceTemplate t = defaultTemplate();
+    const FaceRenderer renderer(makeIdentity(o.identity), o.size, o.colour);
+    SessionManifest m;
+    m.actor = "synth-identity-" + std::to_string(o.identity);
+    m.source = "synth";
+    m.identity = o.identity;
+    m.seed = o.seed;
+    m.markers = o.markers;
+    for (const auto& mg : t.muscles)
+        m.muscles.push_back(mg.name);
+    for (const PlannedClip& p : plan) {
+        SessionClip c;
+        c.name = p.gesture.name;
+        c.gesture = p.gesture.name;
+        for (int mi : p.gesture.muscles)
+            c.muscles.push_back(m.muscles[static_cast<std::size_t>(mi)]);
+        c.file = c.name + ".mkv";
+        c.frames = static_cast<int>(p.frames.size());
+        c.fps = o.fps;
+        c.size = o.size;
+        if (!p.gesture.muscles.empty())
+            c.bounded = p.bounded;
+        VideoWriter video(dir / c.file, o.size, o.fps, o.colour);
+        for (const SynthFrame& f : p.frames) {
+            video.write(renderer.render(f));
+            c.levels.emplace_back(f.levels.begin(), f.levels.end());
+            c.pose.push_back(f.pose);
+            c.transform.push_back(renderer.transform(f.pose));
+        }
+        video.close();
+        m.clips.push_back(std::move(c));
+    }
+    saveSessionManifest(m, dir / "manifest.json");
+    m.directory = dir;
+    return m;
+}
+
+} // namespace coart
