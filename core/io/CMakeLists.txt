@@ -1,2 +1,3 @@
 target_sources(coart_core PRIVATE
-  VideoWriter.h VideoWriter.cpp)
+  VideoWriter.h VideoWriter.cpp
+  TextFile.h TextFile.cpp)

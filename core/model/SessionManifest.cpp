@@ -1,12 +1,11 @@
 #include "core/model/SessionManifest.h"
 
 #include "core/Error.h"
+#include "core/io/TextFile.h"
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace coart {
 
@@ -259,12 +258,7 @@ SessionManifest readSessionManifest(const std::string& text, const std::string& 
 
 SessionManifest loadSessionManifest(const std::filesystem::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(path.string() + ": cannot open session manifest");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    SessionManifest m = readSessionManifest(ss.str(), path.string());
+    SessionManifest m = readSessionManifest(readTextFile(path, "session manifest"), path.string());
     m.directory = path.parent_path();
     return m;
 }
@@ -317,18 +311,7 @@ std::string writeSessionManifest(const SessionManifest& m)
 void saveSessionManifest(const SessionManifest& m, const std::filesystem::path& path)
 {
     validateSessionManifest(m, path.string());
-    const std::filesystem::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!(out << writeSessionManifest(m) << "\n") || !out.flush())
-            throw Error(path.string() + ": cannot write session manifest");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw Error(path.string() + ": cannot write session manifest (" + ec.message() + ")");
-    }
+    writeTextFileAtomic(path, writeSessionManifest(m) + "\n", "session manifest");
 }
 
 } // namespace coart

@@ -1,10 +1,10 @@
 #include "core/model/TruthCsv.h"
 
 #include "core/Error.h"
+#include "core/io/TextFile.h"
 
 #include <charconv>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace coart {
@@ -103,15 +103,7 @@ TruthTable readTruthCsv(const std::string& text, const std::string& source)
     return t;
 }
 
-TruthTable loadTruthCsv(const std::filesystem::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(path.string() + ": cannot open truth file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return readTruthCsv(ss.str(), path.string());
-}
+TruthTable loadTruthCsv(const std::filesystem::path& path) { return readTruthCsv(readTextFile(path, "truth file"), path.string()); }
 
 std::string writeTruthCsv(const TruthTable& t)
 {
@@ -140,12 +132,6 @@ std::string writeTruthCsv(const TruthTable& t)
     return out;
 }
 
-void saveTruthCsv(const TruthTable& t, const std::filesystem::path& path)
-{
-    const std::string text = writeTruthCsv(t);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out || !(out << text) || !out.flush())
-        throw Error(path.string() + ": cannot write truth file");
-}
+void saveTruthCsv(const TruthTable& t, const std::filesystem::path& path) { writeTextFileAtomic(path, writeTruthCsv(t), "truth file"); }
 
 } // namespace coart

@@ -55,7 +55,7 @@ MuscleEffects::MuscleEffects(const SynthIdentity& identity, const FaceGeometry& 
     }
     for (const auto& m : t.muscles)
         muscleNames_.push_back(m.name);
-    chinTexture_ = smoothNoise(size, 1.6 * k, synthrandom::mix(identity.textureSeed, 9));
+    chinTexture_ = smoothNoise(size, 2.2 * k, synthrandom::mix(identity.textureSeed, 9));
 }
 
 // What the muscles of one region do at these levels: a list of pulls and creases (canonical pixels).
@@ -177,7 +177,7 @@ void MuscleEffects::regionWork(int region, const MuscleLevels& v, Work& w) const
         w.pulls.push_back({{cx, g_.mouthCentre.y + g_.lowerLip + 8}, 12, 4, {0, -1.5 * m}});
         w.creases.push_back({{cx - 11, g_.mouthCentre.y + g_.lowerLip + 7}, {cx + 11, g_.mouthCentre.y + g_.lowerLip + 7}, -1.5, 1.0,
                              0.3 * wd * pw(ramp(m, 0.1), 1.4)});
-        w.chinTexture = 0.22 * wd * pw(m, 2.0);
+        w.chinTexture = 0.15 * wd * pw(m, 2.0);
         break;
     }
     default: break;

@@ -84,9 +84,9 @@ cv::Mat4f paintNeutralFace(const SynthIdentity& id, const FaceGeometry& g, const
             const double neckCover = y > 150 ? smoothstep(-aa, aa, neckW - ax) : 0.0;
             // Hair: above a hairline that drops towards the temples, and a little volume above the skull.
             const double rx = ax / g.headHalfWidth;
-            const double hairline = g.hairlineY + 48 * std::pow(rx, 4) + 3 * hairFlow(qy, qx);
+            const double hairline = g.hairlineY + 40 * std::pow(rx, 3) + 3 * hairFlow(qy, qx);
             const double hairVolume = smoothstep(-aa, aa, (g.headHalfWidth + 7) * std::sqrt(std::max(0.0, 1 - std::pow((std::min(y, 75.0) - 75) / 131.0, 2))) - ax);
-            const double hairCover = (y < hairline ? 1.0 : smoothstep(hairline + 1.5, hairline, y)) * std::max(hairVolume * (y < 70 ? 1.0 : 0.0), headCover) * smoothstep(78, 60, y);
+            const double hairCover = (y < hairline ? 1.0 : smoothstep(hairline + 1.5, hairline, y)) * std::max(hairVolume * (y < 70 ? 1.0 : 0.0), headCover) * smoothstep(64, 44, y);
             const double alpha = std::clamp(std::max({headCover, earCover, neckCover, hairCover}), 0.0, 1.0);
             if (alpha <= 0) // background is drawn per image, not on the head raster
                 continue;

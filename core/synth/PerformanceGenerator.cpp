@@ -1,6 +1,7 @@
 #include "core/synth/PerformanceGenerator.h"
 
 #include "core/Error.h"
+#include "core/io/TextFile.h"
 #include "core/io/VideoWriter.h"
 #include "core/model/FaceTemplate.h"
 #include "core/synth/SessionGenerator.h"
@@ -162,10 +163,7 @@ TruthTable performanceTruth(const std::vector<SynthFrame>& frames, double fps)
 TruthTable generatePerformance(const PerformanceOptions& o, const std::filesystem::path& dir)
 {
     const std::vector<SynthFrame> frames = planPerformance(o);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (!std::filesystem::is_directory(dir, ec))
-        throw Error(dir.string() + ": cannot create the output folder");
+    ensureFolder(dir);
     const FaceRenderer renderer(makeIdentity(o.identity), o.size, o.colour);
     VideoWriter video(dir / "performance.mkv", o.size, o.fps, o.colour);
     for (const SynthFrame& f : frames)

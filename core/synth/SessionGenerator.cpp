@@ -1,6 +1,7 @@
 #include "core/synth/SessionGenerator.h"
 
 #include "core/Error.h"
+#include "core/io/TextFile.h"
 #include "core/io/VideoWriter.h"
 #include "core/model/FaceTemplate.h"
 #include "core/synth/SmoothMotion.h"
@@ -140,10 +141,7 @@ std::vector<PlannedClip> planSession(const SessionOptions& o)
 SessionManifest generateSession(const SessionOptions& o, const std::filesystem::path& dir)
 {
     const std::vector<PlannedClip> plan = planSession(o);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (!std::filesystem::is_directory(dir, ec))
-        throw Error(dir.string() + ": cannot create the output folder");
+    ensureFolder(dir);
     const FaceTemplate t = defaultTemplate();
     const FaceRenderer renderer(makeIdentity(o.identity), o.size, o.colour);
     SessionManifest m;
