@@ -437,6 +437,22 @@ private slots:
         QVERIFY(blinks >= 2);
     }
 
+    void commandLineWritesPerformanceAndSheet()
+    {
+        QTemporaryDir dir;
+        const Run perf = runCoart({"synth", "performance", "--identity", "6", "--seed", "1", "--seconds", "1", "--size", "120x96",
+                                   "--grey", "--markers", "--out", dir.filePath("p")});
+        QCOMPARE(perf.code, 0);
+        QCOMPARE(countFrames(dir.filePath("p/performance.mkv").toStdString()), 30);
+        cv::VideoCapture cap(dir.filePath("p/performance.mkv").toStdString(), cv::CAP_FFMPEG);
+        QCOMPARE(cvRound(cap.get(cv::CAP_PROP_FRAME_WIDTH)), 120);
+        QCOMPARE(cvRound(cap.get(cv::CAP_PROP_FRAME_HEIGHT)), 96);
+        QCOMPARE(loadTruthCsv(dir.filePath("p/truth.csv").toStdString()).rows.size(), std::size_t(30));
+        const Run sheet = runCoart({"synth", "sheet", "--identity", "6", "--out", dir.filePath("sheet.png")});
+        QCOMPARE(sheet.code, 0);
+        QVERIFY(QFileInfo(dir.filePath("sheet.png")).size() > 10000);
+    }
+
     void truthReaderNamesTheLine()
     {
         TruthTable t;

@@ -71,9 +71,11 @@ void MuscleEffects::regionWork(int region, const MuscleLevels& v, Work& w) const
         // the lines appear one after another as the contraction grows (lowest first).
         const double side = region == kForeheadLeft ? 1 : -1; // mirror image-left geometry for the right
         const double f = v[region == kForeheadLeft ? 0 : 2];
-        const double lift = 7.5 * pw(f, 0.8);
-        w.pulls.push_back({mirror({38, 44}, side), 17, 14, {0, -lift}});
-        w.pulls.push_back({mirror({40, 28}, side), 18, 10, {0, -0.45 * lift}});
+        // The brows themselves lie below the forehead masks (at canonical::kBrowY); pulling them from inside
+        // the window would tear them, so the lift acts on the forehead skin above them.
+        const double lift = 5.5 * pw(f, 0.8);
+        w.pulls.push_back({mirror({38, 34}, side), 17, 10, {0, -lift}});
+        w.pulls.push_back({mirror({40, 22}, side), 18, 9, {0, -0.5 * lift}});
         for (int i = 0; i < 3; ++i) {
             const double depth = 0.30 * wd * pw(ramp(f, 0.1 + 0.15 * i), 1.3);
             const double y = 42 - 9.5 * i - 0.35 * lift;
@@ -88,9 +90,9 @@ void MuscleEffects::regionWork(int region, const MuscleLevels& v, Work& w) const
         // go up and together and the central lines bow down in the middle — not the sum of the two alone.
         const double f = v[1], c = v[3];
         for (double side : {1.0, -1.0}) {
-            const cv::Point2d inner = mirror(g_.brow[0].inner, side);
+            const cv::Point2d inner = mirror(g_.brow[0].inner, side); // near the window's edge: pulled gently
             const cv::Point2d move(side * 4.5 * pw(c, 0.9) * (1 - 0.25 * f), -6.5 * pw(f, 0.85) * (1 - 0.35 * c) + 4.0 * pw(c, 0.9) * (1 - 0.55 * f));
-            w.pulls.push_back({inner, 9, 7, move});
+            w.pulls.push_back({{inner.x - side * 3, inner.y - 3}, 8, 6, move * 0.8});
             const cv::Point2d glabella1 = mirror({76.5, 46}, side), glabella2 = mirror({77.5 + 2.5 * f * c, 62}, side);
             w.creases.push_back({glabella1, glabella2, 0, 0.7, 0.42 * wd * pw(ramp(c, 0.1), 1.4)});
         }
