@@ -33,8 +33,8 @@ PlannedClip planGesture(const SessionGesture& g, int clip, const SessionOptions&
     const SmoothMotion motion(rng(), MotionAmplitude{});
     const bool neutral = g.muscles.empty();
     const int lead = frames(uniform(rng, 0.15, 0.3), o.fps);
-    const int ramp = frames(uniform(rng, 0.5, 0.8), o.fps);
-    const int hold = frames(uniform(rng, 0.2, 0.5), o.fps);
+    const int ramp = frames(uniform(rng, 0.6, 0.9), o.fps);
+    const int hold = frames(uniform(rng, 0.3, 0.6), o.fps);
     const int release = uniform(rng) < 0.6 ? frames(uniform(rng, 0.3, 0.5), o.fps) : 0;
     const int total = neutral ? frames(1.5, o.fps) : lead + ramp + hold + release;
     // Each muscle of the gesture peaks a little differently and may start a frame or two late (left and right
