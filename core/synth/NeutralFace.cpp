@@ -127,7 +127,7 @@ cv::Mat4f paintNeutralFace(const SynthIdentity& id, const FaceGeometry& g, const
             {
                 const double py = smoothstep(g.noseTip.y + 3, g.noseTip.y + 7, y) * smoothstep(g.mouthCentre.y - 2, g.mouthCentre.y - 6, y);
                 shade *= 1 - 0.07 * py * (gauss2(x - cx - 3, 0, 1.0, 1) + gauss2(x - cx + 3, 0, 1.0, 1));
-                shade *= 1 - 0.05 * py * gauss2(x - cx, 0, 1.8, 1) * -1.0;
+                shade *= 1 + 0.05 * py * gauss2(x - cx, 0, 1.8, 1); // the lit groove between the ridges
                 for (double s : {-1.0, 1.0}) {
                     const cv::Point2d a(cx + s * (g.noseHalfWidth + 2), g.noseTip.y + 2);
                     const cv::Point2d b(cx + s * (g.mouthHalfWidth + 4), g.mouthCentre.y + 8);
