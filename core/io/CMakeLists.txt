@@ -1,0 +1,3 @@
+target_sources(coart_core PRIVATE
+  VideoWriter.h VideoWriter.cpp
+  TextFile.h TextFile.cpp)
