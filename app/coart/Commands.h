@@ -7,5 +7,6 @@ namespace coart::cli {
 
 void addTemplateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addAlignCommand(CLI::App& app);
 
 } // namespace coart::cli

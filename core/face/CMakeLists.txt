@@ -1,0 +1,12 @@
+# core/face — face normalisation (paper §4): the landmark and marker aligners, lighting normalisation, the
+# align job. dlib is linked privately and included by FaceLandmarker.cpp alone.
+target_sources(coart_core PRIVATE
+  AlignJob.h AlignJob.cpp
+  FaceAligner.h FaceAligner.cpp
+  FaceLandmarker.h FaceLandmarker.cpp
+  LandmarkAligner.h LandmarkAligner.cpp
+  MarkerAligner.h MarkerAligner.cpp
+  Lighting.h Lighting.cpp
+  OneEuroFilter.h OneEuroFilter.cpp
+  Transform2D.h Transform2D.cpp)
+target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio PRIVATE dlib::dlib)

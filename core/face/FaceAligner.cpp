@@ -1,0 +1,84 @@
+#include "core/face/FaceAligner.h"
+
+#include "core/Error.h"
+#include "core/face/LandmarkAligner.h"
+#include "core/face/MarkerAligner.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace coart {
+namespace {
+
+constexpr int kMinFrameSide = 16;
+
+std::string depthName(int depth)
+{
+    switch (depth) {
+    case CV_8U: return "8-bit";
+    case CV_8S: return "signed 8-bit";
+    case CV_16U: return "16-bit";
+    case CV_16S: return "signed 16-bit";
+    case CV_32S: return "32-bit integer";
+    case CV_32F: return "float";
+    case CV_64F: return "double";
+    default: return "unknown-depth";
+    }
+}
+
+void validate(const AlignerOptions& o)
+{
+    if (o.canonicalSize.width < 16 || o.canonicalSize.height < 16)
+        throw Error("aligner option canonicalSize " + std::to_string(o.canonicalSize.width) + "x" +
+                    std::to_string(o.canonicalSize.height) + ": must be at least 16x16");
+    if (!(o.fps > 0))
+        throw Error("aligner option fps: must be positive");
+    if (!(o.smoothing.minCutoff > 0) || !(o.smoothing.derivativeCutoff > 0) || o.smoothing.beta < 0)
+        throw Error("aligner option smoothing: cut-offs must be positive and beta non-negative");
+    if (o.holdFrames < 0)
+        throw Error("aligner option holdFrames: must not be negative");
+}
+
+} // namespace
+
+FaceAligner::FaceAligner(AlignerOptions options) : options_(std::move(options)) { validate(options_); }
+
+cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
+{
+    const std::string who = name() + " aligner: ";
+    if (frame.empty())
+        throw Error(who + "the frame is empty");
+    if (frame.cols < kMinFrameSide || frame.rows < kMinFrameSide)
+        throw Error(who + "the frame is " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
+                    "; it must be at least " + std::to_string(kMinFrameSide) + "x" + std::to_string(kMinFrameSide));
+    if (frame.depth() != CV_8U)
+        throw Error(who + "the frame is " + depthName(frame.depth()) + "; convert it to 8-bit grey or BGR first");
+    if (frame.channels() == 1)
+        return frame;
+    if (frame.channels() == 3) {
+        cv::Mat grey;
+        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+        return grey;
+    }
+    throw Error(who + "the frame has " + std::to_string(frame.channels()) +
+                " channels; it must be grey (1) or BGR (3) — drop the alpha channel first");
+}
+
+void FaceAligner::warp(const cv::Mat& grey, AlignedFace& face) const
+{
+    cv::warpAffine(grey, face.canonical, cv::Mat(face.transform), options_.canonicalSize, cv::INTER_LINEAR,
+                   cv::BORDER_REPLICATE);
+    face.normalised = normaliseLighting(face.canonical, options_.lighting);
+}
+
+std::vector<std::string> alignerNames() { return {"landmarks", "markers"}; }
+
+std::unique_ptr<FaceAligner> createAligner(const std::string& name, const AlignerOptions& options)
+{
+    if (name == "landmarks")
+        return std::make_unique<LandmarkAligner>(options);
+    if (name == "markers")
+        return std::make_unique<MarkerAligner>(options);
+    throw Error("aligner \"" + name + "\": unknown; use landmarks or markers");
+}
+
+} // namespace coart

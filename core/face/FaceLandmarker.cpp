@@ -1,0 +1,132 @@
+// The one file that includes dlib (it compiles slowly: keep it small and stable). See FaceLandmarker.h.
+#include "core/face/FaceLandmarker.h"
+
+#include "core/Error.h"
+
+#include <dlib/image_processing.h>
+#include <dlib/image_processing/frontal_face_detector.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+namespace coart {
+namespace {
+
+// A zero-copy view of an 8-bit grey cv::Mat that satisfies dlib's generic image interface
+// (dlib/image_processing/generic_image.h). dlib's own cv_image goes through the removed IplImage API.
+struct GreyView {
+    const cv::Mat* mat;
+};
+// Found by argument-dependent lookup from dlib's templates.
+long num_rows(const GreyView& v) { return v.mat->rows; }
+long num_columns(const GreyView& v) { return v.mat->cols; }
+long width_step(const GreyView& v) { return static_cast<long>(v.mat->step[0]); }
+const void* image_data(const GreyView& v) { return v.mat->data; }
+
+} // namespace
+} // namespace coart
+
+namespace dlib {
+template <>
+struct image_traits<coart::GreyView> {
+    using pixel_type = unsigned char;
+};
+} // namespace dlib
+
+namespace coart {
+namespace {
+
+void requireGrey(const cv::Mat& grey, const char* what)
+{
+    if (grey.empty() || grey.type() != CV_8UC1)
+        throw Error(std::string("FaceLandmarker::") + what + ": expects a non-empty 8-bit grey image (CV_8UC1)");
+}
+
+// Loaded predictors shared by path: the file is 99 MB and takes ≈0.5 s to read.
+std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& path)
+{
+    static std::mutex mutex;
+    static std::map<std::string, std::weak_ptr<const dlib::shape_predictor>> cache;
+    const std::lock_guard lock(mutex);
+    if (auto loaded = cache[path].lock())
+        return loaded;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error("dlib landmark model " + path +
+                    ": file not found (install Debian's libdlib-data, or set COART_DLIB_MODEL or the aligner's "
+                    "model option to shape_predictor_68_face_landmarks.dat)");
+    auto predictor = std::make_shared<dlib::shape_predictor>();
+    try {
+        dlib::deserialize(path) >> *predictor;
+    } catch (const std::exception& e) {
+        throw Error("dlib landmark model " + path + ": not a dlib shape predictor (" + e.what() + ")");
+    }
+    if (predictor->num_parts() != 68)
+        throw Error("dlib landmark model " + path + ": has " + std::to_string(predictor->num_parts()) +
+                    " landmarks; the aligner needs the 68-point iBUG model");
+    cache[path] = predictor;
+    return predictor;
+}
+
+} // namespace
+
+std::string defaultDlibModelPath()
+{
+    const char* env = std::getenv("COART_DLIB_MODEL");
+    return env && *env ? std::string(env) : std::string(kDefaultDlibModel);
+}
+
+struct FaceLandmarker::Impl {
+    std::string path;
+    std::shared_ptr<const dlib::shape_predictor> predictor;
+    dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
+};
+
+FaceLandmarker::FaceLandmarker(const std::string& modelPath) : impl_(std::make_unique<Impl>())
+{
+    impl_->path = modelPath.empty() ? defaultDlibModelPath() : modelPath;
+    impl_->predictor = loadPredictor(impl_->path);
+}
+
+FaceLandmarker::~FaceLandmarker() = default;
+FaceLandmarker::FaceLandmarker(FaceLandmarker&&) noexcept = default;
+FaceLandmarker& FaceLandmarker::operator=(FaceLandmarker&&) noexcept = default;
+
+const std::string& FaceLandmarker::modelPath() const { return impl_->path; }
+
+std::vector<FaceLandmarker::Detection> FaceLandmarker::detect(const cv::Mat& grey, double scale)
+{
+    requireGrey(grey, "detect");
+    if (!(scale > 0.05 && scale <= 8))
+        throw Error("FaceLandmarker::detect: scale " + std::to_string(scale) + " is outside (0.05, 8]");
+    cv::Mat scaled = grey;
+    if (scale != 1.0)
+        cv::resize(grey, scaled, {}, scale, scale, scale > 1 ? cv::INTER_LINEAR : cv::INTER_AREA);
+    std::vector<dlib::rect_detection> found;
+    impl_->detector(GreyView{&scaled}, found);
+    std::vector<Detection> out;
+    for (const auto& d : found) // dlib returns them sorted by confidence
+        out.push_back({cv::Rect2d(d.rect.left() / scale, d.rect.top() / scale, (d.rect.width()) / scale,
+                                  (d.rect.height()) / scale),
+                       d.detection_confidence});
+    return out;
+}
+
+std::vector<cv::Point2f> FaceLandmarker::fit(const cv::Mat& grey, const cv::Rect2d& box) const
+{
+    requireGrey(grey, "fit");
+    if (!(box.width > 1 && box.height > 1))
+        throw Error("FaceLandmarker::fit: the face box is empty");
+    const dlib::rectangle r(std::lround(box.x), std::lround(box.y), std::lround(box.x + box.width) - 1,
+                            std::lround(box.y + box.height) - 1);
+    const dlib::full_object_detection shape = (*impl_->predictor)(GreyView{&grey}, r);
+    std::vector<cv::Point2f> points(shape.num_parts());
+    for (unsigned long i = 0; i < shape.num_parts(); ++i)
+        points[i] = {static_cast<float>(shape.part(i).x()), static_cast<float>(shape.part(i).y())};
+    return points;
+}
+
+} // namespace coart

@@ -1,0 +1,628 @@
+// core/face and core/io: lighting normalisation, transform fitting, the One Euro filter, the landmark aligner on
+// real faces (Debian's dlib examples, the shared real clip when present), the marker aligner on drawn frames,
+// frame sources, the align job and `coart align`.
+#include "core/Error.h"
+#include "core/face/AlignJob.h"
+#include "core/face/FaceAligner.h"
+#include "core/face/FaceLandmarker.h"
+#include "core/face/LandmarkAligner.h"
+#include "core/face/Lighting.h"
+#include "core/face/MarkerAligner.h"
+#include "core/face/OneEuroFilter.h"
+#include "core/face/Transform2D.h"
+#include "core/io/FrameSource.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+#include <QtTest>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+
+using namespace coart;
+
+namespace {
+
+const QString kDlibFaces = "/usr/share/doc/libdlib19.1/examples/faces";
+const cv::Size kCanonical{canonical::kWidth, canonical::kHeight};
+
+// Runs `f`, which must throw coart::Error whose message contains `part`.
+template <class F>
+bool throwsErrorWith(F f, const std::string& part)
+{
+    try {
+        f();
+    } catch (const Error& e) {
+        if (std::string(e.what()).find(part) != std::string::npos)
+            return true;
+        qWarning("error message \"%s\" lacks \"%s\"", e.what(), part.c_str());
+        return false;
+    }
+    qWarning("no coart::Error thrown (expected one about \"%s\")", part.c_str());
+    return false;
+}
+
+// One annotated face of dlib's example data: its box and 68 landmarks.
+struct AnnotatedFace {
+    cv::Rect2d box;
+    std::vector<cv::Point2d> parts;
+};
+struct AnnotatedImage {
+    QString file;
+    std::vector<AnnotatedFace> faces;
+};
+
+std::vector<AnnotatedImage> readDlibAnnotations(const QString& xmlPath)
+{
+    QFile f(xmlPath);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    QXmlStreamReader xml(&f);
+    std::vector<AnnotatedImage> images;
+    while (!xml.atEnd()) {
+        if (!xml.readNextStartElement())
+            continue;
+        const auto a = xml.attributes();
+        if (xml.name() == u"image")
+            images.push_back({a.value("file").toString(), {}});
+        else if (xml.name() == u"box" && !images.empty())
+            images.back().faces.push_back({cv::Rect2d(a.value("left").toDouble(), a.value("top").toDouble(),
+                                                      a.value("width").toDouble(), a.value("height").toDouble()),
+                                           {}});
+        else if (xml.name() == u"part" && !images.empty() && !images.back().faces.empty())
+            images.back().faces.back().parts.emplace_back(a.value("x").toDouble(), a.value("y").toDouble());
+    }
+    return images;
+}
+
+double iou(const cv::Rect2d& a, const cv::Rect2d& b)
+{
+    const double inter = (a & b).area();
+    return inter / (a.area() + b.area() - inter);
+}
+
+// A photo scaled to fit `size` and centred on grey, as a webcam frame would hold it.
+cv::Mat letterbox(const cv::Mat& photo, cv::Size size)
+{
+    const double s = std::min(double(size.width) / photo.cols, double(size.height) / photo.rows);
+    cv::Mat scaled, frame(size, photo.type(), cv::Scalar::all(128));
+    cv::resize(photo, scaled, {}, s, s, cv::INTER_LINEAR);
+    scaled.copyTo(frame(cv::Rect((size.width - scaled.cols) / 2, (size.height - scaled.rows) / 2, scaled.cols,
+                                 scaled.rows)));
+    return frame;
+}
+
+cv::Matx23d similarity(double scale, double degrees, double tx, double ty)
+{
+    const double a = degrees * std::numbers::pi / 180;
+    return {scale * std::cos(a), -scale * std::sin(a), tx, scale * std::sin(a), scale * std::cos(a), ty};
+}
+
+// A 640x480 frame of the paper's head frame: a smooth textured background (kept below the marker threshold),
+// four bright discs at canonical::kMarkers mapped by `canonicalToImage`, sensor noise. `hide` ≥ 0 leaves that
+// marker out.
+cv::Mat markerFrame(const cv::Matx23d& canonicalToImage, std::mt19937& rng, int hide = -1)
+{
+    cv::theRNG().state = rng(); // cv::randn draws from OpenCV's generator: seed it from the test's
+    cv::Mat texture(480, 640, CV_32F);
+    cv::randn(texture, 0, 1);
+    cv::GaussianBlur(texture, texture, {0, 0}, 6);
+    cv::normalize(texture, texture, 40, 170, cv::NORM_MINMAX);
+    cv::Mat frame;
+    texture.convertTo(frame, CV_8U);
+    const double radius = 3.5 * scaleOf(canonicalToImage);
+    for (int i = 0; i < 4; ++i)
+        if (i != hide) {
+            const cv::Point2d c = apply(canonicalToImage, canonical::toPixels(canonical::kMarkers[i], kCanonical));
+            cv::circle(frame, cv::Point(cvRound(c.x * 16), cvRound(c.y * 16)), cvRound(radius * 16), cv::Scalar(250),
+                       -1, cv::LINE_AA, 4);
+        }
+    cv::Mat noise(frame.size(), CV_16S);
+    cv::randn(noise, 0, 4);
+    cv::Mat noisy;
+    frame.convertTo(noisy, CV_16S);
+    noisy += noise;
+    noisy.convertTo(frame, CV_8U);
+    return frame;
+}
+
+// Largest image distance between the canonical frame's corners mapped by two image→canonical transforms.
+double cornerError(const cv::Matx23d& a, const cv::Matx23d& b)
+{
+    const cv::Matx23d ia = invert(a), ib = invert(b);
+    double worst = 0;
+    for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(kCanonical.width, 0),
+                                cv::Point2d(kCanonical.width, kCanonical.height), cv::Point2d(0, kCanonical.height)})
+        worst = std::max(worst, cv::norm(apply(ia, c) - apply(ib, c)));
+    return worst;
+}
+
+double degrees(double radians) { return radians * 180 / std::numbers::pi; }
+
+// Frame-to-frame jitter of a sequence of image→canonical transforms: RMS second difference of the canonical
+// corners' image positions (a steady motion has none; noise has plenty), in image pixels.
+double jitter(const std::vector<cv::Matx23d>& ts)
+{
+    double sum = 0;
+    int n = 0;
+    for (std::size_t t = 1; t + 1 < ts.size(); ++t) {
+        const cv::Matx23d a = invert(ts[t - 1]), b = invert(ts[t]), c = invert(ts[t + 1]);
+        for (const cv::Point2d p : {cv::Point2d(0, 0), cv::Point2d(kCanonical.width, 0),
+                                    cv::Point2d(kCanonical.width, kCanonical.height), cv::Point2d(0, kCanonical.height)}) {
+            const cv::Point2d d = apply(a, p) - 2 * apply(b, p) + apply(c, p);
+            sum += d.dot(d);
+            ++n;
+        }
+    }
+    return n ? std::sqrt(sum / n) : 0;
+}
+
+QString sharedClip()
+{
+    return qEnvironmentVariable("COART_SOURCE_DIR") + "/../shared/data/real/single_face.mp4";
+}
+
+} // namespace
+
+class TestFace : public QObject {
+    Q_OBJECT
+private slots:
+    // ---- lighting ---------------------------------------------------------------------------------------
+    void lightingNamesRoundTrip()
+    {
+        for (const auto& n : lightingNames())
+            QCOMPARE(lightingName(parseLighting(n)), n);
+        QVERIFY(throwsErrorWith([] { parseLighting("Laplacian"); }, "\"Laplacian\": unknown"));
+    }
+
+    void lightingIsGainInvariant_data()
+    {
+        QTest::addColumn<QString>("method");
+        for (const auto& n : {"laplacian", "log", "dog"})
+            QTest::newRow(n) << QString(n);
+    }
+    void lightingIsGainInvariant()
+    {
+        QFETCH(QString, method);
+        const Lighting l = parseLighting(method.toStdString());
+        cv::Mat1b face(kCanonical);
+        cv::randu(face, 20, 120);
+        cv::GaussianBlur(face, face, {0, 0}, 1.5);
+        cv::Mat1b brighter;
+        face.convertTo(brighter, CV_8U, 2.0); // twice the light
+        const cv::Mat a = normaliseLighting(face, l), b = normaliseLighting(brighter, l);
+        QCOMPARE(a.type(), CV_32FC1);
+        QCOMPARE(a.size(), kCanonical);
+        // Equal up to 8-bit rounding of the brighter image.
+        QVERIFY2(cv::norm(a, b, cv::NORM_L2) / cv::norm(a) < 0.03, method.toUtf8());
+        // A linear shading across the face (light from one side) is removed: away from the borders the result is
+        // the one without it, up to the global gain.
+        cv::Mat1b half = face / 2, shaded(kCanonical);
+        for (int x = 0; x < shaded.cols; ++x)
+            shaded.col(x) = half.col(x) + x; // ≤ 60 + 159: no saturation
+        const cv::Rect inner(8, 8, kCanonical.width - 16, kCanonical.height - 16);
+        cv::Mat c = normaliseLighting(shaded, l)(inner), d = normaliseLighting(half, l)(inner);
+        c = c / cv::norm(c);
+        d = d / cv::norm(d);
+        QVERIFY2(cv::norm(c, d) < 0.05, method.toUtf8());
+        // …whereas the intensities themselves are changed by it.
+        const cv::Mat e = normaliseLighting(shaded, Lighting::None)(inner), g = normaliseLighting(half, Lighting::None)(inner);
+        QVERIFY(cv::norm(e, g) / cv::norm(g) > 0.5);
+    }
+
+    void lightingNoneIsIntensity()
+    {
+        cv::Mat1b face(kCanonical, 51);
+        const cv::Mat out = normaliseLighting(face, Lighting::None);
+        QCOMPARE(out.at<float>(10, 10), 0.2f);
+        QVERIFY(throwsErrorWith([] { normaliseLighting(cv::Mat(), Lighting::Laplacian); }, "CV_8UC1"));
+    }
+
+    // ---- transforms and smoothing -----------------------------------------------------------------------
+    void similarityAndAffineFits()
+    {
+        std::mt19937 rng(3);
+        std::normal_distribution<double> noise(0, 0.2);
+        const cv::Matx23d s = similarity(2.5, 12, 40, -7), a(1.9, 0.4, 12, -0.3, 2.2, 30);
+        std::vector<cv::Point2d> src, ds, da;
+        for (int i = 0; i < 12; ++i) {
+            src.emplace_back(10 * (i % 4), 15 * (i / 4) + i);
+            ds.push_back(apply(s, src.back()) + cv::Point2d(noise(rng), noise(rng)));
+            da.push_back(apply(a, src.back()) + cv::Point2d(noise(rng), noise(rng)));
+        }
+        const cv::Matx23d fs = fitSimilarity(src, ds), fa = fitAffine(src, da);
+        QVERIFY(std::abs(scaleOf(fs) - 2.5) < 0.01);
+        QVERIFY(std::abs(degrees(rotationOf(fs)) - 12) < 0.2);
+        QVERIFY(cv::norm(apply(fs, {20, 20}) - apply(s, {20, 20})) < 0.3);
+        QVERIFY(cv::norm(apply(fa, {20, 20}) - apply(a, {20, 20})) < 0.3);
+        QVERIFY(cv::norm(apply(invert(fa), apply(fa, {5, 9})) - cv::Point2d(5, 9)) < 1e-9);
+        QVERIFY(throwsErrorWith([] { fitSimilarity({{1, 1}, {1, 1}}, {{0, 0}, {2, 2}}); }, "coincide"));
+        QVERIFY(throwsErrorWith([] { fitAffine({{0, 0}, {1, 1}, {2, 2}}, {{0, 0}, {1, 0}, {2, 2}}); }, "collinear"));
+        QVERIFY(throwsErrorWith([] { fitSimilarity({{0, 0}}, {{0, 0}, {1, 1}}); }, "1 source points but 2"));
+    }
+
+    void oneEuroSmoothsStillAndFollowsMotion()
+    {
+        std::mt19937 rng(1);
+        std::normal_distribution<double> noise(0, 0.5);
+        OneEuroFilter still, moving;
+        double rawVar = 0, outVar = 0, lag = 0;
+        for (int t = 0; t < 300; ++t) {
+            const double x = noise(rng), y = still.filter(x, 1 / 30.0);
+            if (t > 30)
+                rawVar += x * x, outVar += y * y;
+            // A fast move (200 px/s) is followed within a couple of pixels.
+            const double truth = 200.0 * t / 30.0, z = moving.filter(truth + noise(rng), 1 / 30.0);
+            if (t > 30)
+                lag = std::max(lag, std::abs(z - truth));
+        }
+        qInfo("One Euro: still noise RMS %.3f → %.3f px; max lag on a 200 px/s move %.2f px", std::sqrt(rawVar / 269),
+              std::sqrt(outVar / 269), lag);
+        QVERIFY(outVar < 0.25 * rawVar);
+        QVERIFY(lag < 0.5 * 200 / 30.0); // within half a frame of the motion
+    }
+
+    // ---- landmark aligner on real faces -----------------------------------------------------------------
+    void landmarksOnDlibFaces()
+    {
+        const auto images = readDlibAnnotations(kDlibFaces + "/testing_with_face_landmarks.xml");
+        if (images.empty())
+            QSKIP(qPrintable(kDlibFaces + "/testing_with_face_landmarks.xml not found (Debian package libdlib19.1)"));
+        FaceLandmarker landmarker;
+        double errorSum = 0;
+        int faces = 0, matched = 0;
+        for (const auto& image : images) {
+            const cv::Mat grey = cv::imread((kDlibFaces + "/" + image.file).toStdString(), cv::IMREAD_GRAYSCALE);
+            QVERIFY2(!grey.empty(), qPrintable(image.file));
+            // The faces are 37–109 px: detect at twice the size (dlib finds faces from ≈80 px).
+            const auto detections = landmarker.detect(grey, 2.0);
+            for (const auto& face : image.faces) {
+                ++faces;
+                const auto d = std::max_element(detections.begin(), detections.end(), [&](const auto& a, const auto& b) {
+                    return iou(a.box, face.box) < iou(b.box, face.box);
+                });
+                if (d == detections.end() || iou(d->box, face.box) < 0.4)
+                    continue;
+                ++matched;
+                const auto fitted = landmarker.fit(grey, d->box);
+                QCOMPARE(fitted.size(), std::size_t(68));
+                const double interOcular = cv::norm(face.parts[36] - face.parts[45]);
+                double e = 0;
+                for (std::size_t i = 0; i < 68; ++i)
+                    e += cv::norm(cv::Point2d(fitted[i]) - face.parts[i]);
+                errorSum += e / 68 / interOcular;
+            }
+        }
+        const double meanError = errorSum / std::max(1, matched);
+        qInfo("dlib example faces: %d of %d annotated faces detected; mean landmark error %.2f %% of the "
+              "inter-ocular distance",
+              matched, faces, 100 * meanError);
+        QVERIFY(matched >= faces * 3 / 4);
+        QVERIFY(meanError < 0.05);
+    }
+
+    void landmarkAlignerPutsEyesOnTheCanonicalFrame()
+    {
+        const cv::Mat photo = cv::imread((kDlibFaces + "/2008_002506.jpg").toStdString(), cv::IMREAD_COLOR);
+        if (photo.empty())
+            QSKIP(qPrintable(kDlibFaces + "/2008_002506.jpg not found (Debian package libdlib19.1)"));
+        const cv::Mat frame = letterbox(photo, {640, 480});
+        AlignerOptions o;
+        o.smooth = false;
+        auto aligner = createAligner("landmarks", o);
+        const AlignedFace face = aligner->align(frame);
+        QVERIFY(face.found && !face.lost);
+        QCOMPARE(face.points.size(), std::size_t(68));
+        QCOMPARE(face.canonical.type(), CV_8UC1);
+        QCOMPARE(face.canonical.size(), kCanonical);
+        QCOMPARE(face.normalised.type(), CV_32FC1);
+        QVERIFY(face.confidence > 0.5 && face.confidence <= 1);
+        // The eyes land on the template's eyes. Within 8 px (5 % of the width), not exactly: the similarity is a
+        // compromise between eight points, and a real face's proportions differ from the template's (this one's
+        // inner eye corners are further apart than kEyeLeftInner/kEyeRightInner).
+        for (const auto& [first, at] : {std::pair{36, canonical::kEyeLeft}, std::pair{42, canonical::kEyeRight}}) {
+            cv::Point2d centre;
+            for (int i = first; i < first + 6; ++i)
+                centre += apply(face.transform, cv::Point2d(face.points[static_cast<std::size_t>(i)])) / 6.0;
+            const cv::Point2d expected = canonical::toPixels(at, kCanonical);
+            qInfo("eye centre in the canonical frame (%.1f, %.1f), template (%.1f, %.1f)", centre.x, centre.y,
+                  expected.x, expected.y);
+            QVERIFY(cv::norm(centre - expected) < 8);
+        }
+        // Tracking: the next frames are fitted in the predicted box, without another full detection.
+        auto* landmarks = dynamic_cast<LandmarkAligner*>(aligner.get());
+        QVERIFY(landmarks);
+        for (int i = 0; i < 5; ++i)
+            QVERIFY(aligner->align(frame).found);
+        QCOMPARE(landmarks->detections(), 1);
+    }
+
+    void realClipIsFoundAndSteady()
+    {
+        const QString clip = sharedClip();
+        if (!QFile::exists(clip))
+            QSKIP(qPrintable(clip + " not found (the shared data folder is only in the development checkout)"));
+        std::vector<double> results; // jitter raw, smoothed
+        for (const bool smooth : {false, true}) {
+            auto source = openFrameSource(clip.toStdString());
+            AlignerOptions o;
+            o.smooth = smooth;
+            o.fps = source->fps();
+            LandmarkAligner aligner(o);
+            std::vector<cv::Matx23d> transforms;
+            cv::Mat frame;
+            int frames = 0, found = 0;
+            while (source->read(frame)) {
+                const AlignedFace face = aligner.align(frame);
+                ++frames;
+                found += face.found;
+                transforms.push_back(face.transform);
+            }
+            double scale = 0;
+            for (const auto& t : transforms)
+                scale += 1 / scaleOf(t) / static_cast<double>(transforms.size());
+            qInfo("%s: %d/%d frames found, %d full detections, transform jitter %.3f image px = %.3f canonical px "
+                  "(%s)",
+                  qPrintable(clip), found, frames, aligner.detections(), jitter(transforms),
+                  jitter(transforms) / scale, smooth ? "One Euro" : "raw");
+            results.push_back(jitter(transforms));
+            QCOMPARE(found, frames);
+            QVERIFY(frames >= 70);
+        }
+        QVERIFY(results[1] < 0.5 * results[0]);
+        QVERIFY(results[1] < 1.0);
+    }
+
+    void frameWithoutFaceIsLost()
+    {
+        cv::Mat noise(480, 640, CV_8UC1);
+        cv::randu(noise, 0, 255);
+        auto aligner = createAligner("landmarks");
+        for (int i = 0; i < 3; ++i) {
+            const AlignedFace face = aligner->align(noise);
+            QVERIFY(face.lost && !face.found);
+            QVERIFY(face.canonical.empty() && face.normalised.empty());
+            QCOMPARE(face.confidence, 0.0);
+        }
+        const cv::Mat photo = cv::imread((kDlibFaces + "/2008_002506.jpg").toStdString(), cv::IMREAD_GRAYSCALE);
+        if (photo.empty())
+            return;
+        // Face → no face → face: lost in between, recovered by itself.
+        const cv::Mat frame = letterbox(photo, {640, 480});
+        QVERIFY(aligner->align(frame).found);
+        QVERIFY(aligner->align(frame).found);
+        const cv::Mat grey(480, 640, CV_8UC1, cv::Scalar(128));
+        QVERIFY(aligner->align(grey).lost);
+        QVERIFY(aligner->align(noise).lost);
+        QVERIFY(aligner->align(frame).found);
+    }
+
+    void badInputIsAClearError()
+    {
+        auto aligner = createAligner("markers");
+        QVERIFY(throwsErrorWith([&] { aligner->align(cv::Mat()); }, "empty"));
+        QVERIFY(throwsErrorWith([&] { aligner->align(cv::Mat(1, 1, CV_8UC1, cv::Scalar(0))); }, "1x1"));
+        QVERIFY(throwsErrorWith([&] { aligner->align(cv::Mat(64, 64, CV_8UC4, cv::Scalar::all(0))); }, "4 channels"));
+        QVERIFY(throwsErrorWith([&] { aligner->align(cv::Mat(64, 64, CV_16UC1, cv::Scalar(0))); }, "16-bit"));
+        QVERIFY(throwsErrorWith([] { createAligner("optical-flow"); }, "\"optical-flow\": unknown"));
+        AlignerOptions o;
+        o.markerTransform = "projective";
+        QVERIFY(throwsErrorWith([&] { createAligner("markers", o); }, "projective"));
+    }
+
+    void missingModelNamesThePath()
+    {
+        AlignerOptions o;
+        o.modelPath = "/nonexistent/sp68.dat";
+        QVERIFY(throwsErrorWith([&] { createAligner("landmarks", o); }, "/nonexistent/sp68.dat: file not found"));
+        qputenv("COART_DLIB_MODEL", "/nonexistent/from-env.dat");
+        QCOMPARE(defaultDlibModelPath(), std::string("/nonexistent/from-env.dat"));
+        QVERIFY(throwsErrorWith([] { createAligner("landmarks"); }, "/nonexistent/from-env.dat"));
+        qunsetenv("COART_DLIB_MODEL");
+        // A file that is not a dlib model.
+        QTemporaryDir dir;
+        const std::string junk = dir.filePath("junk.dat").toStdString();
+        cv::imwrite(dir.filePath("junk.png").toStdString(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(1)));
+        std::filesystem::rename(dir.filePath("junk.png").toStdString(), junk);
+        o.modelPath = junk;
+        QVERIFY(throwsErrorWith([&] { createAligner("landmarks", o); }, junk + ": not a dlib shape predictor"));
+    }
+
+    // ---- marker aligner ---------------------------------------------------------------------------------
+    void markersRecoverThePose_data()
+    {
+        QTest::addColumn<QString>("model");
+        QTest::addColumn<double>("scale");
+        QTest::addColumn<double>("roll");
+        QTest::addColumn<double>("shear"); // an affine truth (foreshortening); only the affine model can follow
+        QTest::newRow("similarity upright") << "similarity" << 2.0 << 0.0 << 0.0;
+        QTest::newRow("similarity rolled") << "similarity" << 2.6 << 17.0 << 0.0;
+        QTest::newRow("similarity small") << "similarity" << 1.2 << -25.0 << 0.0;
+        QTest::newRow("affine rolled") << "affine" << 2.2 << 9.0 << 0.0;
+        QTest::newRow("affine foreshortened") << "affine" << 2.4 << -6.0 << 0.12;
+    }
+    void markersRecoverThePose()
+    {
+        QFETCH(QString, model);
+        QFETCH(double, scale);
+        QFETCH(double, roll);
+        QFETCH(double, shear);
+        std::mt19937 rng(7);
+        cv::Matx23d truth = similarity(scale, roll, 140, 90);
+        truth(0, 0) *= 1 - shear; // the head turned: the frame narrower than it is tall
+        truth(0, 1) += shear * scale * 0.5;
+        AlignerOptions o;
+        o.markerTransform = model.toStdString();
+        auto aligner = createAligner("markers", o);
+        const AlignedFace face = aligner->align(markerFrame(truth, rng));
+        QVERIFY(face.found && !face.lost);
+        QCOMPARE(face.points.size(), std::size_t(4));
+        const cv::Matx23d truthToCanonical = invert(truth);
+        const double px = cornerError(face.transform, truthToCanonical);
+        const double deg = std::abs(degrees(rotationOf(face.transform) - rotationOf(truthToCanonical)));
+        qInfo("%s: corner error %.3f px, roll error %.3f°", QTest::currentDataTag(), px, deg);
+        QVERIFY(px < 1.0);
+        QVERIFY(deg < 0.5);
+        // Markers come back in canonical order: the first is the top-left one.
+        const cv::Point2d tl = apply(truth, canonical::toPixels(canonical::kMarkers[0], kCanonical));
+        QVERIFY(cv::norm(cv::Point2d(face.points[0]) - tl) < 1.0);
+        QCOMPARE(face.canonical.size(), kCanonical);
+    }
+
+    void markersHoldThenLose()
+    {
+        std::mt19937 rng(9);
+        const cv::Matx23d truth = similarity(2.0, 4, 150, 100);
+        AlignerOptions o;
+        o.holdFrames = 3;
+        MarkerAligner aligner(o);
+        const AlignedFace first = aligner.align(markerFrame(truth, rng));
+        QVERIFY(first.found);
+        double previous = first.confidence;
+        for (int i = 0; i < 3; ++i) { // a marker hidden: the pose is held, confidence fades
+            const AlignedFace held = aligner.align(markerFrame(truth, rng, i % 4));
+            QVERIFY(!held.found && !held.lost);
+            QVERIFY(held.confidence < previous);
+            QVERIFY(cornerError(held.transform, first.transform) < 1e-9);
+            QCOMPARE(held.canonical.size(), kCanonical);
+            previous = held.confidence;
+        }
+        const AlignedFace lost = aligner.align(markerFrame(truth, rng, 2));
+        QVERIFY(lost.lost && !lost.found && lost.canonical.empty());
+        // Recovers by itself when the markers return.
+        QVERIFY(aligner.align(markerFrame(truth, rng)).found);
+        // No markers at all from the start: lost, not a crash.
+        MarkerAligner fresh(o);
+        cv::Mat dark(480, 640, CV_8UC1, cv::Scalar(60));
+        QVERIFY(fresh.align(dark).lost);
+    }
+
+    void markersIgnoreAStrayHighlight()
+    {
+        std::mt19937 rng(5);
+        const cv::Matx23d truth = similarity(2.0, -8, 160, 110);
+        cv::Mat frame = markerFrame(truth, rng);
+        cv::circle(frame, {600, 440}, 6, cv::Scalar(255), -1); // a reflection far from the head frame
+        cv::circle(frame, {40, 30}, 5, cv::Scalar(255), -1);
+        AlignerOptions o;
+        o.smooth = false;
+        MarkerAligner aligner(o);
+        const AlignedFace face = aligner.align(frame);
+        QVERIFY(face.found);
+        QVERIFY(cornerError(face.transform, invert(truth)) < 1.0);
+    }
+
+    // ---- frame sources ----------------------------------------------------------------------------------
+    void frameSources()
+    {
+        QTemporaryDir dir;
+        const std::string root = dir.path().toStdString();
+        std::filesystem::create_directory(root + "/images");
+        for (int i : {2, 0, 1})
+            cv::imwrite(root + "/images/f" + std::to_string(i) + ".png", cv::Mat(20, 30, CV_8UC1, cv::Scalar(10 * i)));
+        {
+            std::ofstream(root + "/images/notes.txt") << "not an image";
+        }
+        auto folder = openFrameSource(root + "/images");
+        QCOMPARE(folder->frameCount(), 3);
+        cv::Mat f;
+        for (int i = 0; i < 3; ++i) { // in name order, as 8-bit BGR
+            QVERIFY(folder->read(f));
+            QCOMPARE(f.type(), CV_8UC3);
+            QCOMPARE(int(f.at<cv::Vec3b>(0, 0)[0]), 10 * i);
+        }
+        QVERIFY(!folder->read(f));
+
+        auto single = openFrameSource(root + "/images/f1.png");
+        QCOMPARE(single->frameCount(), 1);
+        QVERIFY(single->read(f) && !single->read(f));
+
+        const std::string video = root + "/clip.avi";
+        {
+            cv::VideoWriter w(video, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 25, {64, 48});
+            QVERIFY(w.isOpened());
+            for (int i = 0; i < 7; ++i)
+                w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(30 * i)));
+        }
+        auto clip = openFrameSource(video);
+        QCOMPARE(clip->fps(), 25.0);
+        QCOMPARE(clip->frameCount(), 7);
+        int n = 0;
+        while (clip->read(f))
+            ++n;
+        QCOMPARE(n, 7);
+
+        std::filesystem::create_directory(root + "/empty");
+        QVERIFY(throwsErrorWith([&] { openFrameSource(root + "/missing.mp4"); }, root + "/missing.mp4: no such file"));
+        QVERIFY(throwsErrorWith([&] { openFrameSource(root + "/empty"); }, root + "/empty: the folder has no images"));
+        QVERIFY(throwsErrorWith([&] { openFrameSource(root + "/images/notes.txt"); }, "notes.txt: neither an image"));
+    }
+
+    // ---- align job and command line ---------------------------------------------------------------------
+    void alignJobWritesFramesAndCsv()
+    {
+        QTemporaryDir dir;
+        const std::string in = dir.filePath("in").toStdString(), out = dir.filePath("out").toStdString();
+        std::filesystem::create_directory(in);
+        std::mt19937 rng(2);
+        const cv::Matx23d truth = similarity(2.0, 3, 150, 100);
+        for (int i = 0; i < 6; ++i)
+            cv::imwrite(in + "/frame" + std::to_string(i) + ".png", markerFrame(truth, rng, i >= 2 ? 0 : -1));
+        auto source = openFrameSource(in);
+        auto aligner = createAligner("markers");
+        const AlignJobResult r = alignFrames(*source, *aligner, out, true);
+        QCOMPARE(r.frames, 6);
+        QCOMPARE(r.found, 2);
+        QCOMPARE(r.lost, 1); // frames 2–4 held, frame 5 lost
+        QVERIFY(std::filesystem::exists(out + "/canonical/000004.png"));
+        QVERIFY(!std::filesystem::exists(out + "/canonical/000005.png"));
+        const cv::Mat png = cv::imread(out + "/canonical/000000.png", cv::IMREAD_UNCHANGED);
+        QCOMPARE(png.type(), CV_8UC1);
+        QCOMPARE(png.size(), kCanonical);
+        QFile csv(QString::fromStdString(r.csvPath));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = csv.readAll().trimmed().split('\n');
+        QCOMPARE(lines.size(), 7);
+        QVERIFY(lines[0].startsWith("frame,found,lost,confidence,t00"));
+        QVERIFY(lines[1].startsWith("0,1,0,"));
+        QVERIFY(lines[6].startsWith("5,0,1,"));
+        QVERIFY(QFile::exists(QString::fromStdString(r.previewPath)));
+        cv::VideoCapture preview(r.previewPath, cv::CAP_FFMPEG);
+        cv::Mat f;
+        QVERIFY(preview.read(f));
+        QCOMPARE(f.size(), cv::Size(640, 480));
+    }
+
+    void alignCommand()
+    {
+        QTemporaryDir dir;
+        const QString bin = qEnvironmentVariable("COART_BIN_DIR") + "/coart";
+        std::mt19937 rng(4);
+        const QString image = dir.filePath("markers.png");
+        cv::imwrite(image.toStdString(), markerFrame(similarity(2.0, 0, 150, 100), rng));
+        QProcess p;
+        p.start(bin, {"align", image, "--out", dir.filePath("out"), "--aligner", "markers", "--lighting", "dog"});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(p.readAllStandardOutput().contains("1 frames, 1 found, 0 lost"));
+        QVERIFY(QFile::exists(dir.filePath("out/align.csv")));
+        p.start(bin, {"align", dir.filePath("nothing-here.mp4"), "--out", dir.filePath("out2")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 1);
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.startsWith("coart align: ") && err.contains("nothing-here.mp4: no such file"), err);
+        QCOMPARE(err.count('\n'), 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFace)
+#include "test_face.moc"
