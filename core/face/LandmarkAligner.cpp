@@ -27,6 +27,18 @@ cv::Rect2d boundsOf(const std::vector<cv::Point2f>& p)
     return {x0, y0, std::max(1.f, x1 - x0), std::max(1.f, y1 - y0)};
 }
 
+// The canonical crop reduced to kAppearanceSize, zero-mean and unit-norm (empty for a flat crop), so that the
+// dot product of two is their normalised cross-correlation.
+cv::Mat appearanceVector(const cv::Mat& canonical)
+{
+    cv::Mat small;
+    cv::resize(canonical, small, kAppearanceSize, 0, 0, cv::INTER_AREA);
+    small.convertTo(small, CV_32F);
+    small -= cv::mean(small);
+    const double norm = cv::norm(small);
+    return norm > 1e-6 ? cv::Mat(small / norm) : cv::Mat();
+}
+
 double overlap(const cv::Rect2d& a, const cv::Rect2d& b)
 {
     const double inter = (a & b).area();
@@ -140,22 +152,11 @@ double LandmarkAligner::appearance(const cv::Mat& canonical) const
 {
     if (reference_.empty())
         return 1;
-    cv::Mat small;
-    cv::resize(canonical, small, kAppearanceSize, 0, 0, cv::INTER_AREA);
-    small.convertTo(small, CV_32F);
-    small -= cv::mean(small);
-    const double norm = cv::norm(small);
-    return norm > 1e-6 ? reference_.dot(small) / norm : 0;
+    const cv::Mat v = appearanceVector(canonical);
+    return v.empty() ? 0 : reference_.dot(v);
 }
 
-void LandmarkAligner::rememberAppearance(const cv::Mat& canonical)
-{
-    cv::resize(canonical, reference_, kAppearanceSize, 0, 0, cv::INTER_AREA);
-    reference_.convertTo(reference_, CV_32F);
-    reference_ -= cv::mean(reference_);
-    const double norm = cv::norm(reference_);
-    reference_ = norm > 1e-6 ? cv::Mat(reference_ / norm) : cv::Mat();
-}
+void LandmarkAligner::rememberAppearance(const cv::Mat& canonical) { reference_ = appearanceVector(canonical); }
 
 AlignedFace LandmarkAligner::align(const cv::Mat& frame)
 {
