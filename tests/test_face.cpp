@@ -278,7 +278,7 @@ private slots:
         if (images.empty())
             QSKIP(qPrintable(kDlibFaces + "/testing_with_face_landmarks.xml not found (Debian package libdlib19.1)"));
         FaceLandmarker landmarker;
-        double errorSum = 0;
+        double errorSum = 0, subpixelErrorSum = 0; // native fit; fitted resampled for sub-pixel points
         int faces = 0, matched = 0;
         for (const auto& image : images) {
             const cv::Mat grey = cv::imread((kDlibFaces + "/" + image.file).toStdString(), cv::IMREAD_GRAYSCALE);
@@ -293,21 +293,25 @@ private slots:
                 if (d == detections.end() || iou(d->box, face.box) < 0.4)
                     continue;
                 ++matched;
-                const auto fitted = landmarker.fit(grey, d->box);
+                const auto fitted = landmarker.fit(grey, d->box), fine = landmarker.fit(grey, d->box, 320);
                 QCOMPARE(fitted.size(), std::size_t(68));
                 const double interOcular = cv::norm(face.parts[36] - face.parts[45]);
-                double e = 0;
-                for (std::size_t i = 0; i < 68; ++i)
+                double e = 0, f = 0;
+                for (std::size_t i = 0; i < 68; ++i) {
                     e += cv::norm(cv::Point2d(fitted[i]) - face.parts[i]);
+                    f += cv::norm(cv::Point2d(fine[i]) - face.parts[i]);
+                }
                 errorSum += e / 68 / interOcular;
+                subpixelErrorSum += f / 68 / interOcular;
             }
         }
-        const double meanError = errorSum / std::max(1, matched);
+        const double meanError = errorSum / std::max(1, matched), subpixel = subpixelErrorSum / std::max(1, matched);
         qInfo("dlib example faces: %d of %d annotated faces detected; mean landmark error %.2f %% of the "
-              "inter-ocular distance",
-              matched, faces, 100 * meanError);
+              "inter-ocular distance (%.2f %% fitted 2x upsampled for half-pixel points)",
+              matched, faces, 100 * meanError, 100 * subpixel);
         QVERIFY(matched >= faces * 3 / 4);
         QVERIFY(meanError < 0.05);
+        QVERIFY(subpixel < 0.05);
     }
 
     void landmarkAlignerPutsEyesOnTheCanonicalFrame()

@@ -74,16 +74,20 @@ void BM_AlignFrame(benchmark::State& state)
     const cv::Mat frame = vgaFace();
     if (!needFace(state, frame))
         return;
-    LandmarkAligner aligner;
+    AlignerOptions o;
+    o.fitResolution = static_cast<double>(state.range(0));
+    LandmarkAligner aligner(o);
     if (aligner.align(frame).lost) {
         state.SkipWithError("no face detected in the benchmark photo");
         return;
     }
     for (auto _ : state)
         benchmark::DoNotOptimize(aligner.align(frame)); // tracked: fit + similarity + filter + warp + Laplacian
-    state.SetLabel("tracked landmarks + warp + laplacian, 640x480");
+    state.SetLabel(state.range(0) ? "tracked landmarks (sub-pixel fit) + warp + laplacian, 640x480"
+                                  : "tracked landmarks (native fit) + warp + laplacian, 640x480");
 }
-BENCHMARK(BM_AlignFrame)->Unit(benchmark::kMillisecond);
+// Arg: AlignerOptions::fitResolution (320, the default: sub-pixel landmarks; 0: dlib's whole-pixel fit).
+BENCHMARK(BM_AlignFrame)->Arg(320)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_MarkerAlign(benchmark::State& state)
 {

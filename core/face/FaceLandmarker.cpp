@@ -115,17 +115,34 @@ std::vector<FaceLandmarker::Detection> FaceLandmarker::detect(const cv::Mat& gre
     return out;
 }
 
-std::vector<cv::Point2f> FaceLandmarker::fit(const cv::Mat& grey, const cv::Rect2d& box) const
+std::vector<cv::Point2f> FaceLandmarker::fit(const cv::Mat& grey, const cv::Rect2d& box, double resolution) const
 {
     requireGrey(grey, "fit");
     if (!(box.width > 1 && box.height > 1))
         throw Error("FaceLandmarker::fit: the face box is empty");
-    const dlib::rectangle r(std::lround(box.x), std::lround(box.y), std::lround(box.x + box.width) - 1,
-                            std::lround(box.y + box.height) - 1);
-    const dlib::full_object_detection shape = (*impl_->predictor)(GreyView{&grey}, r);
+    // Fit in place, or in a crop upsampled 2x (margin: a quarter of the box, where dlib's features reach).
+    // pyrUp is the cheapest smooth 2x upsampling; its pixel 2x sits on the crop's pixel x.
+    double scale = 1;
+    cv::Point2d origin(0, 0);
+    cv::Mat image = grey;
+    if (resolution > 0 && box.width < resolution) {
+        const cv::Rect crop = cv::Rect(cv::Rect2d(box.x - box.width / 4, box.y - box.height / 4, 1.5 * box.width,
+                                                  1.5 * box.height)) &
+                              cv::Rect(0, 0, grey.cols, grey.rows);
+        if (crop.width > 1 && crop.height > 1) {
+            scale = 2;
+            origin = crop.tl();
+            cv::pyrUp(grey(crop), image);
+        }
+    }
+    const auto at = [&](double v, double o) { return std::lround((v - o) * scale); };
+    const auto back = [&](long v, double o) { return static_cast<float>(o + v / scale); };
+    const dlib::rectangle r(at(box.x, origin.x), at(box.y, origin.y), at(box.x + box.width, origin.x) - 1,
+                            at(box.y + box.height, origin.y) - 1);
+    const dlib::full_object_detection shape = (*impl_->predictor)(GreyView{&image}, r);
     std::vector<cv::Point2f> points(shape.num_parts());
     for (unsigned long i = 0; i < shape.num_parts(); ++i)
-        points[i] = {static_cast<float>(shape.part(i).x()), static_cast<float>(shape.part(i).y())};
+        points[i] = {back(shape.part(i).x(), origin.x), back(shape.part(i).y(), origin.y)};
     return points;
 }
 

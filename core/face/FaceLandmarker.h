@@ -42,7 +42,10 @@ public:
 
     /// The 68 landmarks fitted from `box` (a detector-style box, in `grey`'s coordinates), in dlib's order
     /// (0–16 jaw, 17–26 brows, 27–35 nose, 36–47 eyes, 48–67 mouth). `grey` is CV_8UC1.
-    std::vector<cv::Point2f> fit(const cv::Mat& grey, const cv::Rect2d& box) const;
+    /// dlib returns whole-pixel landmarks; with `resolution` > 0 a face box narrower than that is fitted in a
+    /// crop upsampled 2x, which gives the points half-pixel precision in `grey` (the fit's cost does not depend
+    /// on the image size: only the upsampling of the crop is added).
+    std::vector<cv::Point2f> fit(const cv::Mat& grey, const cv::Rect2d& box, double resolution = 0) const;
 
 private:
     struct Impl;

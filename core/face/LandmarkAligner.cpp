@@ -84,7 +84,7 @@ void LandmarkAligner::reset()
 LandmarkAligner::Fit LandmarkAligner::fitIn(const cv::Mat& grey, const cv::Rect2d& box) const
 {
     Fit fit;
-    fit.points = landmarker_.fit(grey, box);
+    fit.points = landmarker_.fit(grey, box, options_.fitResolution);
     std::vector<cv::Point2d> src, dst;
     for (const auto& s : stableLandmarks()) {
         src.emplace_back(fit.points[static_cast<std::size_t>(s.landmark)]);
