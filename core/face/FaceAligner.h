@@ -33,7 +33,7 @@ struct AlignerOptions {
     std::string modelPath;     ///< the dlib 68-point model; empty → $COART_DLIB_MODEL → kDefaultDlibModel
     double detectWidth = 640;  ///< frames are resampled to this width for detection (0: native size)
     double fitResolution = 320; ///< faces narrower are fitted upsampled 2x, for half-pixel landmarks (0: off)
-    int verifyEvery = 15;      ///< re-check the tracked box with the detector every N frames (0: never)
+    int verifyEvery = 30;      ///< re-check the tracked box with the detector every N frames (0: never)
     double minAppearance = 0.5; ///< correlation with the face at detection below which the track is re-checked
 
     // markers
