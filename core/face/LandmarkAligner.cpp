@@ -194,8 +194,7 @@ AlignedFace LandmarkAligner::align(const cv::Mat& frame)
         return face; // lost: no face in this frame
     }
 
-    raw_ = fit->transform;
-    face.transform = options_.smooth ? filter_.filter(fit->transform, fresh && !tracking_ ? 0 : dt) : raw_;
+    face.transform = options_.smooth ? filter_.filter(fit->transform, fresh && !tracking_ ? 0 : dt) : fit->transform;
     warp(grey, face);
     double similarity = appearance(face.canonical);
     if (!fresh && similarity < options_.minAppearance) {
@@ -208,8 +207,7 @@ AlignedFace LandmarkAligner::align(const cv::Mat& frame)
             fit = std::move(again);
             detectorConfidence_ = confidenceOfScore(score);
             filter_.reset();
-            raw_ = fit->transform;
-            face.transform = options_.smooth ? filter_.filter(raw_, 0) : raw_;
+            face.transform = options_.smooth ? filter_.filter(fit->transform, 0) : fit->transform;
             warp(grey, face);
         } else {
             reset();

@@ -32,11 +32,8 @@ public:
     void reset() override;
     std::string name() const override { return "landmarks"; }
 
-    /// The raw (unsmoothed) image→canonical transform of the last found frame (for jitter measurements).
-    const cv::Matx23d& rawTransform() const { return raw_; }
     /// Full-frame detections run so far (the track re-detects only when it is lost).
     int detections() const { return detections_; }
-    FaceLandmarker& landmarker() { return landmarker_; }
 
 private:
     struct Fit {
@@ -60,7 +57,6 @@ private:
     double detectorConfidence_ = 0;
     int sinceVerified_ = 0;
     int detections_ = 0;
-    cv::Matx23d raw_ = cv::Matx23d::eye();
     cv::Matx23d lastGood_ = cv::Matx23d::eye();
 };
 
