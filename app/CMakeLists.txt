@@ -6,7 +6,8 @@ target_sources(coart PRIVATE
   coart/Commands.h
   coart/CmdTemplate.cpp
   coart/CmdDemo.cpp
-  coart/CmdSynth.cpp)
+  coart/CmdSynth.cpp
+  coart/CmdAlign.cpp)
 target_link_libraries(coart PRIVATE coart::core coart::db CLI11::CLI11)
 coart_target_warnings(coart)
 
@@ -19,7 +20,8 @@ if(COART_BUILD_BENCH)
   target_sources(coart-bench PRIVATE
     bench/main.cpp
     bench/BenchTrain.cpp
-    bench/BenchSynth.cpp)
+    bench/BenchSynth.cpp
+    bench/BenchFace.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
   coart_target_warnings(coart-bench)
 endif()

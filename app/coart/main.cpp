@@ -13,6 +13,7 @@ int main(int argc, char** argv)
     coart::cli::addTemplateCommand(app);
     coart::cli::addDemoCommand(app);
     coart::cli::addSynthCommand(app);
+    coart::cli::addAlignCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

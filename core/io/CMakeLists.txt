@@ -1,3 +1,4 @@
 target_sources(coart_core PRIVATE
   VideoWriter.h VideoWriter.cpp
-  TextFile.h TextFile.cpp)
+  TextFile.h TextFile.cpp
+  FrameSource.h FrameSource.cpp)
