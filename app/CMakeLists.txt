@@ -5,8 +5,12 @@ target_sources(coart PRIVATE
   coart/main.cpp
   coart/Commands.h
   coart/CmdTemplate.cpp
-  coart/CmdDemo.cpp)
-target_link_libraries(coart PRIVATE coart::core coart::db CLI11::CLI11)
+  coart/CmdDemo.cpp
+  coart/CharacterSource.h
+  coart/CmdCharacter.cpp
+  coart/CmdRender.cpp)
+# coart::ui only for its SVG rasteriser (QtSvg), which character art needs.
+target_link_libraries(coart PRIVATE coart::core coart::db coart::ui CLI11::CLI11)
 coart_target_warnings(coart)
 
 add_executable(coart-studio studio/main.cpp)
@@ -17,7 +21,8 @@ if(COART_BUILD_BENCH)
   add_executable(coart-bench)
   target_sources(coart-bench PRIVATE
     bench/main.cpp
-    bench/BenchTrain.cpp)
+    bench/BenchTrain.cpp
+    bench/BenchRender.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
   coart_target_warnings(coart-bench)
 endif()

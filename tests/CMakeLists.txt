@@ -20,3 +20,5 @@ coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core
 coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
 coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_cli coart)
+coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::ui)
+add_dependencies(test_render coart)

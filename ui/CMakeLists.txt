@@ -2,7 +2,8 @@
 add_library(coart_ui STATIC)
 add_library(coart::ui ALIAS coart_ui)
 set_target_properties(coart_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(coart_ui PUBLIC coart::core coart::db Qt6::Widgets Qt6::Gui)
+target_link_libraries(coart_ui PUBLIC coart::core coart::db Qt6::Widgets Qt6::Gui Qt6::Svg)
 coart_target_warnings(coart_ui)
 target_sources(coart_ui PRIVATE
-  MainWindow.h MainWindow.cpp)
+  MainWindow.h MainWindow.cpp
+  SvgRasterizer.h SvgRasterizer.cpp)

@@ -7,5 +7,7 @@ namespace coart::cli {
 
 void addTemplateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addCharacterCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 } // namespace coart::cli

@@ -1,2 +1,14 @@
+# core/render — characters and compositing (paper §6). Reads PNG art (imgcodecs) and writes video (videoio).
 target_sources(coart_core PRIVATE
-  Character.h)
+  Character.h Character.cpp
+  FeatherMask.h FeatherMask.cpp
+  StateMapping.h StateMapping.cpp
+  StateCrossFade.h StateCrossFade.cpp
+  Compositor.h Compositor.cpp
+  CharacterFolder.h CharacterFolder.cpp
+  VideoCharacter.h VideoCharacter.cpp
+  CharacterSheet.h CharacterSheet.cpp
+  CurvesCsv.h CurvesCsv.cpp
+  FrameWriter.h FrameWriter.cpp
+  RenderCurves.h RenderCurves.cpp)
+target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio)

@@ -2,6 +2,9 @@
 // Character — a 2D character of paper §6: a neutral face image plus, per co-articulation region, the region's
 // placement and mask on the character, the artist's discretisation (states per muscle) and one reconstruction
 // sample per state. State 0 of every muscle is the neutral face itself, so samples exist for states 1..n.
+//
+// Regions are composited in the order of `regions` (later ones on top where placements overlap); a character
+// loaded from a folder keeps its manifest's order, a character built from video keeps the template's.
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -31,6 +34,11 @@ struct CharacterRegion {
     std::vector<int> muscles;  ///< template muscle indices of the region
     std::vector<int> states;   ///< states per muscle (not counting neutral), parallel to muscles
     std::vector<StateSample> samples;
+
+    /// States of template muscle `muscle` in this region (0 when the region does not have it).
+    int statesOf(int muscle) const;
+    /// The sample of (muscle, state), state >= 1; nullptr when absent.
+    const StateSample* sample(int muscle, int state) const;
 };
 
 struct Character {
@@ -38,6 +46,13 @@ struct Character {
     cv::Mat neutral;              ///< CV_8UC4 (BGRA) neutral face
     int featherPixels = 10;       ///< alpha ramp width at mask boundaries (§6: 10 pixels)
     std::vector<CharacterRegion> regions;
+
+    cv::Size canvas() const { return neutral.size(); }
 };
+
+/// Throws coart::Error naming the character, region, muscle and state of the first problem: a neutral image
+/// that is not BGRA, a placement outside the neutral image, a mask of the wrong size or empty, muscles and
+/// states not parallel, fewer than one state, a missing, duplicate or wrongly sized sample, a negative feather.
+void validateCharacter(const Character& c);
 
 } // namespace coart

@@ -1,0 +1,46 @@
+#pragma once
+// Compositor — reconstructs a frame of a character from one mix of states per region (paper §6): "reconstruction
+// elements are composited into the final image using simple alpha blending with the neutral image as a base".
+//
+// Per region, in the character's order, the element E = Σ_k w_k·S_k (premultiplied by each sample's own alpha;
+// S_0 is the neutral image under the placement) is laid over the frame with the feathered mask F:
+//     out = (1 − F·A)·dst + F·P,  P = Σ w_k·α_k·c_k,  A = Σ w_k·α_k       (per channel, α in [0,1])
+// and the frame's alpha becomes dst_α + F·A·(1 − dst_α). With an opaque hard-switched sample this is plain alpha
+// blending dst + F·(c − dst). A region whose mix is pure neutral is skipped: its element equals the base, and
+// drawing it would erase an earlier overlapping region.
+#include "core/render/Character.h"
+#include "core/render/StateMapping.h"
+
+#include <vector>
+
+namespace coart {
+
+class Compositor {
+public:
+    /// Validates the character (validateCharacter) and precomputes each region's feathered mask. The
+    /// character must outlive the compositor.
+    explicit Compositor(const Character& character);
+
+    /// The frame at the character's canvas size, CV_8UC4. `mixes` has one entry per region (coart::Error
+    /// otherwise); an unknown (muscle, state) names the region and state.
+    cv::Mat compose(const std::vector<RegionMix>& mixes) const;
+
+    /// The frame at `size`: composed at the canvas size, then scaled to fit inside `size` keeping the aspect
+    /// ratio (INTER_AREA down, INTER_CUBIC up) and centred on transparent pixels.
+    cv::Mat compose(const std::vector<RegionMix>& mixes, cv::Size size) const;
+
+    const Character& character() const { return character_; }
+    const cv::Mat1f& alpha(std::size_t region) const { return alpha_[region]; }
+
+private:
+    const Character& character_;
+    std::vector<cv::Mat1f> alpha_;
+};
+
+/// Scale a BGRA image to fit inside `size`, keeping its aspect ratio, centred on transparent pixels.
+cv::Mat fitInto(const cv::Mat& image, cv::Size size);
+
+/// A BGRA frame over an opaque background colour (BGR), for video and sheets.
+cv::Mat flatten(const cv::Mat& bgra, const cv::Scalar& background);
+
+} // namespace coart

@@ -1,0 +1,93 @@
+#include "core/render/CurvesCsv.h"
+
+#include "core/Error.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace coart {
+
+namespace {
+
+std::vector<std::string> splitCsv(std::string line)
+{
+    if (!line.empty() && line.back() == '\r')
+        line.pop_back();
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ','))
+        cells.push_back(cell);
+    if (!line.empty() && line.back() == ',')
+        cells.emplace_back();
+    return cells;
+}
+
+double number(const std::string& cell, const std::string& where)
+{
+    double v = 0;
+    const char* end = cell.data() + cell.size();
+    const auto r = std::from_chars(cell.data(), end, v);
+    if (cell.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
+        throw Error(where + ": \"" + cell + "\" is not a number");
+    return v;
+}
+
+} // namespace
+
+double MuscleCurves::framesPerSecond(double fallback) const
+{
+    if (times.size() < 2 || !(times.back() > times.front()))
+        return fallback;
+    return std::round((times.size() - 1) / (times.back() - times.front()) * 1000.0) / 1000.0;
+}
+
+MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate& t)
+{
+    std::ifstream f(file);
+    if (!f)
+        throw Error(file.string() + ": not found or unreadable");
+    std::string line;
+    if (!std::getline(f, line))
+        throw Error(file.string() + ": empty, expected a header frame,time,<muscle names>");
+    const std::vector<std::string> header = splitCsv(line);
+    auto column = [&](const std::string& name) {
+        for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == name)
+                return static_cast<int>(i);
+        throw Error(file.string() + ": the header has no \"" + name + "\" column");
+    };
+    const int frameColumn = column("frame"), timeColumn = column("time");
+    std::vector<int> muscleColumns;
+    for (const auto& m : t.muscles)
+        muscleColumns.push_back(column(m.name));
+
+    MuscleCurves c;
+    for (int lineNo = 2; std::getline(f, line); ++lineNo) {
+        if (line.empty() || line == "\r")
+            continue;
+        const std::vector<std::string> cells = splitCsv(line);
+        const std::string where = file.string() + ":" + std::to_string(lineNo);
+        if (cells.size() < header.size())
+            throw Error(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
+                        std::to_string(header.size()));
+        c.frames.push_back(static_cast<int>(number(cells[static_cast<std::size_t>(frameColumn)], where + ", frame")));
+        c.times.push_back(number(cells[static_cast<std::size_t>(timeColumn)], where + ", time"));
+        std::vector<double> levels;
+        for (std::size_t m = 0; m < muscleColumns.size(); ++m) {
+            const std::string cw = where + ", " + t.muscles[m].name;
+            const double v = number(cells[static_cast<std::size_t>(muscleColumns[m])], cw);
+            if (v < 0.0 || v > 1.0)
+                throw Error(cw + ": level " + cells[static_cast<std::size_t>(muscleColumns[m])] + " is outside [0,1]");
+            levels.push_back(v);
+        }
+        c.levels.push_back(std::move(levels));
+    }
+    if (c.levels.empty())
+        throw Error(file.string() + ": no rows after the header");
+    return c;
+}
+
+} // namespace coart
