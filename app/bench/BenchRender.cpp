@@ -1,12 +1,10 @@
 // Benchmarks of rendering (issue 7): compositing one 512x512 frame with all 9 regions of the default template
 // active, hard-switched (one sample per region) and blended (two samples per region).
 #include "core/model/FaceTemplate.h"
-#include "core/model/RegionMask.h"
 #include "core/render/Compositor.h"
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 
 namespace {
 
@@ -21,13 +19,8 @@ Character benchCharacter()
     c.name = "bench";
     c.neutral = cv::Mat(canvas, CV_8UC4, cv::Scalar(180, 200, 220, 255)); // opaque base
     for (const Region& tr : t.regions) {
-        CharacterRegion r;
-        r.name = tr.name;
-        const cv::Mat1b full = regionMask(tr, canvas);
-        r.placement = cv::boundingRect(full);
-        r.mask = full(r.placement).clone();
+        CharacterRegion r = placeTemplateRegion(tr, canvas);
         for (int m : tr.muscles) {
-            r.muscles.push_back(m);
             r.states.push_back(3);
             for (int k = 1; k <= 3; ++k) {
                 StateSample s;

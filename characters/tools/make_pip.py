@@ -77,10 +77,12 @@ def brow(side, lv):
         t = i / 14
         x = 100 + 72 * t
         y = 166 - 16 * math.sin(math.pi * (0.15 + 0.8 * t)) + 4 * t
-        w_out = 1 - smoothstep(0.08, 0.45, t)
-        w_in = smoothstep(0.62, 1.0, t)
+        # The brow's middle (t 0.5..0.64) never moves: it lies where the two regions' masks overlap, so any
+        # combination of forehead and brow-centre states composites without a ghosted double brow.
+        w_out = 1 - smoothstep(0.0, 0.5, t)
+        w_in = smoothstep(0.64, 1.0, t)
         y -= 18 * raise_outer * w_out
-        y -= 13 * raise_inner * w_in
+        y -= 10 * raise_inner * w_in
         y += 11 * knit * w_in
         x += 7 * knit * w_in
         pts.append((x, y))
@@ -183,15 +185,16 @@ def eye(side, lv):
                 parts.append(stroke(path(edge), INK, 2.8))
     if squint > 0:
         # Crow's feet at the outer corner and a little cheek crease below the eye.
-        ox = cx + out_dir * (rx + 6)
-        for k, angle in enumerate((-28, 0, 28)):
+        # The lines fan out from the corner without meeting (so they read as creases, not an arrow).
+        for k, (angle, dy) in enumerate(((-24, -8), (0, 0), (24, 8))):
             if squint < k / 3.0 + 0.01 and k != 1:
                 continue
             a = math.radians(angle)
-            length = 7 + 10 * squint
-            x2 = ox + out_dir * length * math.cos(a)
-            y2 = cy + 2 + length * math.sin(a)
-            parts.append(stroke("M%s %s Q%s %s %s %s" % (f(ox), f(cy + 2), f((ox + x2) / 2), f((cy + y2) / 2 + 2), f(x2), f(y2)), LINE, 1.6 + 1.2 * squint))
+            length = 6 + 9 * squint
+            x1, y1 = cx + out_dir * (rx + 6 - abs(dy) * 0.3), cy + 2 + dy
+            x2 = x1 + out_dir * length * math.cos(a)
+            y2 = y1 + length * math.sin(a)
+            parts.append(stroke("M%s %s Q%s %s %s %s" % (f(x1), f(y1), f((x1 + x2) / 2), f((y1 + y2) / 2 + 1.5), f(x2), f(y2)), LINE, 1.6 + 1.2 * squint))
         pts = [(cx - 20 + 5 * k, cy + ry + 12 - 5 * squint - 3 * math.sin(math.pi * k / 8)) for k in range(9)]
         parts.append(stroke(path(pts), LINE, 1.4 + 1.2 * squint))
     return "", "".join(parts)
@@ -209,13 +212,14 @@ def nose(lv):
     for dx in (-8, 8):
         parts.append('<ellipse cx="%s" cy="%s" rx="%s" ry="%s" fill="%s"/>' % (f(200 + dx * (1 + 0.25 * s)), f(cy + 6), f(3 + 1.4 * s), f(2.2 + 0.6 * s), INK))
     # The bridge: a short line, and wrinkles across it that deepen with the snarl.
-    parts.append(stroke(path([(194, 258), (191, 270), (190, 282 - lift)]), LINE, 2.2))
+    if s <= 0:
+        parts.append(stroke(path([(194, 258), (191, 270), (190, 282)]), LINE, 2.2))
     for row in range(3):
         if s < row / 3.0 + 0.01:
             continue
         y = 262 + 7 * row - 2 * s
-        half = 9 + 4 * s - row
-        parts.append(stroke(path([(196 - half, y + 3), (196, y - 1), (196 + half, y + 3)]), LINE, 1.3 + 1.1 * s))
+        half = 8 + 4 * s - 1.5 * row
+        parts.append(stroke(path([(198 - half, y + 2.5), (198, y - 1.5), (198 + half, y + 2.5)]), LINE, 1.4 + 1.2 * s))
     if s > 0:
         for side in (-1, 1):
             x0 = 200 + side * (rx + 2)
@@ -230,8 +234,8 @@ def mouth_half(side, lv):
     corner = (152 - 8 * smile + 15 * pinch - 2 * down, 360 - 22 * smile + 1 * pinch + 20 * down)
     centre = (200, 372)
     # Cubic from the centre (horizontal tangent, so the two halves always meet smoothly) to the corner.
-    c1 = (180 - 4 * smile, 372 + 1.5 * smile - 1 * down)
-    c2 = (corner[0] + 12 + 4 * smile, corner[1] + 6 + 16 * smile - 6 * down)
+    c1 = (180 - 4 * smile, 372 + 1.5 * smile - 5 * down)
+    c2 = (corner[0] + 12 + 4 * smile, corner[1] + 6 + 16 * smile - 18 * down)
     pts = [centre, c1, c2, corner]
     pts = mirror(pts, side)
     parts = [stroke("M%s %s C%s %s %s %s %s %s" % tuple(f(v) for p in pts for v in p), INK, 5)]

@@ -1,6 +1,9 @@
 #include "core/render/Character.h"
 
 #include "core/Error.h"
+#include "core/model/RegionMask.h"
+
+#include <opencv2/imgproc.hpp>
 
 #include <set>
 #include <utility>
@@ -21,6 +24,17 @@ const StateSample* CharacterRegion::sample(int muscle, int state) const
         if (s.muscle == muscle && s.state == state)
             return &s;
     return nullptr;
+}
+
+CharacterRegion placeTemplateRegion(const Region& region, cv::Size canvas)
+{
+    CharacterRegion r;
+    r.name = region.name;
+    const cv::Mat1b full = regionMask(region, canvas);
+    r.placement = cv::boundingRect(full);
+    r.mask = full(r.placement).clone();
+    r.muscles = region.muscles;
+    return r;
 }
 
 void validateCharacter(const Character& c)

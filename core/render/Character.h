@@ -5,6 +5,8 @@
 //
 // Regions are composited in the order of `regions` (later ones on top where placements overlap); a character
 // loaded from a folder keeps its manifest's order, a character built from video keeps the template's.
+#include "core/model/FaceTemplate.h"
+
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -49,6 +51,11 @@ struct Character {
 
     cv::Size canvas() const { return neutral.size(); }
 };
+
+/// A region of the template placed on a canvas: its name and muscles, its mask at the canvas size (the
+/// template's normalised polygon scaled, or its explicit mask resized) cropped to the mask's bounding box, which
+/// becomes the placement. No states or samples yet. Throws coart::Error when the mask is empty.
+CharacterRegion placeTemplateRegion(const Region& region, cv::Size canvas);
 
 /// Throws coart::Error naming the character, region, muscle and state of the first problem: a neutral image
 /// that is not BGRA, a placement outside the neutral image, a mask of the wrong size or empty, muscles and

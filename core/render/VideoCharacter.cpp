@@ -1,7 +1,6 @@
 #include "core/render/VideoCharacter.h"
 
 #include "core/Error.h"
-#include "core/model/RegionMask.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -58,13 +57,8 @@ Character extractVideoCharacter(const std::string& name, const FaceTemplate& t, 
     c.neutral = toBgra(neutral->image);
 
     for (const Region& tr : t.regions) {
-        CharacterRegion r;
-        r.name = tr.name;
-        const cv::Mat1b full = regionMask(tr, size);
-        r.placement = cv::boundingRect(full);
-        r.mask = full(r.placement).clone();
+        CharacterRegion r = placeTemplateRegion(tr, size);
         for (int m : tr.muscles) {
-            r.muscles.push_back(m);
             r.states.push_back(o.statesPerMuscle);
             for (int k = 1; k <= o.statesPerMuscle; ++k) {
                 const double target = static_cast<double>(k) / o.statesPerMuscle;
