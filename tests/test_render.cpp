@@ -354,6 +354,21 @@ private slots:
         QVERIFY(sheet.cols >= 4 * 150);   // neutral + at least 3 states
     }
 
+    // QtSvg → BGRA with straight alpha, the viewBox scaled to the requested size.
+    void svgRasterizer()
+    {
+        const std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" height=\"10\" viewBox=\"0 0 10 10\">"
+                                "<rect width=\"5\" height=\"10\" fill=\"#ff0000\" fill-opacity=\"0.5\"/></svg>";
+        const cv::Mat img = ui::rasterizeSvg(svg, {40, 20});
+        QCOMPARE(img.type(), CV_8UC4);
+        QCOMPARE(img.size(), cv::Size(40, 20));
+        const cv::Vec4b half = img.at<cv::Vec4b>(10, 5);
+        QVERIFY2(half[2] >= 253 && half[0] == 0 && std::abs(half[3] - 128) <= 1, "straight alpha, red in channel 2");
+        QCOMPARE(img.at<cv::Vec4b>(10, 30)[3], uchar(0)); // the right half of the viewBox is empty
+        QVERIFY(ui::rasterizeSvg("<svg><rect", {10, 10}).empty());
+        QVERIFY(ui::rasterizeSvg("not svg", {10, 10}).empty());
+    }
+
     void tinyCharacterLoads()
     {
         QTemporaryDir tmp;

@@ -197,7 +197,7 @@ def eye(side, lv):
             parts.append(stroke("M%s %s Q%s %s %s %s" % (f(x1), f(y1), f((x1 + x2) / 2), f((y1 + y2) / 2 + 1.5), f(x2), f(y2)), LINE, 1.6 + 1.2 * squint))
         pts = [(cx - 20 + 5 * k, cy + ry + 12 - 5 * squint - 3 * math.sin(math.pi * k / 8)) for k in range(9)]
         parts.append(stroke(path(pts), LINE, 1.4 + 1.2 * squint))
-    return "", "".join(parts)
+    return "".join(parts)
 
 
 def nose(lv):
@@ -285,8 +285,8 @@ def chin(lv):
 
 
 def face(lv):
-    defs_l, eye_l = eye("left", lv)
-    defs_r, eye_r = eye("right", lv)
+    eye_l = eye("left", lv)
+    eye_r = eye("right", lv)
     body = []
     body.append('<rect width="%d" height="%d" fill="%s"/>' % (W, H, BACKGROUND))
     # Neck and shirt, ears, head.
@@ -317,7 +317,7 @@ def face(lv):
     body.append(mouth_half("left", lv))
     body.append(mouth_half("right", lv))
     body.append(chin(lv))
-    return "<defs>%s%s</defs>%s" % (defs_l, defs_r, "".join(body))
+    return "".join(body)
 
 
 def document(lv, box):
