@@ -144,6 +144,11 @@ def eye(side, lv):
     def upper_lid(x):  # the lid edge sags in the middle like a real lid
         return upper + 5 * (1 - lid) * (1 - ((x - cx) / rx) ** 2) * (1 if lid > 0 or squint > 0 else 0)
 
+    xo = [cx - rx - 2.5 + 2 * (rx + 2.5) * k / 40 for k in range(41)]  # across the outline's outer edge
+
+    def outer_half_height(x):
+        return (ry + 2.5) * math.sqrt(max(0.0, 1 - ((x - cx) / (rx + 2.5)) ** 2))
+
     def lower_lid(x):
         return lower - 4 * squint * (1 - ((x - cx) / rx) ** 2)
 
@@ -155,14 +160,17 @@ def eye(side, lv):
         parts.append('<circle cx="%s" cy="%s" r="15" fill="#4d7fb8"/>' % (f(gx), cy + 3))
         parts.append('<circle cx="%s" cy="%s" r="7.5" fill="#23201e"/>' % (f(gx), cy + 3))
         parts.append('<circle cx="%s" cy="%s" r="4.2" fill="#ffffff"/>' % (f(gx + 5), cy - 4))
+    if not closed:
+        # The outline goes under the lids, so a narrowed eye shows only the outline between them.
+        parts.append('<ellipse cx="%s" cy="%s" rx="%s" ry="%s" fill="none" stroke="%s" stroke-width="3.6"/>' % (cx, cy, rx, ry, INK))
     if (lid > 0 or squint > 0) and not closed:
-        top = [(x, cy - half_height(x)) for x in xs]
-        edge = [(x, min(max(upper_lid(x), cy - half_height(x)), cy + half_height(x))) for x in xs]
+        top = [(x, cy - outer_half_height(x)) for x in xo]
+        edge = [(x, min(max(upper_lid(x), cy - outer_half_height(x)), cy + outer_half_height(x))) for x in xo]
         poly = top + edge[::-1]
         parts.append('<path d="M%s Z" fill="%s"/>' % (" L".join("%s %s" % (f(x), f(y)) for x, y in poly), SKIN))
     if squint > 0 and not closed:
-        bottom = [(x, cy + half_height(x)) for x in xs]
-        edge = [(x, max(min(lower_lid(x), cy + half_height(x)), cy - half_height(x))) for x in xs]
+        bottom = [(x, cy + outer_half_height(x)) for x in xo]
+        edge = [(x, max(min(lower_lid(x), cy + outer_half_height(x)), cy - outer_half_height(x))) for x in xo]
         poly = bottom + edge[::-1]
         parts.append('<path d="M%s Z" fill="%s"/>' % (" L".join("%s %s" % (f(x), f(y)) for x, y in poly), SKIN))
     if closed:
@@ -174,7 +182,6 @@ def eye(side, lv):
         parts.append(stroke("M%s %s L%s %s" % (f(ox - out_dir * 1), f(y + 1), f(ox + out_dir * 7), f(y - 5)), INK, 3))
         parts.append(stroke("M%s %s L%s %s" % (f(ox - out_dir * 6), f(y + 4), f(ox + out_dir * 2), f(y + 3)), INK, 3))
     else:
-        parts.append('<ellipse cx="%s" cy="%s" rx="%s" ry="%s" fill="none" stroke="%s" stroke-width="3.6"/>' % (cx, cy, rx, ry, INK))
         if lid > 0 or squint > 0:
             edge = [(x, upper_lid(x)) for x in xs if upper_lid(x) > cy - half_height(x) + 0.5 and upper_lid(x) < cy + half_height(x)]
             if len(edge) > 1:
