@@ -514,6 +514,22 @@ private slots:
         // Outside every region the frame is the neutral one.
         QCOMPARE(frame.at<cv::Vec4b>(2, 2), c.neutral.at<cv::Vec4b>(2, 2));
 
+        // Saved as a folder (PNG art, PNG masks) it loads back pixel for pixel.
+        QTemporaryDir tmp;
+        const fs::path saved = fs::path(tmp.path().toStdString()) / "actor-video";
+        saveCharacterFolder(c, t, saved);
+        const Character back = loadCharacterFolder(saved, {});
+        QCOMPARE(back.name, c.name);
+        QCOMPARE(cv::norm(back.neutral, c.neutral, cv::NORM_INF), 0.0);
+        QCOMPARE(back.regions.size(), c.regions.size());
+        for (std::size_t r = 0; r < c.regions.size(); ++r) {
+            QCOMPARE(back.regions[r].placement, c.regions[r].placement);
+            QCOMPARE(cv::norm(back.regions[r].mask, c.regions[r].mask, cv::NORM_INF), 0.0);
+            QCOMPARE(back.regions[r].states, c.regions[r].states);
+            for (const auto& s : c.regions[r].samples)
+                QCOMPARE(cv::norm(back.regions[r].sample(s.muscle, s.state)->image, s.image, cv::NORM_INF), 0.0);
+        }
+
         // A muscle that was never actuated cannot give its states.
         std::vector<CanonicalFrame> partial(frames.begin(), frames.begin() + 5 + 15 * 11);
         const std::string e = errorOf([&] { extractVideoCharacter("actor-video", t, partial, o); });

@@ -260,4 +260,47 @@ Character loadCharacterFolder(const fs::path& dir, const SvgRasteriser& svg, con
     return c;
 }
 
+void saveCharacterFolder(const Character& c, const FaceTemplate& t, const fs::path& dir)
+{
+    validateCharacter(c);
+    auto write = [&](const std::string& rel, const cv::Mat& image) {
+        const fs::path file = dir / rel;
+        std::error_code ec;
+        fs::create_directories(file.parent_path(), ec);
+        if (!cv::imwrite(file.string(), image))
+            throw Error("character \"" + c.name + "\": cannot write " + file.string());
+    };
+    json regions = json::array();
+    for (const auto& r : c.regions) {
+        const std::string mask = "masks/" + r.name + ".png";
+        write(mask, r.mask);
+        json muscles = json::array();
+        for (std::size_t i = 0; i < r.muscles.size(); ++i) {
+            const int m = r.muscles[i];
+            if (m < 0 || static_cast<std::size_t>(m) >= t.muscles.size())
+                throw Error("character \"" + c.name + "\", region \"" + r.name + "\": muscle " + std::to_string(m) +
+                            " is not in template \"" + t.name + "\"");
+            const std::string muscle = t.muscles[static_cast<std::size_t>(m)].name;
+            json states = json::array();
+            for (int k = 1; k <= r.states[i]; ++k) {
+                const std::string rel = "states/" + r.name + "/" + muscle + "-" + std::to_string(k) + ".png";
+                write(rel, r.sample(m, k)->image);
+                states.push_back(rel);
+            }
+            muscles.push_back({{"muscle", muscle}, {"states", states}});
+        }
+        regions.push_back({{"name", r.name},
+                           {"placement", {r.placement.x, r.placement.y, r.placement.width, r.placement.height}},
+                           {"mask", {{"png", mask}}},
+                           {"muscles", muscles}});
+    }
+    write("neutral.png", c.neutral);
+    const json manifest = {{"format", "coart-character"}, {"version", 1},     {"name", c.name},
+                           {"canvas", {c.neutral.cols, c.neutral.rows}},   {"neutral", "neutral.png"},
+                           {"feather", c.featherPixels},                   {"regions", regions}};
+    std::ofstream f(dir / "manifest.json", std::ios::binary);
+    if (!(f << manifest.dump(1) << "\n"))
+        throw Error("character \"" + c.name + "\": cannot write " + (dir / "manifest.json").string());
+}
+
 } // namespace coart

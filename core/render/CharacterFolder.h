@@ -31,4 +31,11 @@ Character loadCharacterFolder(const std::filesystem::path& dir, const SvgRasteri
 /// The same against defaultTemplate().
 Character loadCharacterFolder(const std::filesystem::path& dir, const SvgRasteriser& svg);
 
+/// Writes `character` as a folder loadCharacterFolder reads back pixel for pixel: manifest.json, neutral.png,
+/// masks/REGION.png and states/REGION/MUSCLE-K.png (all PNG, so extracted video characters can be bundled or
+/// edited by an artist). Muscle names come from the template. Creates `dir`; throws coart::Error naming the
+/// file that cannot be written.
+void saveCharacterFolder(const Character& character, const FaceTemplate& faceTemplate,
+                         const std::filesystem::path& dir);
+
 } // namespace coart
