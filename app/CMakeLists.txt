@@ -7,8 +7,12 @@ target_sources(coart PRIVATE
   coart/CmdTemplate.cpp
   coart/CmdDemo.cpp
   coart/CmdSynth.cpp
-  coart/CmdAlign.cpp)
-target_link_libraries(coart PRIVATE coart::core coart::db CLI11::CLI11)
+  coart/CmdAlign.cpp
+  coart/CharacterSource.h
+  coart/CmdCharacter.cpp
+  coart/CmdRender.cpp)
+# coart::ui only for its SVG rasteriser (QtSvg), which character art needs.
+target_link_libraries(coart PRIVATE coart::core coart::db coart::ui CLI11::CLI11)
 coart_target_warnings(coart)
 
 add_executable(coart-studio studio/main.cpp)
@@ -21,7 +25,8 @@ if(COART_BUILD_BENCH)
     bench/main.cpp
     bench/BenchTrain.cpp
     bench/BenchSynth.cpp
-    bench/BenchFace.cpp)
+    bench/BenchFace.cpp
+    bench/BenchRender.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
   coart_target_warnings(coart-bench)
 endif()

@@ -9,5 +9,7 @@ void addTemplateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addAlignCommand(CLI::App& app);
+void addCharacterCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 } // namespace coart::cli

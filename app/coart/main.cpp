@@ -14,6 +14,8 @@ int main(int argc, char** argv)
     coart::cli::addDemoCommand(app);
     coart::cli::addSynthCommand(app);
     coart::cli::addAlignCommand(app);
+    coart::cli::addCharacterCommand(app);
+    coart::cli::addRenderCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
