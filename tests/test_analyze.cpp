@@ -1,6 +1,7 @@
 // core/analyze: the region classifier (eqs 2–4), the neutral gate and pseudo-muscles, on generated regions.
 #include "core/Error.h"
 #include "core/analyze/Curves.h"
+#include "core/render/CurvesCsv.h"
 #include "core/analyze/RegionClassifier.h"
 #include "core/analyze/ToyEvaluation.h"
 #include "core/synth/ToyRegion.h"
@@ -142,7 +143,7 @@ private slots:
         QTemporaryDir dir;
         const std::string csv = dir.filePath("c.csv").toStdString();
         writeCurvesFile(csv, t, entries, frames);
-        const CurveTable table = readCurvesCsv(csv, t);
+        const MuscleCurves table = readCurvesCsv(csv, t);
         QCOMPARE(table.levels.size(), std::size_t(3));
         QCOMPARE(table.levels[2][9], 0.75);
         QVERIFY(std::abs(table.times[1] - 1 / 30.0) < 1e-4);
@@ -154,27 +155,6 @@ private slots:
         QCOMPARE(j["frames"][0]["regions"][0]["entry"].get<std::string>(), std::string("neutral"));
         QVERIFY_THROWS_EXCEPTION(Error, writeCurvesFile(dir.filePath("c.txt").toStdString(), t, entries, frames));
 
-        auto expectError = [&](const std::string& content, const char* fragment) {
-            const std::string bad = dir.filePath("bad.csv").toStdString();
-            std::ofstream(bad) << content;
-            try {
-                readCurvesCsv(bad, t);
-                QFAIL("no error");
-            } catch (const Error& e) {
-                QVERIFY2(QString(e.what()).contains(fragment), e.what());
-                QVERIFY2(QString(e.what()).startsWith(QString::fromStdString(bad)), e.what());
-            }
-        };
-        std::string header = "frame,time";
-        for (const auto& m : t.muscles)
-            header += "," + m.name;
-        std::string row = "0,0";
-        for (int m = 0; m < 16; ++m)
-            row += ",0.1";
-        expectError("frame,time,mentalis\n0,0,1\n", "no column for muscle");
-        expectError(header + "\n" + row + "\n1,x" + row.substr(3) + "\n", "line 3: not a number");
-        expectError(header + "\n" + row.substr(0, row.size() - 3) + "1.5\n", "line 2: level 1.5 outside");
-        expectError(header + "\n0,0,0.1\n", "line 2: 3 cells");
     }
 
 private:

@@ -11,18 +11,6 @@ namespace coart {
 
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line)
-{
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream in(line);
-    while (std::getline(in, cell, ','))
-        cells.push_back(cell);
-    if (!line.empty() && line.back() == ',')
-        cells.emplace_back();
-    return cells;
-}
-
 std::string entryName(const std::vector<std::vector<std::string>>& entries, std::size_t region, int entry)
 {
     if (entry < 0)
@@ -114,62 +102,6 @@ void writeCurvesFile(const std::filesystem::path& path, const FaceTemplate& t,
     std::ofstream out(path, std::ios::binary);
     if (!(out << text) || !out.flush())
         throw Error(path.string() + ": cannot write the curves file");
-}
-
-CurveTable readCurvesCsv(const std::filesystem::path& path, const FaceTemplate& t)
-{
-    std::ifstream in(path);
-    if (!in)
-        throw Error(path.string() + ": cannot open the curves file");
-    std::string line;
-    if (!std::getline(in, line))
-        throw Error(path.string() + ": empty curves file");
-    const std::vector<std::string> header = splitCsv(line);
-    auto column = [&](const std::string& name) {
-        for (std::size_t i = 0; i < header.size(); ++i)
-            if (header[i] == name)
-                return static_cast<int>(i);
-        return -1;
-    };
-    const int frameCol = column("frame"), timeCol = column("time");
-    if (frameCol < 0 || timeCol < 0)
-        throw Error(path.string() + ": line 1: the header needs \"frame\" and \"time\" columns");
-    std::vector<int> muscleCols;
-    for (const auto& m : t.muscles) {
-        const int c = column(m.name);
-        if (c < 0)
-            throw Error(path.string() + ": line 1: no column for muscle \"" + m.name + "\"");
-        muscleCols.push_back(c);
-    }
-    CurveTable table;
-    int lineNo = 1;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (line.empty())
-            continue;
-        const std::vector<std::string> cells = splitCsv(line);
-        if (cells.size() < header.size())
-            throw Error(path.string() + ": line " + std::to_string(lineNo) + ": " + std::to_string(cells.size()) +
-                        " cells, the header has " + std::to_string(header.size()));
-        try {
-            std::size_t used = 0;
-            table.frames.push_back(std::stoi(cells[static_cast<std::size_t>(frameCol)], &used));
-            table.times.push_back(std::stod(cells[static_cast<std::size_t>(timeCol)]));
-            std::vector<double> levels;
-            for (int c : muscleCols) {
-                const double v = std::stod(cells[static_cast<std::size_t>(c)]);
-                if (!(v >= 0 && v <= 1))
-                    throw Error("level " + cells[static_cast<std::size_t>(c)] + " outside [0,1]");
-                levels.push_back(v);
-            }
-            table.levels.push_back(std::move(levels));
-        } catch (const Error& e) {
-            throw Error(path.string() + ": line " + std::to_string(lineNo) + ": " + e.what());
-        } catch (const std::exception&) {
-            throw Error(path.string() + ": line " + std::to_string(lineNo) + ": not a number");
-        }
-    }
-    return table;
 }
 
 } // namespace coart

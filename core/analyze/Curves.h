@@ -1,7 +1,8 @@
 #pragma once
 // Muscle curves — the per-frame output of analysis as a table (CSV) or JSON: frame, time, whether the face was
 // found, the template's muscle levels by name, and per region its state (entry, state index, confidence).
-// Other tools (renderers, 3D rigs, plotting scripts) read these files; the format is in docs/curves-format.md.
+// Other tools (renderers, 3D rigs, plotting scripts) read these files (core/render/CurvesCsv.h reads the CSV);
+// the format is in docs/curves-format.md.
 #include "core/analyze/FrameAnalyzer.h"
 #include "core/model/FaceTemplate.h"
 
@@ -32,14 +33,5 @@ nlohmann::json curvesToJson(const FaceTemplate& t, const std::vector<std::vector
 /// when it cannot be written.
 void writeCurvesFile(const std::filesystem::path& path, const FaceTemplate& t,
                      const std::vector<std::vector<std::string>>& entries, const std::vector<CurveFrame>& frames);
-
-/// Muscle levels per frame read back from a curves CSV (or any CSV with `frame`, `time` and a column per
-/// template muscle name; other columns are ignored). Throws coart::Error naming the file and line.
-struct CurveTable {
-    std::vector<int> frames;
-    std::vector<double> times;
-    std::vector<std::vector<double>> levels; ///< per row, one per template muscle
-};
-CurveTable readCurvesCsv(const std::filesystem::path& path, const FaceTemplate& t);
 
 } // namespace coart
