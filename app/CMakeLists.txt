@@ -5,7 +5,9 @@ target_sources(coart PRIVATE
   coart/main.cpp
   coart/Commands.h
   coart/CmdTemplate.cpp
-  coart/CmdDemo.cpp)
+  coart/CmdDemo.cpp
+  coart/CmdNew.cpp
+  coart/CmdInfo.cpp)
 target_link_libraries(coart PRIVATE coart::core coart::db CLI11::CLI11)
 coart_target_warnings(coart)
 
@@ -17,7 +19,8 @@ if(COART_BUILD_BENCH)
   add_executable(coart-bench)
   target_sources(coart-bench PRIVATE
     bench/main.cpp
-    bench/BenchTrain.cpp)
+    bench/BenchTrain.cpp
+    bench/BenchDb.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
   coart_target_warnings(coart-bench)
 endif()

@@ -1,7 +1,18 @@
-# coart::db — the project file (*.coart, SQLite). All the SQL of the project lives here; no Qt Widgets.
+# coart::db — the project file (*.coart, SQLite). All the SQL of the project lives here; no Qt at all.
 add_library(coart_db STATIC)
 add_library(coart::db ALIAS coart_db)
-target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLiteCpp SQLite::SQLite3)
+target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 opencv_imgcodecs opencv_videoio)
 coart_target_warnings(coart_db)
 target_sources(coart_db PRIVATE
-  SqliteVersion.h SqliteVersion.cpp)
+  SqliteVersion.h SqliteVersion.cpp
+  Sqlite.h Sqlite.cpp
+  Schema.h Schema.cpp
+  MatrixBlob.h MatrixBlob.cpp
+  ImageBlob.h ImageBlob.cpp
+  VideoProbe.h VideoProbe.cpp
+  Project.h Project.cpp
+  ActorStore.h ActorStore.cpp
+  ClipStore.h ClipStore.cpp
+  ModelStore.h ModelStore.cpp
+  CharacterStore.h CharacterStore.cpp
+  TakeStore.h TakeStore.cpp)

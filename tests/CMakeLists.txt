@@ -20,3 +20,13 @@ coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core
 coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
 coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_cli coart)
+
+# db: the project file. The crash test SIGKILLs db_crash_child (a plain executable) at random moments.
+coart_add_test(test_db LABEL db SOURCES test_db.cpp DbFixtures.h LIBS coart::db opencv_videoio)
+add_dependencies(test_db coart)
+add_executable(db_crash_child db_crash_child.cpp DbFixtures.h)
+set_target_properties(db_crash_child PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+target_link_libraries(db_crash_child PRIVATE coart::db opencv_videoio)
+coart_target_warnings(db_crash_child)
+coart_add_test(test_db_crash LABEL db SOURCES test_db_crash.cpp DbFixtures.h LIBS coart::db opencv_videoio)
+add_dependencies(test_db_crash db_crash_child)

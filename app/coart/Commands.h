@@ -7,5 +7,7 @@ namespace coart::cli {
 
 void addTemplateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addNewCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
 
 } // namespace coart::cli

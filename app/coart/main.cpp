@@ -12,6 +12,8 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", std::string("coart 0.1.0 (SQLite ") + coart::db::sqliteVersion() + ")");
     coart::cli::addTemplateCommand(app);
     coart::cli::addDemoCommand(app);
+    coart::cli::addNewCommand(app);
+    coart::cli::addInfoCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,46 @@
+#pragma once
+// ModelStore — trained actor models (core/model/ActorModel.h) in the project. The template, normalisation
+// settings, training parameters and report are JSON; every matrix (neutral mean, B_j, M_j, BᵀB, each Φ_i and its
+// levels; paper §5.1, eq. 5) is a MatrixBlob with a shape header and checksum. Loading checks every stored shape
+// against the region's recorded dimension and component count before decoding, then validateRegionModel.
+#include "core/model/ActorModel.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace coart::db {
+
+class Connection;
+
+struct ModelInfo {
+    long long id = 0;
+    long long actor = 0;
+    std::string name;
+    BasisKind basis = BasisKind::Ica;
+    int regions = 0;
+    long long bytes = 0; ///< size of the stored matrices
+    std::string createdAt;
+};
+
+class ModelStore {
+public:
+    explicit ModelStore(Connection& c) : c_(c) {}
+
+    /// Saves `model` as the actor's model `name`. An existing model of that name is replaced atomically (same
+    /// id, so takes keep referring to it). The model is validated first. Returns the model id.
+    long long save(long long actor, const std::string& name, const ActorModel& model);
+    /// Loads and validates a model; its `actor` is the actor's name. Throws coart::Error naming the model and the
+    /// region or matrix when the stored data is damaged.
+    ActorModel load(long long id) const;
+
+    std::vector<ModelInfo> list(long long actor = 0) const; ///< 0: every actor's
+    std::optional<ModelInfo> find(long long actor, const std::string& name) const;
+    ModelInfo get(long long id) const;
+    void remove(long long id);
+
+private:
+    Connection& c_;
+};
+
+} // namespace coart::db

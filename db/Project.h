@@ -1,0 +1,92 @@
+#pragma once
+// Project — one open CoArt project file (*.coart): SQLite as an application file format. The file is the
+// document; every change made through this API (and the stores it hands out) is one transaction, committed when
+// the call returns, so nothing lives only in memory and a crash loses at most the change in flight.
+//
+// Files from other people are untrusted: open() checks that the bytes are an SQLite database, that it is a CoArt
+// project (application id), that its schema is not newer than this build, and runs a quick check before anything
+// is read; every error is a coart::Error naming the file and the problem.
+#include "core/model/FaceTemplate.h"
+#include "db/ActorStore.h"
+#include "db/CharacterStore.h"
+#include "db/ClipStore.h"
+#include "db/ModelStore.h"
+#include "db/TakeStore.h"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace coart::db {
+
+class Connection;
+
+/// What `coart info` shows.
+struct ProjectInfo {
+    std::string path;
+    int schemaVersion = 0;
+    std::string templateName;
+    std::string createdAt, createdBy;
+    long long actors = 0, sessions = 0, clips = 0, models = 0, characters = 0, takes = 0;
+    long long fileBytes = 0;  ///< the file plus its write-ahead log
+    long long mediaBytes = 0; ///< encoded clip media
+    long long modelBytes = 0; ///< trained matrices
+    long long imageBytes = 0; ///< character art (PNG)
+    long long takeFrames = 0;
+    long long pageSize = 0, pageCount = 0, freePages = 0;
+    std::string integrity;    ///< "ok", or the first problem integrity_check found
+};
+
+class Project {
+public:
+    enum class Access { ReadWrite, ReadOnly };
+
+    /// Creates a new project file with `faceTemplate` (validated); refuses to overwrite an existing file.
+    static Project create(const std::filesystem::path& path, const FaceTemplate& faceTemplate = defaultTemplate());
+    /// Opens and checks a project; an older schema is migrated forward (ReadWrite only).
+    static Project open(const std::filesystem::path& path, Access access = Access::ReadWrite);
+
+    Project(Project&&) noexcept;
+    Project& operator=(Project&&) noexcept;
+    ~Project();
+
+    const std::filesystem::path& path() const;
+    int schemaVersion() const;
+
+    /// The project's face template (validated on read: the JSON in the file is untrusted).
+    FaceTemplate faceTemplate() const;
+    void setFaceTemplate(const FaceTemplate& t);
+
+    std::optional<std::string> setting(const std::string& key) const;
+    void setSetting(const std::string& key, const std::string& value);
+    void removeSetting(const std::string& key);
+    std::map<std::string, std::string> settings() const;
+
+    ActorStore actors() const;
+    ClipStore clips() const;
+    ModelStore models() const;
+    CharacterStore characters() const;
+    TakeStore takes() const;
+
+    /// "Save a copy": a consistent snapshot of the project written to `dest` with the SQLite backup API
+    /// (safe while the project is open and changing). Refuses to overwrite an existing file.
+    void saveCopy(const std::filesystem::path& dest) const;
+
+    /// Full `PRAGMA integrity_check` plus a foreign key check: "ok" or the first problem found.
+    std::string integrityCheck() const;
+    ProjectInfo info(bool checkIntegrity = true) const;
+
+    /// Caps the file at about `bytes` (PRAGMA max_page_count) for this connection: a quota, and how the tests
+    /// make a "full disk". A change that would exceed it fails with a clear error and is rolled back.
+    void setSizeLimit(long long bytes);
+
+    Connection& connection() const { return *conn_; }
+
+private:
+    explicit Project(std::unique_ptr<Connection> c);
+    std::unique_ptr<Connection> conn_;
+};
+
+} // namespace coart::db

@@ -1,0 +1,121 @@
+#pragma once
+// A small RAII layer over the SQLite C API: the only place that calls sqlite3_* directly (besides the backup in
+// Project.cpp). Every failure becomes a coart::Error naming the project file and saying what went wrong, with
+// the common SQLite result codes (full disk, corrupt file, not a database, busy) turned into plain words.
+//
+// Prepared statements only: values are always bound, never spliced into SQL text.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+struct sqlite3_stmt;
+struct sqlite3_blob;
+
+namespace coart::db {
+
+/// An open SQLite connection configured for untrusted files: defensive mode, untrusted schema, no extension
+/// loading (the SQLite docs' "Defense against dark arts" list).
+class Connection {
+public:
+    enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly };
+    Connection(const std::filesystem::path& path, Mode mode);
+    ~Connection();
+    Connection(const Connection&) = delete;
+    Connection& operator=(const Connection&) = delete;
+
+    sqlite3* handle() const { return db_; }
+    const std::filesystem::path& path() const { return path_; }
+    /// The file name as error messages show it.
+    std::string name() const { return path_.string(); }
+
+    /// Runs SQL without parameters (schema statements, pragmas). Never used with values from outside.
+    void exec(const std::string& sql);
+    /// The first column of the first row of a parameterless query as an integer (pragmas, counts).
+    long long scalar(const std::string& sql);
+    long long lastInsertId() const;
+    int changes() const;
+
+    /// Throws coart::Error for result code `rc` (a no-op for SQLITE_OK/ROW/DONE); `doing` says what failed.
+    void check(int rc, const std::string& doing) const;
+    [[noreturn]] void fail(int rc, const std::string& doing) const;
+
+private:
+    std::filesystem::path path_;
+    sqlite3* db_ = nullptr;
+};
+
+/// A prepared statement. Bind by 1-based index, step, read columns by 0-based index.
+class Statement {
+public:
+    Statement(Connection& c, const std::string& sql);
+    ~Statement();
+    Statement(const Statement&) = delete;
+    Statement& operator=(const Statement&) = delete;
+
+    Statement& bind(int i, long long v);
+    Statement& bind(int i, int v) { return bind(i, static_cast<long long>(v)); }
+    Statement& bind(int i, double v);
+    Statement& bind(int i, const std::string& v);
+    Statement& bind(int i, const char* v) { return bind(i, std::string(v)); }
+    Statement& bindBlob(int i, const void* data, std::size_t size);
+    Statement& bindBlob(int i, const std::vector<std::uint8_t>& data) { return bindBlob(i, data.data(), data.size()); }
+    Statement& bindZeroBlob(int i, long long size);
+    Statement& bindNull(int i);
+
+    /// true while a row is available; false when the statement is done.
+    bool step();
+    /// Steps a statement that returns no rows.
+    void run();
+    void reset();
+
+    bool isNull(int col) const;
+    long long getInt(int col) const;
+    double getDouble(int col) const;
+    std::string getText(int col) const;
+    std::vector<std::uint8_t> getBlob(int col) const;
+    long long getBytes(int col) const;
+
+private:
+    Connection& c_;
+    sqlite3_stmt* stmt_ = nullptr;
+    std::string sql_;
+};
+
+/// One transaction = one user-visible change. Rolled back unless commit() is called (an exception unwinds it).
+/// BEGIN IMMEDIATE takes the write lock up front, so a change never fails half-way on a busy database. Inside an
+/// open transaction it becomes a savepoint, so a caller can group several store calls into one change.
+class Transaction {
+public:
+    explicit Transaction(Connection& c);
+    ~Transaction();
+    Transaction(const Transaction&) = delete;
+    Transaction& operator=(const Transaction&) = delete;
+    void commit();
+
+private:
+    Connection& c_;
+    bool nested_;
+    bool open_ = true;
+};
+
+/// Incremental blob I/O (sqlite3_blob_open) for large media: streams to and from a blob column in chunks so a
+/// clip never has to be held twice in memory.
+class Blob {
+public:
+    Blob(Connection& c, const char* table, const char* column, long long rowid, bool write);
+    ~Blob();
+    Blob(const Blob&) = delete;
+    Blob& operator=(const Blob&) = delete;
+    long long size() const;
+    void read(void* out, int bytes, long long offset);
+    void write(const void* in, int bytes, long long offset);
+
+private:
+    Connection& c_;
+    sqlite3_blob* blob_ = nullptr;
+};
+
+} // namespace coart::db

@@ -1,0 +1,31 @@
+#include "db/VideoProbe.h"
+
+#include "core/Error.h"
+
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+
+namespace coart::db {
+
+VideoInfo probeVideo(const std::filesystem::path& file)
+{
+    cv::VideoCapture cap(file.string(), cv::CAP_FFMPEG);
+    if (!cap.isOpened())
+        throw Error(file.string() + ": cannot open as a video");
+    VideoInfo info;
+    info.fps = cap.get(cv::CAP_PROP_FPS);
+    info.size = {static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT))};
+    // The container's frame count can be missing or approximate: count by grabbing (cheap, no decoding).
+    int frames = 0;
+    while (cap.grab())
+        ++frames;
+    info.frameCount = frames;
+    if (frames == 0 || info.size.area() <= 0)
+        throw Error(file.string() + ": the video has no frames");
+    if (!std::isfinite(info.fps) || info.fps <= 0)
+        info.fps = 0;
+    return info;
+}
+
+} // namespace coart::db

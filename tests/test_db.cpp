@@ -1,0 +1,549 @@
+// db: the project file — round trips of every stored type, migrations, untrusted and damaged files, a full disk,
+// "save a copy", and the `coart new` / `coart info` commands.
+#include "DbFixtures.h"
+
+#include "core/Error.h"
+#include "core/model/TemplateJson.h"
+#include "db/MatrixBlob.h"
+#include "db/Project.h"
+#include "db/Schema.h"
+#include "db/Sqlite.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+#include <random>
+
+using namespace coart;
+using namespace coart::db;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path in(const QTemporaryDir& dir, const char* name) { return fs::path(dir.path().toStdString()) / name; }
+
+// Runs `f`, expecting a coart::Error whose message contains every one of `parts`.
+template <typename F>
+QString expectError(F f, std::initializer_list<std::string> parts)
+{
+    try {
+        f();
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        for (const auto& p : parts)
+            if (msg.find(p) == std::string::npos)
+                return QString::fromStdString("message \"" + msg + "\" lacks \"" + p + "\"");
+        return {};
+    }
+    return "no coart::Error thrown";
+}
+
+void writeBytes(const fs::path& file, const std::vector<char>& bytes)
+{
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::vector<char> randomBytes(std::size_t n, std::uint64_t seed)
+{
+    std::mt19937_64 rng(seed);
+    std::vector<char> v(n);
+    for (auto& c : v)
+        c = static_cast<char>(rng() & 0xff);
+    return v;
+}
+
+// A closed project with an actor, a session, a clip, a model and a character: a realistic file to damage.
+void makeFilledProject(const fs::path& file, const fs::path& video)
+{
+    Project p = Project::create(file);
+    const long long actor = p.actors().add("ann");
+    const long long session = p.actors().addSession(actor, "monday");
+    testing::writeToyVideo(video, 10);
+    p.clips().import(session, "smile", "smile", video);
+    p.models().save(actor, "default", testing::toyActorModel("ann"));
+    p.characters().save(testing::toyCharacter("fox"));
+}
+
+bool sameMatrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+{
+    return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+}
+
+struct Run {
+    int code;
+    QByteArray out, err;
+};
+
+Run coartCli(const QStringList& args)
+{
+    QProcess p;
+    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", args);
+    if (!p.waitForFinished(120000))
+        qFatal("coart did not finish");
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+} // namespace
+
+class TestDb : public QObject {
+    Q_OBJECT
+private slots:
+    void createOpenAndSettings()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "a.coart");
+        FaceTemplate t = defaultTemplate();
+        t.name = "studio-7";
+        {
+            Project p = Project::create(file, t);
+            QCOMPARE(p.schemaVersion(), currentSchemaVersion());
+            p.setSetting("lighting", "laplacian");
+            p.setSetting("lighting", "dog");
+            p.setSetting("aligner", "markers");
+            p.removeSetting("aligner");
+        }
+        Project p = Project::open(file);
+        QCOMPARE(p.faceTemplate().name, std::string("studio-7"));
+        QCOMPARE(writeTemplateJson(p.faceTemplate()), writeTemplateJson(t));
+        QCOMPARE(p.setting("lighting").value_or(""), std::string("dog"));
+        QVERIFY(!p.setting("aligner"));
+        QCOMPARE(p.settings().size(), std::size_t(1));
+        const ProjectInfo i = p.info();
+        QCOMPARE(i.integrity, std::string("ok"));
+        QCOMPARE(i.actors + i.clips + i.models + i.characters + i.takes, 0LL);
+        QCOMPARE(p.connection().scalar("PRAGMA application_id"), static_cast<long long>(kApplicationId));
+        Statement mode(p.connection(), "PRAGMA journal_mode");
+        QVERIFY(mode.step());
+        QCOMPARE(mode.getText(0), std::string("wal"));
+        QCOMPARE(p.connection().scalar("PRAGMA foreign_keys"), 1LL);
+        QCOMPARE(p.connection().scalar("PRAGMA trusted_schema"), 0LL);
+        // Never written over.
+        QVERIFY2(expectError([&] { Project::create(file); }, {file.string(), "already exists"}).isEmpty(), "");
+    }
+
+    void actorsAndSessions()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        ActorStore actors = p.actors();
+        const long long ann = actors.add("ann", "left-handed");
+        const long long bob = actors.add("bob");
+        QString why = expectError([&] { actors.add("ann"); }, {"ann", "already exists"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        QVERIFY2(expectError([&] { actors.add(""); }, {"empty"}).isEmpty(), "");
+        actors.rename(bob, "bea");
+        QCOMPARE(actors.get(bob).name, std::string("bea"));
+        QVERIFY(!actors.find("bob"));
+        QCOMPARE(actors.find("ann")->notes, std::string("left-handed"));
+        QCOMPARE(actors.list().size(), std::size_t(2));
+        const long long s1 = actors.addSession(ann, "monday");
+        actors.addSession(ann, "tuesday");
+        QVERIFY2(expectError([&] { actors.addSession(ann, "monday"); }, {"ann", "monday"}).isEmpty(), "");
+        QCOMPARE(actors.sessions(ann).size(), std::size_t(2));
+        QCOMPARE(actors.findSession(ann, "monday")->id, s1);
+        // Deleting an actor takes its sessions, clips and models with it, in one transaction.
+        QTemporaryDir media;
+        testing::writeToyVideo(in(media, "n.mkv"), 5);
+        p.clips().import(s1, "neutral", "neutral", in(media, "n.mkv"));
+        p.models().save(ann, "m", testing::toyActorModel("ann"));
+        actors.remove(ann);
+        QCOMPARE(p.info().sessions, 0LL);
+        QCOMPARE(p.info().clips, 0LL);
+        QCOMPARE(p.info().models, 0LL);
+        QVERIFY2(expectError([&] { actors.get(ann); }, {"no actor"}).isEmpty(), "");
+    }
+
+    void clipMediaIsStoredInside()
+    {
+        QTemporaryDir dir;
+        const fs::path video = in(dir, "smile.mkv");
+        testing::writeToyVideo(video, 12, {64, 48}, 25);
+        Project p = Project::create(in(dir, "a.coart"));
+        const long long session = p.actors().addSession(p.actors().add("ann"), "s");
+        const long long id = p.clips().import(session, "smile", "smile", video);
+        fs::remove(video); // the project holds the media now
+        const Clip c = p.clips().get(id);
+        QCOMPARE(c.video.frameCount, 12);
+        QCOMPARE(c.video.size, cv::Size(64, 48));
+        QCOMPARE(c.video.fps, 25.0);
+        QCOMPARE(c.sourceFile, std::string("smile.mkv"));
+        QCOMPARE(c.mediaBytes, static_cast<long long>(p.clips().media(id).size()));
+        const fs::path out = in(dir, "out.mkv");
+        p.clips().exportMedia(id, out);
+        cv::VideoCapture cap(out.string(), cv::CAP_FFMPEG);
+        QVERIFY(cap.isOpened());
+        int frames = 0;
+        for (cv::Mat f; cap.read(f);)
+            ++frames;
+        QCOMPARE(frames, 12);
+        QVERIFY2(expectError([&] { p.clips().import(session, "smile", "smile", out); }, {"already has a clip"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { p.clips().import(session, "x", "smile", in(dir, "missing.mkv")); }, {"missing.mkv"}).isEmpty(), "");
+        // Bounded-gesture ranges: the manual one overrides the automatic one.
+        p.clips().setRange({id, "smile", GestureRange::Kind::Automatic, 2, 8});
+        QCOMPARE(p.clips().effectiveRange(id, "smile")->peakFrame, 8);
+        p.clips().setRange({id, "smile", GestureRange::Kind::Manual, 3, 9});
+        p.clips().setRange({id, "smile", GestureRange::Kind::Manual, 3, 10});
+        QCOMPARE(p.clips().ranges(id).size(), std::size_t(2));
+        QCOMPARE(p.clips().effectiveRange(id, "smile")->peakFrame, 10);
+        p.clips().removeRange(id, "smile", GestureRange::Kind::Manual);
+        QCOMPARE(p.clips().effectiveRange(id, "smile")->peakFrame, 8);
+        QVERIFY2(expectError([&] { p.clips().setRange({id, "smile", GestureRange::Kind::Manual, 5, 12}); },
+                             {"smile", "not inside its 12 frames"}).isEmpty(), "");
+        // Damaged media is detected on the way out.
+        Statement(p.connection(), "UPDATE clips SET media_crc32 = media_crc32 + 1 WHERE id = ?1").bind(1, id).run();
+        QVERIFY2(expectError([&] { p.clips().media(id); }, {"smile", "damaged"}).isEmpty(), "");
+    }
+
+    void modelRoundTripAndReplace()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        const long long ann = p.actors().add("ann");
+        const ActorModel m1 = testing::toyActorModel("ann", 16, 1);
+        const long long id = p.models().save(ann, "default", m1);
+        const ActorModel back = p.models().load(id);
+        QCOMPARE(back.actor, std::string("ann"));
+        QCOMPARE(back.regions.size(), m1.regions.size());
+        QCOMPARE(back.trainingParameters, m1.trainingParameters);
+        QCOMPARE(writeTemplateJson(back.faceTemplate), writeTemplateJson(m1.faceTemplate));
+        for (std::size_t r = 0; r < m1.regions.size(); ++r) {
+            const RegionModel &a = m1.regions[r], &b = back.regions[r];
+            QCOMPARE(b.region, a.region);
+            QVERIFY(sameMatrix(a.B, b.B) && sameMatrix(a.M, b.M) && sameMatrix(a.gram, b.gram));
+            QVERIFY(sameMatrix(a.neutralMean, b.neutralMean));
+            QCOMPARE(b.gate.threshold, a.gate.threshold);
+            QCOMPARE(b.entries.size(), a.entries.size());
+            for (std::size_t e = 0; e < a.entries.size(); ++e) {
+                QVERIFY(sameMatrix(a.entries[e].phi, b.entries[e].phi));
+                QVERIFY(sameMatrix(a.entries[e].levels, b.entries[e].levels));
+                QCOMPARE(b.entries[e].muscles, a.entries[e].muscles);
+            }
+        }
+        // Replacing keeps the id and swaps the content as a whole.
+        const ActorModel m2 = testing::toyActorModel("ann", 12, 2);
+        QCOMPARE(p.models().save(ann, "default", m2), id);
+        QCOMPARE(p.models().list(ann).size(), std::size_t(1));
+        QVERIFY(sameMatrix(p.models().load(id).regions[4].B, m2.regions[4].B));
+        QCOMPARE(p.models().find(ann, "default")->regions, 9);
+        // An invalid model is refused before anything is written.
+        ActorModel bad = m2;
+        bad.regions[2].M.resize(1, 1);
+        QVERIFY2(expectError([&] { p.models().save(ann, "bad", bad); }, {"shapes disagree"}).isEmpty(), "");
+        QVERIFY(!p.models().find(ann, "bad"));
+        p.models().remove(id);
+        QVERIFY(p.models().list().empty());
+    }
+
+    void damagedModelBlobsAreRefused()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        const long long id = p.models().save(p.actors().add("ann"), "default", testing::toyActorModel("ann"));
+        Connection& c = p.connection();
+        const long long region = c.scalar("SELECT id FROM model_regions WHERE idx = 3");
+        const auto original = [&] {
+            Statement s(c, "SELECT basis_b FROM model_regions WHERE id = ?1");
+            s.bind(1, region).step();
+            return s.getBlob(0);
+        }();
+        const auto store = [&](const std::vector<std::uint8_t>& blob) {
+            Statement(c, "UPDATE model_regions SET basis_b = ?1 WHERE id = ?2").bindBlob(1, blob).bind(2, region).run();
+        };
+        auto flipped = original;
+        flipped[flipped.size() / 2] ^= 0x40;
+        store(flipped);
+        QString why = expectError([&] { p.models().load(id); }, {"a.coart", "eye-left", "basis B", "checksum"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        store(encodeMatrix(Eigen::MatrixXd::Ones(7, 3))); // well-formed, wrong shape
+        why = expectError([&] { p.models().load(id); }, {"basis B", "7 x 3", "expected"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        store(std::vector<std::uint8_t>(original.begin(), original.begin() + 100)); // truncated
+        why = expectError([&] { p.models().load(id); }, {"basis B", "should be"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        store(original);
+        Statement(c, "UPDATE model_regions SET dimension = 1000000000 WHERE id = ?1").bind(1, region).run();
+        why = expectError([&] { p.models().load(id); }, {"implausible size"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void matrixBlobCodec()
+    {
+        Eigen::MatrixXd m(3, 2);
+        m << 1, -2, 3.5, 1e-300, 7, 8;
+        const auto blob = encodeMatrix(m);
+        QCOMPARE(blob.size(), std::size_t(20 + 6 * 8));
+        QVERIFY(sameMatrix(decodeMatrix(blob, "m"), m));
+        QCOMPARE(matrixBlobShape(blob, "m").rows, 3LL);
+        auto bad = blob;
+        bad[0] = 'X';
+        QVERIFY2(expectError([&] { decodeMatrix(bad, "m"); }, {"m:", "bad magic"}).isEmpty(), "");
+        bad = blob;
+        bad[4] = 9; // version 9
+        QVERIFY2(expectError([&] { decodeMatrix(bad, "m"); }, {"version 9"}).isEmpty(), "");
+        bad = blob;
+        bad[8] = bad[9] = bad[10] = bad[11] = 0xff; // 4 billion rows: refused from the header, nothing allocated
+        QVERIFY2(expectError([&] { decodeMatrix(bad, "m"); }, {"too large"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { decodeMatrix({1, 2, 3}, "m"); }, {"shorter than its header"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { decodeVector(blob, "v"); }, {"expected"}).isEmpty(), "");
+        QCOMPARE(crc32("123456789", 9), 0xCBF43926u); // the standard CRC-32 check value
+    }
+
+    void characterRoundTrip()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        Character fox = testing::toyCharacter("fox");
+        const long long session = p.actors().addSession(p.actors().add("ann"), "s");
+        testing::writeToyVideo(in(dir, "c.mkv"), 6);
+        const long long clip = p.clips().import(session, "smile", "smile", in(dir, "c.mkv"));
+        fox.regions[6].samples[1].provenance = {SampleProvenance::Kind::Clip, "", clip, 4};
+        const long long id = p.characters().save(fox);
+        const Character back = p.characters().load(id);
+        QCOMPARE(back.regions.size(), fox.regions.size());
+        QCOMPARE(cv::norm(back.neutral, fox.neutral, cv::NORM_INF), 0.0);
+        for (std::size_t r = 0; r < fox.regions.size(); ++r) {
+            QCOMPARE(back.regions[r].placement, fox.regions[r].placement);
+            QCOMPARE(cv::norm(back.regions[r].mask, fox.regions[r].mask, cv::NORM_INF), 0.0);
+            QCOMPARE(back.regions[r].states, fox.regions[r].states);
+            QCOMPARE(back.regions[r].samples.size(), fox.regions[r].samples.size());
+            for (std::size_t s = 0; s < fox.regions[r].samples.size(); ++s)
+                QCOMPARE(cv::norm(back.regions[r].samples[s].image, fox.regions[r].samples[s].image, cv::NORM_INF), 0.0);
+        }
+        QCOMPARE(back.regions[6].samples[1].provenance.clip, clip);
+        QCOMPARE(back.regions[6].samples[1].provenance.frame, 4);
+        QCOMPARE(back.regions[0].samples[0].provenance.file, fox.regions[0].samples[0].provenance.file);
+        QCOMPARE(p.characters().find("fox")->samples, 32);
+        // Deleting the clip keeps the sample and drops the reference.
+        p.clips().remove(clip);
+        QCOMPARE(p.characters().load(id).regions[6].samples[1].provenance.clip, 0LL);
+        // A sample image of the wrong size is refused on save and, if forced into the file, before decoding.
+        Character bad = fox;
+        bad.regions[0].samples[0].image = cv::Mat(5, 5, CV_8UC4, cv::Scalar::all(0));
+        QVERIFY2(expectError([&] { p.characters().save(bad); }, {"fox", "size of the placement"}).isEmpty(), "");
+        Statement(p.connection(), "UPDATE character_regions SET w = 41 WHERE idx = 0").run();
+        QString why = expectError([&] { p.characters().load(id); }, {"fox", "stored image is 40x30, expected 41x30"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        Statement(p.connection(), "UPDATE characters SET neutral = ?1").bindBlob(1, std::vector<std::uint8_t>(50, 7)).run();
+        why = expectError([&] { p.characters().load(id); }, {"neutral image", "not a PNG"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void takesSavedAndAppended()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        Take take{"take-1", 0, 0, 16, 30, {}};
+        for (int f = 0; f < 90; ++f)
+            take.frames.push_back({f / 30.0, std::vector<double>(16, f / 90.0)});
+        const long long id = p.takes().save(take);
+        p.takes().append(id, {{3.0, std::vector<double>(16, 1.0)}});
+        const Take back = p.takes().load(id);
+        QCOMPARE(back.frames.size(), std::size_t(91));
+        QCOMPARE(back.frames[45].levels, take.frames[45].levels);
+        QCOMPARE(back.frames[90].time, 3.0);
+        QCOMPARE(p.takes().get(id).duration, 3.0);
+        QVERIFY2(expectError([&] { p.takes().append(id, {{1.0, std::vector<double>(16, 0.0)}}); }, {"back in time"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { p.takes().append(id, {{4.0, std::vector<double>(3, 0.0)}}); }, {"3 levels for 16"}).isEmpty(), "");
+        QCOMPARE(p.takes().load(id).frames.size(), std::size_t(91)); // the refused appends changed nothing
+        take.frames.resize(10);
+        QCOMPARE(p.takes().save(take), id);
+        QCOMPARE(p.takes().get(id).frames, 10LL);
+        p.takes().remove(id);
+        QVERIFY(p.takes().list().empty());
+    }
+
+    void saveACopy()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "a.coart"), copy = in(dir, "copy.coart");
+        makeFilledProject(file, in(dir, "v.mkv"));
+        Project p = Project::open(file);
+        p.actors().add("after-open"); // in the WAL, not yet checkpointed: the copy must include it
+        p.saveCopy(copy);
+        QVERIFY2(expectError([&] { p.saveCopy(copy); }, {"already exists"}).isEmpty(), "");
+        Project c = Project::open(copy);
+        QCOMPARE(c.integrityCheck(), std::string("ok"));
+        QVERIFY(c.actors().find("after-open"));
+        QCOMPARE(c.info().clips, 1LL);
+        QVERIFY(c.clips().media(c.clips().listAll()[0].id) == p.clips().media(p.clips().listAll()[0].id));
+        QCOMPARE(c.models().load(c.models().list()[0].id).regions.size(), std::size_t(9));
+    }
+
+    void migratesFromEveryEarlierVersion()
+    {
+        // Version 0 is a CoArt file with no schema yet; each later version is reached by replaying migrations.
+        for (int from = 0; from < currentSchemaVersion(); ++from) {
+            QTemporaryDir dir;
+            const fs::path file = in(dir, "old.coart");
+            {
+                Connection c(file, Connection::Mode::ReadWriteCreate);
+                Transaction t(c);
+                c.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+                migrate(c, 0, from);
+                t.commit();
+            }
+            QString why = expectError([&] { Project::open(file, Project::Access::ReadOnly); }, {"older", "read-write"});
+            QVERIFY2(why.isEmpty(), qPrintable(why));
+            Project p = Project::open(file);
+            QCOMPARE(p.schemaVersion(), currentSchemaVersion());
+            QCOMPARE(p.integrityCheck(), std::string("ok"));
+            p.actors().add("ann");
+            QCOMPARE(p.info().actors, 1LL);
+        }
+    }
+
+    void newerVersionIsRefused()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "future.coart");
+        Project::create(file);
+        {
+            Connection c(file, Connection::Mode::ReadWrite);
+            c.exec("PRAGMA user_version = " + std::to_string(currentSchemaVersion() + 1));
+        }
+        const QString why = expectError([&] { Project::open(file); },
+                                        {file.string(), "newer", "version " + std::to_string(currentSchemaVersion() + 1)});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void randomBytesAreNotAProject()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "noise.coart");
+        writeBytes(file, randomBytes(65536, 3));
+        const QString why = expectError([&] { Project::open(file); }, {file.string(), "not an SQLite database"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void emptyFileIsNotAProject()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "empty.coart");
+        writeBytes(file, {});
+        QVERIFY2(expectError([&] { Project::open(file); }, {file.string(), "empty"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { Project::open(in(dir, "none.coart")); }, {"none.coart", "no such file"}).isEmpty(), "");
+    }
+
+    void plainSqliteIsNotAProject()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "other.db");
+        {
+            Connection c(file, Connection::Mode::ReadWriteCreate);
+            c.exec("CREATE TABLE actors (id INTEGER PRIMARY KEY, name TEXT)");
+        }
+        const QString why = expectError([&] { Project::open(file); }, {file.string(), "not a CoArt project"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void truncatedFileIsRefused()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "a.coart");
+        makeFilledProject(file, in(dir, "v.mkv"));
+        QVERIFY(!fs::exists(file.string() + "-wal")); // closing checkpointed everything into the file
+        const auto size = fs::file_size(file);
+        fs::resize_file(file, size / 2);
+        QString why = expectError([&] { Project::open(file); }, {file.string(), "truncated"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        fs::resize_file(file, 60);
+        why = expectError([&] { Project::open(file); }, {file.string(), "truncated"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void corruptPagesAreRefused()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "a.coart");
+        makeFilledProject(file, in(dir, "v.mkv"));
+        // Overwrite pages 2..5 (the first tables' b-tree pages) with noise, keeping the header page intact.
+        std::fstream f(file, std::ios::binary | std::ios::in | std::ios::out);
+        const auto noise = randomBytes(4 * 4096, 9);
+        f.seekp(4096);
+        f.write(noise.data(), static_cast<std::streamsize>(noise.size()));
+        f.close();
+        const QString why = expectError([&] { Project::open(file); }, {file.string(), "corrupt"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    void fullDiskDuringImport()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        const long long session = p.actors().addSession(p.actors().add("ann"), "s");
+        testing::writeToyVideo(in(dir, "small.mkv"), 8);
+        const long long first = p.clips().import(session, "neutral", "neutral", in(dir, "small.mkv"));
+        const auto before = p.clips().media(first);
+        writeBytes(in(dir, "big.mkv"), randomBytes(3 << 20, 5));
+        p.setSizeLimit(static_cast<long long>(p.connection().scalar("PRAGMA page_count") *
+                                              p.connection().scalar("PRAGMA page_size")) + (1 << 20));
+        const QString why = expectError(
+            [&] { p.clips().import(session, "smile", "smile", in(dir, "big.mkv"), VideoInfo{90, 30, {64, 48}}); },
+            {"a.coart", "disk is full"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        QCOMPARE(p.clips().list(session).size(), std::size_t(1));
+        QVERIFY(p.clips().media(first) == before);
+        QCOMPARE(p.integrityCheck(), std::string("ok"));
+        p.actors().add("still-works"); // small changes still fit
+        Project again = Project::open(in(dir, "a.coart"));
+        QCOMPARE(again.info().clips, 1LL);
+        QVERIFY(again.actors().find("still-works"));
+    }
+
+    void cliNewAndInfo()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("p.coart");
+        Run r = coartCli({"new", file});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("schema version 1"));
+        r = coartCli({"new", file});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.startsWith("coart new: " + file.toUtf8()) && r.err.count('\n') == 1, r.err.constData());
+        {
+            Project p = Project::open(file.toStdString());
+            const long long ann = p.actors().add("ann");
+            p.actors().addSession(ann, "s");
+            p.models().save(ann, "m", testing::toyActorModel("ann"));
+        }
+        r = coartCli({"info", file, "--json"});
+        QCOMPARE(r.code, 0);
+        const auto j = nlohmann::json::parse(r.out.toStdString());
+        QCOMPARE(j["schema_version"].get<int>(), currentSchemaVersion());
+        QCOMPARE(j["actors"].get<int>(), 1);
+        QCOMPARE(j["sessions"].get<int>(), 1);
+        QCOMPARE(j["models"].get<int>(), 1);
+        QCOMPARE(j["clips"].get<int>(), 0);
+        QCOMPARE(j["characters"].get<int>(), 0);
+        QVERIFY(j["sizes"]["model_bytes"].get<long long>() > 0);
+        QCOMPARE(j["integrity"].get<std::string>(), std::string("ok"));
+        // A template from a file, and a bad one.
+        const QString tpl = dir.filePath("t.json");
+        FaceTemplate t = defaultTemplate();
+        t.name = "mine";
+        writeBytes(tpl.toStdString(), [&] { const auto s = writeTemplateJson(t); return std::vector<char>(s.begin(), s.end()); }());
+        QCOMPARE(coartCli({"new", dir.filePath("q.coart"), "--template", tpl}).code, 0);
+        QVERIFY(coartCli({"info", dir.filePath("q.coart")}).out.contains("template \"mine\""));
+        writeBytes(tpl.toStdString(), {'{', '}'});
+        r = coartCli({"new", dir.filePath("r.coart"), "--template", tpl});
+        QCOMPARE(r.code, 1);
+        QVERIFY(!QFile::exists(dir.filePath("r.coart")));
+        // Bad files: one line naming the file, non-zero exit.
+        const QString noise = dir.filePath("noise.coart");
+        writeBytes(noise.toStdString(), randomBytes(5000, 1));
+        r = coartCli({"info", noise, "--json"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.startsWith("coart info: " + noise.toUtf8()) && r.err.count('\n') == 1, r.err.constData());
+        QVERIFY(r.out.isEmpty());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDb)
+#include "test_db.moc"
