@@ -62,12 +62,6 @@ void readMedia(Connection& c, const Clip& clip, Sink sink)
 } // namespace
 
 long long ClipStore::import(long long session, const std::string& name, const std::string& gesture,
-                            const fs::path& file)
-{
-    return import(session, name, gesture, file, probeVideo(file));
-}
-
-long long ClipStore::import(long long session, const std::string& name, const std::string& gesture,
                             const fs::path& file, const VideoInfo& info)
 {
     if (name.empty())

@@ -42,10 +42,8 @@ class ClipStore {
 public:
     explicit ClipStore(Connection& c) : c_(c) {}
 
-    /// Imports a video file: probes it (probeVideo) and stores its bytes. Returns the clip id.
-    long long import(long long session, const std::string& name, const std::string& gesture,
-                     const std::filesystem::path& file);
-    /// Imports a file whose video properties the caller already knows (no probing).
+    /// Imports a video file, storing its bytes; `info` is what probeVideo(file) says (or what the caller knows,
+    /// e.g. a recorder that wrote the file). Returns the clip id.
     long long import(long long session, const std::string& name, const std::string& gesture,
                      const std::filesystem::path& file, const VideoInfo& info);
 

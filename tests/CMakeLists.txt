@@ -26,7 +26,9 @@ coart_add_test(test_db LABEL db SOURCES test_db.cpp DbFixtures.h LIBS coart::db 
 add_dependencies(test_db coart)
 add_executable(db_crash_child db_crash_child.cpp DbFixtures.h)
 set_target_properties(db_crash_child PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-target_link_libraries(db_crash_child PRIVATE coart::db opencv_videoio)
+target_link_libraries(db_crash_child PRIVATE coart::db)
+# It never touches video: without the FFmpeg libraries it starts in milliseconds, so the 200 kills stay quick.
+target_link_options(db_crash_child PRIVATE -Wl,--as-needed)
 coart_target_warnings(db_crash_child)
 coart_add_test(test_db_crash LABEL db SOURCES test_db_crash.cpp DbFixtures.h LIBS coart::db opencv_videoio)
 add_dependencies(test_db_crash db_crash_child)

@@ -45,8 +45,11 @@ int main(int argc, char** argv)
         // The two models "current" alternates between (the test recomputes them to compare).
         const ActorModel models[2] = {testing::toyActorModel("ann", 12, 1), testing::toyActorModel("ann", 12, 2)};
         db::Project p = db::Project::open(argv[1]);
-        const long long actor = p.actors().find("ann")->id;
-        const long long session = p.actors().findSession(actor, "s")->id;
+        const auto ann = p.actors().find("ann");
+        const auto session = ann ? p.actors().findSession(ann->id, "s") : std::nullopt;
+        if (!session)
+            throw Error(std::string(argv[1]) + ": needs actor \"ann\" with session \"s\"");
+        const long long actor = ann->id;
         std::mt19937_64 rng(seed);
         report("ready");
         for (long long n = 0;; ++n) {
@@ -58,7 +61,7 @@ int main(int argc, char** argv)
                 break;
             }
             case 1: {
-                const long long id = p.clips().import(session, "clip-" + tag, "smile", argv[3], {30, 30, {64, 48}});
+                const long long id = p.clips().import(session->id, "clip-" + tag, "smile", argv[3], {30, 30, {64, 48}});
                 const db::Clip c = p.clips().get(id);
                 report("clip " + std::to_string(id) + " " + std::to_string(c.mediaBytes) + " " +
                        std::to_string(c.mediaCrc32));

@@ -8,6 +8,7 @@
 #include "db/Project.h"
 #include "db/Schema.h"
 #include "db/Sqlite.h"
+#include "db/VideoProbe.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
@@ -65,7 +66,7 @@ void makeFilledProject(const fs::path& file, const fs::path& video)
     const long long actor = p.actors().add("ann");
     const long long session = p.actors().addSession(actor, "monday");
     testing::writeToyVideo(video, 10);
-    p.clips().import(session, "smile", "smile", video);
+    p.clips().import(session, "smile", "smile", video, probeVideo(video));
     p.models().save(actor, "default", testing::toyActorModel("ann"));
     p.characters().save(testing::toyCharacter("fox"));
 }
@@ -151,7 +152,7 @@ private slots:
         // Deleting an actor takes its sessions, clips and models with it, in one transaction.
         QTemporaryDir media;
         testing::writeToyVideo(in(media, "n.mkv"), 5);
-        p.clips().import(s1, "neutral", "neutral", in(media, "n.mkv"));
+        p.clips().import(s1, "neutral", "neutral", in(media, "n.mkv"), probeVideo(in(media, "n.mkv")));
         p.models().save(ann, "m", testing::toyActorModel("ann"));
         actors.remove(ann);
         QCOMPARE(p.info().sessions, 0LL);
@@ -167,7 +168,7 @@ private slots:
         testing::writeToyVideo(video, 12, {64, 48}, 25);
         Project p = Project::create(in(dir, "a.coart"));
         const long long session = p.actors().addSession(p.actors().add("ann"), "s");
-        const long long id = p.clips().import(session, "smile", "smile", video);
+        const long long id = p.clips().import(session, "smile", "smile", video, probeVideo(video));
         fs::remove(video); // the project holds the media now
         const Clip c = p.clips().get(id);
         QCOMPARE(c.video.frameCount, 12);
@@ -183,8 +184,9 @@ private slots:
         for (cv::Mat f; cap.read(f);)
             ++frames;
         QCOMPARE(frames, 12);
-        QVERIFY2(expectError([&] { p.clips().import(session, "smile", "smile", out); }, {"already has a clip"}).isEmpty(), "");
-        QVERIFY2(expectError([&] { p.clips().import(session, "x", "smile", in(dir, "missing.mkv")); }, {"missing.mkv"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { p.clips().import(session, "smile", "smile", out, probeVideo(out)); }, {"already has a clip"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { probeVideo(in(dir, "missing.mkv")); }, {"missing.mkv", "cannot open as a video"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { p.clips().import(session, "x", "smile", in(dir, "missing.mkv"), VideoInfo{1, 30, {8, 8}}); }, {"missing.mkv", "cannot read"}).isEmpty(), "");
         // Bounded-gesture ranges: the manual one overrides the automatic one.
         p.clips().setRange({id, "smile", GestureRange::Kind::Automatic, 2, 8});
         QCOMPARE(p.clips().effectiveRange(id, "smile")->peakFrame, 8);
@@ -302,7 +304,7 @@ private slots:
         Character fox = testing::toyCharacter("fox");
         const long long session = p.actors().addSession(p.actors().add("ann"), "s");
         testing::writeToyVideo(in(dir, "c.mkv"), 6);
-        const long long clip = p.clips().import(session, "smile", "smile", in(dir, "c.mkv"));
+        const long long clip = p.clips().import(session, "smile", "smile", in(dir, "c.mkv"), probeVideo(in(dir, "c.mkv")));
         fox.regions[6].samples[1].provenance = {SampleProvenance::Kind::Clip, "", clip, 4};
         const long long id = p.characters().save(fox);
         const Character back = p.characters().load(id);
@@ -479,7 +481,7 @@ private slots:
         Project p = Project::create(in(dir, "a.coart"));
         const long long session = p.actors().addSession(p.actors().add("ann"), "s");
         testing::writeToyVideo(in(dir, "small.mkv"), 8);
-        const long long first = p.clips().import(session, "neutral", "neutral", in(dir, "small.mkv"));
+        const long long first = p.clips().import(session, "neutral", "neutral", in(dir, "small.mkv"), probeVideo(in(dir, "small.mkv")));
         const auto before = p.clips().media(first);
         writeBytes(in(dir, "big.mkv"), randomBytes(3 << 20, 5));
         p.setSizeLimit(static_cast<long long>(p.connection().scalar("PRAGMA page_count") *
