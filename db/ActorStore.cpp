@@ -36,20 +36,15 @@ long long ActorStore::add(const std::string& name, const std::string& notes)
 
 std::vector<Actor> ActorStore::list() const
 {
-    std::vector<Actor> out;
     Statement s(c_, std::string(kActorColumns) + "ORDER BY name");
-    while (s.step())
-        out.push_back(actorRow(s));
-    return out;
+    return collect(s, actorRow);
 }
 
 std::optional<Actor> ActorStore::find(const std::string& name) const
 {
     Statement s(c_, std::string(kActorColumns) + "WHERE name = ?1");
     s.bind(1, name);
-    if (!s.step())
-        return std::nullopt;
-    return actorRow(s);
+    return first(s, actorRow);
 }
 
 Actor ActorStore::get(long long id) const
@@ -105,21 +100,16 @@ long long ActorStore::addSession(long long actor, const std::string& name)
 
 std::vector<Session> ActorStore::sessions(long long actor) const
 {
-    std::vector<Session> out;
     Statement s(c_, std::string(kSessionColumns) + "WHERE actor_id = ?1 ORDER BY id");
     s.bind(1, actor);
-    while (s.step())
-        out.push_back(sessionRow(s));
-    return out;
+    return collect(s, sessionRow);
 }
 
 std::optional<Session> ActorStore::findSession(long long actor, const std::string& name) const
 {
     Statement s(c_, std::string(kSessionColumns) + "WHERE actor_id = ?1 AND name = ?2");
     s.bind(1, actor).bind(2, name);
-    if (!s.step())
-        return std::nullopt;
-    return sessionRow(s);
+    return first(s, sessionRow);
 }
 
 Session ActorStore::getSession(long long id) const

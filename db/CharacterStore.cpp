@@ -208,20 +208,15 @@ Character CharacterStore::load(long long id) const
 
 std::vector<CharacterInfo> CharacterStore::list() const
 {
-    std::vector<CharacterInfo> out;
     Statement s(c_, std::string(kInfoQuery) + "ORDER BY c.name");
-    while (s.step())
-        out.push_back(infoRow(s));
-    return out;
+    return collect(s, infoRow);
 }
 
 std::optional<CharacterInfo> CharacterStore::find(const std::string& name) const
 {
     Statement s(c_, std::string(kInfoQuery) + "WHERE c.name = ?1");
     s.bind(1, name);
-    if (!s.step())
-        return std::nullopt;
-    return infoRow(s);
+    return first(s, infoRow);
 }
 
 CharacterInfo CharacterStore::get(long long id) const

@@ -113,30 +113,22 @@ long long ClipStore::import(long long session, const std::string& name, const st
 
 std::vector<Clip> ClipStore::list(long long session) const
 {
-    std::vector<Clip> out;
     Statement s(c_, std::string(kClipColumns) + "WHERE session_id = ?1 ORDER BY id");
     s.bind(1, session);
-    while (s.step())
-        out.push_back(clipRow(s));
-    return out;
+    return collect(s, clipRow);
 }
 
 std::vector<Clip> ClipStore::listAll() const
 {
-    std::vector<Clip> out;
     Statement s(c_, std::string(kClipColumns) + "ORDER BY id");
-    while (s.step())
-        out.push_back(clipRow(s));
-    return out;
+    return collect(s, clipRow);
 }
 
 std::optional<Clip> ClipStore::find(long long session, const std::string& name) const
 {
     Statement s(c_, std::string(kClipColumns) + "WHERE session_id = ?1 AND name = ?2");
     s.bind(1, session).bind(2, name);
-    if (!s.step())
-        return std::nullopt;
-    return clipRow(s);
+    return first(s, clipRow);
 }
 
 Clip ClipStore::get(long long id) const

@@ -218,21 +218,16 @@ ActorModel ModelStore::load(long long id) const
 
 std::vector<ModelInfo> ModelStore::list(long long actor) const
 {
-    std::vector<ModelInfo> out;
     Statement s(c_, std::string(kInfoQuery) + "WHERE ?1 = 0 OR m.actor_id = ?1 ORDER BY m.actor_id, m.name");
     s.bind(1, actor);
-    while (s.step())
-        out.push_back(infoRow(s));
-    return out;
+    return collect(s, infoRow);
 }
 
 std::optional<ModelInfo> ModelStore::find(long long actor, const std::string& name) const
 {
     Statement s(c_, std::string(kInfoQuery) + "WHERE m.actor_id = ?1 AND m.name = ?2");
     s.bind(1, actor).bind(2, name);
-    if (!s.step())
-        return std::nullopt;
-    return infoRow(s);
+    return first(s, infoRow);
 }
 
 ModelInfo ModelStore::get(long long id) const

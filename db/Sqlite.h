@@ -6,7 +6,7 @@
 // Prepared statements only: values are always bound, never spliced into SQL text.
 #include <cstdint>
 #include <filesystem>
-#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +83,25 @@ private:
     sqlite3_stmt* stmt_ = nullptr;
     std::string sql_;
 };
+
+/// Every row of a stepped statement, each read by `row(statement)`.
+template <typename Row>
+auto collect(Statement& s, Row row)
+{
+    std::vector<decltype(row(s))> out;
+    while (s.step())
+        out.push_back(row(s));
+    return out;
+}
+
+/// The first row of a statement read by `row(statement)`, or nothing.
+template <typename Row>
+auto first(Statement& s, Row row) -> std::optional<decltype(row(s))>
+{
+    if (!s.step())
+        return std::nullopt;
+    return row(s);
+}
 
 /// One transaction = one user-visible change. Rolled back unless commit() is called (an exception unwinds it).
 /// BEGIN IMMEDIATE takes the write lock up front, so a change never fails half-way on a busy database. Inside an

@@ -123,20 +123,15 @@ Take TakeStore::load(long long id) const
 
 std::vector<TakeInfo> TakeStore::list() const
 {
-    std::vector<TakeInfo> out;
     Statement s(c_, std::string(kInfoQuery) + "ORDER BY t.name");
-    while (s.step())
-        out.push_back(infoRow(s));
-    return out;
+    return collect(s, infoRow);
 }
 
 std::optional<TakeInfo> TakeStore::find(const std::string& name) const
 {
     Statement s(c_, std::string(kInfoQuery) + "WHERE t.name = ?1");
     s.bind(1, name);
-    if (!s.step())
-        return std::nullopt;
-    return infoRow(s);
+    return first(s, infoRow);
 }
 
 TakeInfo TakeStore::get(long long id) const

@@ -15,11 +15,21 @@ namespace {
 using namespace coart;
 namespace fs = std::filesystem;
 
+// The benchmarks' scratch folder, removed when coart-bench exits.
+struct ScratchDir {
+    fs::path path = fs::temp_directory_path() / ("coart-bench-db-" + std::to_string(::getpid()));
+    ScratchDir() { fs::create_directories(path); }
+    ~ScratchDir()
+    {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
 fs::path benchDir()
 {
-    const fs::path dir = fs::temp_directory_path() / ("coart-bench-db-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir;
+    static const ScratchDir dir;
+    return dir.path;
 }
 
 // 10 clips of 2 MB (about 10 s of 640x360 FFV1 each would be more; 2 MB keeps the setup quick) + 3 characters.
