@@ -56,6 +56,55 @@ bool sameModel(const ActorModel& a, const ActorModel& b)
 
 class TestDbCrash : public QObject {
     Q_OBJECT
+private:
+    // Opens the project after a kill and checks it holds every change the children reported as committed.
+    static void verify(const fs::path& file, const std::vector<std::string>& committed, const ActorModel (&expected)[2],
+                       int kills, long long& verified)
+    {
+        db::Project p = db::Project::open(file);
+        QCOMPARE(p.integrityCheck(), std::string("ok"));
+        std::set<long long> modelsChecked;
+        std::map<long long, long long> lastSetting; // per child (seed): the last counter it reported
+        for (const std::string& line : committed) {
+            std::istringstream ss(line);
+            std::string kind;
+            long long id = 0;
+            ss >> kind >> id;
+            const QByteArray where = QByteArray::fromStdString("after kill " + std::to_string(kills) + ": " + line);
+            if (kind == "actor") {
+                std::string name;
+                ss >> name;
+                QVERIFY2(p.actors().get(id).name == name, where);
+            } else if (kind == "clip") {
+                long long bytes = 0, crc = 0;
+                ss >> bytes >> crc;
+                const db::Clip c = p.clips().get(id);
+                QVERIFY2(c.mediaBytes == bytes && c.mediaCrc32 == static_cast<std::uint32_t>(crc), where);
+            } else if (kind == "model") {
+                // The stored "current" is one of the two whole models (a later unreported replace may have
+                // committed), never a mixture.
+                if (modelsChecked.insert(id).second) {
+                    const ActorModel m = p.models().load(id);
+                    QVERIFY2(sameModel(m, expected[0]) || sameModel(m, expected[1]), where);
+                }
+            } else if (kind == "setting") {
+                ss >> lastSetting[id];
+            } else if (kind == "take") {
+                QVERIFY2(p.takes().get(id).frames == 60, where);
+            } else {
+                QFAIL(where);
+            }
+            ++verified;
+        }
+        // A setting holds its last reported value, or a later one whose report the kill cut off.
+        for (const auto& [seed, n] : lastSetting)
+            QVERIFY(std::stoll(p.setting("counter-" + std::to_string(seed)).value_or("-1")) >= n);
+        // The newest clip's media reads back whole (checksum verified).
+        const auto clips = p.clips().listAll();
+        if (!clips.empty())
+            QCOMPARE(static_cast<long long>(p.clips().media(clips.back().id).size()), clips.back().mediaBytes);
+    }
+
 private slots:
     void survivesSigkillAtRandomMoments()
     {
@@ -110,48 +159,14 @@ private slots:
                     if (l != "ready")
                         committed.push_back(l);
 
-                db::Project p = db::Project::open(file);
-                QCOMPARE(p.integrityCheck(), std::string("ok"));
-                std::set<long long> modelsChecked;
-                std::map<long long, long long> lastSetting; // per child (seed): the last counter it reported
-                for (const std::string& line : committed) {
-                    std::istringstream ss(line);
-                    std::string kind;
-                    long long id = 0;
-                    ss >> kind >> id;
-                    const QByteArray where = QByteArray::fromStdString("after kill " + std::to_string(kills) + ": " + line);
-                    if (kind == "actor") {
-                        std::string name;
-                        ss >> name;
-                        QVERIFY2(p.actors().get(id).name == name, where);
-                    } else if (kind == "clip") {
-                        long long bytes = 0, crc = 0;
-                        ss >> bytes >> crc;
-                        const db::Clip c = p.clips().get(id);
-                        QVERIFY2(c.mediaBytes == bytes && c.mediaCrc32 == static_cast<std::uint32_t>(crc), where);
-                    } else if (kind == "model") {
-                        // The stored "current" is one of the two whole models (a later unreported replace may have
-                        // committed), never a mixture.
-                        if (modelsChecked.insert(id).second) {
-                            const ActorModel m = p.models().load(id);
-                            QVERIFY2(sameModel(m, expected[0]) || sameModel(m, expected[1]), where);
-                        }
-                    } else if (kind == "setting") {
-                        ss >> lastSetting[id];
-                    } else if (kind == "take") {
-                        QVERIFY2(p.takes().get(id).frames == 60, where);
-                    } else {
-                        QFAIL(where);
-                    }
-                    ++verified;
+                // A damaged file throws: report it as the failure it is, naming the kill.
+                try {
+                    verify(file, committed, expected, kills, verified);
+                } catch (const std::exception& e) {
+                    QFAIL(qPrintable("after kill " + QString::number(kills) + ": " + e.what()));
                 }
-                // A setting holds its last reported value, or a later one whose report the kill cut off.
-                for (const auto& [seed, n] : lastSetting)
-                    QVERIFY(std::stoll(p.setting("counter-" + std::to_string(seed)).value_or("-1")) >= n);
-                // The newest clip's media reads back whole (checksum verified).
-                const auto clips = p.clips().listAll();
-                if (!clips.empty())
-                    QCOMPARE(static_cast<long long>(p.clips().media(clips.back().id).size()), clips.back().mediaBytes);
+                if (QTest::currentTestFailed())
+                    return;
             }
         }
         QCOMPARE(kills, kProjects * kKillsPerProject);
