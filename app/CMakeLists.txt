@@ -10,7 +10,9 @@ target_sources(coart PRIVATE
   coart/CmdAlign.cpp
   coart/CharacterSource.h
   coart/CmdCharacter.cpp
-  coart/CmdRender.cpp)
+  coart/CmdRender.cpp
+  coart/CmdNew.cpp
+  coart/CmdInfo.cpp)
 # coart::ui only for its SVG rasteriser (QtSvg), which character art needs.
 target_link_libraries(coart PRIVATE coart::core coart::db coart::ui CLI11::CLI11)
 coart_target_warnings(coart)
@@ -26,7 +28,8 @@ if(COART_BUILD_BENCH)
     bench/BenchTrain.cpp
     bench/BenchSynth.cpp
     bench/BenchFace.cpp
-    bench/BenchRender.cpp)
+    bench/BenchRender.cpp
+    bench/BenchDb.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
   coart_target_warnings(coart-bench)
 endif()

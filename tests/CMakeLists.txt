@@ -32,3 +32,15 @@ coart_add_test(test_face LABEL core SOURCES test_face.cpp LIBS coart::core Qt6::
 add_dependencies(test_face coart)
 coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::ui)
 add_dependencies(test_render coart)
+
+# db: the project file. The crash test SIGKILLs db_crash_child (a plain executable) at random moments.
+coart_add_test(test_db LABEL db SOURCES test_db.cpp DbFixtures.h LIBS coart::db opencv_videoio)
+add_dependencies(test_db coart)
+add_executable(db_crash_child db_crash_child.cpp DbFixtures.h)
+set_target_properties(db_crash_child PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+target_link_libraries(db_crash_child PRIVATE coart::db)
+# It never touches video: without the FFmpeg libraries it starts in milliseconds, so the 200 kills stay quick.
+target_link_options(db_crash_child PRIVATE -Wl,--as-needed)
+coart_target_warnings(db_crash_child)
+coart_add_test(test_db_crash LABEL db SOURCES test_db_crash.cpp DbFixtures.h LIBS coart::db opencv_videoio)
+add_dependencies(test_db_crash db_crash_child)

@@ -11,5 +11,7 @@ void addSynthCommand(CLI::App& app);
 void addAlignCommand(CLI::App& app);
 void addCharacterCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addNewCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
 
 } // namespace coart::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv)
     coart::cli::addAlignCommand(app);
     coart::cli::addCharacterCommand(app);
     coart::cli::addRenderCommand(app);
+    coart::cli::addNewCommand(app);
+    coart::cli::addInfoCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
