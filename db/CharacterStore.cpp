@@ -94,39 +94,6 @@ void insertParts(Connection& c, long long id, const Character& ch)
 
 } // namespace
 
-void validateCharacter(const Character& c)
-{
-    const std::string who = "character \"" + c.name + "\"";
-    if (c.name.empty())
-        throw Error("a character needs a name");
-    if (c.neutral.empty() || c.neutral.type() != CV_8UC4)
-        throw Error(who + ": the neutral image must be a non-empty BGRA (CV_8UC4) image");
-    if (c.featherPixels < 0)
-        throw Error(who + ": negative feather width");
-    const cv::Rect frame({0, 0}, c.neutral.size());
-    for (const auto& r : c.regions) {
-        const std::string rwho = who + " region \"" + r.name + "\"";
-        if (r.placement.area() <= 0 || (r.placement & frame) != r.placement)
-            throw Error(rwho + ": placement is empty or outside the neutral image");
-        if (r.mask.size() != r.placement.size())
-            throw Error(rwho + ": the mask is not the size of the placement");
-        if (r.muscles.size() != r.states.size())
-            throw Error(rwho + ": muscles and states per muscle differ in length");
-        for (const auto& s : r.samples) {
-            const std::string swho = rwho + " sample (muscle " + std::to_string(s.muscle) + ", state " +
-                                     std::to_string(s.state) + ")";
-            const auto it = std::find(r.muscles.begin(), r.muscles.end(), s.muscle);
-            if (it == r.muscles.end())
-                throw Error(swho + ": the muscle is not one of the region's");
-            const int states = r.states[static_cast<std::size_t>(it - r.muscles.begin())];
-            if (s.state < 1 || s.state > states)
-                throw Error(swho + ": state outside 1.." + std::to_string(states));
-            if (s.image.size() != r.placement.size() || s.image.type() != CV_8UC4)
-                throw Error(swho + ": the image must be BGRA and the size of the placement");
-        }
-    }
-}
-
 long long CharacterStore::save(const Character& ch)
 {
     try {

@@ -39,7 +39,4 @@ private:
     Connection& c_;
 };
 
-/// Throws coart::Error naming the character, region and sample when the parts do not fit together.
-void validateCharacter(const Character& c);
-
 } // namespace coart::db

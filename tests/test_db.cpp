@@ -328,7 +328,7 @@ private slots:
         // A sample image of the wrong size is refused on save and, if forced into the file, before decoding.
         Character bad = fox;
         bad.regions[0].samples[0].image = cv::Mat(5, 5, CV_8UC4, cv::Scalar::all(0));
-        QVERIFY2(expectError([&] { p.characters().save(bad); }, {"fox", "size of the placement"}).isEmpty(), "");
+        QVERIFY2(expectError([&] { p.characters().save(bad); }, {"fox", "placement's size"}).isEmpty(), "");
         Statement(p.connection(), "UPDATE character_regions SET w = 41 WHERE idx = 0").run();
         QString why = expectError([&] { p.characters().load(id); }, {"fox", "stored image is 40x30, expected 41x30"});
         QVERIFY2(why.isEmpty(), qPrintable(why));

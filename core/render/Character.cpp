@@ -40,6 +40,8 @@ CharacterRegion placeTemplateRegion(const Region& region, cv::Size canvas)
 void validateCharacter(const Character& c)
 {
     const std::string who = "character \"" + c.name + "\"";
+    if (c.name.empty())
+        throw Error("a character needs a name");
     if (c.neutral.empty() || c.neutral.type() != CV_8UC4)
         throw Error(who + ": the neutral image must be a non-empty 8-bit BGRA image");
     if (c.featherPixels < 0)
