@@ -20,7 +20,7 @@ constexpr const char* kInfoQuery =
     "(SELECT count(*) FROM model_regions r WHERE r.model_id = m.id), "
     "(SELECT coalesce(sum(length(r.neutral_mean) + length(r.basis_b) + length(r.back_m) + length(r.gram)), 0) "
     "FROM model_regions r WHERE r.model_id = m.id) + "
-    "(SELECT coalesce(sum(length(e.phi) + length(e.levels)), 0) FROM model_entries e JOIN model_regions r "
+    "(SELECT coalesce(sum(length(e.phi) + length(e.levels) + coalesce(length(e.norms), 0)), 0) FROM model_entries e JOIN model_regions r "
     "ON e.region_id = r.id WHERE r.model_id = m.id) FROM models m ";
 
 ModelInfo infoRow(const Statement& s)
@@ -85,8 +85,8 @@ void insertRegions(Connection& c, long long modelId, const ActorModel& m)
     Statement reg(c, "INSERT INTO model_regions (model_id, idx, region, basis, dimension, components, gate_threshold, "
                      "gate_mean, gate_std, neutral_mean, basis_b, back_m, gram) VALUES "
                      "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
-    Statement ent(c, "INSERT INTO model_entries (region_id, idx, name, muscles, phi, levels) VALUES "
-                     "(?1, ?2, ?3, ?4, ?5, ?6)");
+    Statement ent(c, "INSERT INTO model_entries (region_id, idx, name, muscles, phi, levels, norms) VALUES "
+                     "(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     for (std::size_t r = 0; r < m.regions.size(); ++r) {
         const RegionModel& rm = m.regions[r];
         reg.reset();
@@ -99,7 +99,12 @@ void insertRegions(Connection& c, long long modelId, const ActorModel& m)
             const SignatureEntry& se = rm.entries[e];
             ent.reset();
             ent.bind(1, regionId).bind(2, static_cast<long long>(e)).bind(3, se.name).bind(4, json(se.muscles).dump());
-            ent.bindBlob(5, encodeMatrix(se.phi)).bindBlob(6, encodeVector(se.levels)).run();
+            ent.bindBlob(5, encodeMatrix(se.phi)).bindBlob(6, encodeVector(se.levels));
+            if (se.norms.size())
+                ent.bindBlob(7, encodeVector(se.norms));
+            else
+                ent.bindNull(7);
+            ent.run();
         }
     }
 }
@@ -119,20 +124,33 @@ long long ModelStore::save(long long actor, const std::string& name, const Actor
     const std::string norm = normalisationToJson(model.normalisation).dump();
     const std::string params = model.trainingParameters.is_null() ? "{}" : model.trainingParameters.dump();
     const std::string report = model.report.is_null() ? "{}" : model.report.dump();
+    const bool proposed = !model.proposedTemplate.regions.empty();
+    const std::string proposedTpl = proposed ? writeTemplateJson(model.proposedTemplate) : std::string();
     long long id = 0;
     if (const auto old = find(actor, name)) {
         // Replace in place: the id (and every take referring to it) stays, the regions are rewritten.
         id = old->id;
         Statement(c_, "DELETE FROM model_regions WHERE model_id = ?1").bind(1, id).run();
         Statement up(c_, "UPDATE models SET basis = ?1, template_json = ?2, normalisation_json = ?3, training_json = ?4, "
-                         "report_json = ?5, created_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?6");
-        up.bind(1, basisKindName(model.basis)).bind(2, tpl).bind(3, norm).bind(4, params).bind(5, report).bind(6, id).run();
+                         "report_json = ?5, proposed_template_json = ?7, "
+                         "created_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?6");
+        up.bind(1, basisKindName(model.basis)).bind(2, tpl).bind(3, norm).bind(4, params).bind(5, report).bind(6, id);
+        if (proposed)
+            up.bind(7, proposedTpl);
+        else
+            up.bindNull(7);
+        up.run();
     } else {
         Statement ins(c_, "INSERT INTO models (actor_id, name, basis, template_json, normalisation_json, training_json, "
-                          "report_json, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, "
+                          "report_json, proposed_template_json, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
                           "strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))");
         ins.bind(1, actor).bind(2, name).bind(3, basisKindName(model.basis)).bind(4, tpl).bind(5, norm);
-        ins.bind(6, params).bind(7, report).run();
+        ins.bind(6, params).bind(7, report);
+        if (proposed)
+            ins.bind(8, proposedTpl);
+        else
+            ins.bindNull(8);
+        ins.run();
         id = c_.lastInsertId();
     }
     insertRegions(c_, id, model);
@@ -146,8 +164,8 @@ ActorModel ModelStore::load(long long id) const
     const std::string who = c_.name() + ": model \"" + info.name + "\"";
     ActorModel m;
     {
-        Statement s(c_, "SELECT a.name, m.template_json, m.normalisation_json, m.training_json, m.report_json "
-                        "FROM models m JOIN actors a ON a.id = m.actor_id WHERE m.id = ?1");
+        Statement s(c_, "SELECT a.name, m.template_json, m.normalisation_json, m.training_json, m.report_json, "
+                        "m.proposed_template_json FROM models m JOIN actors a ON a.id = m.actor_id WHERE m.id = ?1");
         s.bind(1, id);
         if (!s.step())
             throw Error(who + ": its actor is missing");
@@ -162,11 +180,13 @@ ActorModel ModelStore::load(long long id) const
         }
         m.trainingParameters = parseJson(s.getText(3), who + " (training parameters)");
         m.report = parseJson(s.getText(4), who + " (report)");
+        if (!s.isNull(5))
+            m.proposedTemplate = readTemplateJson(s.getText(5), who + " (proposed regions)");
     }
     m.basis = info.basis;
     Statement reg(c_, "SELECT id, region, basis, dimension, components, gate_threshold, gate_mean, gate_std, "
                       "neutral_mean, basis_b, back_m, gram FROM model_regions WHERE model_id = ?1 ORDER BY idx");
-    Statement ent(c_, "SELECT name, muscles, phi, levels FROM model_entries WHERE region_id = ?1 ORDER BY idx");
+    Statement ent(c_, "SELECT name, muscles, phi, levels, norms FROM model_entries WHERE region_id = ?1 ORDER BY idx");
     reg.bind(1, id);
     while (reg.step()) {
         RegionModel rm;
@@ -201,6 +221,8 @@ ActorModel ModelStore::load(long long id) const
             const long long states = matrixBlobShape(phiBlob, ewho + " Φ").cols;
             e.phi = decodeMatrix(phiBlob, ewho + " Φ", {k, states});
             e.levels = decodeVector(ent.getBlob(3), ewho + " levels", states);
+            if (!ent.isNull(4))
+                e.norms = decodeVector(ent.getBlob(4), ewho + " norms", states);
             rm.entries.push_back(std::move(e));
         }
         try {

@@ -36,7 +36,8 @@ CREATE TABLE gesture_ranges (
 CREATE TABLE models (
   id INTEGER PRIMARY KEY, actor_id INTEGER NOT NULL REFERENCES actors(id) ON DELETE CASCADE,
   name TEXT NOT NULL, basis TEXT NOT NULL, template_json TEXT NOT NULL, normalisation_json TEXT NOT NULL,
-  training_json TEXT NOT NULL, report_json TEXT NOT NULL, created_at TEXT NOT NULL, UNIQUE (actor_id, name));
+  training_json TEXT NOT NULL, report_json TEXT NOT NULL, proposed_template_json TEXT, created_at TEXT NOT NULL,
+  UNIQUE (actor_id, name));
 CREATE TABLE model_regions (
   id INTEGER PRIMARY KEY, model_id INTEGER NOT NULL REFERENCES models(id) ON DELETE CASCADE,
   idx INTEGER NOT NULL, region TEXT NOT NULL, basis TEXT NOT NULL, dimension INTEGER NOT NULL,
@@ -46,7 +47,7 @@ CREATE TABLE model_regions (
 CREATE TABLE model_entries (
   id INTEGER PRIMARY KEY, region_id INTEGER NOT NULL REFERENCES model_regions(id) ON DELETE CASCADE,
   idx INTEGER NOT NULL, name TEXT NOT NULL, muscles TEXT NOT NULL, phi BLOB NOT NULL, levels BLOB NOT NULL,
-  UNIQUE (region_id, idx));
+  norms BLOB, UNIQUE (region_id, idx));
 CREATE TABLE characters (
   id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, width INTEGER NOT NULL, height INTEGER NOT NULL,
   feather INTEGER NOT NULL, neutral BLOB NOT NULL, created_at TEXT NOT NULL);

@@ -2,6 +2,7 @@
 // "save a copy", and the `coart new` / `coart info` commands.
 #include "DbFixtures.h"
 
+#include "core/model/RegionMask.h"
 #include "core/Error.h"
 #include "core/model/TemplateJson.h"
 #include "db/MatrixBlob.h"
@@ -208,7 +209,9 @@ private slots:
         QTemporaryDir dir;
         Project p = Project::create(in(dir, "a.coart"));
         const long long ann = p.actors().add("ann");
-        const ActorModel m1 = testing::toyActorModel("ann", 16, 1);
+        ActorModel m1 = testing::toyActorModel("ann", 16, 1);
+        m1.proposedTemplate = m1.faceTemplate; // proposed masks are stored as an explicit-mask template
+        m1.proposedTemplate.regions[2].mask = regionMask(m1.faceTemplate.regions[2], m1.faceTemplate.canonicalSize);
         const long long id = p.models().save(ann, "default", m1);
         const ActorModel back = p.models().load(id);
         QCOMPARE(back.actor, std::string("ann"));
@@ -225,9 +228,11 @@ private slots:
             for (std::size_t e = 0; e < a.entries.size(); ++e) {
                 QVERIFY(sameMatrix(a.entries[e].phi, b.entries[e].phi));
                 QVERIFY(sameMatrix(a.entries[e].levels, b.entries[e].levels));
+                QVERIFY(a.entries[e].norms.size() > 0 && sameMatrix(a.entries[e].norms, b.entries[e].norms));
                 QCOMPARE(b.entries[e].muscles, a.entries[e].muscles);
             }
         }
+        QCOMPARE(writeTemplateJson(back.proposedTemplate), writeTemplateJson(m1.proposedTemplate));
         // Replacing keeps the id and swaps the content as a whole.
         const ActorModel m2 = testing::toyActorModel("ann", 12, 2);
         QCOMPARE(p.models().save(ann, "default", m2), id);
