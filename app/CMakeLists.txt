@@ -6,6 +6,9 @@ target_sources(coart PRIVATE
   coart/Commands.h
   coart/CmdTemplate.cpp
   coart/CmdDemo.cpp
+  coart/CmdTrain.cpp
+  coart/CmdAnalyze.cpp
+  coart/CmdEval.cpp
   coart/CmdSynth.cpp
   coart/CmdAlign.cpp
   coart/CharacterSource.h

@@ -5,6 +5,7 @@ target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 opencv
 coart_target_warnings(coart_db)
 target_sources(coart_db PRIVATE
   SqliteVersion.h SqliteVersion.cpp
+  ActorModels.h ActorModels.cpp
   Sqlite.h Sqlite.cpp
   Schema.h Schema.cpp
   MatrixBlob.h MatrixBlob.cpp

@@ -79,9 +79,9 @@ private slots:
         };
         const NeutralEnergy n = neutralEnergy(samples(neutral));
         const BoundedGestureResult b = findBoundedGesture(samples(smile), n, "smile");
-        qInfo("bounded range [%d, %d], truth [6, 20]", b.range.first, b.range.peak);
+        qInfo("bounded range [%d, %d], truth [6, 20]", b.range.first, b.range.last);
         QVERIFY(std::abs(b.range.first - 6) <= 2);
-        QVERIFY(std::abs(b.range.peak - 20) <= 1);
+        QVERIFY(std::abs(b.range.last - 20) <= 1);
         // A clip with no motion in the region is an error naming it.
         try {
             findBoundedGesture(samples(neutral), n, "clip \"still\"");

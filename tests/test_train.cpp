@@ -210,7 +210,7 @@ private slots:
         const RegionModel m = trainRegion(set, o, &rep);
         QCOMPARE(rep.samples, 30);
         QVERIFY(rep.components >= 2 && rep.components <= o.maxComponents);
-        QVERIFY(rep.explained >= 0.98 || rep.components == o.maxComponents);
+        QVERIFY(rep.explained >= o.varianceToKeep || rep.components == o.maxComponents);
         QCOMPARE(m.B.rows(), Eigen::Index(256));
         QCOMPARE((m.M * m.B - Eigen::MatrixXd::Identity(m.components(), m.components())).cwiseAbs().maxCoeff() < 1e-8,
                  true);

@@ -7,6 +7,9 @@ namespace coart::cli {
 
 void addTemplateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addTrainCommand(CLI::App& app);
+void addAnalyzeCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addAlignCommand(CLI::App& app);
 void addCharacterCommand(CLI::App& app);

@@ -12,6 +12,9 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", std::string("coart 0.1.0 (SQLite ") + coart::db::sqliteVersion() + ")");
     coart::cli::addTemplateCommand(app);
     coart::cli::addDemoCommand(app);
+    coart::cli::addTrainCommand(app);
+    coart::cli::addAnalyzeCommand(app);
+    coart::cli::addEvalCommand(app);
     coart::cli::addSynthCommand(app);
     coart::cli::addAlignCommand(app);
     coart::cli::addCharacterCommand(app);

@@ -5,4 +5,5 @@ target_sources(coart_core PRIVATE
   FrameAnalyzer.h FrameAnalyzer.cpp
   Evaluation.h Evaluation.cpp
   TemporalFilter.h TemporalFilter.cpp
-  Curves.h Curves.cpp)
+  Curves.h Curves.cpp
+  StreamAnalyzer.h StreamAnalyzer.cpp)

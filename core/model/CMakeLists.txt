@@ -8,4 +8,5 @@ target_sources(coart_core PRIVATE
   HeadPose.h
   SessionManifest.h SessionManifest.cpp
   TruthCsv.h TruthCsv.cpp
-  ActorModel.h)
+  ActorModel.h
+  FrameRange.h)

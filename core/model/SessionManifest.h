@@ -5,6 +5,7 @@
 //
 // Ground truth (per-frame muscle levels, pose, canonical → image transform, and the true bounded range) is
 // present for synthetic sessions and optional for recorded ones.
+#include "core/model/FrameRange.h"
 #include "core/model/HeadPose.h"
 
 #include <opencv2/core.hpp>
@@ -16,12 +17,6 @@
 
 namespace coart {
 
-/// Inclusive range of frame indices of a clip.
-struct FrameRange {
-    int first = 0;
-    int last = 0;
-    bool operator==(const FrameRange&) const = default;
-};
 
 struct SessionClip {
     std::string name;                  ///< unique within the session, e.g. "smile"

@@ -262,18 +262,18 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             bool automatic = !c.range.has_value();
             if (c.range) {
                 range = *c.range;
-                if (!range.valid() || range.peak >= static_cast<int>(c.frames.size()))
+                if (!range.valid() || range.last >= static_cast<int>(c.frames.size()))
                     throw Error(who + ": bounded range [" + std::to_string(range.first) + ", " +
-                                std::to_string(range.peak) + "] is outside the clip's " +
+                                std::to_string(range.last) + "] is outside the clip's " +
                                 std::to_string(c.frames.size()) + " frames");
             } else {
                 const BoundedGestureResult b = findBoundedGesture(s.X, neutral, who, o.bounded);
                 range = {s.frameIndex[static_cast<std::size_t>(b.range.first)],
-                         s.frameIndex[static_cast<std::size_t>(b.range.peak)]};
+                         s.frameIndex[static_cast<std::size_t>(b.range.last)]};
             }
             std::vector<Eigen::Index> cols;
             for (std::size_t i = 0; i < s.frameIndex.size(); ++i)
-                if (s.frameIndex[i] >= range.first && s.frameIndex[i] <= range.peak)
+                if (s.frameIndex[i] >= range.first && s.frameIndex[i] <= range.last)
                     cols.push_back(static_cast<Eigen::Index>(i));
             if (cols.empty())
                 throw Error(who + ": no usable frames in the bounded range");
@@ -289,7 +289,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             entriesReport.push_back({{"entry", set.entries.back().name},
                                      {"clip", c.name},
                                      {"muscles", muscles},
-                                     {"range", {range.first, range.peak}},
+                                     {"range", {range.first, range.last}},
                                      {"automatic", automatic},
                                      {"states", static_cast<int>(cols.size())}});
         }

@@ -4,19 +4,14 @@
 // region's samples against the neutral model, robustly to sensor noise and to holds and releases after the peak:
 // the peak is where the motion stops at a high energy (the start of the actor's hold), or failing a hold the first
 // frame of maximum energy; the onset is where the energy last rose out of the neutral noise before the peak.
+#include "core/model/FrameRange.h"
+
 #include <Eigen/Core>
 
 #include <string>
 
 namespace coart {
 
-/// Inclusive frame range [first, peak] of a bounded gesture within a clip.
-struct FrameRange {
-    int first = -1;
-    int peak = -1;
-    bool valid() const { return first >= 0 && peak >= first; }
-    int length() const { return valid() ? peak - first + 1 : 0; }
-};
 
 /// The neutral model the energy is measured against: the neutral mean of the region and the spread of the
 /// neutral clip's own energies.
@@ -42,7 +37,7 @@ struct BoundedGestureOptions {
 };
 
 struct BoundedGestureResult {
-    FrameRange range;
+    FrameRange range;       ///< [first non-neutral frame, first frame of maximum actuation]
     Eigen::VectorXd energy; ///< per frame ‖x_t − neutral mean‖ (after smoothing)
     double threshold = 0;   ///< the onset threshold used
 };

@@ -4,4 +4,5 @@ target_sources(coart_core PRIVATE
   SignatureBasis.h SignatureBasis.cpp
   BoundedGesture.h BoundedGesture.cpp
   ActorTrainer.h ActorTrainer.cpp
-  RoiProposal.h RoiProposal.cpp)
+  RoiProposal.h RoiProposal.cpp
+  SessionLoader.h SessionLoader.cpp)

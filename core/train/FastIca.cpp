@@ -113,19 +113,36 @@ FastIcaResult fastIca(const Eigen::MatrixXd& signals, const FastIcaOptions& o)
     Eigen::MatrixXd g, dg;
     if (o.orthogonalization == IcaOrthogonalization::Symmetric) {
         W = symmetricDecorrelation(W);
-        double change = 1;
-        int it = 0;
+        // Eq. 43 for all rows, then decorrelation. When the iteration cycles between nearly Gaussian directions
+        // (it stops improving), the update is damped — W ← W + mu (W⁺ − W) with mu halved — in the spirit of
+        // Hyvärinen's stabilised FastICA; mu = 1 is the plain fixed point.
+        double change = 1, best = 1e300, mu = 1.0;
+        int it = 0, stalled = 0;
         for (; it < o.maxIterations; ++it) {
-            // Eq. 43 for all rows: w⁺ = E{z g(wᵀz)} − E{g'(wᵀz)} w, then decorrelate.
             contrast(o.contrast, o.logcoshAlpha, W * Z, g, dg);
-            const Eigen::MatrixXd Wnew =
+            Eigen::MatrixXd Wfp =
                 symmetricDecorrelation((g * Z.transpose()) / N - (dg.rowwise().mean()).asDiagonal() * W);
+            if (mu < 1.0) {
+                for (Eigen::Index i = 0; i < k; ++i)
+                    if (Wfp.row(i).dot(W.row(i)) < 0)
+                        Wfp.row(i) *= -1; // the fixed point's sign is arbitrary; damp towards the same direction
+                Wfp = symmetricDecorrelation(W + mu * (Wfp - W));
+            }
+            const Eigen::MatrixXd& Wnew = Wfp;
             change = ((Wnew * W.transpose()).diagonal().cwiseAbs().array() - 1.0).abs().maxCoeff();
             W = Wnew;
             if (!W.allFinite())
                 throw Error("FastICA: the iteration produced non-finite values");
             if (change < o.tolerance)
                 break;
+            if (change < best) {
+                best = change;
+                stalled = 0;
+            } else if (++stalled >= 20 && mu > 0.05) {
+                mu *= 0.5;
+                stalled = 0;
+                best = change;
+            }
         }
         if (change >= o.tolerance)
             throw Error(failure(o, it, change));

@@ -30,7 +30,7 @@ struct FastIcaOptions {
     IcaOrthogonalization orthogonalization = IcaOrthogonalization::Symmetric;
     int components = 0;          ///< k (0: all components the whitening keeps)
     double varianceToKeep = 1.0; ///< whitening's dimension reduction when components == 0
-    double tolerance = 1e-6;     ///< convergence: max |1 − |⟨w_new, w_old⟩|| below this
+    double tolerance = 1e-4;     ///< convergence: max |1 − |⟨w_new, w_old⟩|| below this (scikit-learn's default)
     int maxIterations = 1000;
     double logcoshAlpha = 1.0;   ///< a in tanh(a u), in [1, 2]
     std::uint64_t seed = 1;      ///< the random start; the same seed gives the same result

@@ -27,8 +27,8 @@ struct RegionTrainingSet {
 
 struct BasisOptions {
     BasisKind kind = BasisKind::Ica;
-    double varianceToKeep = 0.98; ///< k: smallest number of components explaining this much of S's energy …
-    int maxComponents = 24;       ///< … capped here
+    double varianceToKeep = 0.95; ///< k: smallest number of components explaining this much of S's energy …
+    int maxComponents = 16;       ///< … capped here
     double rankTolerance = 1e-6;  ///< singular values below tolerance * largest are dropped from D⁺ (eq. 5)
     double gateSigmas = 3.0;      ///< neutral gate: threshold = neutral mean energy + gateSigmas * std
     FastIcaOptions ica;           ///< contrast, orthogonalisation, tolerance, seed (components is set from k)

@@ -1,0 +1,117 @@
+// coart train — train an actor from a session manifest and store the model in the project (paper §5).
+#include "app/coart/Commands.h"
+#include "core/Error.h"
+#include "core/train/SessionLoader.h"
+#include "db/ActorModels.h"
+#include "db/Project.h"
+
+#include <chrono>
+#include <iostream>
+
+namespace coart::cli {
+
+namespace {
+
+struct TrainArgs {
+    std::string project, actor, session, basis = "ica", aligner, lighting = "laplacian", bounded = "manifest";
+    std::string dlibModel, model = "default";
+    bool json = false, compare = false, proposed = false;
+    int folds = 5;
+};
+
+void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>& clips, double seconds)
+{
+    std::cout << "aligned " << clips.size() << " clips:";
+    for (const auto& c : clips)
+        std::cout << " " << c.clip << " " << c.found << "/" << c.frames;
+    std::cout << "\n";
+    for (const auto& r : report["regions"]) {
+        std::cout << "  " << r["region"].get<std::string>() << ": " << r["components"] << " components ("
+                  << r["basis"].get<std::string>() << ", " << r["samples"] << " samples of " << r["pixels"]
+                  << " px)";
+        if (r.contains("cross_validation"))
+            std::cout << ", held-out accuracy " << r["cross_validation"]["accuracy"].get<double>()
+                      << ", actuation MAE " << r["cross_validation"]["actuation_mae"].get<double>();
+        std::cout << "\n";
+        for (const auto& e : r["entries"])
+            std::cout << "      " << e["entry"].get<std::string>() << " from " << e["clip"].get<std::string>()
+                      << ": frames [" << e["range"][0] << ", " << e["range"][1] << "]"
+                      << (e["automatic"].get<bool>() ? " (detected)" : " (given)") << "\n";
+    }
+    for (const auto& [key, s] : report["summary"].items())
+        std::cout << key << ": accuracy " << s["accuracy"].get<double>() << ", actuation MAE "
+                  << s["actuation_mae"].get<double>() << " over " << s["held_out"] << " held-out frames\n";
+    std::cout << "trained in " << seconds << " s\n";
+}
+
+} // namespace
+
+void addTrainCommand(CLI::App& app)
+{
+    static TrainArgs a;
+    auto* cmd = app.add_subcommand("train", "Train an actor from a session manifest; the model is stored in the project");
+    cmd->add_option("PROJECT", a.project, "Project file (.coart)")->required();
+    cmd->add_option("--actor", a.actor, "Actor name (created when new)")->required();
+    cmd->add_option("--session", a.session, "Session manifest (coart synth session writes one)")->required();
+    cmd->add_option("--basis", a.basis, "Signature basis")->check(CLI::IsMember({"ica", "pca"}))->capture_default_str();
+    cmd->add_option("--aligner", a.aligner, "landmarks | markers (default: markers when the manifest says the actor "
+                                            "wears them, else landmarks)")
+        ->check(CLI::IsMember({"landmarks", "markers"}));
+    cmd->add_option("--lighting", a.lighting, "Lighting normalisation")
+        ->check(CLI::IsMember({"laplacian", "log", "dog", "none"}))
+        ->capture_default_str();
+    cmd->add_option("--bounded", a.bounded, "Bounded gestures: the manifest's ranges when given, or always detect")
+        ->check(CLI::IsMember({"manifest", "auto"}))
+        ->capture_default_str();
+    cmd->add_option("--folds", a.folds, "Cross-validation folds for the report (0: none)")->capture_default_str();
+    cmd->add_flag("--compare-bases", a.compare, "Also cross-validate the other basis (ICA vs PCA)");
+    cmd->add_flag("--proposed-regions", a.proposed, "Train on the regions proposed from the actor's own motion");
+    cmd->add_option("--model", a.model, "Name of the stored model")->capture_default_str();
+    cmd->add_option("--dlib-model", a.dlibModel, "dlib 68-point model file (landmarks aligner)");
+    cmd->add_flag("--json", a.json, "Print the training report as JSON");
+    cmd->callback([] {
+        const auto start = std::chrono::steady_clock::now();
+        db::Project project = db::Project::open(a.project);
+        const FaceTemplate t = project.faceTemplate();
+        const SessionManifest manifest = loadSessionManifest(a.session);
+
+        SessionLoadOptions load;
+        load.aligner = !a.aligner.empty() ? a.aligner : (manifest.markers ? "markers" : "landmarks");
+        load.alignment.lighting = parseLighting(a.lighting);
+        load.alignment.fps = manifest.clips.empty() ? 30 : manifest.clips.front().fps;
+        load.alignment.modelPath = a.dlibModel;
+        load.useManifestBounded = a.bounded == "manifest";
+        ActorTrainingOptions o;
+        o.basis.kind = basisKindFromName(a.basis);
+        o.normalisation.aligner = load.aligner;
+        o.normalisation.lighting = a.lighting;
+        o.crossValidationFolds = a.folds;
+        o.compareBases = a.compare;
+        o.useProposedRegions = a.proposed;
+        const bool tty = !a.json;
+        auto progress = [tty](double f, const std::string& stage) {
+            if (tty)
+                std::cerr << "\r[" << static_cast<int>(f * 100) << "%] " << stage << "                    " << std::flush;
+            return true;
+        };
+        std::vector<ClipLoadReport> clipReport;
+        const std::vector<TrainingClip> clips = loadSession(manifest, t, load, &clipReport, progress);
+        ActorModel model = trainActor(a.actor, t, clips, o, progress);
+        if (tty)
+            std::cerr << "\r" << std::string(60, ' ') << "\r";
+        nlohmann::json clipsJson = nlohmann::json::array();
+        for (const auto& c : clipReport)
+            clipsJson.push_back({{"clip", c.clip}, {"frames", c.frames}, {"found", c.found}});
+        model.report["clips"] = clipsJson;
+        model.report["session"] = a.session;
+        db::storeTrainedActor(project, a.actor, manifest, model, a.model);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        model.report["seconds"] = seconds;
+        if (a.json)
+            std::cout << model.report.dump(2) << "\n";
+        else
+            printReport(model.report, clipReport, seconds);
+    });
+}
+
+} // namespace coart::cli

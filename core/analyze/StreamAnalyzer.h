@@ -1,0 +1,48 @@
+#pragma once
+// StreamAnalyzer — the analysis pipeline of DESIGN.md for a stream of frames: align → normalise → classify every
+// region → temporal filter (with hold-last-pose when tracking is lost) → one CurveFrame per input frame. The CLI's
+// `coart analyze`/`eval`/`render --actor` and the studio's live preview all run this.
+#include "core/analyze/Curves.h"
+#include "core/analyze/FrameAnalyzer.h"
+#include "core/analyze/TemporalFilter.h"
+#include "core/face/FaceAligner.h"
+
+#include <functional>
+#include <memory>
+
+namespace coart {
+
+class FrameSource;
+
+struct StreamOptions {
+    SeparationMode mode = SeparationMode::Single;
+    bool smooth = true;            ///< per-region temporal filtering (TemporalFilter); false: raw per-frame
+    TemporalFilterOptions filter;
+    AlignerOptions alignment;      ///< model path etc.; aligner name, lighting and canonical size come from the model
+};
+
+class StreamAnalyzer {
+public:
+    /// Creates the model's aligner with the model's lighting and canonical size. Throws coart::Error on a bad model.
+    StreamAnalyzer(const ActorModel& model, const StreamOptions& options = {});
+
+    /// One input frame (8-bit grey or BGR) → its analysis; `aligned` receives the aligner's output if given.
+    CurveFrame push(const cv::Mat& frame, double time, AlignedFace* aligned = nullptr);
+    void reset();
+
+    const FrameAnalyzer& analyzer() const { return analyzer_; }
+
+private:
+    FrameAnalyzer analyzer_;
+    StreamOptions options_;
+    std::unique_ptr<FaceAligner> aligner_;
+    TemporalFilter filter_;
+    int frame_ = 0;
+};
+
+/// Analyses a whole source. `onFrame` (optional) sees each input frame and its result, e.g. for rendering;
+/// returning false stops early.
+std::vector<CurveFrame> analyzeSource(FrameSource& source, const ActorModel& model, const StreamOptions& options,
+                                      const std::function<bool(const cv::Mat&, const CurveFrame&)>& onFrame = {});
+
+} // namespace coart

@@ -1,0 +1,67 @@
+#include "core/train/SessionLoader.h"
+
+#include "core/Error.h"
+#include "core/io/FrameSource.h"
+
+namespace coart {
+
+std::vector<TrainingClip> loadSession(const SessionManifest& manifest, const FaceTemplate& t,
+                                      const SessionLoadOptions& o, std::vector<ClipLoadReport>* report,
+                                      const TrainingProgress& progress)
+{
+    if (manifest.clips.empty())
+        throw Error("session of \"" + manifest.actor + "\": the manifest has no clips");
+    AlignerOptions ao = o.alignment;
+    ao.canonicalSize = t.canonicalSize;
+    std::unique_ptr<FaceAligner> aligner = createAligner(o.aligner, ao);
+    std::vector<TrainingClip> clips;
+    for (std::size_t c = 0; c < manifest.clips.size(); ++c) {
+        const SessionClip& sc = manifest.clips[c];
+        const std::string who = "clip \"" + sc.name + "\"";
+        if (progress && !progress(double(c) / manifest.clips.size(), "aligning " + sc.name))
+            throw Error("training cancelled");
+        TrainingClip clip;
+        clip.name = sc.name;
+        clip.gesture = sc.gesture;
+        for (const auto& m : sc.muscles) {
+            const int i = t.muscleIndex(m);
+            if (i < 0)
+                throw Error(who + ": the template has no muscle \"" + m + "\"");
+            clip.muscles.push_back(i);
+        }
+        std::unique_ptr<FrameSource> source;
+        try {
+            source = openFrameSource(manifest.clipPath(sc).string());
+        } catch (const Error& e) {
+            throw Error(who + ": " + e.what());
+        }
+        aligner->reset();
+        ClipLoadReport rep{sc.name, 0, 0};
+        cv::Mat frame;
+        for (int f = 0; source->read(frame); ++f) {
+            if (sc.range && (f < sc.range->first || f > sc.range->last))
+                continue;
+            const AlignedFace face = aligner->align(frame);
+            ++rep.frames;
+            rep.found += !face.lost;
+            clip.found.push_back(!face.lost);
+            clip.frames.push_back(face.lost ? cv::Mat(cv::Mat1f::zeros(t.canonicalSize)) : face.normalised);
+        }
+        if (clip.frames.empty())
+            throw Error(who + ": " + manifest.clipPath(sc).string() + " has no frames");
+        if (rep.found == 0)
+            throw Error(who + ": no face was found in any of its " + std::to_string(rep.frames) + " frames (aligner " +
+                        o.aligner + ")");
+        if (o.useManifestBounded && sc.bounded) {
+            // Manifest ranges count frames of the file; the clip starts at the range's first frame.
+            const int offset = sc.range ? sc.range->first : 0;
+            clip.range = FrameRange{sc.bounded->first - offset, sc.bounded->last - offset};
+        }
+        if (report)
+            report->push_back(rep);
+        clips.push_back(std::move(clip));
+    }
+    return clips;
+}
+
+} // namespace coart

@@ -1,0 +1,47 @@
+#include "db/ActorModels.h"
+
+#include "core/Error.h"
+#include "db/ActorStore.h"
+#include "db/ClipStore.h"
+#include "db/ModelStore.h"
+#include "db/Sqlite.h"
+#include "db/VideoProbe.h"
+
+namespace coart::db {
+
+long long storeTrainedActor(Project& project, const std::string& actor, const SessionManifest& manifest,
+                            const ActorModel& model, const std::string& modelName)
+{
+    Transaction t(project.connection());
+    ActorStore actors = project.actors();
+    const auto existing = actors.find(actor);
+    const long long actorId = existing ? existing->id : actors.add(actor);
+    std::string sessionName = manifest.directory.filename().string();
+    if (sessionName.empty())
+        sessionName = "session";
+    // A retrained session replaces the stored one of the same name.
+    if (const auto old = actors.findSession(actorId, sessionName))
+        actors.removeSession(old->id);
+    const long long session = actors.addSession(actorId, sessionName);
+    ClipStore clips = project.clips();
+    for (const auto& c : manifest.clips) {
+        const auto path = manifest.clipPath(c);
+        clips.import(session, c.name, c.gesture, path, probeVideo(path));
+    }
+    const long long id = project.models().save(actorId, modelName, model);
+    t.commit();
+    return id;
+}
+
+ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName)
+{
+    const auto a = project.actors().find(actor);
+    if (!a)
+        throw Error(project.path().string() + ": no actor \"" + actor + "\" (train one with coart train)");
+    const auto m = project.models().find(a->id, modelName);
+    if (!m)
+        throw Error(project.path().string() + ": actor \"" + actor + "\" has no model \"" + modelName + "\"");
+    return project.models().load(m->id);
+}
+
+} // namespace coart::db

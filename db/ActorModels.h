@@ -1,0 +1,21 @@
+#pragma once
+// Storing a freshly trained actor as one change, and finding an actor's model by names — what `coart train`,
+// `coart analyze`/`eval`/`render --actor` and the studio's training wizard share.
+#include "core/model/ActorModel.h"
+#include "core/model/SessionManifest.h"
+#include "db/Project.h"
+
+#include <string>
+
+namespace coart::db {
+
+/// In one transaction: the actor (created when new), a session named after the manifest's folder with every clip's
+/// video imported into the project, and the model saved as `modelName` (replacing one of that name). On any
+/// error nothing is changed. Returns the model's id.
+long long storeTrainedActor(Project& project, const std::string& actor, const SessionManifest& manifest,
+                            const ActorModel& model, const std::string& modelName = "default");
+
+/// The actor's model called `modelName`; throws coart::Error naming the project, actor and model when absent.
+ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName = "default");
+
+} // namespace coart::db
