@@ -51,6 +51,10 @@ test: deps
 demo: deps
 	@$(MAKE) --no-print-directory build
 	$(BUILD_DIR)/bin/coart demo --out $(DEMO_OUT)
+	@if [ -z "$(NO_GUI)" ] && [ -n "$$DISPLAY" ]; then \
+	  echo "opening the studio on $(DEMO_OUT)/demo.coart (NO_GUI=1 skips this)"; \
+	  $(BUILD_DIR)/bin/coart-studio $(DEMO_OUT)/demo.coart & \
+	fi
 
 bench: build
 	$(BUILD_DIR)/bin/coart-bench --benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json

@@ -1,8 +1,12 @@
 #include "ui/MainWindow.h"
 
+#include "db/ActorStore.h"
+#include "db/CharacterStore.h"
+#include "db/Project.h"
 #include "db/SqliteVersion.h"
 
 #include <QAction>
+#include <QFileInfo>
 #include <QApplication>
 #include <QHeaderView>
 #include <QMenuBar>
@@ -33,6 +37,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     });
     setTemplate(defaultTemplate());
     resize(720, 520);
+}
+
+bool MainWindow::openProject(const QString& path)
+{
+    try {
+        const db::Project project = db::Project::open(path.toStdString(), db::Project::Access::ReadOnly);
+        setTemplate(project.faceTemplate());
+        setWindowTitle(tr("CoArt Studio — %1").arg(QFileInfo(path).fileName()));
+        statusBar()->showMessage(tr("%1: %2 actors, %3 characters")
+                                     .arg(path)
+                                     .arg(project.actors().list().size())
+                                     .arg(project.characters().list().size()));
+        return true;
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
+        return false;
+    }
 }
 
 void MainWindow::setTemplate(const FaceTemplate& t)

@@ -16,6 +16,9 @@ public:
 
     /// Shows `t` in the template view.
     void setTemplate(const FaceTemplate& t);
+    /// Opens a project file read-only and shows its template and contents; a bad file gets a dialog naming it
+    /// and the problem, and the window stays as it was. Returns whether it opened.
+    bool openProject(const QString& path);
     const QTreeWidget* templateView() const { return templateView_; }
 
 private:

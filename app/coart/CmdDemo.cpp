@@ -1,10 +1,26 @@
-// coart demo — the main job. Until the synthetic actor and the characters land it runs the analysis core end to
-// end on generated regions (ICA and PCA) and prints what it did.
+// coart demo — the main job, end to end: synthesise an actor's training session, train the actor, synthesise a
+// performance, analyse it, and drive the bundled hand-drawn character and a video-extracted character with it.
+// Every step is a library call; this file only sequences them and reports.
+#include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
-#include "core/analyze/ToyEvaluation.h"
+#include "core/analyze/CurvePlot.h"
+#include "core/analyze/Evaluation.h"
+#include "core/analyze/StreamAnalyzer.h"
+#include "core/io/FrameSource.h"
+#include "core/render/Compositor.h"
+#include "core/render/FrameWriter.h"
+#include "core/render/StateMapping.h"
+#include "core/render/VideoCharacter.h"
+#include "core/synth/PerformanceGenerator.h"
+#include "core/synth/SessionGenerator.h"
+#include "core/train/SessionLoader.h"
+#include "db/ActorModels.h"
+#include "db/CharacterStore.h"
+#include "db/Project.h"
 
-#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -13,47 +29,164 @@
 
 namespace coart::cli {
 
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void step(int n, const std::string& what) { std::cout << "[" << n << "/7] " << what << std::endl; }
+
+// The canonical frames of the training clips with their true levels: the material of a video character.
+std::vector<CanonicalFrame> canonicalMaterial(const SessionManifest& manifest, const std::vector<TrainingClip>& clips,
+                                              const FaceTemplate& t)
+{
+    std::vector<int> toTemplate;
+    for (const auto& m : manifest.muscles)
+        toTemplate.push_back(t.muscleIndex(m));
+    std::vector<CanonicalFrame> frames;
+    for (std::size_t c = 0; c < clips.size(); ++c)
+        for (std::size_t f = 0; f < clips[c].canonical.size(); ++f) {
+            if (!clips[c].found[f] || f >= manifest.clips[c].levels.size())
+                continue;
+            CanonicalFrame cf;
+            cf.image = clips[c].canonical[f];
+            cf.levels.assign(t.muscles.size(), 0.0);
+            for (std::size_t m = 0; m < toTemplate.size(); ++m)
+                if (toTemplate[m] >= 0)
+                    cf.levels[static_cast<std::size_t>(toTemplate[m])] = manifest.clips[c].levels[f][m];
+            cf.clip = static_cast<long long>(c);
+            cf.frame = static_cast<int>(f);
+            frames.push_back(std::move(cf));
+        }
+    return frames;
+}
+
+cv::Mat onWhite(const cv::Mat& bgra, cv::Size size)
+{
+    cv::Mat fitted = fitInto(bgra, size), out(size, CV_8UC3);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            const cv::Vec4b p = fitted.at<cv::Vec4b>(y, x);
+            const double a = p[3] / 255.0;
+            out.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(p[0] * a + 255 * (1 - a)),
+                                                cv::saturate_cast<uchar>(p[1] * a + 255 * (1 - a)),
+                                                cv::saturate_cast<uchar>(p[2] * a + 255 * (1 - a)));
+        }
+    return out;
+}
+
+} // namespace
+
 void addDemoCommand(CLI::App& app)
 {
     auto* cmd = app.add_subcommand("demo", "Run the main job end to end and write its results to --out");
-    static std::string out = "demo-out";
+    static std::string out = "demo-out", characterDir = "characters/pip";
+    static int identity = 3;
+    static double seconds = 10;
     cmd->add_option("--out", out, "Output folder")->capture_default_str();
+    cmd->add_option("--character", characterDir, "The hand-drawn character's folder")->capture_default_str();
+    cmd->add_option("--identity", identity, "Synthetic actor")->capture_default_str();
+    cmd->add_option("--seconds", seconds, "Length of the performance")->capture_default_str();
     cmd->callback([] {
+        const auto start = Clock::now();
+        const fs::path dir = out;
         std::error_code ec;
-        std::filesystem::create_directories(out, ec);
+        fs::create_directories(dir, ec);
         if (ec)
             throw Error(out + ": cannot create output folder (" + ec.message() + ")");
-        nlohmann::json report = nlohmann::json::array();
-        for (BasisKind kind : {BasisKind::Ica, BasisKind::Pca}) {
-            ToyEvaluationOptions o;
-            o.basis.kind = kind;
-            const auto start = std::chrono::steady_clock::now();
-            const ToyEvaluationResult r = evaluateToyClassifier(o);
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            const double muscleAcc = double(r.heldOutMuscleRight) / r.heldOutActive;
-            const double stateAcc = double(r.heldOutStateWithin1) / r.heldOutActive;
-            const double neutralAcc = double(r.heldOutNeutral ? r.heldOutNeutralRight : 0) / std::max(1, r.heldOutNeutral);
-            std::cout << basisKindName(kind) << ": trained a " << o.width << "x" << o.height << " region of "
-                      << o.muscles << " muscles from " << r.report.samples << " samples, k=" << r.report.components
-                      << " (explains " << r.report.explained * 100 << "%)"
-                      << (kind == BasisKind::Ica ? ", FastICA " + std::to_string(r.report.icaIterations) + " iterations" : "")
-                      << "\n     training samples exact " << r.trainingExact << "/" << r.trainingSamples
-                      << "; held-out muscle " << muscleAcc * 100 << "%, state within 1 " << stateAcc * 100
-                      << "%, neutral " << neutralAcc * 100 << "%, level error " << r.meanLevelError << " (" << ms
-                      << " ms)\n";
-            report.push_back({{"basis", basisKindName(kind)},
-                              {"components", r.report.components},
-                              {"training_exact", double(r.trainingExact) / r.trainingSamples},
-                              {"muscle_accuracy", muscleAcc},
-                              {"state_within_1", stateAcc},
-                              {"neutral_accuracy", neutralAcc},
-                              {"level_mae", r.meanLevelError}});
+        const Character pip = loadCharacterFromFolder(characterDir); // fail early on a missing character
+
+        step(1, "synthesising the training session of actor " + std::to_string(identity));
+        SessionOptions so;
+        so.identity = identity;
+        so.seed = 1;
+        so.markers = true;
+        const SessionManifest manifest = generateSession(so, dir / "session");
+
+        step(2, "training (markers aligner, Laplacian lighting, FastICA)");
+        fs::remove(dir / "demo.coart", ec);
+        db::Project project = db::Project::create(dir / "demo.coart");
+        const FaceTemplate t = project.faceTemplate();
+        SessionLoadOptions lo;
+        lo.aligner = "markers";
+        lo.keepCanonical = true;
+        const std::vector<TrainingClip> clips = loadSession(manifest, t, lo);
+        ActorTrainingOptions to;
+        to.normalisation.aligner = "markers";
+        to.crossValidationFolds = 3;
+        const auto trainStart = Clock::now();
+        const ActorModel model = trainActor("synth-" + std::to_string(identity), t, clips, to);
+        const double trainSeconds = since(trainStart);
+        db::storeTrainedActor(project, model.actor, manifest, model);
+
+        step(3, "synthesising a " + std::to_string(seconds) + " s performance");
+        PerformanceOptions po;
+        po.identity = identity;
+        po.seed = 2;
+        po.seconds = seconds;
+        po.markers = true;
+        const TruthTable truth = generatePerformance(po, dir / "performance");
+
+        step(4, "analysing the performance");
+        auto source = openFrameSource((dir / "performance" / "performance.mkv").string());
+        std::vector<cv::Mat> inputs;
+        const auto analyseStart = Clock::now();
+        const std::vector<CurveFrame> frames = analyzeSource(*source, model, {}, [&](const cv::Mat& f, const CurveFrame&) {
+            inputs.push_back(f.clone());
+            return true;
+        });
+        const double analyseFps = frames.size() / since(analyseStart);
+        writeCurvesFile(dir / "curves.csv", t, entryNames(model), frames);
+
+        std::vector<std::vector<double>> predicted, expected;
+        for (std::size_t f = 0; f < frames.size() && f < truth.rows.size(); ++f) {
+            predicted.push_back(frames[f].analysis.levels);
+            std::vector<double> row(t.muscles.size(), 0.0);
+            for (std::size_t m = 0; m < truth.muscles.size(); ++m)
+                if (const int i = t.muscleIndex(truth.muscles[m]); i >= 0)
+                    row[static_cast<std::size_t>(i)] = truth.rows[f].levels[m];
+            expected.push_back(row);
         }
-        const std::string path = out + "/toy-report.json";
-        std::ofstream f(path);
-        if (!(f << report.dump(2) << "\n"))
-            throw Error(path + ": cannot write");
-        std::cout << "wrote " << path << "\n";
+        const EvaluationMetrics metrics = evaluateCurves(t, predicted, expected);
+        cv::imwrite((dir / "curves.png").string(), plotCurves(t, predicted, expected, {0, 3, 4, 6, 8, 9, 11, 13, 15}));
+
+        step(5, "building the video-extracted character from the training clips");
+        const Character video = extractVideoCharacter("synth-" + std::to_string(identity) + "-video", t,
+                                                      canonicalMaterial(manifest, clips, t));
+        project.characters().save(pip);
+        project.characters().save(video);
+
+        step(6, "rendering input | " + pip.name + " | " + video.name + " into demo.mp4");
+        const Compositor drawn(pip), extracted(video);
+        const cv::Size tile(240, 240);
+        FrameWriter writer(dir / "demo.mp4", source->fps() > 0 ? source->fps() : 30.0, {360 + 2 * tile.width, 240});
+        for (std::size_t f = 0; f < frames.size(); ++f) {
+            const auto& levels = frames[f].analysis.levels;
+            cv::Mat in;
+            cv::resize(inputs[f], in, {360, 240});
+            const cv::Mat a = onWhite(drawn.compose(characterMix(pip, levels, BlendMode::Linear)), tile);
+            const cv::Mat b = onWhite(extracted.compose(characterMix(video, levels, BlendMode::Linear)), tile);
+            cv::Mat row;
+            cv::hconcat(std::vector<cv::Mat>{in, a, b}, row);
+            writer.write(row);
+            if (f == frames.size() / 2)
+                cv::imwrite((dir / "demo-frame.png").string(), row);
+        }
+
+        step(7, "done");
+        nlohmann::json report = evaluationToJson(t, metrics);
+        report["analysis_fps"] = analyseFps;
+        report["training_seconds"] = trainSeconds;
+        report["cross_validation"] = model.report["summary"];
+        report["total_seconds"] = since(start);
+        std::ofstream(dir / "demo-report.json") << report.dump(2) << "\n";
+        std::cout << "accuracy on " << metrics.frames << " unseen frames: actuation MAE " << metrics.actuationMae
+                  << ", active muscle " << metrics.activeMuscleAccuracy << ", neutral " << metrics.neutralAccuracy
+                  << "\nanalysis " << analyseFps << " fps (align + normalise + 9 regions + smoothing), training "
+                  << trainSeconds << " s\nwrote " << out << "/demo.mp4, curves.csv, curves.png, demo-frame.png, "
+                  << "demo-report.json, demo.coart (" << since(start) << " s)\n";
     });
 }
 

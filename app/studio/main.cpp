@@ -10,5 +10,7 @@ int main(int argc, char** argv)
     QApplication::setOrganizationName("CoArt");
     coart::ui::MainWindow window;
     window.show();
+    if (argc > 1)
+        window.openProject(QString::fromLocal8Bit(argv[1]));
     return QApplication::exec();
 }

@@ -6,4 +6,5 @@ target_sources(coart_core PRIVATE
   Evaluation.h Evaluation.cpp
   TemporalFilter.h TemporalFilter.cpp
   Curves.h Curves.cpp
-  StreamAnalyzer.h StreamAnalyzer.cpp)
+  StreamAnalyzer.h StreamAnalyzer.cpp
+  CurvePlot.h CurvePlot.cpp)

@@ -25,6 +25,7 @@ struct TrainingClip {
     std::vector<int> muscles;    ///< muscles the clip actuates (empty for neutral)
     std::vector<cv::Mat> frames; ///< lighting-normalised canonical frames, CV_32FC1 of the template's size
     std::vector<bool> found;     ///< per frame: the aligner found the face (empty: all found)
+    std::vector<cv::Mat> canonical; ///< optional: the 8-bit canonical frames before lighting (for video characters)
     std::optional<FrameRange> range; ///< a bounded range given by the user or the manifest (overrides detection)
 };
 

@@ -42,7 +42,9 @@ NeutralEnergy neutralEnergy(const Eigen::MatrixXd& neutral)
         throw Error("neutral clip: samples contain NaN or Inf");
     NeutralEnergy n;
     n.mean = neutral.rowwise().mean();
-    const Eigen::VectorXd e = energies(neutral, n.mean);
+    const Eigen::VectorXd e = energies(neutral, neutral.leftCols(std::min<Eigen::Index>(kLeadFrames, neutral.cols()))
+                                                    .rowwise()
+                                                    .mean());
     n.energyMean = e.mean();
     n.energyStd = std::sqrt((e.array() - n.energyMean).square().sum() / double(e.size() - 1));
     const Eigen::VectorXd motion =
@@ -64,7 +66,8 @@ BoundedGestureResult findBoundedGesture(const Eigen::MatrixXd& clip, const Neutr
         throw Error(who + ": samples contain NaN or Inf");
 
     BoundedGestureResult r;
-    r.energy = movingMedian(energies(clip, neutral.mean), o.smoothing);
+    const Eigen::VectorXd start = clip.leftCols(std::min<Eigen::Index>(kLeadFrames, clip.cols())).rowwise().mean();
+    r.energy = movingMedian(energies(clip, start), o.smoothing);
     const double maxEnergy = r.energy.maxCoeff();
     const double noiseLevel = neutral.energyMean + o.onsetSigmas * neutral.energyStd;
     r.threshold = std::max(noiseLevel, neutral.energyMean + o.onsetFraction * (maxEnergy - neutral.energyMean));

@@ -17,7 +17,7 @@ namespace coart {
 /// neutral clip's own energies.
 struct NeutralEnergy {
     Eigen::VectorXd mean;   ///< d, neutral mean sample
-    double energyMean = 0;  ///< mean ‖x − mean‖ over the neutral clip
+    double energyMean = 0;  ///< mean ‖x_t − r‖ over the neutral clip, r the mean of its first kLeadFrames frames
     double energyStd = 0;   ///< its standard deviation
     double motionMean = 0;  ///< mean ‖x_{t+1} − x_t‖ between consecutive neutral frames (noise and jitter)
     double motionStd = 0;   ///< its standard deviation
@@ -25,6 +25,10 @@ struct NeutralEnergy {
 
 /// `neutral`: d x n neutral samples in clip order (n >= 3). Throws coart::Error when there are fewer than 2 or they are not finite.
 NeutralEnergy neutralEnergy(const Eigen::MatrixXd& neutral);
+
+/// Energies are measured against the mean of a clip's first frames (the actor at rest before the gesture), so
+/// lighting and pose that differ between clips do not count as motion.
+inline constexpr int kLeadFrames = 3;
 
 struct BoundedGestureOptions {
     double onsetSigmas = 4.0;    ///< a frame is non-neutral when its energy exceeds mean + onsetSigmas * std …
@@ -38,7 +42,7 @@ struct BoundedGestureOptions {
 
 struct BoundedGestureResult {
     FrameRange range;       ///< [first non-neutral frame, first frame of maximum actuation]
-    Eigen::VectorXd energy; ///< per frame ‖x_t − neutral mean‖ (after smoothing)
+    Eigen::VectorXd energy; ///< per frame ‖x_t − clip start‖ (after smoothing)
     double threshold = 0;   ///< the onset threshold used
 };
 

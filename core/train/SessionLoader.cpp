@@ -46,6 +46,8 @@ std::vector<TrainingClip> loadSession(const SessionManifest& manifest, const Fac
             rep.found += !face.lost;
             clip.found.push_back(!face.lost);
             clip.frames.push_back(face.lost ? cv::Mat(cv::Mat1f::zeros(t.canonicalSize)) : face.normalised);
+            if (o.keepCanonical)
+                clip.canonical.push_back(face.lost ? cv::Mat(cv::Mat1b::zeros(t.canonicalSize)) : face.canonical);
         }
         if (clip.frames.empty())
             throw Error(who + ": " + manifest.clipPath(sc).string() + " has no frames");

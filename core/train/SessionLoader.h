@@ -14,6 +14,7 @@ struct SessionLoadOptions {
     std::string aligner = "landmarks";
     AlignerOptions alignment;      ///< lighting, canonical size (set from the template), model path …
     bool useManifestBounded = true; ///< a bounded range in the manifest overrides automatic detection
+    bool keepCanonical = false;     ///< also keep the 8-bit canonical frames (TrainingClip::canonical)
 };
 
 /// Per clip: how many frames were read and how many had a face.
