@@ -12,7 +12,9 @@ target_sources(coart PRIVATE
   coart/CmdCharacter.cpp
   coart/CmdRender.cpp
   coart/CmdNew.cpp
-  coart/CmdInfo.cpp)
+  coart/CmdInfo.cpp
+  coart/CmdExport.cpp
+  coart/CmdImport.cpp)
 # coart::ui only for its SVG rasteriser (QtSvg), which character art needs.
 target_link_libraries(coart PRIVATE coart::core coart::db coart::ui CLI11::CLI11)
 coart_target_warnings(coart)

@@ -8,6 +8,11 @@ find_package(SQLite3 REQUIRED)                         # SQLite::SQLite3
 find_package(SQLiteCpp REQUIRED)                       # SQLiteCpp
 find_package(nlohmann_json 3 REQUIRED)                 # nlohmann_json::nlohmann_json
 find_package(CLI11 REQUIRED)                           # CLI11::CLI11
+# libzip (character packs), as libzip::zip. Not through its CMake package: on Debian 12 that also imports the
+# zipcmp/zipmerge/ziptool executables, which live in other packages, and fails without them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+add_library(libzip::zip ALIAS PkgConfig::LIBZIP)
 if(COART_BUILD_BENCH)
   find_package(benchmark REQUIRED)                     # benchmark::benchmark
 endif()

@@ -32,6 +32,9 @@ coart_add_test(test_face LABEL core SOURCES test_face.cpp LIBS coart::core Qt6::
 add_dependencies(test_face coart)
 coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::ui)
 add_dependencies(test_render coart)
+# Characters in projects and character packs, through the CLI; the hostile zips are built with libzip.
+coart_add_test(test_pack LABEL app SOURCES test_pack.cpp LIBS coart::core coart::db libzip::zip Qt6::Core)
+add_dependencies(test_pack coart)
 
 # db: the project file. The crash test SIGKILLs db_crash_child (a plain executable) at random moments.
 coart_add_test(test_db LABEL db SOURCES test_db.cpp DbFixtures.h LIBS coart::db opencv_videoio)

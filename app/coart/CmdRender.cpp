@@ -1,4 +1,5 @@
-// coart render — drive a character with muscle curves and write an MP4 or a PNG sequence.
+// coart render — drive a character (from a project or a folder) with muscle curves and write an MP4 or a PNG
+// sequence.
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
@@ -28,10 +29,13 @@ cv::Size parseSize(const std::string& text)
 void addRenderCommand(CLI::App& app)
 {
     auto* cmd = app.add_subcommand("render", "Render a character driven by muscle curves to an MP4 or PNG frames");
-    static std::string folder, curvesFile, out, size, blend = "hard";
+    static CharacterSource source;
+    static std::string curvesFile, out, size, blend = "hard";
     static int crossFade = 0;
-    cmd->add_option("--folder", folder, "Character folder (with manifest.json)")->required();
-    cmd->add_option("--curves", curvesFile, "Muscle curves CSV: frame,time,<16 muscle names>")->required();
+    source.addOptions(cmd);
+    // What drives the character. Only curves for now; `--actor NAME INPUT` (analyse a video live) is the other
+    // driver and goes next to it, producing the same MuscleCurves.
+    cmd->add_option("--curves", curvesFile, "Muscle curves CSV: frame,time,<16 muscle names>");
     cmd->add_option("--out", out, "out.mp4 (H.264) or a folder for PNG frames")->required();
     cmd->add_option("--size", size, "Output WIDTHxHEIGHT (default: the character's canvas); aspect kept");
     cmd->add_option("--blend", blend, "hard (nearest state) or linear (two nearest states)")->capture_default_str();
@@ -41,8 +45,11 @@ void addRenderCommand(CLI::App& app)
         RenderOptions o;
         o.blend = parseBlendMode(blend);
         o.crossFadeFrames = crossFade;
-        const Character c = loadCharacterFromFolder(folder);
-        const MuscleCurves curves = readCurvesCsv(curvesFile, defaultTemplate());
+        if (curvesFile.empty())
+            throw Error("give the muscle curves to render with --curves curves.csv");
+        const LoadedCharacter l = source.load();
+        const Character& c = l.character;
+        const MuscleCurves curves = readCurvesCsv(curvesFile, l.faceTemplate);
         o.size = size.empty() ? cv::Size(c.canvas().width & ~1, c.canvas().height & ~1) : parseSize(size);
         FrameWriter writer(out, curves.framesPerSecond(), o.size);
         renderCurves(c, curves, o, [&](int, const cv::Mat& frame) { writer.write(frame); });

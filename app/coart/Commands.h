@@ -13,5 +13,7 @@ void addCharacterCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addNewCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
+void addImportCommand(CLI::App& app);
 
 } // namespace coart::cli

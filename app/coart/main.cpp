@@ -18,6 +18,8 @@ int main(int argc, char** argv)
     coart::cli::addRenderCommand(app);
     coart::cli::addNewCommand(app);
     coart::cli::addInfoCommand(app);
+    coart::cli::addExportCommand(app);
+    coart::cli::addImportCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,4 +1,5 @@
-# core/render — characters and compositing (paper §6). Reads PNG art (imgcodecs) and writes video (videoio).
+# core/render — characters and compositing (paper §6). Reads PNG art (imgcodecs), writes video (videoio) and
+# reads and writes character packs (libzip).
 target_sources(coart_core PRIVATE
   Character.h Character.cpp
   FeatherMask.h FeatherMask.cpp
@@ -6,9 +7,11 @@ target_sources(coart_core PRIVATE
   StateCrossFade.h StateCrossFade.cpp
   Compositor.h Compositor.cpp
   CharacterFolder.h CharacterFolder.cpp
+  CharacterPack.h CharacterPack.cpp
   VideoCharacter.h VideoCharacter.cpp
   CharacterSheet.h CharacterSheet.cpp
   CurvesCsv.h CurvesCsv.cpp
   FrameWriter.h FrameWriter.cpp
   RenderCurves.h RenderCurves.cpp)
 target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio)
+target_link_libraries(coart_core PRIVATE libzip::zip)

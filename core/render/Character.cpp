@@ -89,4 +89,24 @@ void validateCharacter(const Character& c)
     }
 }
 
+const char* provenanceKindName(SampleProvenance::Kind kind)
+{
+    switch (kind) {
+    case SampleProvenance::Kind::Clip: return "clip";
+    case SampleProvenance::Kind::Generated: return "generated";
+    case SampleProvenance::Kind::File: break;
+    }
+    return "file";
+}
+
+bool provenanceKindFromName(const std::string& name, SampleProvenance::Kind& kind)
+{
+    for (const auto k : {SampleProvenance::Kind::File, SampleProvenance::Kind::Clip, SampleProvenance::Kind::Generated})
+        if (name == provenanceKindName(k)) {
+            kind = k;
+            return true;
+        }
+    return false;
+}
+
 } // namespace coart

@@ -22,6 +22,11 @@ struct SampleProvenance {
     int frame = 0;      ///< … and the frame it was extracted from
 };
 
+/// "file", "clip" or "generated": how project files and character packs name a provenance kind.
+const char* provenanceKindName(SampleProvenance::Kind kind);
+/// The kind named `name` (as provenanceKindName gives); false when it names none.
+bool provenanceKindFromName(const std::string& name, SampleProvenance::Kind& kind);
+
 struct StateSample {
     int muscle = 0;      ///< template muscle index
     int state = 1;       ///< 1..states of that muscle
