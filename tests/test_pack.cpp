@@ -380,6 +380,26 @@ private slots:
             QCOMPARE(cli({"character", "list", victim, "--json"}).out, before);
         }
 
+        // A flipped byte inside a stored PNG: libzip's CRC check catches it while inflating.
+        {
+            std::vector<uchar> bytes = readFile(pack_.toStdString());
+            std::vector<uchar> png;
+            for (const auto& [name, b] : good)
+                if (name == "neutral.png")
+                    png = b;
+            QVERIFY(png.size() > 200);
+            const auto middle = png.begin() + static_cast<std::ptrdiff_t>(png.size() / 2);
+            const auto at = std::search(bytes.begin(), bytes.end(), middle, middle + 64);
+            QVERIFY(at != bytes.end()); // PNGs are stored, not deflated, in a pack
+            *at ^= 0x40;
+            const QString bad = path("bad-crc.zip");
+            std::ofstream(bad.toStdString(), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                                   static_cast<std::streamsize>(bytes.size()));
+            const Run r = cli({"import", bad, victim});
+            QCOMPARE(r.code, 1);
+            QVERIFY2(r.err.contains(bad.toUtf8() + ": entry \"neutral.png\": corrupt data"), r.err.constData());
+        }
+
         // Not a zip at all, and no file.
         {
             const QString bad = path("bad-not-zip.zip");
