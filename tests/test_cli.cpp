@@ -34,6 +34,7 @@ private slots:
         QCOMPARE(help.code, 0);
         QVERIFY(help.out.contains("template"));
         QVERIFY(help.out.contains("demo"));
+        QVERIFY(help.out.contains("train"));
         QCOMPARE(coart({"--version"}).code, 0);
         QVERIFY(coart({"no-such-command"}).code != 0);
         QVERIFY(coart({}).code != 0);
@@ -68,19 +69,24 @@ private slots:
         QCOMPARE(coart({"template", "check", dir.filePath("missing.json")}).code, 1);
     }
 
-    void demoRunsTheCore()
+    void demoRunsEndToEnd()
     {
         QTemporaryDir dir;
-        const Run r = coart({"demo", "--out", dir.path()});
-        QCOMPARE(r.code, 0);
-        QFile f(dir.filePath("toy-report.json"));
+        const Run r = coart({"demo", "--out", dir.path(), "--seconds", "3", "--character",
+                             qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(r.out.contains("[7/7] done"));
+        for (const char* f : {"demo.mp4", "curves.csv", "curves.png", "demo-frame.png", "session/manifest.json"})
+            QVERIFY2(QFile::exists(dir.filePath(f)), f);
+        QFile f(dir.filePath("demo-report.json"));
         QVERIFY(f.open(QIODevice::ReadOnly));
-        const QJsonArray report = QJsonDocument::fromJson(f.readAll()).array();
-        QCOMPARE(report.size(), 2);
-        for (const auto& v : report) {
-            QVERIFY(v.toObject()["muscle_accuracy"].toDouble() > 0.9);
-            QCOMPARE(v.toObject()["training_exact"].toDouble(), 1.0);
-        }
+        const QJsonObject report = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(report["frames"].toInt(), 90);
+        QVERIFY(report["actuation_mae"].toDouble() < 0.15);
+        // The project holds the trained actor and both characters.
+        const QJsonObject info = QJsonDocument::fromJson(coart({"info", dir.filePath("demo.coart"), "--json"}).out).object();
+        QCOMPARE(info["models"].toInt(), 1);
+        QCOMPARE(info["characters"].toInt(), 2);
     }
 };
 
