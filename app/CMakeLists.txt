@@ -7,6 +7,7 @@ target_sources(coart PRIVATE
   coart/CmdTemplate.cpp
   coart/CmdDemo.cpp
   coart/CmdTrain.cpp
+  coart/AnalysisSource.h
   coart/CmdAnalyze.cpp
   coart/CmdEval.cpp
   coart/CmdSynth.cpp
@@ -34,7 +35,8 @@ if(COART_BUILD_BENCH)
     bench/BenchSynth.cpp
     bench/BenchFace.cpp
     bench/BenchRender.cpp
-    bench/BenchDb.cpp)
+    bench/BenchDb.cpp
+    bench/BenchActor.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
   coart_target_warnings(coart-bench)
 endif()

@@ -35,25 +35,6 @@ CharacterInfo infoRow(const Statement& s)
     return i;
 }
 
-const char* kindName(SampleProvenance::Kind k)
-{
-    switch (k) {
-    case SampleProvenance::Kind::Clip: return "clip";
-    case SampleProvenance::Kind::Generated: return "generated";
-    case SampleProvenance::Kind::File: break;
-    }
-    return "file";
-}
-
-SampleProvenance::Kind kindFromName(const std::string& s)
-{
-    if (s == "clip")
-        return SampleProvenance::Kind::Clip;
-    if (s == "generated")
-        return SampleProvenance::Kind::Generated;
-    return SampleProvenance::Kind::File;
-}
-
 std::vector<int> intList(const std::string& text, const std::string& what)
 {
     try {
@@ -82,7 +63,7 @@ void insertParts(Connection& c, long long id, const Character& ch)
             smp.reset();
             smp.bind(1, regionId).bind(2, s.muscle).bind(3, s.state);
             smp.bindBlob(4, encodePng(s.image, who + " sample " + std::to_string(s.muscle) + "/" + std::to_string(s.state)));
-            smp.bind(5, kindName(s.provenance.kind)).bind(6, s.provenance.file);
+            smp.bind(5, provenanceKindName(s.provenance.kind)).bind(6, s.provenance.file);
             if (s.provenance.kind == SampleProvenance::Kind::Clip && s.provenance.clip > 0)
                 smp.bind(7, s.provenance.clip);
             else
@@ -157,7 +138,8 @@ Character CharacterStore::load(long long id) const
             s.state = static_cast<int>(smp.getInt(1));
             s.image = decodeBgraPng(smp.getBlob(2), rwho + " sample " + std::to_string(s.muscle) + "/" +
                                                         std::to_string(s.state), r.placement.size());
-            s.provenance.kind = kindFromName(smp.getText(3));
+            if (!provenanceKindFromName(smp.getText(3), s.provenance.kind))
+                s.provenance.kind = SampleProvenance::Kind::File; // an unknown kind from an untrusted file
             s.provenance.file = smp.getText(4);
             s.provenance.clip = smp.isNull(5) ? 0 : smp.getInt(5);
             s.provenance.frame = static_cast<int>(smp.getInt(6));

@@ -1,5 +1,6 @@
 // db: the project file — round trips of every stored type, migrations, untrusted and damaged files, a full disk,
 // "save a copy", and the `coart new` / `coart info` commands.
+#include "tests/support/CoartProcess.h"
 #include "DbFixtures.h"
 
 #include "core/model/RegionMask.h"
@@ -77,20 +78,9 @@ bool sameMatrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
     return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
 }
 
-struct Run {
-    int code;
-    QByteArray out, err;
-};
+using Run = coart::test::CliRun;
 
-Run coartCli(const QStringList& args)
-{
-    QProcess p;
-    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", args);
-    if (!p.waitForFinished(120000))
-        qFatal("coart did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+Run coartCli(const QStringList& args) { return coart::test::runCoart(args); }
 
 } // namespace
 

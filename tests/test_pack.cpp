@@ -2,6 +2,7 @@
 // into a project, render its sheet and frames from it (identical to the folder forms), export a pack, import it
 // into another project with every image exact — and hostile packs (built here with libzip) refused with a message
 // naming the pack and the entry, the project unchanged.
+#include "tests/support/CoartProcess.h"
 #include "core/Error.h"
 #include "core/model/FaceTemplate.h"
 #include "core/render/CharacterPack.h"
@@ -26,20 +27,9 @@ namespace {
 namespace fs = std::filesystem;
 using Entries = std::vector<std::pair<std::string, std::vector<uchar>>>;
 
-struct Run {
-    int code;
-    QByteArray out, err;
-};
+using Run = coart::test::CliRun;
 
-Run cli(const QStringList& args)
-{
-    QProcess p;
-    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", args);
-    if (!p.waitForFinished(120000))
-        qFatal("coart did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+Run cli(const QStringList& args) { return coart::test::runCoart(args); }
 
 QString pipFolder() { return qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"; }
 

@@ -1,5 +1,6 @@
 // core/render: feathered masks, compositing arithmetic and order, state mapping, cross-fades, character folders
 // (bundled ones and broken ones), video-extracted characters, curves, frame writing and the CLI commands.
+#include "tests/support/CoartProcess.h"
 #include "core/Error.h"
 #include "core/model/FaceTemplate.h"
 #include "core/model/RegionMask.h"
@@ -116,20 +117,9 @@ std::vector<fs::path> bundledCharacters()
     return dirs;
 }
 
-struct Run {
-    int code;
-    QByteArray out, err;
-};
+using Run = coart::test::CliRun;
 
-Run coartCli(const QStringList& args)
-{
-    QProcess p;
-    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", args);
-    if (!p.waitForFinished(120000))
-        qFatal("coart did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+Run coartCli(const QStringList& args) { return coart::test::runCoart(args); }
 
 } // namespace
 

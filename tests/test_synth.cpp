@@ -1,4 +1,5 @@
 // core/synth (the synthetic actor), core/model SessionManifest and TruthCsv, core/io VideoWriter.
+#include "tests/support/CoartProcess.h"
 #include "core/Error.h"
 #include "core/io/VideoWriter.h"
 #include "core/model/CanonicalFace.h"
@@ -55,19 +56,8 @@ QString errorOf(F&& f)
     return {};
 }
 
-struct Run {
-    int code;
-    QByteArray out, err;
-};
-
-Run runCoart(const QStringList& args)
-{
-    QProcess p;
-    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", args);
-    if (!p.waitForFinished(120000))
-        qFatal("coart did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = coart::test::CliRun;
+using coart::test::runCoart;
 
 int countFrames(const std::string& file)
 {

@@ -1,5 +1,6 @@
 // The actor workflow through the command line, as a user runs it: synthesise a session, train, analyse,
 // evaluate — with bounded accuracy — and the bad inputs that must leave the project as it was.
+#include "tests/support/CoartProcess.h"
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -7,28 +8,18 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QImage>
 #include <QtTest>
 
 namespace {
 
-struct Run {
-    int code;
-    QByteArray out, err;
-};
+using Run = coart::test::CliRun;
 
-Run coart(const QStringList& args)
-{
-    QProcess p;
-    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", args);
-    if (!p.waitForFinished(600000))
-        qFatal("coart did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+Run runCli(const QStringList& args) { return coart::test::runCoart(args); }
 
 QJsonObject info(const QString& project)
 {
-    return QJsonDocument::fromJson(coart({"info", project, "--json"}).out).object();
+    return QJsonDocument::fromJson(runCli({"info", project, "--json"}).out).object();
 }
 
 } // namespace
@@ -43,15 +34,15 @@ private slots:
     void initTestCase()
     {
         QVERIFY(dir_.isValid());
-        QCOMPARE(coart({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--out", path("session")}).code, 0);
-        QCOMPARE(coart({"synth", "performance", "--identity", "3", "--seed", "2", "--seconds", "6", "--markers", "--out",
+        QCOMPARE(runCli({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--out", path("session")}).code, 0);
+        QCOMPARE(runCli({"synth", "performance", "--identity", "3", "--seed", "2", "--seconds", "6", "--markers", "--out",
                         path("perf")}).code, 0);
-        QCOMPARE(coart({"new", path("p.coart")}).code, 0);
+        QCOMPARE(runCli({"new", path("p.coart")}).code, 0);
     }
 
     void trainAnalyseEvaluate()
     {
-        const Run train = coart({"train", path("p.coart"), "--actor", "ann", "--session", path("session/manifest.json"),
+        const Run train = runCli({"train", path("p.coart"), "--actor", "ann", "--session", path("session/manifest.json"),
                                  "--json", "--folds", "3"});
         QVERIFY2(train.code == 0, train.err.constData());
         const QJsonObject report = QJsonDocument::fromJson(train.out).object();
@@ -64,7 +55,7 @@ private slots:
         QCOMPARE(stored["models"].toInt(), 1);
         QCOMPARE(stored["clips"].toInt(), 10); // the session's media went into the project
 
-        const Run analyze = coart({"analyze", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--out",
+        const Run analyze = runCli({"analyze", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--out",
                                    path("curves.csv")});
         QVERIFY2(analyze.code == 0, analyze.err.constData());
         QFile csv(path("curves.csv"));
@@ -73,7 +64,7 @@ private slots:
         QCOMPARE(lines.size(), 1 + 180);
         QVERIFY(lines[0].startsWith("frame,time,found,frontalis-left,"));
 
-        const Run eval = coart({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
+        const Run eval = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
                                 path("perf/truth.csv")});
         QVERIFY2(eval.code == 0, eval.err.constData());
         const QJsonObject m = QJsonDocument::fromJson(eval.out).object();
@@ -87,17 +78,33 @@ private slots:
         QVERIFY(m["per_muscle_mae"].toObject().contains("mentalis"));
         QVERIFY(m["per_region"].toObject().contains("mouth-left"));
 
-        const Run sep = coart({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
+        const Run sep = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
                                path("perf/truth.csv"), "--mode", "separate"});
         QCOMPARE(sep.code, 0);
         qInfo("separate: actuation MAE %.3f",
               QJsonDocument::fromJson(sep.out).object()["actuation_mae"].toDouble());
     }
 
+    void renderDrivenByTheActor()
+    {
+        const QString pip = qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip";
+        QCOMPARE(runCli({"character", "import", path("p.coart"), pip}).code, 0);
+        const Run r = runCli({"render", path("p.coart"), "--character", "pip", "--actor", "ann", path("perf/performance.mkv"),
+                              "--side-by-side", "--size", "120x120", "--out", path("frames")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QStringList pngs = QDir(path("frames")).entryList({"*.png"}, QDir::Files, QDir::Name);
+        QCOMPARE(pngs.size(), 180);
+        // Input (360x240 scaled to 180x120) beside the 120x120 character.
+        const QImage first(path("frames/") + pngs.first());
+        QCOMPARE(first.size(), QSize(180 + 120, 120));
+        QCOMPARE(runCli({"render", path("p.coart"), "--character", "pip", "--curves", path("curves.csv"), "--side-by-side",
+                         "--out", path("x.mp4")}).code, 1);
+    }
+
     void badInputLeavesTheProjectAsItWas()
     {
         const QString project = path("bad.coart");
-        QCOMPARE(coart({"new", project}).code, 0);
+        QCOMPARE(runCli({"new", project}).code, 0);
         // A manifest naming a missing video.
         QDir().mkpath(path("broken"));
         QFile in(path("session/manifest.json"));
@@ -109,7 +116,7 @@ private slots:
         QVERIFY(out.open(QIODevice::WriteOnly));
         out.write(manifest);
         out.close();
-        const Run missing = coart({"train", project, "--actor", "ann", "--session", path("broken/manifest.json")});
+        const Run missing = runCli({"train", project, "--actor", "ann", "--session", path("broken/manifest.json")});
         QCOMPARE(missing.code, 1);
         QVERIFY2(missing.err.contains("clip \"forehead-raise\""), missing.err.constData());
         QCOMPARE(missing.err.trimmed().count('\n'), 0);
@@ -118,9 +125,9 @@ private slots:
         QCOMPARE(after["models"].toInt(), 0);
         QCOMPARE(after["clips"].toInt(), 0);
         // An actor that does not exist, a truth file that does not match.
-        QVERIFY(coart({"analyze", project, path("perf/performance.mkv"), "--actor", "nobody", "--out", path("x.csv")})
+        QVERIFY(runCli({"analyze", project, path("perf/performance.mkv"), "--actor", "nobody", "--out", path("x.csv")})
                     .err.contains("no actor \"nobody\""));
-        QCOMPARE(coart({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
+        QCOMPARE(runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
                         path("curves.csv")}).code, 1);
     }
 };

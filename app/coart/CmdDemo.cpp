@@ -63,19 +63,7 @@ std::vector<CanonicalFrame> canonicalMaterial(const SessionManifest& manifest, c
     return frames;
 }
 
-cv::Mat onWhite(const cv::Mat& bgra, cv::Size size)
-{
-    cv::Mat fitted = fitInto(bgra, size), out(size, CV_8UC3);
-    for (int y = 0; y < size.height; ++y)
-        for (int x = 0; x < size.width; ++x) {
-            const cv::Vec4b p = fitted.at<cv::Vec4b>(y, x);
-            const double a = p[3] / 255.0;
-            out.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(p[0] * a + 255 * (1 - a)),
-                                                cv::saturate_cast<uchar>(p[1] * a + 255 * (1 - a)),
-                                                cv::saturate_cast<uchar>(p[2] * a + 255 * (1 - a)));
-        }
-    return out;
-}
+cv::Mat onWhite(const cv::Mat& bgra, cv::Size size) { return flatten(fitInto(bgra, size), cv::Scalar(255, 255, 255)); }
 
 } // namespace
 

@@ -1,11 +1,11 @@
 // coart eval — analyse an input with known truth (the synthetic actor's truth.csv) and print the accuracy as JSON.
+#include "app/coart/AnalysisSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
 #include "core/analyze/Evaluation.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/io/FrameSource.h"
 #include "core/model/TruthCsv.h"
-#include "db/ActorModels.h"
 
 #include <chrono>
 #include <iostream>
@@ -14,18 +14,13 @@ namespace coart::cli {
 
 void addEvalCommand(CLI::App& app)
 {
-    static std::string project, actor, input, truthFile, mode = "single", dlibModel;
-    static bool raw = false;
+    static AnalysisSource src;
+    static std::string truthFile;
     auto* cmd = app.add_subcommand("eval", "Analyse an input with ground truth and print the accuracy as one JSON object");
-    cmd->add_option("PROJECT", project, "Project file (.coart)")->required();
-    cmd->add_option("INPUT", input, "Video file, image, or folder of images")->required();
-    cmd->add_option("--actor", actor, "Trained actor")->required();
+    src.addOptions(cmd);
     cmd->add_option("--truth", truthFile, "truth.csv (coart synth performance writes one)")->required();
-    cmd->add_option("--mode", mode, "single or separate")->check(CLI::IsMember({"single", "separate"}))->capture_default_str();
-    cmd->add_flag("--raw", raw, "No temporal smoothing");
-    cmd->add_option("--dlib-model", dlibModel, "dlib 68-point model file (landmarks aligner)");
     cmd->callback([] {
-        const ActorModel model = db::loadActorModel(db::Project::open(project, db::Project::Access::ReadOnly), actor);
+        const ActorModel model = src.model();
         const FaceTemplate& t = model.faceTemplate;
         const TruthTable truth = loadTruthCsv(truthFile);
         // Truth columns by muscle name, in the template's order.
@@ -36,17 +31,13 @@ void addEvalCommand(CLI::App& app)
                 throw Error(truthFile + ": no column for muscle \"" + m.name + "\"");
             column.push_back(static_cast<int>(it - truth.muscles.begin()));
         }
-        StreamOptions o;
-        o.mode = separationModeFromName(mode);
-        o.smooth = !raw;
-        o.alignment.modelPath = dlibModel;
-        auto source = openFrameSource(input);
+        auto source = openFrameSource(src.input);
         const auto start = std::chrono::steady_clock::now();
-        const std::vector<CurveFrame> frames = analyzeSource(*source, model, o);
+        const std::vector<CurveFrame> frames = analyzeSource(*source, model, src.streamOptions());
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (frames.size() != truth.rows.size())
             throw Error(truthFile + ": " + std::to_string(truth.rows.size()) + " rows of truth for " +
-                        std::to_string(frames.size()) + " frames of " + input);
+                        std::to_string(frames.size()) + " frames of " + src.input);
         std::vector<std::vector<double>> predicted, expected;
         int found = 0;
         for (std::size_t f = 0; f < frames.size(); ++f) {
@@ -59,7 +50,7 @@ void addEvalCommand(CLI::App& app)
         }
         nlohmann::json j = evaluationToJson(t, evaluateCurves(t, predicted, expected));
         j["fps"] = frames.size() / seconds;
-        j["mode"] = mode;
+        j["mode"] = src.mode;
         j["found"] = found;
         j["basis"] = basisKindName(model.basis);
         std::cout << j.dump(2) << "\n";

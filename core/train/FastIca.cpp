@@ -83,25 +83,25 @@ IcaContrast icaContrastFromName(const std::string& name)
     throw Error("unknown ICA contrast \"" + name + "\" (expected logcosh, exp or cube)");
 }
 
-FastIcaResult fastIca(const Eigen::MatrixXd& signals, const FastIcaOptions& o)
+FastIcaResult fastIca(const Eigen::MatrixXd& mixtures, const FastIcaOptions& o)
 {
-    if (signals.rows() < 1 || signals.cols() < 2)
+    if (mixtures.rows() < 1 || mixtures.cols() < 2)
         throw Error("FastICA needs at least one signal of at least 2 samples");
     if (o.tolerance <= 0 || o.maxIterations < 1)
         throw Error("FastICA: tolerance must be > 0 and the iteration cap >= 1");
 
     PcaOptions po;
     po.varianceToKeep = o.components > 0 ? 1.0 : o.varianceToKeep;
-    const Whitening wh = whiten(signals, po);
+    const Whitening wh = whiten(mixtures, po);
     if (o.components > wh.pca.rank)
         throw Error("FastICA: " + std::to_string(o.components) + " components asked for, but the data have rank " +
                     std::to_string(wh.pca.rank));
     const Eigen::Index k = o.components > 0 ? o.components : wh.K.rows();
-    if (signals.cols() <= k)
-        throw Error("FastICA needs more samples (" + std::to_string(signals.cols()) + ") than components (" +
+    if (mixtures.cols() <= k)
+        throw Error("FastICA needs more samples (" + std::to_string(mixtures.cols()) + ") than components (" +
                     std::to_string(k) + ")");
     const Eigen::MatrixXd K = wh.K.topRows(k);
-    const Eigen::MatrixXd Z = K * (signals.colwise() - wh.mean); // k x N, identity covariance
+    const Eigen::MatrixXd Z = K * (mixtures.colwise() - wh.mean); // k x N, identity covariance
     const double N = static_cast<double>(Z.cols());
 
     FastIcaResult r;

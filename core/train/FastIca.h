@@ -37,21 +37,21 @@ struct FastIcaOptions {
 };
 
 struct FastIcaResult {
-    Eigen::VectorXd mean;      ///< m, removed from the signals before whitening
+    Eigen::VectorXd mean;      ///< m, removed from the mixtures before whitening
     Eigen::MatrixXd whitening; ///< k x m, K
     Eigen::MatrixXd rotation;  ///< k x k, orthogonal W acting on whitened data
-    Eigen::MatrixXd unmixing;  ///< k x m, W K: sources = unmixing (signals − mean)
+    Eigen::MatrixXd unmixing;  ///< k x m, W K: sources = unmixing (mixtures − mean)
     Eigen::MatrixXd mixing;    ///< m x k, pseudo-inverse of unmixing
     Eigen::MatrixXd sources;   ///< k x N, unit variance, signed so that each has positive skew
     int iterations = 0;        ///< the most any component needed
     double explained = 0;      ///< fraction of variance the whitening kept
 };
 
-/// `signals`: m x N (m observed mixtures, N samples each). Throws coart::Error on non-finite input, too few
+/// `mixtures`: m x N (m observed mixtures, N samples each). Throws coart::Error on non-finite input, too few
 /// samples, more components than the data's rank, or when the iteration does not converge within
 /// maxIterations (naming the contrast, tolerance and what was reached) — it never returns an unconverged or
 /// non-finite basis.
-FastIcaResult fastIca(const Eigen::MatrixXd& signals, const FastIcaOptions& options = {});
+FastIcaResult fastIca(const Eigen::MatrixXd& mixtures, const FastIcaOptions& options = {});
 
 /// Amari's performance index of P = W A (0 for a perfect separation up to permutation and scale), normalised
 /// to [0, 1] by 1 / (2 k (k − 1)).

@@ -64,14 +64,14 @@ PcaResult pca(const Eigen::MatrixXd& samples, const PcaOptions& options)
     return r;
 }
 
-Whitening whiten(const Eigen::MatrixXd& signals, const PcaOptions& options)
+Whitening whiten(const Eigen::MatrixXd& mixtures, const PcaOptions& options)
 {
-    // Each column of `signals` is one observation of the m signals; PCA over those columns.
+    // Each column of `mixtures` is one observation of the m mixtures; PCA over those columns.
     Whitening w;
-    w.pca = pca(signals, options);
+    w.pca = pca(mixtures, options);
     w.mean = w.pca.mean;
     const Eigen::Index k = w.pca.components.cols();
-    w.K.resize(k, signals.rows());
+    w.K.resize(k, mixtures.rows());
     for (Eigen::Index i = 0; i < k; ++i)
         w.K.row(i) = w.pca.components.col(i).transpose() / std::sqrt(w.pca.variances[i]);
     return w;

@@ -25,13 +25,13 @@ struct PcaResult {
 /// than 2 samples, or rank 0 (all samples equal).
 PcaResult pca(const Eigen::MatrixXd& samples, const PcaOptions& options = {});
 
-/// Whitening of signals: `signals` is m x N (m signals of N samples each, as FastICA sees them). Returns the
-/// k x m matrix K with K (signals − mean) having identity covariance over the N samples, the mean, and the PCA.
+/// Whitening of mixtures: `mixtures` is m x N (m mixtures of N samples each, as FastICA sees them). Returns the
+/// k x m matrix K with K (mixtures − mean) having identity covariance over the N samples, the mean, and the PCA.
 struct Whitening {
     Eigen::VectorXd mean;  ///< m
     Eigen::MatrixXd K;     ///< k x m
     PcaResult pca;
 };
-Whitening whiten(const Eigen::MatrixXd& signals, const PcaOptions& options = {});
+Whitening whiten(const Eigen::MatrixXd& mixtures, const PcaOptions& options = {});
 
 } // namespace coart
