@@ -8,6 +8,8 @@
 #include <chrono>
 #include <iostream>
 
+#include <unistd.h>
+
 namespace coart::cli {
 
 namespace {
@@ -88,16 +90,18 @@ void addTrainCommand(CLI::App& app)
         o.crossValidationFolds = a.folds;
         o.compareBases = a.compare;
         o.useProposedRegions = a.proposed;
-        const bool tty = !a.json;
-        auto progress = [tty](double f, const std::string& stage) {
-            if (tty)
-                std::cerr << "\r[" << static_cast<int>(f * 100) << "%] " << stage << "                    " << std::flush;
+        // Progress on a terminal rewrites one line; into a log it is one line per stage.
+        const bool show = !a.json, terminal = isatty(STDERR_FILENO) != 0;
+        auto progress = [show, terminal](double f, const std::string& stage) {
+            if (show)
+                std::cerr << (terminal ? "\r" : "") << "[" << static_cast<int>(f * 100) << "%] " << stage
+                          << (terminal ? "                    " : "\n") << std::flush;
             return true;
         };
         std::vector<ClipLoadReport> clipReport;
         const std::vector<TrainingClip> clips = loadSession(manifest, t, load, &clipReport, progress);
         ActorModel model = trainActor(a.actor, t, clips, o, progress);
-        if (tty)
+        if (show && terminal)
             std::cerr << "\r" << std::string(60, ' ') << "\r";
         nlohmann::json clipsJson = nlohmann::json::array();
         for (const auto& c : clipReport)
