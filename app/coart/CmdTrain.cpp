@@ -90,18 +90,18 @@ void addTrainCommand(CLI::App& app)
         o.crossValidationFolds = a.folds;
         o.compareBases = a.compare;
         o.useProposedRegions = a.proposed;
-        // Progress on a terminal rewrites one line; into a log it is one line per stage.
-        const bool show = !a.json, terminal = isatty(STDERR_FILENO) != 0;
-        auto progress = [show, terminal](double f, const std::string& stage) {
+        // Progress only on a terminal (one rewritten line), so logs and scripts see just the report or the
+        // one-line error.
+        const bool show = !a.json && isatty(STDERR_FILENO) != 0;
+        auto progress = [show](double f, const std::string& stage) {
             if (show)
-                std::cerr << (terminal ? "\r" : "") << "[" << static_cast<int>(f * 100) << "%] " << stage
-                          << (terminal ? "                    " : "\n") << std::flush;
+                std::cerr << "\r[" << static_cast<int>(f * 100) << "%] " << stage << "                    " << std::flush;
             return true;
         };
         std::vector<ClipLoadReport> clipReport;
         const std::vector<TrainingClip> clips = loadSession(manifest, t, load, &clipReport, progress);
         ActorModel model = trainActor(a.actor, t, clips, o, progress);
-        if (show && terminal)
+        if (show)
             std::cerr << "\r" << std::string(60, ' ') << "\r";
         nlohmann::json clipsJson = nlohmann::json::array();
         for (const auto& c : clipReport)
