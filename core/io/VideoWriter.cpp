@@ -5,20 +5,22 @@
 #include <algorithm>
 #include <cctype>
 #include <string>
+#include <vector>
 #include <system_error>
 
 namespace coart {
 
 namespace {
 
-int fourccFor(const std::filesystem::path& path)
+// The codecs to try, in order, for the file's extension.
+std::vector<std::string> fourccsFor(const std::filesystem::path& path)
 {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == ".mkv" || ext == ".avi")
-        return cv::VideoWriter::fourcc('F', 'F', 'V', '1');
+        return {"FFV1"};
     if (ext == ".mp4")
-        return cv::VideoWriter::fourcc('a', 'v', 'c', '1');
+        return {"avc1", "mp4v"}; // MPEG-4 part 2 when FFmpeg has no H.264 encoder
     throw Error(path.string() + ": unsupported video extension \"" + ext + "\" (use .mkv or .avi for lossless FFV1, .mp4 for H.264)");
 }
 
@@ -31,13 +33,19 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size size, doubl
         throw Error(path.string() + ": video frame size " + std::to_string(size.width) + "x" + std::to_string(size.height) + " is invalid");
     if (!(fps > 0 && fps <= 1000))
         throw Error(path.string() + ": frame rate " + std::to_string(fps) + " is outside (0, 1000]");
-    const int fourcc = fourccFor(path);
+    const std::vector<std::string> codes = fourccsFor(path);
     const auto parent = path.parent_path();
     std::error_code ec;
     if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
         throw Error(path.string() + ": cannot write video, folder " + parent.string() + " does not exist");
-    if (!writer_.open(path.string(), cv::CAP_FFMPEG, fourcc, fps, size, colour) || !writer_.isOpened())
-        throw Error(path.string() + ": cannot open for writing (permission, disk or codec problem)");
+    for (const auto& c : codes)
+        if (writer_.open(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]), fps, size,
+                         colour) &&
+            writer_.isOpened()) {
+            fourcc_ = c;
+            return;
+        }
+    throw Error(path.string() + ": cannot open for writing (permission, disk or codec problem)");
 }
 
 VideoWriter::~VideoWriter()

@@ -1,11 +1,12 @@
 #pragma once
 // VideoWriter — writes 8-bit frames to a video file through OpenCV's FFmpeg backend, with errors that name the
 // file. The codec follows the extension: .mkv / .avi → FFV1 (lossless: training clips, tests, ground truth),
-// .mp4 → H.264 (fourcc avc1, for exports people watch).
+// .mp4 → H.264 (fourcc avc1, for exports people watch; mp4v when no H.264 encoder is available).
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <filesystem>
+#include <string>
 
 namespace coart {
 
@@ -26,12 +27,14 @@ public:
 
     int frames() const { return frames_; }
     const std::filesystem::path& path() const { return path_; }
+    const std::string& fourcc() const { return fourcc_; } ///< the codec that opened, e.g. "FFV1", "avc1"
 
 private:
     std::filesystem::path path_;
     cv::Size size_;
     bool colour_;
     int frames_ = 0;
+    std::string fourcc_;
     cv::VideoWriter writer_;
 };
 

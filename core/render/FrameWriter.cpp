@@ -14,20 +14,12 @@ FrameWriter::FrameWriter(const std::filesystem::path& out, double fps, cv::Size 
     if (size.width <= 0 || size.height <= 0)
         throw Error(out.string() + ": frame size is not positive");
     if (out.extension() == ".mp4" || out.extension() == ".MP4") {
-        if (!out.parent_path().empty() && !std::filesystem::is_directory(out.parent_path()))
-            throw Error(out.string() + ": folder " + out.parent_path().string() + " does not exist");
         // H.264 wants even dimensions; callers choose the size, so say so instead of letting FFmpeg fail.
         if (size.width % 2 || size.height % 2)
             throw Error(out.string() + ": MP4 frames need an even width and height, got " +
                         std::to_string(size.width) + "x" + std::to_string(size.height));
-        for (const char* code : {"avc1", "mp4v"}) {
-            if (video_.open(out.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(code[0], code[1], code[2], code[3]),
-                            fps, size)) {
-                fourcc_ = code;
-                return;
-            }
-        }
-        throw Error(out.string() + ": no MP4 encoder (avc1 or mp4v) could be opened");
+        video_ = std::make_unique<VideoWriter>(out, size, fps);
+        return;
     }
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
@@ -40,8 +32,8 @@ void FrameWriter::write(const cv::Mat& frame)
     if (frame.size() != size_ || (frame.type() != CV_8UC3 && frame.type() != CV_8UC4))
         throw Error(out_.string() + ": frame " + std::to_string(count_) + " is not an 8-bit BGR(A) image of " +
                     std::to_string(size_.width) + "x" + std::to_string(size_.height));
-    if (video_.isOpened()) {
-        video_.write(frame.type() == CV_8UC4 ? flatten(frame, cv::Scalar(255, 255, 255)) : frame);
+    if (video_) {
+        video_->write(frame.type() == CV_8UC4 ? flatten(frame, cv::Scalar(255, 255, 255)) : frame);
     } else {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", count_);

@@ -1,10 +1,12 @@
 #pragma once
-// FrameWriter — where rendered frames go: an H.264 MP4 (fourcc avc1 through OpenCV's FFmpeg backend, mp4v when the
-// encoder is unavailable) for a path ending in .mp4, otherwise a folder of PNGs frame_00000.png, … (created).
+// FrameWriter — where rendered frames go: an H.264 MP4 (core/io/VideoWriter: avc1, mp4v when the encoder is
+// unavailable) for a path ending in .mp4, otherwise a folder of PNGs frame_00000.png, … (created).
+#include "core/io/VideoWriter.h"
+
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace coart {
@@ -18,15 +20,14 @@ public:
     /// video). Throws coart::Error naming the frame when it cannot be written.
     void write(const cv::Mat& frame);
 
-    bool isVideo() const { return video_.isOpened(); }
-    std::string fourcc() const { return fourcc_; } ///< "avc1", "mp4v" or "" for PNGs
+    bool isVideo() const { return video_ != nullptr; }
+    std::string fourcc() const { return video_ ? video_->fourcc() : std::string(); } ///< "avc1", "mp4v" or "" for PNGs
     int written() const { return count_; }
 
 private:
     std::filesystem::path out_;
     cv::Size size_;
-    cv::VideoWriter video_;
-    std::string fourcc_;
+    std::unique_ptr<VideoWriter> video_; // the MP4 case; null for PNG frames
     int count_ = 0;
 };
 
