@@ -1,6 +1,7 @@
 #include "db/ModelStore.h"
 
 #include "core/Error.h"
+#include "core/face/FaceAligner.h"
 #include "core/model/TemplateJson.h"
 #include "db/MatrixBlob.h"
 #include "db/Sqlite.h"
@@ -98,6 +99,7 @@ nlohmann::json normalisationToJson(const NormalisationSettings& n)
     return {{"aligner", n.aligner},
             {"lighting", n.lighting},
             {"marker_transform", n.markerTransform},
+            {"transform_smoothing", transformSmoothingName(n.smoothTransform)},
             {"canonical_size", {n.canonicalSize.width, n.canonicalSize.height}}};
 }
 
@@ -110,6 +112,8 @@ NormalisationSettings normalisationFromJson(const nlohmann::json& j)
     n.markerTransform = j.value("marker_transform", std::string("similarity"));
     if (n.markerTransform != "similarity" && n.markerTransform != "affine")
         throw Error("marker transform \"" + n.markerTransform + "\" unknown");
+    // Models stored before the setting existed were trained with the transform One Euro filtered.
+    n.smoothTransform = parseTransformSmoothing(j.value("transform_smoothing", std::string("one-euro"))).value_or(true);
     const auto& s = j.at("canonical_size");
     n.canonicalSize = {s.at(0).get<int>(), s.at(1).get<int>()};
     if (n.canonicalSize.width <= 0 || n.canonicalSize.height <= 0 || n.canonicalSize.width > 4096 ||

@@ -23,9 +23,10 @@ struct ModelInfo {
     std::string createdAt;
 };
 
-/// The normalisation settings as stored (`{"aligner", "lighting", "canonical_size": [w, h]}`), shared with the
-/// actor pack (db/ActorPack.h). Reading throws nlohmann::json::exception on a wrong type and coart::Error on a
-/// canonical size outside 1..4096.
+/// The normalisation settings as stored (`{"aligner", "lighting", "marker_transform", "transform_smoothing",
+/// "canonical_size": [w, h]}`, docs/project-format.md), shared with the actor pack (db/ActorPack.h). Reading throws
+/// nlohmann::json::exception on a wrong type and coart::Error on an unknown value or a canonical size outside
+/// 1..4096; a setting missing from an older model reads as what that model was trained with.
 nlohmann::json normalisationToJson(const NormalisationSettings& n);
 NormalisationSettings normalisationFromJson(const nlohmann::json& j);
 

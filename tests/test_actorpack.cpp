@@ -61,7 +61,9 @@ bool sameModel(const coart::ActorModel& a, const coart::ActorModel& b)
         coart::writeTemplateJson(a.faceTemplate) != coart::writeTemplateJson(b.faceTemplate) ||
         a.trainingParameters != b.trainingParameters || a.report != b.report ||
         a.normalisation.aligner != b.normalisation.aligner || a.normalisation.lighting != b.normalisation.lighting ||
-        a.normalisation.canonicalSize != b.normalisation.canonicalSize)
+        a.normalisation.canonicalSize != b.normalisation.canonicalSize ||
+        a.normalisation.markerTransform != b.normalisation.markerTransform ||
+        a.normalisation.smoothTransform != b.normalisation.smoothTransform)
         return false;
     for (std::size_t r = 0; r < a.regions.size(); ++r) {
         const auto &x = a.regions[r], &y = b.regions[r];

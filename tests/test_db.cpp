@@ -8,6 +8,7 @@
 #include "core/model/TemplateJson.h"
 #include "db/ActorPack.h"
 #include "db/MatrixBlob.h"
+#include "db/ModelStore.h"
 #include "db/Project.h"
 #include "db/Schema.h"
 #include "db/Sqlite.h"
@@ -203,9 +204,15 @@ private slots:
         ActorModel m1 = testing::toyActorModel("ann", 16, 1);
         m1.proposedTemplate = m1.faceTemplate; // proposed masks are stored as an explicit-mask template
         m1.proposedTemplate.regions[2].mask = regionMask(m1.faceTemplate.regions[2], m1.faceTemplate.canonicalSize);
+        m1.normalisation = {"markers", "laplacian", "similarity", false, {160, 200}};
         const long long id = p.models().save(ann, "default", m1);
         const ActorModel back = p.models().load(id);
         QCOMPARE(back.actor, std::string("ann"));
+        QCOMPARE(back.normalisation.aligner, std::string("markers"));
+        QCOMPARE(back.normalisation.lighting, std::string("laplacian"));
+        QCOMPARE(back.normalisation.markerTransform, std::string("similarity"));
+        QCOMPARE(back.normalisation.smoothTransform, false);
+        QCOMPARE(back.normalisation.canonicalSize, cv::Size(160, 200));
         QCOMPARE(back.regions.size(), m1.regions.size());
         QCOMPARE(back.trainingParameters, m1.trainingParameters);
         QCOMPARE(writeTemplateJson(back.faceTemplate), writeTemplateJson(m1.faceTemplate));
@@ -237,6 +244,24 @@ private slots:
         QVERIFY(!p.models().find(ann, "bad"));
         p.models().remove(id);
         QVERIFY(p.models().list().empty());
+    }
+
+    void normalisationOfOlderModels()
+    {
+        // Every setting is written; models stored before a setting existed read back as they were trained.
+        NormalisationSettings n{"markers", "dog", "affine", false, {160, 200}};
+        const nlohmann::json j = normalisationToJson(n);
+        QCOMPARE(j["transform_smoothing"].get<std::string>(), std::string("none"));
+        QCOMPARE(j["marker_transform"].get<std::string>(), std::string("affine"));
+        nlohmann::json old = j;
+        old.erase("transform_smoothing");
+        old.erase("marker_transform");
+        const NormalisationSettings back = normalisationFromJson(old);
+        QCOMPARE(back.smoothTransform, true);                       // filtered, as every aligner once was
+        QCOMPARE(back.markerTransform, std::string("similarity")); // the transform before affine came
+        nlohmann::json bad = j;
+        bad["transform_smoothing"] = "kalman";
+        QVERIFY2(expectError([&] { normalisationFromJson(bad); }, {"transform smoothing", "kalman"}).isEmpty(), "");
     }
 
     void untrainedRegionsRoundTrip()

@@ -525,6 +525,41 @@ private slots:
         QVERIFY(cornerError(face.transform, invert(truth)) < 1.0);
     }
 
+    void markersFollowAMovingHeadWithoutLag()
+    {
+        // A head sliding 8 px a frame (240 px/s at 30 fps). The markers' transform is not filtered by default, so
+        // every frame is registered where the head is; a One Euro filter would lag behind it by pixels, which the
+        // region classifiers read as motion of the face (smoothsByDefault()).
+        QVERIFY(!smoothsByDefault("markers"));
+        QVERIFY(smoothsByDefault("landmarks"));
+        QVERIFY(throwsErrorWith([] { smoothsByDefault("optical-flow"); }, "optical-flow"));
+        auto worstError = [](std::optional<bool> smooth) {
+            std::mt19937 rng(21);
+            AlignerOptions o;
+            o.smooth = smooth;
+            MarkerAligner aligner(o);
+            double worst = 0;
+            for (int f = 0; f < 12; ++f) {
+                const cv::Matx23d truth = similarity(2.0, 3, 120 + 8.0 * f, 100);
+                const AlignedFace face = aligner.align(markerFrame(truth, rng));
+                if (!face.found)
+                    return 1e9;
+                worst = std::max(worst, cornerError(face.transform, invert(truth)));
+            }
+            return worst;
+        };
+        const double unfiltered = worstError(std::nullopt), filtered = worstError(true);
+        qInfo("moving head: worst corner error %.3f px by default, %.3f px One Euro filtered", unfiltered, filtered);
+        QVERIFY(unfiltered < 1.0); // the bound of a still head (markersRecoverThePose)
+        QVERIFY(filtered > 2.0);
+        // The names the CLI and the project file use.
+        QCOMPARE(parseTransformSmoothing("none"), std::optional<bool>(false));
+        QCOMPARE(parseTransformSmoothing("one-euro"), std::optional<bool>(true));
+        QVERIFY(!parseTransformSmoothing("").has_value());
+        QVERIFY(throwsErrorWith([] { parseTransformSmoothing("kalman"); }, "kalman"));
+        QCOMPARE(std::string(transformSmoothingName(false)), std::string("none"));
+    }
+
     void markersStandOutOfPaleSkin()
     {
         // Pale skin passes the brightness threshold in large patches (forehead, nose, cheeks) that are bigger than

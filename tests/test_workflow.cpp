@@ -71,10 +71,10 @@ private slots:
         qInfo("single: actuation MAE %.3f, active muscle %.3f, neutral %.3f, %.0f fps", m["actuation_mae"].toDouble(),
               m["active_muscle_accuracy"].toDouble(), m["neutral_accuracy"].toDouble(), m["fps"].toDouble());
         QCOMPARE(m["frames"].toInt(), 180);
-        // Regression bounds under today's measured figures (see the README); the issue's targets are higher.
+        // The targets of issue 6 (measured here 0.027 / 0.922 / 0.996; the README's "Accuracy" has the rest).
         QVERIFY(m["actuation_mae"].toDouble() <= 0.08);
-        QVERIFY(m["active_muscle_accuracy"].toDouble() >= 0.65);
-        QVERIFY(m["neutral_accuracy"].toDouble() >= 0.85);
+        QVERIFY(m["active_muscle_accuracy"].toDouble() >= 0.90);
+        QVERIFY(m["neutral_accuracy"].toDouble() >= 0.95);
         QVERIFY(m["per_muscle_mae"].toObject().contains("mentalis"));
         QVERIFY(m["per_region"].toObject().contains("mouth-left"));
 

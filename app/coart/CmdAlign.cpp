@@ -11,7 +11,7 @@ namespace coart::cli {
 void addAlignCommand(CLI::App& app)
 {
     auto* cmd = app.add_subcommand("align", "Warp each frame to the canonical face and normalise its lighting");
-    static std::string input, out, aligner = "landmarks", lighting = "dog", model;
+    static std::string input, out, aligner = "landmarks", lighting = "dog", model, smoothing;
     static bool preview = false, noSmooth = false;
     cmd->add_option("INPUT", input, "A video, an image or a folder of images")->required();
     cmd->add_option("--out", out, "Output folder: canonical/NNNNNN.png, align.csv, preview.avi")->required();
@@ -21,13 +21,17 @@ void addAlignCommand(CLI::App& app)
         ->check(CLI::IsMember({"laplacian", "log", "dog", "none"}));
     cmd->add_flag("--preview", preview, "Also write preview.avi: the frames with landmarks and the canonical crop");
     cmd->add_option("--dlib-model", model, "The 68-point dlib model (default: $COART_DLIB_MODEL or Debian's)");
-    cmd->add_flag("--no-smooth", noSmooth, "Do not filter the transform over time (One Euro filter)");
+    cmd->add_option("--transform-smoothing", smoothing,
+                    "one-euro or none: filter the transform over time (default: none with markers, one-euro with "
+                    "landmarks)")
+        ->check(CLI::IsMember({"one-euro", "none"}));
+    cmd->add_flag("--no-smooth", noSmooth, "Same as --transform-smoothing none");
     cmd->callback([] {
         const auto source = openFrameSource(input);
         AlignerOptions o;
         o.lighting = parseLighting(lighting);
         o.modelPath = model;
-        o.smooth = !noSmooth;
+        o.smooth = noSmooth ? std::optional<bool>(false) : parseTransformSmoothing(smoothing);
         if (source->fps() > 0)
             o.fps = source->fps();
         const auto faceAligner = createAligner(aligner, o);

@@ -16,7 +16,7 @@ namespace {
 
 struct TrainArgs {
     std::string project, actor, session, basis = "ica", aligner, lighting = "dog", bounded = "manifest";
-    std::string markerTransform = "affine";
+    std::string markerTransform = "affine", smoothing;
     std::string dlibModel, model = "default";
     bool json = false, compare = false, proposed = false;
     int folds = 5;
@@ -74,6 +74,10 @@ void addTrainCommand(CLI::App& app)
                     "Markers aligner: affine (absorbs a turned head's foreshortening) or similarity")
         ->check(CLI::IsMember({"affine", "similarity"}))
         ->capture_default_str();
+    cmd->add_option("--transform-smoothing", a.smoothing,
+                    "one-euro or none: filter the aligner's transform over time (default: none with markers, whose "
+                    "filter lag is misregistration; one-euro with landmarks, which jitter)")
+        ->check(CLI::IsMember({"one-euro", "none"}));
     cmd->add_option("--bounded", a.bounded, "Bounded gestures: the manifest's ranges when given, or always detect")
         ->check(CLI::IsMember({"manifest", "auto"}))
         ->capture_default_str();
@@ -93,6 +97,7 @@ void addTrainCommand(CLI::App& app)
         load.aligner = !a.aligner.empty() ? a.aligner : (manifest.markers ? "markers" : "landmarks");
         load.alignment.lighting = parseLighting(a.lighting);
         load.alignment.markerTransform = a.markerTransform;
+        load.alignment.smooth = parseTransformSmoothing(a.smoothing);
         load.alignment.fps = manifest.clips.empty() ? 30 : manifest.clips.front().fps;
         load.alignment.modelPath = a.dlibModel;
         load.useManifestBounded = a.bounded == "manifest";

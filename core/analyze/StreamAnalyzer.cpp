@@ -13,6 +13,7 @@ AlignerOptions alignerOptionsFor(const ActorModel& model, const StreamOptions& o
     a.canonicalSize = model.normalisation.canonicalSize;
     a.lighting = parseLighting(model.normalisation.lighting);
     a.markerTransform = model.normalisation.markerTransform;
+    a.smooth = model.normalisation.smoothTransform;
     return a;
 }
 

@@ -18,7 +18,7 @@ struct StreamOptions {
     SeparationMode mode = SeparationMode::Single;
     bool smooth = true;            ///< per-region temporal filtering (TemporalFilter); false: raw per-frame
     TemporalFilterOptions filter;
-    AlignerOptions alignment;      ///< model path etc.; aligner name, lighting and canonical size come from the model
+    AlignerOptions alignment;      ///< model path etc.; aligner name, lighting, canonical size and transform smoothing come from the model
 };
 
 class StreamAnalyzer {

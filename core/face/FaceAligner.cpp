@@ -40,6 +40,26 @@ void validate(const AlignerOptions& o)
 
 } // namespace
 
+bool smoothsByDefault(const std::string& aligner)
+{
+    if (aligner == "markers")
+        return false;
+    if (aligner == "landmarks")
+        return true;
+    throw Error("aligner \"" + aligner + "\": unknown; use landmarks or markers");
+}
+
+std::optional<bool> parseTransformSmoothing(const std::string& name)
+{
+    if (name.empty())
+        return std::nullopt;
+    if (name == "one-euro" || name == "none")
+        return name == "one-euro";
+    throw Error("transform smoothing \"" + name + "\": unknown; use one-euro or none");
+}
+
+const char* transformSmoothingName(bool smooth) { return smooth ? "one-euro" : "none"; }
+
 FaceAligner::FaceAligner(AlignerOptions options) : options_(std::move(options)) { validate(options_); }
 
 cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const

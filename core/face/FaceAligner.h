@@ -7,7 +7,7 @@
 //     auto aligner = coart::createAligner("markers", options); // the paper's four head-frame markers
 //     AlignedFace face = aligner->align(frame);                // one call per video frame, in order
 //
-// Aligners are stateful (they track from frame to frame and smooth the transform): use one per stream and
+// Aligners are stateful (they track from frame to frame and may smooth the transform): use one per stream and
 // reset() it between unrelated clips.
 #include "core/face/Lighting.h"
 #include "core/face/OneEuroFilter.h"
@@ -16,6 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct AlignerOptions {
     cv::Size canonicalSize{canonical::kWidth, canonical::kHeight};
     Lighting lighting = Lighting::DoG; ///< applied to the canonical image → AlignedFace::normalised
     double fps = 30;                         ///< frame rate of the stream (for the temporal filter)
-    bool smooth = true;                      ///< One Euro filtering of the transform
+    /// One Euro filtering of the transform over time; unset: the aligner's own default (smoothsByDefault()).
+    std::optional<bool> smooth;
     OneEuroParameters smoothing;
 
     // landmarks
@@ -53,6 +55,17 @@ struct AlignedFace {
     std::vector<cv::Point2f> points; ///< landmarks (68) or markers (4, ordered as canonical::kMarkers), image px
 };
 
+/// Whether the aligner named filters its transform over time unless told otherwise. Not the markers: their
+/// sub-pixel centroids hardly jitter, so a filter only adds lag, and lag is misregistration whenever the head moves
+/// (at the One Euro defaults ≈2.6 px at 200 px/s; on the synthetic actor it was most of the rest-pose nuisance and
+/// active-muscle accuracy went 0.82–0.92 → 0.97 without it; the README's Accuracy section). The landmarks, yes: dlib's points
+/// jitter by about a pixel on a still face. Throws coart::Error for an unknown name.
+bool smoothsByDefault(const std::string& aligner);
+/// Transform smoothing by name, as the CLI and the project file spell it: "one-euro" → true, "none" → false,
+/// "" → unset (the aligner's default). Throws coart::Error naming the value otherwise.
+std::optional<bool> parseTransformSmoothing(const std::string& name);
+const char* transformSmoothingName(bool smooth); ///< "one-euro" | "none"
+
 class FaceAligner {
 public:
     virtual ~FaceAligner() = default;
@@ -64,6 +77,8 @@ public:
     virtual void reset() = 0;
     virtual std::string name() const = 0;
     const AlignerOptions& options() const { return options_; }
+    /// Whether this aligner filters its transform: AlignerOptions::smooth, else smoothsByDefault(name()).
+    bool smoothsTransform() const { return options_.smooth.value_or(smoothsByDefault(name())); }
 
 protected:
     explicit FaceAligner(AlignerOptions options);

@@ -194,7 +194,7 @@ AlignedFace LandmarkAligner::align(const cv::Mat& frame)
         return face; // lost: no face in this frame
     }
 
-    face.transform = options_.smooth ? filter_.filter(fit->transform, fresh && !tracking_ ? 0 : dt) : fit->transform;
+    face.transform = smoothsTransform() ? filter_.filter(fit->transform, fresh && !tracking_ ? 0 : dt) : fit->transform;
     warp(grey, face);
     double similarity = appearance(face.canonical);
     if (!fresh && similarity < options_.minAppearance) {
@@ -207,7 +207,7 @@ AlignedFace LandmarkAligner::align(const cv::Mat& frame)
             fit = std::move(again);
             detectorConfidence_ = confidenceOfScore(score);
             filter_.reset();
-            face.transform = options_.smooth ? filter_.filter(fit->transform, 0) : fit->transform;
+            face.transform = smoothsTransform() ? filter_.filter(fit->transform, 0) : fit->transform;
             warp(grey, face);
         } else {
             reset();

@@ -151,7 +151,7 @@ AlignedFace MarkerAligner::align(const cv::Mat& frame)
 
     if (best.residual < tolerance) {
         const double dt = haveGood_ ? 1.0 / options_.fps : 0;
-        face.transform = options_.smooth ? filter_.filter(best.transform, dt) : best.transform;
+        face.transform = smoothsTransform() ? filter_.filter(best.transform, dt) : best.transform;
         face.found = true;
         face.lost = false;
         face.confidence = 1.0 - best.residual / tolerance;

@@ -18,6 +18,9 @@ struct NormalisationSettings {
     /// Markers aligner only: "affine" (default; absorbs a turned head's foreshortening, which a similarity leaves
     /// in the canonical image as false motion) | "similarity" (core/face/MarkerAligner.h).
     std::string markerTransform = "affine";
+    /// The aligner's transform was One Euro filtered over time (core/face/FaceAligner.h smoothsByDefault(): not
+    /// for markers, whose filter lag is misregistration, yes for landmarks). Analysis repeats what training did.
+    bool smoothTransform = true;
     cv::Size canonicalSize{160, 200};   ///< the canonical face frame
 };
 

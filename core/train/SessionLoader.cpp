@@ -11,6 +11,7 @@ NormalisationSettings normalisationOf(const SessionLoadOptions& options)
     n.aligner = options.aligner;
     n.lighting = lightingName(options.alignment.lighting);
     n.markerTransform = options.alignment.markerTransform;
+    n.smoothTransform = options.alignment.smooth.value_or(smoothsByDefault(options.aligner));
     n.canonicalSize = options.alignment.canonicalSize;
     return n;
 }
@@ -23,6 +24,7 @@ std::vector<TrainingClip> loadSession(const SessionManifest& manifest, const Fac
         throw Error("session of \"" + manifest.actor + "\": the manifest has no clips");
     AlignerOptions ao = o.alignment;
     ao.canonicalSize = t.canonicalSize;
+    ao.smooth = normalisationOf(o).smoothTransform;
     std::unique_ptr<FaceAligner> aligner = createAligner(o.aligner, ao);
     std::vector<TrainingClip> clips;
     for (std::size_t c = 0; c < manifest.clips.size(); ++c) {
