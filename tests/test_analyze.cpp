@@ -105,6 +105,60 @@ private slots:
         QCOMPARE(levels[1], 0.0);
     }
 
+    void levelRuleReadsTheMagnitude()
+    {
+        // Muscles whose appearance change grows linearly with the level (base + v P): ĉ points the same way at
+        // every level, so the cosine rule (eqs 3–4) picks among near-equal states by noise; the nearest-state
+        // rule reads how far ĉ reaches.
+        std::mt19937_64 rng(4);
+        std::normal_distribution<double> gauss(0, 1);
+        const int d = 200, states = 12;
+        auto random = [&](double sd) {
+            Eigen::VectorXd v(d);
+            for (int i = 0; i < d; ++i)
+                v[i] = sd * gauss(rng);
+            return v;
+        };
+        const Eigen::VectorXd base = random(1.0), p = random(0.2), q = random(0.2);
+        const double noise = 0.02;
+        RegionTrainingSet set;
+        set.region = "linear";
+        set.neutral.resize(d, 20);
+        for (int t = 0; t < 20; ++t)
+            set.neutral.col(t) = base + random(noise);
+        for (const auto& [name, pattern] : {std::pair{"p", p}, std::pair{"q", q}}) {
+            RegionTrainingSet::Entry e{name, {name == std::string("p") ? 0 : 1}, Eigen::MatrixXd(d, states), {}};
+            for (int t = 0; t < states; ++t)
+                e.samples.col(t) = base + (t + 1.0) / states * pattern + random(noise);
+            set.entries.push_back(e);
+        }
+        const RegionModel model = trainRegion(set);
+        std::uniform_real_distribution<double> level(0.25, 1.0);
+        double nearestError = 0, cosineError = 0;
+        const int n = 80;
+        for (int i = 0; i < n; ++i) {
+            const double v = level(rng);
+            const Eigen::VectorXd x = base + v * q + random(noise);
+            const RegionState near = classifyRegion(model, x), cos = classifyRegion(model, x, LevelRule::Cosine);
+            QCOMPARE(near.entry, 1);
+            QCOMPARE(cos.entry, 1); // the rule changes the level, never the muscle
+            QCOMPARE(near.score, cos.score);
+            nearestError += std::abs(near.level - v) / n;
+            cosineError += std::abs(cos.level - v) / n;
+        }
+        qInfo("held-out level error: nearest state %.3f, cosine %.3f", nearestError, cosineError);
+        QVERIFY(nearestError < 0.06); // half a state's step is 0.042
+        QVERIFY(nearestError < 0.5 * cosineError);
+        // A model without signature norms (stored before they were) reads levels by the cosine rule.
+        RegionModel old = model;
+        for (auto& e : old.entries)
+            e.norms.resize(0);
+        const Eigen::VectorXd x = base + 0.6 * q + random(noise);
+        QCOMPARE(classifyRegion(old, x).state, classifyRegion(model, x, LevelRule::Cosine).state);
+        QCOMPARE(levelRuleFromName(levelRuleName(LevelRule::Cosine)), LevelRule::Cosine);
+        QVERIFY_THROWS_EXCEPTION(Error, levelRuleFromName("median"));
+    }
+
     void badSamples()
     {
         const ToyRegion region({16, 16}, 1, 5);

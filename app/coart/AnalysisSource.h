@@ -12,7 +12,7 @@
 namespace coart::cli {
 
 struct AnalysisSource {
-    std::string project, actor, input, mode = "single", dlibModel;
+    std::string project, actor, input, mode = "single", level = "nearest", dlibModel;
     bool raw = false;
 
     void addOptions(CLI::App* cmd)
@@ -22,6 +22,11 @@ struct AnalysisSource {
         cmd->add_option("--actor", actor, "Trained actor")->required();
         cmd->add_option("--mode", mode, "single (the paper's rule) or separate (co-articulation separation)")
             ->check(CLI::IsMember({"single", "separate"}))
+            ->capture_default_str();
+        cmd->add_option("--level", level,
+                        "nearest (the training state nearest in signature space) or cosine (the paper's "
+                        "max-cosine state, eqs 3-4): how a region's actuation level is read")
+            ->check(CLI::IsMember({"nearest", "cosine"}))
             ->capture_default_str();
         cmd->add_flag("--raw", raw, "No temporal smoothing");
         cmd->add_option("--dlib-model", dlibModel, "dlib 68-point model file (landmarks aligner)");
@@ -36,6 +41,7 @@ struct AnalysisSource {
     {
         StreamOptions o;
         o.mode = separationModeFromName(mode);
+        o.level = levelRuleFromName(level);
         o.smooth = !raw;
         o.alignment.modelPath = dlibModel;
         return o;

@@ -51,6 +51,7 @@ void addEvalCommand(CLI::App& app)
         nlohmann::json j = evaluationToJson(t, evaluateCurves(t, predicted, expected));
         j["fps"] = frames.size() / seconds;
         j["mode"] = src.mode;
+        j["level"] = src.level;
         j["found"] = found;
         j["basis"] = basisKindName(model.basis);
         std::cout << j.dump(2) << "\n";

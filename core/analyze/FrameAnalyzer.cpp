@@ -16,7 +16,8 @@ SeparationMode separationModeFromName(const std::string& name)
     throw Error("unknown analysis mode \"" + name + "\" (expected single or separate)");
 }
 
-FrameAnalyzer::FrameAnalyzer(ActorModel model, SeparationMode mode) : model_(std::move(model)), mode_(mode)
+FrameAnalyzer::FrameAnalyzer(ActorModel model, SeparationMode mode, LevelRule level)
+    : model_(std::move(model)), mode_(mode), level_(level)
 {
     const FaceTemplate& t = model_.faceTemplate;
     if (model_.regions.size() != t.regions.size())
@@ -57,7 +58,7 @@ FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
         samplers_[j].sample(normalised, x);
         const RegionModel& rm = model_.regions[j];
         if (mode_ == SeparationMode::Single) {
-            a.regions[j] = classifyRegion(rm, x);
+            a.regions[j] = classifyRegion(rm, x, level_);
             applyRegionState(rm, a.regions[j], a.levels);
         } else {
             const SeparatedState s = separateRegion(rm, x);

@@ -30,7 +30,8 @@ struct FrameAnalysis {
 class FrameAnalyzer {
 public:
     /// Validates every region model against its mask; throws coart::Error naming the region when they disagree.
-    explicit FrameAnalyzer(ActorModel model, SeparationMode mode = SeparationMode::Single);
+    explicit FrameAnalyzer(ActorModel model, SeparationMode mode = SeparationMode::Single,
+                           LevelRule level = LevelRule::Nearest);
 
     /// `normalised`: the lighting-normalised canonical frame (CV_32FC1 of the model's canonical size).
     FrameAnalysis analyze(const cv::Mat& normalised) const;
@@ -39,11 +40,13 @@ public:
 
     const ActorModel& model() const { return model_; }
     SeparationMode mode() const { return mode_; }
+    LevelRule levelRule() const { return level_; }
 
 private:
     ActorModel model_;
     std::vector<RegionSampler> samplers_;
     SeparationMode mode_;
+    LevelRule level_;
 };
 
 } // namespace coart

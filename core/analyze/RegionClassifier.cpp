@@ -4,10 +4,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace coart {
 
-RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eigen::VectorXd>& x)
+const char* levelRuleName(LevelRule rule) { return rule == LevelRule::Nearest ? "nearest" : "cosine"; }
+
+LevelRule levelRuleFromName(const std::string& name)
+{
+    if (name == "nearest")
+        return LevelRule::Nearest;
+    if (name == "cosine")
+        return LevelRule::Cosine;
+    throw Error("level rule \"" + name + "\": unknown; use nearest or cosine");
+}
+
+namespace {
+
+/// The state n of `e` whose training coordinates ĉ_n = norms_n Φ(n) lie nearest ĉ in pixel units:
+/// ‖B (ĉ − ĉ_n)‖² = ĉᵀGĉ − 2 ĉᵀG ĉ_n + ĉ_nᵀG ĉ_n, the first term the same for all n.
+int nearestState(const RegionModel& model, const SignatureEntry& e, const Eigen::VectorXd& c)
+{
+    const Eigen::VectorXd Gc = model.gram * c;
+    int best = 0;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (Eigen::Index n = 0; n < e.phi.cols(); ++n) {
+        const double r = e.norms[n];
+        const double d = -2 * r * e.phi.col(n).dot(Gc) + r * r * e.phi.col(n).dot(model.gram * e.phi.col(n));
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = static_cast<int>(n);
+        }
+    }
+    return best;
+}
+
+} // namespace
+
+RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eigen::VectorXd>& x, LevelRule rule)
 {
     if (x.size() != model.dimension())
         throw Error("region \"" + model.region + "\": sample has " + std::to_string(x.size()) +
@@ -51,6 +85,8 @@ RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eige
     s.entry = bestEntry;
     s.state = bestState;
     const auto& winner = model.entries[static_cast<std::size_t>(s.entry)];
+    if (rule == LevelRule::Nearest && winner.norms.size() == winner.phi.cols())
+        s.state = nearestState(model, winner, c);
     s.level = winner.levels[s.state];
     s.score = best;
     // Near the gate the direction of ĉ is mostly noise; a close runner-up means the muscle is ambiguous.

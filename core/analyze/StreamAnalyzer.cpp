@@ -20,7 +20,7 @@ AlignerOptions alignerOptionsFor(const ActorModel& model, const StreamOptions& o
 } // namespace
 
 StreamAnalyzer::StreamAnalyzer(const ActorModel& model, const StreamOptions& options)
-    : analyzer_(model, options.mode), options_(options),
+    : analyzer_(model, options.mode, options.level), options_(options),
       aligner_(createAligner(model.normalisation.aligner, alignerOptionsFor(model, options))),
       filter_(model.faceTemplate, options.filter)
 {
