@@ -34,7 +34,9 @@ struct BasisOptions {
     int maxComponents = 16;       ///< … capped here
     double rankTolerance = 1e-6;  ///< singular values below tolerance * largest are dropped from D⁺ (eq. 5)
     /// Neutral gate: threshold = rest mean statistic + gateSigmas * std. 5, not 3: a performance moves the head
-    /// and the light more than a training session does, so its rest frames spread wider than the session's.
+    /// and the light more than a training session does, so its rest frames may spread wider than the session's
+    /// (on the synthetic hard set 3σ gains half a point of active-muscle accuracy and loses a third of a point of
+    /// neutral accuracy; README "Accuracy").
     double gateSigmas = 5.0;
     bool whitenNoise = true;      ///< whiten ĉ by the rest samples' covariance (beyond the paper, see trainRegion)
     double whiteningShrinkage = 0.3; ///< λ of Σ' = (1 − λ) Σ + λ tr(Σ)/k I, so no direction is amplified unboundedly
