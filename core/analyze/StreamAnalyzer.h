@@ -19,7 +19,8 @@ struct StreamOptions {
     LevelRule level = LevelRule::Nearest; ///< how a region's actuation level is read (RegionClassifier.h)
     bool smooth = true;            ///< per-region temporal filtering (TemporalFilter); false: raw per-frame
     TemporalFilterOptions filter;
-    AlignerOptions alignment;      ///< model path etc.; aligner name, lighting, canonical size and transform smoothing come from the model
+    /// Model path etc.; the aligner's name, lighting, canonical size and transform smoothing come from the model.
+    AlignerOptions alignment;
 };
 
 class StreamAnalyzer {

@@ -56,10 +56,10 @@ struct AlignedFace {
 };
 
 /// Whether the aligner named filters its transform over time unless told otherwise. Not the markers: their
-/// sub-pixel centroids hardly jitter, so a filter only adds lag, and lag is misregistration whenever the head moves
-/// (at the One Euro defaults ≈2.6 px at 200 px/s; on the synthetic actor it was most of the rest-pose nuisance and
-/// active-muscle accuracy went 0.82–0.92 → 0.97 without it; the README's Accuracy section). The landmarks, yes: dlib's points
-/// jitter by about a pixel on a still face. Throws coart::Error for an unknown name.
+/// sub-pixel centroids hardly jitter, so a filter only adds lag, and lag is misregistration whenever the head
+/// moves (≈2.6 px at 200 px/s with the One Euro defaults; on the synthetic actor it was most of the rest-pose
+/// nuisance, and active-muscle accuracy went 0.82–0.92 → 0.97 without it: the README's "Accuracy"). The
+/// landmarks, yes: dlib's points jitter by about a pixel on a still face. Throws coart::Error for an unknown name.
 bool smoothsByDefault(const std::string& aligner);
 /// Transform smoothing by name, as the CLI and the project file spell it: "one-euro" → true, "none" → false,
 /// "" → unset (the aligner's default). Throws coart::Error naming the value otherwise.
