@@ -19,8 +19,8 @@ target_sources(coart PRIVATE
   coart/CmdInfo.cpp
   coart/CmdExport.cpp
   coart/CmdImport.cpp)
-# coart::ui only for its SVG rasteriser (QtSvg), which character art needs.
-target_link_libraries(coart PRIVATE coart::core coart::db coart::ui CLI11::CLI11)
+# coart::svg for the SVG rasteriser (QtSvg) that character art needs; no widgets.
+target_link_libraries(coart PRIVATE coart::core coart::db coart::svg CLI11::CLI11)
 coart_target_warnings(coart)
 target_sources(coart PRIVATE coart/CmdOscMapping.cpp) # live output over OSC (core/live)
 

@@ -30,7 +30,7 @@ coart_target_warnings(coart_testsupport)
 coart_add_test(test_actor LABEL core SOURCES test_actor.cpp LIBS coart_testsupport)
 coart_add_test(test_face LABEL core SOURCES test_face.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_face coart)
-coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::ui)
+coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::svg)
 add_dependencies(test_render coart)
 # Characters in projects and character packs, through the CLI; the hostile zips are built with libzip.
 coart_add_test(test_pack LABEL app SOURCES test_pack.cpp LIBS coart::core coart::db libzip::zip Qt6::Core)
