@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <limits>
 #include <random>
 
 using namespace coart;
@@ -147,6 +148,15 @@ double cornerError(const cv::Matx23d& a, const cv::Matx23d& b)
 }
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
+
+// The worst corner error (canonical-frame corners, image px) of a fresh marker aligner's pose for one frame whose
+// canonical→image truth is `truth`; infinite when the markers are not found.
+double markerPoseError(const cv::Mat& frame, const cv::Matx23d& truth)
+{
+    MarkerAligner aligner;
+    const AlignedFace face = aligner.align(frame);
+    return face.found ? cornerError(face.transform, invert(truth)) : std::numeric_limits<double>::infinity();
+}
 
 // Frame-to-frame jitter of a sequence of image→canonical transforms: RMS second difference of the canonical
 // corners' image positions (a steady motion has none; noise has plenty), in image pixels.
@@ -517,12 +527,7 @@ private slots:
         cv::Mat frame = markerFrame(truth, rng);
         cv::circle(frame, {600, 440}, 6, cv::Scalar(255), -1); // a reflection far from the head frame
         cv::circle(frame, {40, 30}, 5, cv::Scalar(255), -1);
-        AlignerOptions o;
-        o.smooth = false;
-        MarkerAligner aligner(o);
-        const AlignedFace face = aligner.align(frame);
-        QVERIFY(face.found);
-        QVERIFY(cornerError(face.transform, invert(truth)) < 1.0);
+        QVERIFY(markerPoseError(frame, truth) < 1.0);
     }
 
     void markersFollowAMovingHeadWithoutLag()
@@ -589,12 +594,7 @@ private slots:
             QVERIFY2(isMarker, qPrintable(QString("blob %1 at %2,%3 is not a marker")
                                               .arg(i).arg(blobs[i].centre.x).arg(blobs[i].centre.y)));
         }
-        AlignerOptions o;
-        o.smooth = false;
-        MarkerAligner aligner(o);
-        const AlignedFace face = aligner.align(frame);
-        QVERIFY(face.found);
-        QVERIFY(cornerError(face.transform, invert(truth)) < 1.0);
+        QVERIFY(markerPoseError(frame, truth) < 1.0);
     }
 
     // ---- frame sources ----------------------------------------------------------------------------------
