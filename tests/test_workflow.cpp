@@ -71,12 +71,23 @@ private slots:
         qInfo("single: actuation MAE %.3f, active muscle %.3f, neutral %.3f, %.0f fps", m["actuation_mae"].toDouble(),
               m["active_muscle_accuracy"].toDouble(), m["neutral_accuracy"].toDouble(), m["fps"].toDouble());
         QCOMPARE(m["frames"].toInt(), 180);
-        // The targets of issue 6 (measured here 0.027 / 0.922 / 0.996; the README's "Accuracy" has the rest).
+        // The targets of issue 6 (measured here 0.018 / 0.922 / 0.996; the README's "Accuracy" has the rest).
         QVERIFY(m["actuation_mae"].toDouble() <= 0.08);
         QVERIFY(m["active_muscle_accuracy"].toDouble() >= 0.90);
         QVERIFY(m["neutral_accuracy"].toDouble() >= 0.95);
         QVERIFY(m["per_muscle_mae"].toObject().contains("mentalis"));
         QVERIFY(m["per_region"].toObject().contains("mouth-left"));
+
+        // The paper's max-cosine level rule, for comparison: same muscles, coarser levels.
+        const Run cosine = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
+                                  path("perf/truth.csv"), "--level", "cosine"});
+        QVERIFY2(cosine.code == 0, cosine.err.constData());
+        const QJsonObject c = QJsonDocument::fromJson(cosine.out).object();
+        qInfo("cosine levels: actuation MAE %.3f, active muscle %.3f", c["actuation_mae"].toDouble(),
+              c["active_muscle_accuracy"].toDouble());
+        QCOMPARE(c["level"].toString(), QString("cosine"));
+        QCOMPARE(m["level"].toString(), QString("nearest"));
+        QVERIFY(m["actuation_mae"].toDouble() < c["actuation_mae"].toDouble());
 
         const Run sep = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
                                path("perf/truth.csv"), "--mode", "separate"});
