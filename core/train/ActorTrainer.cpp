@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/analyze/RegionClassifier.h"
+#include "core/face/FaceAligner.h"
 #include "core/model/RegionMask.h"
 #include "core/model/RegionSampler.h"
 
@@ -244,6 +245,10 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
                                 {"peak_fraction", o.bounded.peakFraction},
                                 {"aligner", o.normalisation.aligner},
                                 {"lighting", o.normalisation.lighting},
+                                {"marker_transform", o.normalisation.markerTransform},
+                                {"transform_smoothing", transformSmoothingName(o.normalisation.smoothTransform)},
+                                {"whiten_noise", o.basis.whitenNoise},
+                                {"whitening_shrinkage", o.basis.whiteningShrinkage},
                                 {"canonical_size", {t.canonicalSize.width, t.canonicalSize.height}},
                                 {"use_proposed_regions", o.useProposedRegions}};
     json regionsReport = json::array();
