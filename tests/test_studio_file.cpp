@@ -3,6 +3,7 @@
 // and a small synthetic actor trained with the CLI. Cancel is pressed on the real progress dialog.
 #include "db/Project.h"
 #include "tests/support/CoartProcess.h"
+#include "tests/support/ScriptedPrompts.h"
 #include "ui/FileMenu.h"
 #include "ui/MainWindow.h"
 #include "ui/ProjectTree.h"
@@ -51,49 +52,14 @@ class TestStudioFile : public QObject {
     Q_OBJECT
 private:
     QTemporaryDir dir_;
-    QStringList answers_;    ///< what the next prompts answer, in order
-    QStringList unexpected_; ///< prompts that found no answer
-    QStringList errors_;     ///< errors the window reported
-    QStringList asked_;      ///< the items offered by chooseItem
+    coart::test::ScriptedPrompts prompts_; ///< answers the window's questions, collects its errors
+    QStringList& errors_ = prompts_.errors;
+    QStringList& asked_ = prompts_.asked;
 
     QString path(const QString& name) const { return dir_.filePath(name); }
 
-    QString answer(const QString& title)
-    {
-        if (answers_.isEmpty()) {
-            unexpected_ << title;
-            return {};
-        }
-        return answers_.takeFirst();
-    }
-
-    /// A window whose prompts answer from answers_ and whose errors land in errors_.
-    void install(MainWindow& w)
-    {
-        coart::ui::StudioPrompts p;
-        p.openFile = [this](const QString& title, const QString&) { return answer(title); };
-        p.saveFile = [this](const QString& title, const QString&, const QString&) { return answer(title); };
-        p.chooseFolder = [this](const QString& title) { return answer(title); };
-        p.chooseItem = [this](const QString& title, const QString&, const QStringList& items) {
-            asked_ = items;
-            return answer(title);
-        };
-        p.showError = [this](const QString& title, const QString& text) { errors_ << title + ": " + text; };
-        w.setPrompts(p);
-    }
-
-    /// Triggers the action `name` with the prompts answering `answers`; all of them must be asked for.
-    void trigger(MainWindow& w, const char* name, const QStringList& answers)
-    {
-        QAction* a = w.findChild<QAction*>(name);
-        QVERIFY2(a, name);
-        QVERIFY2(a->isEnabled(), name);
-        answers_ = answers;
-        unexpected_.clear();
-        a->trigger();
-        QVERIFY2(answers_.isEmpty(), qPrintable(answers_.join(", ")));
-        QVERIFY2(unexpected_.isEmpty(), qPrintable(unexpected_.join(", ")));
-    }
+    void install(MainWindow& w) { prompts_.install(w); }
+    void trigger(MainWindow& w, const char* name, const QStringList& answers) { prompts_.trigger(w, name, answers); }
 
     QStringList characters(const MainWindow& w) const { return childNames(w.projectTree()->charactersItem()); }
 

@@ -2,6 +2,7 @@
 
 #include "core/analyze/CurvesExport.h"
 #include "core/render/CharacterFolder.h"
+#include "core/render/CharacterVideo.h"
 #include "db/ActorPack.h"
 #include "db/CharacterTransfer.h"
 #include "ui/MainWindow.h"
@@ -70,6 +71,8 @@ FileMenu::FileMenu(MainWindow& window, QMenu* menu) : QObject(&window), window_(
                  << add(exportMenu, "actionExportCurvesFolder", tr("Curves from an Image &Folder…"),
                         &FileMenu::exportCurvesFromFolder);
     needProject_ << add(exportMenu, "actionExportActor", tr("&Actor…"), &FileMenu::exportActor);
+    needCharacterAndActor_ << add(exportMenu, "actionExportCharacterVideo", tr("Character &Video…"),
+                                  &FileMenu::exportCharacterVideo);
 
     menu->addSeparator();
     QAction* quit = menu->addAction(tr("&Quit"), &window_, &QWidget::close);
@@ -100,6 +103,10 @@ void FileMenu::updateActions()
         a->setEnabled(!busy_ && open);
     for (QAction* a : needWritable_)
         a->setEnabled(!busy_ && open && !window_.isReadOnly());
+    const bool rendersVideo = open && !window_.project()->characters().list().empty() &&
+                              !window_.project()->models().list().empty();
+    for (QAction* a : needCharacterAndActor_)
+        a->setEnabled(!busy_ && rendersVideo);
 }
 
 void FileMenu::rebuildRecentMenu()
@@ -312,24 +319,9 @@ void FileMenu::exportCurvesFromFolder()
 void FileMenu::exportCurves(const QString& input)
 {
     const db::Project& project = *window_.project();
-    const QString projectPath = QString::fromStdString(project.path().string());
-    // Every trained model, as "actor (model)".
-    QStringList items;
-    std::vector<long long> modelIds;
-    for (const auto& a : project.actors().list())
-        for (const auto& m : project.models().list(a.id)) {
-            items << tr("%1 (%2)").arg(QString::fromStdString(a.name), QString::fromStdString(m.name));
-            modelIds.push_back(m.id);
-        }
-    if (items.isEmpty()) {
-        window_.reportError(tr("Nothing to analyse with"), projectPath,
-                            tr("the project has no trained actor: train one first (coart train)"));
+    const long long modelId = chooseTrainedModel(tr("Export Curves"));
+    if (modelId == 0)
         return;
-    }
-    const QString item = window_.prompts().chooseItem(tr("Export Curves"), tr("Actor:"), items);
-    if (item.isEmpty())
-        return;
-    const long long modelId = modelIds[static_cast<std::size_t>(items.indexOf(item))];
     const QFileInfo in(input);
     const QString chosen = window_.prompts().saveFile(tr("Export Curves"), tr("CSV (*.csv);;JSON (*.json)"),
                                                       in.dir().filePath(in.completeBaseName() + ".csv"));
@@ -343,6 +335,76 @@ void FileMenu::exportCurves(const QString& input)
             result = coart::exportCurves(model, local(input), local(out), {}, progress);
         }))
         showStatus(tr("%1 frames (face found in %2) → %3").arg(result.frames).arg(result.found).arg(out));
+}
+
+long long FileMenu::chooseTrainedModel(const QString& title)
+{
+    const db::Project& project = *window_.project();
+    QStringList items;
+    std::vector<long long> modelIds;
+    for (const auto& a : project.actors().list())
+        for (const auto& m : project.models().list(a.id)) {
+            items << tr("%1 (%2)").arg(QString::fromStdString(a.name), QString::fromStdString(m.name));
+            modelIds.push_back(m.id);
+        }
+    if (items.isEmpty()) {
+        window_.reportError(tr("Nothing to analyse with"), QString::fromStdString(project.path().string()),
+                            tr("the project has no trained actor: train one first (coart train)"));
+        return 0;
+    }
+    const QString item = window_.prompts().chooseItem(title, tr("Actor:"), items);
+    return item.isEmpty() ? 0 : modelIds[static_cast<std::size_t>(items.indexOf(item))];
+}
+
+void FileMenu::exportCharacterVideo()
+{
+    const db::Project& project = *window_.project();
+    const QString title = tr("Export Character Video");
+    QStringList names;
+    for (const auto& c : project.characters().list())
+        names << QString::fromStdString(c.name);
+    if (names.isEmpty()) {
+        window_.reportError(tr("Nothing to render"), QString::fromStdString(project.path().string()),
+                            tr("the project has no characters: import one first (File ▸ Import)"));
+        return;
+    }
+    const QString name = window_.prompts().chooseItem(title, tr("Character:"), names);
+    if (name.isEmpty())
+        return;
+    const long long modelId = chooseTrainedModel(title);
+    if (modelId == 0)
+        return;
+    const QString fromVideo = tr("A video or an image"), fromFolder = tr("A folder of images");
+    const QString kind = window_.prompts().chooseItem(title, tr("Analyse:"), {fromVideo, fromFolder});
+    if (kind.isEmpty())
+        return;
+    const QString input =
+        kind == fromVideo
+            ? window_.prompts().openFile(
+                  tr("Export Character Video: the video or image to analyse"),
+                  tr("Videos and images (*.mp4 *.mkv *.avi *.mov *.webm *.png *.jpg *.jpeg *.bmp *.tif *.tiff);;All "
+                     "files (*)"))
+            : window_.prompts().chooseFolder(tr("Export Character Video: the folder of images to analyse"));
+    if (input.isEmpty())
+        return;
+    const QFileInfo in(input);
+    // A name ending in .mp4 is a video; one without an extension a folder of PNG frames (core refuses others).
+    const QString out = window_.prompts().saveFile(
+        title, tr("MP4 video (*.mp4);;Folder of PNG frames (*)"),
+        in.dir().filePath(tr("%1-%2.mp4").arg(in.completeBaseName(), name)));
+    if (out.isEmpty())
+        return;
+    CharacterVideoResult result;
+    // No file to add to the message: core's errors name the input or the output, whichever is wrong.
+    if (runStep(tr("Rendering \"%1\" from %2").arg(name, input), tr("Cannot export character video"), QString(),
+                [&](const StepProgress& progress) {
+                    const Character character = db::loadProjectCharacter(project, name.toStdString());
+                    const ActorModel model = project.models().load(modelId);
+                    result = analyzeAndRenderCharacterVideo(character, model, local(input), local(out), {}, progress);
+                }))
+        showStatus(tr("%1 frames of \"%2\" (%3) → %4")
+                       .arg(result.frames)
+                       .arg(name, QString::fromStdString(result.codec), out));
 }
 
 } // namespace coart::ui

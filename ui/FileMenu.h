@@ -1,7 +1,8 @@
 #pragma once
 // FileMenu — the studio's File menu: New / Open / Open Recent / Save a Copy / Close for projects, Import and
 // Export of character packs and character folders, Export Curves (a trained actor's analysis of a video or an
-// image folder, as CSV or JSON), and Quit. Long steps run through ProgressTask (off the GUI thread, with a
+// image folder, as CSV or JSON), Export Character Video (a project character driven by a trained actor's analysis
+// of a video or an image folder, as an MP4 or PNG frames), and Quit. Long steps run through ProgressTask (off the GUI thread, with a
 // working Cancel); a cancelled or failed step leaves the project and the output files as they were.
 //
 // Every action has an object name ("actionNewProject", …) so tests find and trigger it; the files and choices it
@@ -52,6 +53,10 @@ private:
     void exportCurvesFromVideo();
     void exportCurvesFromFolder();
     void exportCurves(const QString& input);
+    void exportCharacterVideo();
+    /// Asks for one of the project's trained models, listed as "actor (model)"; reports `title` naming the
+    /// project when there is none. Returns the model's id, or 0 when there is none or the user cancelled.
+    long long chooseTrainedModel(const QString& title);
 
     /// Runs `work` behind a progress dialog (the File menu is disabled meanwhile); a failure is reported as
     /// `errorTitle` naming `file`. Returns whether the step completed.
@@ -64,6 +69,7 @@ private:
     QMenu* recent_ = nullptr;
     QList<QAction*> needProject_;  ///< enabled when a project is open
     QList<QAction*> needWritable_; ///< enabled when a project is open read-write
+    QList<QAction*> needCharacterAndActor_; ///< enabled when the open project has a character and a trained actor
     bool busy_ = false;
 };
 

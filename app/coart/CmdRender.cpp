@@ -3,19 +3,12 @@
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
-#include "core/analyze/StreamAnalyzer.h"
-#include "core/io/FrameSource.h"
-#include "core/render/Compositor.h"
+#include "core/render/CharacterVideo.h"
 #include "core/render/CurvesCsv.h"
-#include "core/render/FrameWriter.h"
-#include "core/render/RenderCurves.h"
 
 #include "db/ActorModels.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <iostream>
-#include <memory>
 #include <regex>
 
 namespace coart::cli {
@@ -52,9 +45,10 @@ void addRenderCommand(CLI::App& app)
     cmd->add_option("--cross-fade", crossFade, "Cross-fade state changes over this many frames (0: none)")
         ->check(CLI::NonNegativeNumber);
     cmd->callback([] {
-        RenderOptions o;
-        o.blend = parseBlendMode(blend);
-        o.crossFadeFrames = crossFade;
+        CharacterVideoOptions v;
+        v.render.blend = parseBlendMode(blend);
+        v.render.crossFadeFrames = crossFade;
+        v.sideBySide = sideBySide;
         if (curvesFile.empty() == actor.empty())
             throw Error("give either the muscle curves (--curves curves.csv) or a trained actor and input "
                         "(--actor NAME INPUT)");
@@ -64,40 +58,16 @@ void addRenderCommand(CLI::App& app)
             throw Error("--side-by-side needs --actor NAME INPUT (the input frames to show)");
         const LoadedCharacter l = source.load();
         const Character& c = l.character;
-        MuscleCurves curves;
-        std::vector<cv::Mat> inputs;
-        if (!actor.empty()) {
-            const ActorModel model = db::loadActorModel(db::Project::open(source.project, db::Project::Access::ReadOnly), actor);
-            auto frames = openFrameSource(input);
-            for (const CurveFrame& f : analyzeSource(*frames, model, {}, [&](const cv::Mat& in, const CurveFrame&) {
-                     if (sideBySide)
-                         inputs.push_back(in.clone());
-                     return true;
-                 })) {
-                curves.frames.push_back(f.frame);
-                curves.times.push_back(f.time);
-                curves.levels.push_back(f.analysis.levels);
-            }
-        } else {
-            curves = readCurvesCsv(curvesFile, l.faceTemplate);
-        }
-        o.size = size.empty() ? cv::Size(c.canvas().width & ~1, c.canvas().height & ~1) : parseSize(size);
-        // Side by side: the input scaled to the character's height on the left.
-        const int inputWidth = inputs.empty() ? 0 : (inputs[0].cols * o.size.height / inputs[0].rows) & ~1;
-        FrameWriter writer(out, curves.framesPerSecond(), {o.size.width + inputWidth, o.size.height});
-        renderCurves(c, curves, o, [&](int i, const cv::Mat& frame) {
-            if (inputs.empty())
-                return writer.write(frame);
-            cv::Mat left, right = flatten(frame, cv::Scalar(255, 255, 255)), row;
-            cv::resize(inputs[static_cast<std::size_t>(i)], left, {inputWidth, o.size.height});
-            if (left.channels() == 1)
-                cv::cvtColor(left, left, cv::COLOR_GRAY2BGR);
-            cv::hconcat(left, right, row);
-            writer.write(row);
-        });
-        std::cout << out << ": " << writer.written() << " frames of character \"" << c.name << "\", " << o.size.width
-                  << "x" << o.size.height << ", " << (writer.isVideo() ? writer.fourcc() : std::string("PNG"))
-                  << ", blend " << blend << "\n";
+        if (!size.empty())
+            v.render.size = parseSize(size);
+        const CharacterVideoResult r =
+            actor.empty()
+                ? renderCharacterVideo(c, readCurvesCsv(curvesFile, l.faceTemplate), out, v)
+                : analyzeAndRenderCharacterVideo(
+                      c, db::loadActorModel(db::Project::open(source.project, db::Project::Access::ReadOnly), actor),
+                      input, out, v);
+        std::cout << out << ": " << r.frames << " frames of character \"" << c.name << "\", " << r.size.width << "x"
+                  << r.size.height << ", " << r.codec << ", blend " << blend << "\n";
     });
 }
 

@@ -12,6 +12,7 @@ target_sources(coart_core PRIVATE
   CharacterSheet.h CharacterSheet.cpp
   CurvesCsv.h CurvesCsv.cpp
   FrameWriter.h FrameWriter.cpp
-  RenderCurves.h RenderCurves.cpp)
+  RenderCurves.h RenderCurves.cpp
+  CharacterVideo.h CharacterVideo.cpp)
 target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio)
 
