@@ -13,6 +13,7 @@
 #include <QAction>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
@@ -206,6 +207,23 @@ private slots:
         QCOMPARE(errors_.size(), 2);
         QVERIFY2(errors_[1].startsWith("Cannot export character video: " + path("pip.avi")), qPrintable(errors_[1]));
         QCOMPARE(entries(), before);
+    }
+
+    void cliRefusesABadOutputInOneLine()
+    {
+        // `coart render --actor` runs the same core function: the same checks, as the command's one-line error.
+        for (const QString& out : {path("missing/pip.mp4"), path("pip.avi")}) {
+            const coart::test::CliRun r = coart::test::runCoart({"render", path("p.coart"), "--character", "pip", "--actor",
+                                                                 "ann", path("perf/performance.mkv"), "--out", out});
+            QCOMPARE(r.code, 1);
+            QVERIFY2(r.err.startsWith("coart render: " + out.toLocal8Bit() + ": "), r.err.constData());
+            QCOMPARE(r.err.count('\n'), 1);
+        }
+        QVERIFY(!QFileInfo::exists(path("missing")));
+        QVERIFY(!QFileInfo::exists(path("pip.avi")));
+        // Nothing hidden either (the project's own -wal/-shm files come from its read-only open).
+        QCOMPARE(QDir(dir_.path()).entryList({".*"}, QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+                 QStringList());
     }
 
     void coreCancelLeavesNothingBehind()
