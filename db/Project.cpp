@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace coart::db {
 
 namespace fs = std::filesystem;
@@ -118,8 +120,15 @@ Project Project::create(const fs::path& path, const FaceTemplate& faceTemplate)
 Project Project::open(const fs::path& path, Access access)
 {
     checkFileHeader(path);
-    auto c = std::make_unique<Connection>(path, access == Access::ReadOnly ? Connection::Mode::ReadOnly
-                                                                           : Connection::Mode::ReadWrite);
+    // Read-only access to a file we could write goes through a read-write connection that refuses every write
+    // (query_only): the last connection to close a WAL database removes its -wal and -shm files only when it can
+    // write, so a truly read-only one (coart info, analyze, export …) would leave both beside the user's project.
+    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    const bool writable = ::access(path.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
+    const bool trulyReadOnly = access == Access::ReadOnly && !writable;
+    auto c = std::make_unique<Connection>(path, trulyReadOnly ? Connection::Mode::ReadOnly : Connection::Mode::ReadWrite);
+    if (access == Access::ReadOnly && !trulyReadOnly)
+        c->exec("PRAGMA query_only = ON");
     const std::string name = path.string();
     const long long appId = c->scalar("PRAGMA application_id");
     if (appId != kApplicationId) {

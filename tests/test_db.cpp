@@ -122,6 +122,24 @@ private slots:
         QVERIFY2(expectError([&] { Project::create(file); }, {file.string(), "already exists"}).isEmpty(), "");
     }
 
+    void readOnlyOpenRefusesWritesAndLeavesNoFilesBehind()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "a.coart");
+        Project::create(file).setSetting("lighting", "dog");
+        auto sidecars = [&] { return fs::exists(file.string() + "-wal") || fs::exists(file.string() + "-shm"); };
+        QVERIFY(!sidecars());
+        {
+            const Project p = Project::open(file, Project::Access::ReadOnly);
+            QCOMPARE(p.setting("lighting").value_or(""), std::string("dog"));
+            QVERIFY2(expectError([&] { p.connection().exec("INSERT INTO settings (key, value) VALUES ('x', 'y')"); },
+                                 {file.string(), "read-only"}).isEmpty(), "");
+        }
+        // A read-only look (coart info, analyze, export …) leaves the user's folder as it found it.
+        QVERIFY(!sidecars());
+        QVERIFY(!Project::open(file).setting("x"));
+    }
+
     void actorsAndSessions()
     {
         QTemporaryDir dir;
