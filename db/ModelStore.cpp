@@ -22,7 +22,7 @@ constexpr const char* kInfoQuery =
     "(SELECT coalesce(sum(length(r.neutral_mean) + length(r.basis_b) + length(r.back_m) + length(r.gram)), 0) "
     "FROM model_regions r WHERE r.model_id = m.id) + "
     "(SELECT coalesce(sum(length(e.phi) + length(e.levels) + coalesce(length(e.norms), 0)), 0) FROM model_entries e JOIN model_regions r "
-    "ON e.region_id = r.id WHERE r.model_id = m.id) FROM models m ";
+    "ON e.region_id = r.id WHERE r.model_id = m.id), m.normalisation_json FROM models m ";
 
 ModelInfo infoRow(const Statement& s)
 {
@@ -34,6 +34,13 @@ ModelInfo infoRow(const Statement& s)
     i.createdAt = s.getText(4);
     i.regions = static_cast<int>(s.getInt(5));
     i.bytes = s.getInt(6);
+    try {
+        i.normalisation = normalisationFromJson(json::parse(s.getText(7)));
+    } catch (const json::exception& e) {
+        throw Error("model \"" + i.name + "\": bad normalisation settings (" + e.what() + ")");
+    } catch (const Error& e) {
+        throw Error("model \"" + i.name + "\": " + e.what());
+    }
     return i;
 }
 

@@ -21,6 +21,7 @@ struct ModelInfo {
     int regions = 0;
     long long bytes = 0; ///< size of the stored matrices
     std::string createdAt;
+    NormalisationSettings normalisation; ///< how its frames were aligned and normalised (analysis repeats it)
 };
 
 /// The normalisation settings as stored (`{"aligner", "lighting", "marker_transform", "transform_smoothing",

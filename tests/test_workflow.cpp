@@ -54,6 +54,13 @@ private slots:
         const QJsonObject stored = info(path("p.coart"));
         QCOMPARE(stored["models"].toInt(), 1);
         QCOMPARE(stored["clips"].toInt(), 10); // the session's media went into the project
+        // The settings analysis repeats, as stored: markers found from the manifest, their transform unfiltered.
+        const QJsonObject trained = stored["trained_models"].toArray().at(0).toObject();
+        QCOMPARE(trained["actor"].toString(), QString("ann"));
+        const QJsonObject n = trained["normalisation"].toObject();
+        QCOMPARE(n["aligner"].toString(), QString("markers"));
+        QCOMPARE(n["transform_smoothing"].toString(), QString("none"));
+        QCOMPARE(n["lighting"].toString(), QString("dog"));
 
         const Run analyze = runCli({"analyze", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--out",
                                    path("curves.csv")});

@@ -1,4 +1,5 @@
-// coart info — what a project file holds, and whether it is intact. Opens the file read-only.
+// coart info — what a project file holds, and whether it is intact; each trained model with the settings analysis
+// repeats. Opens the file read-only.
 #include "app/coart/Commands.h"
 #include "core/Error.h"
 #include "db/Project.h"
@@ -6,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <map>
 
 namespace coart::cli {
 
@@ -19,6 +21,14 @@ void addInfoCommand(CLI::App& app)
     cmd->callback([] {
         const db::Project p = db::Project::open(project, db::Project::Access::ReadOnly);
         const db::ProjectInfo i = p.info();
+        std::map<long long, std::string> actorNames;
+        for (const auto& a : p.actors().list())
+            actorNames[a.id] = a.name;
+        nlohmann::json models = nlohmann::json::array();
+        for (const auto& m : p.models().list())
+            models.push_back({{"actor", actorNames[m.actor]}, {"name", m.name}, {"basis", basisKindName(m.basis)},
+                              {"regions", m.regions}, {"bytes", m.bytes}, {"created_at", m.createdAt},
+                              {"normalisation", db::normalisationToJson(m.normalisation)}});
         if (asJson) {
             const nlohmann::json j = {
                 {"path", i.path}, {"schema_version", i.schemaVersion}, {"template", i.templateName},
@@ -29,7 +39,7 @@ void addInfoCommand(CLI::App& app)
                  {{"file_bytes", i.fileBytes}, {"media_bytes", i.mediaBytes}, {"model_bytes", i.modelBytes},
                   {"image_bytes", i.imageBytes}, {"page_size", i.pageSize}, {"page_count", i.pageCount},
                   {"free_pages", i.freePages}}},
-                {"integrity", i.integrity}};
+                {"integrity", i.integrity}, {"trained_models", models}};
             std::cout << j.dump(2) << "\n";
         } else {
             std::cout << i.path << ": CoArt project, schema version " << i.schemaVersion << ", template \""
@@ -39,6 +49,17 @@ void addInfoCommand(CLI::App& app)
                       << "  " << i.fileBytes << " bytes (media " << i.mediaBytes << ", models " << i.modelBytes
                       << ", art " << i.imageBytes << ")\n"
                       << "  integrity: " << i.integrity << "\n";
+            for (const auto& m : models) {
+                const auto& n = m["normalisation"];
+                std::cout << "  model " << m["actor"].get<std::string>() << "/" << m["name"].get<std::string>()
+                          << ": " << m["basis"].get<std::string>() << ", " << m["regions"] << " regions, "
+                          << n["aligner"].get<std::string>() << " aligner";
+                if (n["aligner"] == "markers")
+                    std::cout << " (" << n["marker_transform"].get<std::string>() << ")";
+                std::cout << ", " << n["lighting"].get<std::string>() << " lighting, transform smoothing "
+                          << n["transform_smoothing"].get<std::string>() << ", trained "
+                          << m["created_at"].get<std::string>() << "\n";
+            }
         }
         if (i.integrity != "ok")
             throw Error(project + ": integrity check failed: " + i.integrity);
