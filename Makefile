@@ -18,6 +18,7 @@ DEB_PACKAGES := \
   qt6-base-dev qt6-svg-dev qt6-multimedia-dev \
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good \
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-photo-dev \
+  libopencv-video-dev \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
   libsqlite3-dev libsqlitecpp-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
   liblo-dev \

@@ -22,7 +22,7 @@ endif()
 
 # OpenCV per module. Debian's OpenCVConfig.cmake only ships with the big libopencv-dev metapackage, and
 # a bare ${OpenCV_LIBS} would drag in highgui (which links Qt5). So: imported targets named like OpenCV's.
-set(COART_OPENCV_MODULES core imgproc imgcodecs videoio photo)
+set(COART_OPENCV_MODULES core imgproc imgcodecs videoio photo video)
 find_package(OpenCV 4 QUIET COMPONENTS ${COART_OPENCV_MODULES})
 if(NOT OpenCV_FOUND)
   find_path(COART_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

@@ -2,9 +2,12 @@
 
 #include "core/Error.h"
 #include "core/face/FaceAligner.h"
+#include "core/io/Base64.h"
 #include "core/model/TemplateJson.h"
 #include "db/MatrixBlob.h"
 #include "db/Sqlite.h"
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace coart::db {
 
@@ -103,11 +106,18 @@ void insertRegions(Connection& c, long long modelId, const ActorModel& m)
 
 nlohmann::json normalisationToJson(const NormalisationSettings& n)
 {
-    return {{"aligner", n.aligner},
-            {"lighting", n.lighting},
-            {"marker_transform", n.markerTransform},
-            {"transform_smoothing", transformSmoothingName(n.smoothTransform)},
-            {"canonical_size", {n.canonicalSize.width, n.canonicalSize.height}}};
+    nlohmann::json j = {{"aligner", n.aligner},
+                        {"lighting", n.lighting},
+                        {"marker_transform", n.markerTransform},
+                        {"transform_smoothing", transformSmoothingName(n.smoothTransform)},
+                        {"canonical_size", {n.canonicalSize.width, n.canonicalSize.height}}};
+    if (!n.reference.empty()) {
+        std::vector<unsigned char> png;
+        if (!cv::imencode(".png", n.reference, png))
+            throw Error("cannot encode the neutral reference image");
+        j["neutral_reference_png"] = encodeBase64(png);
+    }
+    return j;
 }
 
 NormalisationSettings normalisationFromJson(const nlohmann::json& j)
@@ -126,6 +136,12 @@ NormalisationSettings normalisationFromJson(const nlohmann::json& j)
     if (n.canonicalSize.width <= 0 || n.canonicalSize.height <= 0 || n.canonicalSize.width > 4096 ||
         n.canonicalSize.height > 4096)
         throw Error("canonical size outside 1..4096");
+    if (j.contains("neutral_reference_png")) {
+        const std::vector<unsigned char> png = decodeBase64(j.at("neutral_reference_png").get<std::string>());
+        n.reference = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+        if (n.reference.type() != CV_8UC1 || n.reference.size() != n.canonicalSize)
+            throw Error("the neutral reference is not an 8-bit grey PNG of the canonical size");
+    }
     return n;
 }
 

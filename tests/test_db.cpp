@@ -222,7 +222,7 @@ private slots:
         ActorModel m1 = testing::toyActorModel("ann", 16, 1);
         m1.proposedTemplate = m1.faceTemplate; // proposed masks are stored as an explicit-mask template
         m1.proposedTemplate.regions[2].mask = regionMask(m1.faceTemplate.regions[2], m1.faceTemplate.canonicalSize);
-        m1.normalisation = {"markers", "laplacian", "similarity", false, {160, 200}};
+        m1.normalisation = {"markers", "laplacian", "similarity", false, {}, {160, 200}};
         const long long id = p.models().save(ann, "default", m1);
         const ActorModel back = p.models().load(id);
         QCOMPARE(back.actor, std::string("ann"));
@@ -267,7 +267,7 @@ private slots:
     void normalisationOfOlderModels()
     {
         // Every setting is written; models stored before a setting existed read back as they were trained.
-        NormalisationSettings n{"markers", "dog", "affine", false, {160, 200}};
+        NormalisationSettings n{"markers", "dog", "affine", false, {}, {160, 200}};
         const nlohmann::json j = normalisationToJson(n);
         QCOMPARE(j["transform_smoothing"].get<std::string>(), std::string("none"));
         QCOMPARE(j["marker_transform"].get<std::string>(), std::string("affine"));
@@ -280,6 +280,22 @@ private slots:
         nlohmann::json bad = j;
         bad["transform_smoothing"] = "kalman";
         QVERIFY2(expectError([&] { normalisationFromJson(bad); }, {"transform smoothing", "kalman"}).isEmpty(), "");
+        // The landmarks' neutral reference travels as a PNG, bit for bit; a damaged or wrong-sized one is refused.
+        QVERIFY(!j.contains("neutral_reference_png"));
+        NormalisationSettings r = n;
+        r.aligner = "landmarks";
+        r.reference = cv::Mat(200, 160, CV_8UC1);
+        cv::randu(r.reference, 0, 256);
+        const nlohmann::json rj = normalisationToJson(r);
+        QVERIFY(rj.contains("neutral_reference_png"));
+        QCOMPARE(cv::norm(normalisationFromJson(rj).reference, r.reference, cv::NORM_INF), 0.0);
+        nlohmann::json damaged = rj;
+        damaged["neutral_reference_png"] = "not*base64";
+        QVERIFY2(expectError([&] { normalisationFromJson(damaged); }, {"base64"}).isEmpty(), "");
+        NormalisationSettings small = r;
+        small.reference = cv::Mat(10, 10, CV_8UC1, cv::Scalar(7));
+        nlohmann::json wrongSize = normalisationToJson(small);
+        QVERIFY2(expectError([&] { normalisationFromJson(wrongSize); }, {"canonical size"}).isEmpty(), "");
     }
 
     void untrainedRegionsRoundTrip()

@@ -8,9 +8,12 @@
 #include "core/face/LandmarkAligner.h"
 #include "core/face/Lighting.h"
 #include "core/face/MarkerAligner.h"
+#include "core/face/NeutralReference.h"
 #include "core/face/OneEuroFilter.h"
 #include "core/face/Transform2D.h"
 #include "core/io/FrameSource.h"
+#include "core/synth/PerformanceGenerator.h"
+#include "core/synth/SynthIdentity.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -22,6 +25,7 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -563,6 +567,78 @@ private slots:
         QVERIFY(!parseTransformSmoothing("").has_value());
         QVERIFY(throwsErrorWith([] { parseTransformSmoothing("kalman"); }, "kalman"));
         QCOMPARE(std::string(transformSmoothingName(false)), std::string("none"));
+    }
+
+    void neutralReferenceRemovesLandmarkJitter()
+    {
+        // The synthetic actor, whose true pose is known: dlib's points wander by about a pixel from frame to frame
+        // and with the expressions; registering onto the mean neutral face takes that out (NeutralReference.h).
+        PerformanceOptions po;
+        po.identity = 3;
+        po.seed = 5;
+        po.seconds = 2;
+        po.markers = true;
+        const std::vector<SynthFrame> frames = planPerformance(po);
+        const FaceRenderer renderer(makeIdentity(3), po.size, true);
+        AlignerOptions o;
+        o.smooth = false;
+        // The reference: 12 frames with every muscle relaxed, in the performance's own head poses.
+        std::vector<cv::Mat> neutral;
+        {
+            LandmarkAligner plain(o);
+            for (int f = 0; f < 12; ++f) {
+                SynthFrame still = frames[static_cast<std::size_t>(f * 5)];
+                still.levels = {};
+                neutral.push_back(plain.align(renderer.render(still)).canonical);
+            }
+        }
+        const cv::Mat reference = meanCanonical(neutral);
+        QCOMPARE(reference.size(), kCanonical);
+        // Varying error: the canonical corners' error against the truth, less its mean over the clip (a constant
+        // offset is the same in training and analysis, so it does not matter).
+        auto varyingError = [&](const cv::Mat& ref) {
+            AlignerOptions ao = o;
+            ao.reference = ref;
+            LandmarkAligner aligner(ao);
+            std::vector<std::array<double, 8>> errors;
+            for (const SynthFrame& f : frames) {
+                const AlignedFace face = aligner.align(renderer.render(f));
+                if (!face.found)
+                    continue;
+                const cv::Matx23d truth = renderer.transform(f.pose); // canonical → image
+                std::array<double, 8> e{};
+                int k = 0;
+                for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(kCanonical.width, 0),
+                                            cv::Point2d(kCanonical.width, kCanonical.height),
+                                            cv::Point2d(0, kCanonical.height)}) {
+                    const cv::Point2d back = apply(face.transform, apply(truth, c));
+                    e[k++] = back.x - c.x;
+                    e[k++] = back.y - c.y;
+                }
+                errors.push_back(e);
+            }
+            if (errors.size() != frames.size())
+                return std::numeric_limits<double>::infinity();
+            std::array<double, 8> mean{};
+            for (const auto& e : errors)
+                for (int i = 0; i < 8; ++i)
+                    mean[static_cast<std::size_t>(i)] += e[static_cast<std::size_t>(i)] / errors.size();
+            double sum = 0;
+            for (const auto& e : errors)
+                for (int i = 0; i < 8; ++i)
+                    sum += std::pow(e[static_cast<std::size_t>(i)] - mean[static_cast<std::size_t>(i)], 2) / 4;
+            return std::sqrt(sum / errors.size());
+        };
+        const double plain = varyingError(cv::Mat()), refined = varyingError(reference);
+        qInfo("landmarks on the synthetic actor: varying corner error %.3f px plain, %.3f px registered onto the "
+              "neutral face", plain, refined);
+        QVERIFY(refined < 0.5);
+        QVERIFY(refined < 0.5 * plain);
+        // A reference of the wrong size or type is refused when the aligner is made.
+        AlignerOptions bad = o;
+        bad.reference = cv::Mat(10, 10, CV_8UC1, cv::Scalar(0));
+        QVERIFY(throwsErrorWith([&] { LandmarkAligner a(bad); }, "reference"));
+        QVERIFY(throwsErrorWith([] { meanCanonical({}); }, "no aligned neutral frame"));
     }
 
     void markersStandOutOfPaleSkin()

@@ -103,6 +103,34 @@ private slots:
               QJsonDocument::fromJson(sep.out).object()["actuation_mae"].toDouble());
     }
 
+    void markerlessTrainingRegistersOntoTheNeutralFace()
+    {
+        // Without the head frame: dlib's landmarks, every frame registered onto the session's mean neutral face
+        // (the default for landmarks). Measured here 0.030 / 0.975 / 0.952; on the README's 10 s performance
+        // 0.024 / 0.973 / 0.992, and without the registration (--refine none) active-muscle accuracy is 0.35 there.
+        const Run train = runCli({"train", path("p.coart"), "--actor", "lee", "--session", path("session/manifest.json"),
+                                  "--aligner", "landmarks", "--folds", "0"});
+        QVERIFY2(train.code == 0, train.err.constData());
+        QJsonObject lee;
+        for (const auto& m : info(path("p.coart"))["trained_models"].toArray())
+            if (m.toObject()["actor"].toString() == "lee")
+                lee = m.toObject()["normalisation"].toObject();
+        QCOMPARE(lee["aligner"].toString(), QString("landmarks"));
+        QCOMPARE(lee["neutral_reference"].toBool(), true);
+        QCOMPARE(lee["transform_smoothing"].toString(), QString("none"));
+        const Run eval = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "lee", "--truth",
+                                path("perf/truth.csv")});
+        QVERIFY2(eval.code == 0, eval.err.constData());
+        const QJsonObject m = QJsonDocument::fromJson(eval.out).object();
+        qInfo("landmarks, registered: actuation MAE %.3f, active muscle %.3f, neutral %.3f, %.0f fps",
+              m["actuation_mae"].toDouble(), m["active_muscle_accuracy"].toDouble(), m["neutral_accuracy"].toDouble(),
+              m["fps"].toDouble());
+        QCOMPARE(m["found"].toInt(), 180);
+        QVERIFY(m["actuation_mae"].toDouble() <= 0.08);
+        QVERIFY(m["active_muscle_accuracy"].toDouble() >= 0.90);
+        QVERIFY(m["neutral_accuracy"].toDouble() >= 0.93); // a regression bound under the 0.952 measured here
+    }
+
     void renderDrivenByTheActor()
     {
         const QString pip = qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip";

@@ -11,6 +11,19 @@
 
 namespace coart::cli {
 
+namespace {
+
+// The stored settings without the reference image itself (only whether there is one).
+nlohmann::json normalisationSummary(const NormalisationSettings& n)
+{
+    nlohmann::json j = db::normalisationToJson(n);
+    j.erase("neutral_reference_png");
+    j["neutral_reference"] = !n.reference.empty();
+    return j;
+}
+
+} // namespace
+
 void addInfoCommand(CLI::App& app)
 {
     auto* cmd = app.add_subcommand("info", "Show a project's schema version, contents, sizes and integrity");
@@ -28,7 +41,7 @@ void addInfoCommand(CLI::App& app)
         for (const auto& m : p.models().list())
             models.push_back({{"actor", actorNames[m.actor]}, {"name", m.name}, {"basis", basisKindName(m.basis)},
                               {"regions", m.regions}, {"bytes", m.bytes}, {"created_at", m.createdAt},
-                              {"normalisation", db::normalisationToJson(m.normalisation)}});
+                              {"normalisation", normalisationSummary(m.normalisation)}});
         if (asJson) {
             const nlohmann::json j = {
                 {"path", i.path}, {"schema_version", i.schemaVersion}, {"template", i.templateName},
@@ -56,6 +69,8 @@ void addInfoCommand(CLI::App& app)
                           << n["aligner"].get<std::string>() << " aligner";
                 if (n["aligner"] == "markers")
                     std::cout << " (" << n["marker_transform"].get<std::string>() << ")";
+                if (n["neutral_reference"].get<bool>())
+                    std::cout << " registered onto the neutral face";
                 std::cout << ", " << n["lighting"].get<std::string>() << " lighting, transform smoothing "
                           << n["transform_smoothing"].get<std::string>() << ", trained "
                           << m["created_at"].get<std::string>() << "\n";

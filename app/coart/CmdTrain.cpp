@@ -16,7 +16,7 @@ namespace {
 
 struct TrainArgs {
     std::string project, actor, session, basis = "ica", aligner, lighting = "dog", bounded = "manifest";
-    std::string markerTransform = "affine", smoothing;
+    std::string markerTransform = "affine", smoothing, refine;
     std::string dlibModel, model = "default";
     bool json = false, compare = false, proposed = false;
     int folds = 5;
@@ -78,6 +78,10 @@ void addTrainCommand(CLI::App& app)
                     "one-euro or none: filter the aligner's transform over time (default: none with markers, whose "
                     "filter lag is misregistration; one-euro with landmarks, which jitter)")
         ->check(CLI::IsMember({"one-euro", "none"}));
+    cmd->add_option("--refine", a.refine,
+                    "neutral or none: register every frame onto the session's mean neutral face (default: neutral "
+                    "with landmarks, none with markers)")
+        ->check(CLI::IsMember({"neutral", "none"}));
     cmd->add_option("--bounded", a.bounded, "Bounded gestures: the manifest's ranges when given, or always detect")
         ->check(CLI::IsMember({"manifest", "auto"}))
         ->capture_default_str();
@@ -98,6 +102,8 @@ void addTrainCommand(CLI::App& app)
         load.alignment.lighting = parseLighting(a.lighting);
         load.alignment.markerTransform = a.markerTransform;
         load.alignment.smooth = parseTransformSmoothing(a.smoothing);
+        if (!a.refine.empty())
+            load.refine = a.refine == "neutral";
         load.alignment.fps = manifest.clips.empty() ? 30 : manifest.clips.front().fps;
         load.alignment.modelPath = a.dlibModel;
         load.useManifestBounded = a.bounded == "manifest";
@@ -116,7 +122,9 @@ void addTrainCommand(CLI::App& app)
             return true;
         };
         std::vector<ClipLoadReport> clipReport;
-        const std::vector<TrainingClip> clips = loadSession(manifest, t, load, &clipReport, progress);
+        cv::Mat reference;
+        const std::vector<TrainingClip> clips = loadSession(manifest, t, load, &clipReport, progress, &reference);
+        o.normalisation.reference = reference;
         ActorModel model = trainActor(a.actor, t, clips, o, progress);
         if (show)
             std::cerr << "\r" << std::string(60, ' ') << "\r";

@@ -14,6 +14,7 @@ AlignerOptions alignerOptionsFor(const ActorModel& model, const StreamOptions& o
     a.lighting = parseLighting(model.normalisation.lighting);
     a.markerTransform = model.normalisation.markerTransform;
     a.smooth = model.normalisation.smoothTransform;
+    a.reference = model.normalisation.reference;
     return a;
 }
 

@@ -6,7 +6,8 @@ target_sources(coart_core PRIVATE
   FaceLandmarker.h FaceLandmarker.cpp
   LandmarkAligner.h LandmarkAligner.cpp
   MarkerAligner.h MarkerAligner.cpp
+  NeutralReference.h NeutralReference.cpp
   Lighting.h Lighting.cpp
   OneEuroFilter.h OneEuroFilter.cpp
   Transform2D.h Transform2D.cpp)
-target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio PRIVATE dlib::dlib)
+target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio PRIVATE dlib::dlib opencv_video)

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/face/LandmarkAligner.h"
 #include "core/face/MarkerAligner.h"
+#include "core/face/NeutralReference.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -36,6 +37,8 @@ void validate(const AlignerOptions& o)
         throw Error("aligner option smoothing: cut-offs must be positive and beta non-negative");
     if (o.holdFrames < 0)
         throw Error("aligner option holdFrames: must not be negative");
+    if (!o.reference.empty() && (o.reference.type() != CV_8UC1 || o.reference.size() != o.canonicalSize))
+        throw Error("aligner option reference: must be an 8-bit grey image of the canonical size");
 }
 
 } // namespace
@@ -85,6 +88,8 @@ cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
 
 void FaceAligner::warp(const cv::Mat& grey, AlignedFace& face) const
 {
+    if (!options_.reference.empty())
+        face.transform = registerToReference(grey, face.transform, options_.reference);
     cv::warpAffine(grey, face.canonical, cv::Mat(face.transform), options_.canonicalSize, cv::INTER_LINEAR,
                    cv::BORDER_REPLICATE);
     face.normalised = normaliseLighting(face.canonical, options_.lighting);

@@ -30,6 +30,9 @@ struct AlignerOptions {
     /// One Euro filtering of the transform over time; unset: the aligner's own default (smoothsByDefault()).
     std::optional<bool> smooth;
     OneEuroParameters smoothing;
+    /// CV_8UC1 of canonicalSize: the actor's neutral canonical face. When set, every frame's transform is refined
+    /// onto it (NeutralReference.h) before the canonical image is made; empty: no refinement.
+    cv::Mat reference;
 
     // landmarks
     std::string modelPath;     ///< the dlib 68-point model; empty → $COART_DLIB_MODEL → kDefaultDlibModel

@@ -21,6 +21,9 @@ struct NormalisationSettings {
     /// The aligner's transform was One Euro filtered over time (core/face/FaceAligner.h smoothsByDefault(): not
     /// for markers, whose filter lag is misregistration, yes for landmarks). Analysis repeats what training did.
     bool smoothTransform = true;
+    /// Landmarks aligner: the mean neutral canonical face (CV_8UC1) every frame is registered onto
+    /// (core/face/NeutralReference.h); empty when training did not refine.
+    cv::Mat reference;
     cv::Size canonicalSize{160, 200};   ///< the canonical face frame
 };
 
