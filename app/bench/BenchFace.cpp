@@ -4,6 +4,7 @@
 #include "core/face/FaceLandmarker.h"
 #include "core/face/LandmarkAligner.h"
 #include "core/face/MarkerAligner.h"
+#include "core/face/NeutralReference.h"
 #include "core/face/Transform2D.h"
 
 #include <benchmark/benchmark.h>
@@ -88,6 +89,29 @@ void BM_AlignFrame(benchmark::State& state)
 }
 // Arg: AlignerOptions::fitResolution (320, the default: sub-pixel landmarks; 0: dlib's whole-pixel fit).
 BENCHMARK(BM_AlignFrame)->Arg(320)->Arg(0)->Unit(benchmark::kMillisecond);
+
+void BM_RegisterToReference(benchmark::State& state)
+{
+    // The registration onto the neutral face alone (NeutralReference.h): the photo's own aligned crop as reference,
+    // the frame's landmark transform nudged by a pixel, as dlib's jitter does.
+    const cv::Mat frame = vgaFace();
+    if (!needFace(state, frame))
+        return;
+    AlignerOptions o;
+    o.smooth = false;
+    LandmarkAligner aligner(o);
+    const AlignedFace face = aligner.align(frame);
+    if (face.lost) {
+        state.SkipWithError("no face detected in the benchmark photo");
+        return;
+    }
+    cv::Matx23d start = face.transform;
+    start(0, 2) += 1.0;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(registerToReference(frame, start, face.canonical));
+    state.SetLabel("affine ECC of the rigid face onto the neutral reference, 160x200 canonical");
+}
+BENCHMARK(BM_RegisterToReference)->Unit(benchmark::kMillisecond);
 
 void BM_MarkerAlign(benchmark::State& state)
 {
