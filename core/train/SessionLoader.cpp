@@ -85,6 +85,10 @@ std::vector<TrainingClip> loadSession(const SessionManifest& manifest, const Fac
     ao.smooth = normalisationOf(o).smoothTransform;
     ao.reference = cv::Mat();
     if (refines(o)) {
+        // Analysis must register onto the same face, so a caller that would drop it is a bug to stop here.
+        if (!reference)
+            throw Error("session of \"" + manifest.actor + "\": registering onto the neutral face needs somewhere "
+                        "to keep that face for the model (loadSession's reference)");
         // The reference: the neutral clip's mean canonical face, aligned by the aligner alone.
         const auto neutral = std::find_if(manifest.clips.begin(), manifest.clips.end(),
                                           [](const SessionClip& c) { return c.muscles.empty(); });
@@ -95,8 +99,7 @@ std::vector<TrainingClip> loadSession(const SessionManifest& manifest, const Fac
         const std::unique_ptr<FaceAligner> plain = createAligner(o.aligner, ao);
         ClipLoadReport ignored;
         ao.reference = meanCanonical(loadClip(manifest, *neutral, t, *plain, o, true, ignored).canonical);
-        if (reference)
-            *reference = ao.reference.clone();
+        *reference = ao.reference.clone();
     }
     std::unique_ptr<FaceAligner> aligner = createAligner(o.aligner, ao);
     std::vector<TrainingClip> clips;

@@ -40,7 +40,8 @@ struct ClipLoadReport {
 
 /// Throws coart::Error naming the clip: a missing or unreadable video, a muscle the template does not know,
 /// a clip where the face is never found. When refining, the neutral clip is aligned first, its mean canonical face
-/// becomes the reference every clip is then registered onto, and `reference` (if given) receives it.
+/// becomes the reference every clip is then registered onto, and `reference` receives it for the model's
+/// NormalisationSettings (required then: without it the model could not repeat the registration).
 std::vector<TrainingClip> loadSession(const SessionManifest& manifest, const FaceTemplate& t,
                                       const SessionLoadOptions& options, std::vector<ClipLoadReport>* report = nullptr,
                                       const TrainingProgress& progress = {}, cv::Mat* reference = nullptr);
