@@ -110,6 +110,12 @@ private slots:
         lo.useManifestBounded = false;
         const FaceTemplate t = defaultTemplate();
         const std::vector<TrainingClip> clips = loadSession(manifest, t, lo);
+        // Registering onto the neutral face (landmarks' default) without keeping that face for the model is refused.
+        SessionLoadOptions registered = lo;
+        registered.aligner = "landmarks";
+        QVERIFY(refineByDefault("landmarks") && !refineByDefault("markers"));
+        QVERIFY_THROWS_EXCEPTION(Error, loadSession(manifest, t, registered));
+        QVERIFY(!normalisationOf(registered).smoothTransform); // a registered transform is not filtered
         ActorTrainingOptions o;
         o.crossValidationFolds = 0;
         o.proposeRegions = false;
