@@ -38,7 +38,10 @@ ModelInfo infoRow(const Statement& s)
     i.regions = static_cast<int>(s.getInt(5));
     i.bytes = s.getInt(6);
     try {
-        i.normalisation = normalisationFromJson(json::parse(s.getText(7)));
+        // Listing needs the settings, not the reference image: it stays undecoded until the model is loaded.
+        json n = json::parse(s.getText(7));
+        i.hasReference = n.erase("neutral_reference_png") > 0;
+        i.normalisation = normalisationFromJson(n);
     } catch (const json::exception& e) {
         throw Error("model \"" + i.name + "\": bad normalisation settings (" + e.what() + ")");
     } catch (const Error& e) {

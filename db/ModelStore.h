@@ -21,7 +21,10 @@ struct ModelInfo {
     int regions = 0;
     long long bytes = 0; ///< size of the stored matrices
     std::string createdAt;
-    NormalisationSettings normalisation; ///< how its frames were aligned and normalised (analysis repeats it)
+    /// How its frames were aligned and normalised (analysis repeats it), without the neutral reference image
+    /// (decoded only by load()); hasReference says whether the model has one.
+    NormalisationSettings normalisation;
+    bool hasReference = false;
 };
 
 /// The normalisation settings as stored (`{"aligner", "lighting", "marker_transform", "transform_smoothing",

@@ -107,8 +107,9 @@ void BM_RegisterToReference(benchmark::State& state)
     }
     cv::Matx23d start = face.transform;
     start(0, 2) += 1.0;
+    const NeutralReference reference(face.canonical);
     for (auto _ : state)
-        benchmark::DoNotOptimize(registerToReference(frame, start, face.canonical));
+        benchmark::DoNotOptimize(reference.registerFrame(frame, start));
     state.SetLabel("affine ECC of the rigid face onto the neutral reference, 160x200 canonical");
 }
 BENCHMARK(BM_RegisterToReference)->Unit(benchmark::kMillisecond);

@@ -11,19 +11,6 @@
 
 namespace coart::cli {
 
-namespace {
-
-// The stored settings without the reference image itself (only whether there is one).
-nlohmann::json normalisationSummary(const NormalisationSettings& n)
-{
-    nlohmann::json j = db::normalisationToJson(n);
-    j.erase("neutral_reference_png");
-    j["neutral_reference"] = !n.reference.empty();
-    return j;
-}
-
-} // namespace
-
 void addInfoCommand(CLI::App& app)
 {
     auto* cmd = app.add_subcommand("info", "Show a project's schema version, contents, sizes and integrity");
@@ -38,10 +25,13 @@ void addInfoCommand(CLI::App& app)
         for (const auto& a : p.actors().list())
             actorNames[a.id] = a.name;
         nlohmann::json models = nlohmann::json::array();
-        for (const auto& m : p.models().list())
+        for (const auto& m : p.models().list()) {
+            nlohmann::json normalisation = db::normalisationToJson(m.normalisation);
+            normalisation["neutral_reference"] = m.hasReference;
             models.push_back({{"actor", actorNames[m.actor]}, {"name", m.name}, {"basis", basisKindName(m.basis)},
                               {"regions", m.regions}, {"bytes", m.bytes}, {"created_at", m.createdAt},
-                              {"normalisation", normalisationSummary(m.normalisation)}});
+                              {"normalisation", normalisation}});
+        }
         if (asJson) {
             const nlohmann::json j = {
                 {"path", i.path}, {"schema_version", i.schemaVersion}, {"template", i.templateName},

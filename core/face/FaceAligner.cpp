@@ -3,7 +3,6 @@
 #include "core/Error.h"
 #include "core/face/LandmarkAligner.h"
 #include "core/face/MarkerAligner.h"
-#include "core/face/NeutralReference.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -63,7 +62,12 @@ std::optional<bool> parseTransformSmoothing(const std::string& name)
 
 const char* transformSmoothingName(bool smooth) { return smooth ? "one-euro" : "none"; }
 
-FaceAligner::FaceAligner(AlignerOptions options) : options_(std::move(options)) { validate(options_); }
+FaceAligner::FaceAligner(AlignerOptions options) : options_(std::move(options))
+{
+    validate(options_);
+    if (!options_.reference.empty())
+        reference_.emplace(options_.reference);
+}
 
 cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
 {
@@ -88,8 +92,8 @@ cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
 
 void FaceAligner::warp(const cv::Mat& grey, AlignedFace& face) const
 {
-    if (!options_.reference.empty())
-        face.transform = registerToReference(grey, face.transform, options_.reference);
+    if (reference_)
+        face.transform = reference_->registerFrame(grey, face.transform);
     cv::warpAffine(grey, face.canonical, cv::Mat(face.transform), options_.canonicalSize, cv::INTER_LINEAR,
                    cv::BORDER_REPLICATE);
     face.normalised = normaliseLighting(face.canonical, options_.lighting);

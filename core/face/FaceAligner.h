@@ -10,6 +10,7 @@
 // Aligners are stateful (they track from frame to frame and may smooth the transform): use one per stream and
 // reset() it between unrelated clips.
 #include "core/face/Lighting.h"
+#include "core/face/NeutralReference.h"
 #include "core/face/OneEuroFilter.h"
 #include "core/model/CanonicalFace.h"
 
@@ -91,6 +92,9 @@ protected:
     void warp(const cv::Mat& grey, AlignedFace& face) const;
 
     AlignerOptions options_;
+
+private:
+    std::optional<NeutralReference> reference_; ///< options_.reference prepared once, when set
 };
 
 /// "landmarks" | "markers". Throws coart::Error for another name, bad options, or (landmarks) a missing model.

@@ -33,17 +33,21 @@ cv::Mat referenceMask(cv::Size canonical)
     return mask;
 }
 
-cv::Matx23d registerToReference(const cv::Mat& grey, const cv::Matx23d& imageToCanonical, const cv::Mat& reference)
+NeutralReference::NeutralReference(const cv::Mat& reference)
+    : smoothed_(smoothedFloat(reference)), mask_(referenceMask(reference.size()))
+{
+}
+
+cv::Matx23d NeutralReference::registerFrame(const cv::Mat& grey, const cv::Matx23d& imageToCanonical) const
 {
     cv::Mat canonical;
-    cv::warpAffine(grey, canonical, cv::Mat(imageToCanonical), reference.size(), cv::INTER_LINEAR,
+    cv::warpAffine(grey, canonical, cv::Mat(imageToCanonical), smoothed_.size(), cv::INTER_LINEAR,
                    cv::BORDER_REPLICATE);
     // W maps reference pixels into the current canonical image: current(W x) ≈ reference(x).
     cv::Mat W = cv::Mat::eye(2, 3, CV_32F);
     try {
-        cv::findTransformECC(smoothedFloat(reference), smoothedFloat(canonical), W, cv::MOTION_AFFINE,
-                             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-5),
-                             referenceMask(reference.size()), 1);
+        cv::findTransformECC(smoothed_, smoothedFloat(canonical), W, cv::MOTION_AFFINE,
+                             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-5), mask_, 1);
     } catch (const cv::Exception&) {
         return imageToCanonical; // did not converge: keep the landmark pose
     }

@@ -16,10 +16,21 @@ namespace coart {
 /// actor: with the whole face box the varying error is 0.36–0.65 px, with this mask 0.21–0.25 px.
 cv::Mat referenceMask(cv::Size canonical);
 
-/// The image→canonical transform refined so that `grey` (8-bit, the whole frame) warped by it matches `reference`
-/// (CV_8UC1, the canonical neutral face) over referenceMask(). Returns `imageToCanonical` unchanged when the
-/// registration does not converge (e.g. the face is covered).
-cv::Matx23d registerToReference(const cv::Mat& grey, const cv::Matx23d& imageToCanonical, const cv::Mat& reference);
+/// A neutral face prepared once for registering every frame of a stream onto it (its smoothed pixels and mask).
+class NeutralReference {
+public:
+    /// `reference`: CV_8UC1, the canonical neutral face.
+    explicit NeutralReference(const cv::Mat& reference);
+
+    /// The image→canonical transform refined so that `grey` (8-bit, the whole frame) warped by it matches the
+    /// reference over referenceMask(). Returns `imageToCanonical` unchanged when the registration does not converge
+    /// (e.g. the face is covered).
+    cv::Matx23d registerFrame(const cv::Mat& grey, const cv::Matx23d& imageToCanonical) const;
+
+private:
+    cv::Mat smoothed_; ///< CV_32F, blurred as every frame is
+    cv::Mat mask_;
+};
 
 /// The pixel-wise mean of 8-bit canonical frames (empty entries are skipped): the reference a session's neutral clip
 /// gives. Throws coart::Error when no frame is given or their sizes differ.
