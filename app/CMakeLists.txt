@@ -19,8 +19,9 @@ target_sources(coart PRIVATE
   coart/CmdInfo.cpp
   coart/CmdExport.cpp
   coart/CmdImport.cpp)
-# coart::svg for the SVG rasteriser (QtSvg) that character art needs; no widgets.
-target_link_libraries(coart PRIVATE coart::core coart::db coart::svg CLI11::CLI11)
+# coart::svg for the SVG rasteriser (QtSvg) that character art needs, no widgets; coart::toy (and so the
+# synthetic actor) for `coart demo` and `coart synth`.
+target_link_libraries(coart PRIVATE coart::core coart::db coart::svg coart::toy CLI11::CLI11)
 coart_target_warnings(coart)
 target_sources(coart PRIVATE coart/CmdOscMapping.cpp) # live output over OSC (core/live)
 
@@ -38,7 +39,7 @@ if(COART_BUILD_BENCH)
     bench/BenchRender.cpp
     bench/BenchDb.cpp
     bench/BenchActor.cpp)
-  target_link_libraries(coart-bench PRIVATE coart::core coart::db benchmark::benchmark)
+  target_link_libraries(coart-bench PRIVATE coart::core coart::db coart::toy benchmark::benchmark)
   # BM_OscSendFrame's receiver socket is a liblo server.
   target_sources(coart-bench PRIVATE bench/BenchLive.cpp)
   target_link_libraries(coart-bench PRIVATE liblo::lo)

@@ -1,9 +1,9 @@
 #include "db/ModelStore.h"
 
 #include "core/Error.h"
-#include "core/face/FaceAligner.h"
 #include "core/io/Base64.h"
 #include "core/model/TemplateJson.h"
+#include "core/model/TransformSmoothing.h"
 #include "db/MatrixBlob.h"
 #include "db/Sqlite.h"
 

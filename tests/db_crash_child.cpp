@@ -5,7 +5,7 @@
 //
 // usage: db_crash_child PROJECT REPORT MEDIA SEED
 //   report lines: "ready", "actor ID NAME", "clip ID BYTES CRC", "model ID SEED", "setting SEED N", "take ID FRAMES"
-#include "DbFixtures.h"
+#include "core/toy/ToyFixtures.h"
 
 #include "db/Project.h"
 

@@ -1,10 +1,10 @@
 // core/analyze: the region classifier (eqs 2–4), the neutral gate and pseudo-muscles, on generated regions.
 #include "core/Error.h"
 #include "core/analyze/Curves.h"
+#include "core/model/RegionClassifier.h"
 #include "core/render/CurvesCsv.h"
-#include "core/analyze/RegionClassifier.h"
-#include "core/analyze/ToyEvaluation.h"
 #include "core/synth/ToyRegion.h"
+#include "core/toy/ToyEvaluation.h"
 #include "core/train/SignatureBasis.h"
 
 #include <QTemporaryDir>

@@ -1,10 +1,10 @@
 // db: the project file — round trips of every stored type, migrations, untrusted and damaged files, a full disk,
 // "save a copy", and the `coart new` / `coart info` commands.
+#include "core/toy/ToyFixtures.h"
 #include "tests/support/CoartProcess.h"
-#include "DbFixtures.h"
 
-#include "core/model/RegionMask.h"
 #include "core/Error.h"
+#include "core/model/RegionMask.h"
 #include "core/model/TemplateJson.h"
 #include "db/ActorPack.h"
 #include "db/MatrixBlob.h"

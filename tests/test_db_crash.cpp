@@ -1,6 +1,6 @@
 // db: crash safety. A child process changes a project in a loop and is SIGKILLed at random moments, 200 times;
 // after each kill the file must open, pass integrity_check, and hold every change whose commit had returned.
-#include "DbFixtures.h"
+#include "core/toy/ToyFixtures.h"
 
 #include "db/Project.h"
 

@@ -1,6 +1,5 @@
 // core/render: feathered masks, compositing arithmetic and order, state mapping, cross-fades, character folders
 // (bundled ones and broken ones), video-extracted characters, curves, frame writing and the CLI commands.
-#include "tests/support/CoartProcess.h"
 #include "core/Error.h"
 #include "core/model/FaceTemplate.h"
 #include "core/model/RegionMask.h"
@@ -14,7 +13,8 @@
 #include "core/render/StateCrossFade.h"
 #include "core/render/StateMapping.h"
 #include "core/render/VideoCharacter.h"
-#include "ui/SvgRasterizer.h"
+#include "core/svg/SvgRasterizer.h"
+#include "tests/support/CoartProcess.h"
 
 #include <QDir>
 #include <QProcess>

@@ -2,13 +2,13 @@
 // bundled pip character and a small synthetic actor trained with the CLI, the answers to its questions supplied
 // through the window's prompts, Cancel pressed on the real progress dialog — and core's renderCharacterVideo
 // cancelled half-way, leaving nothing behind.
+#include "core/pipeline/CharacterVideo.h"
 #include "core/render/CharacterFolder.h"
-#include "core/render/CharacterVideo.h"
+#include "core/svg/SvgRasterizer.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/FileMenu.h"
 #include "ui/MainWindow.h"
-#include "ui/SvgRasterizer.h"
 
 #include <QAction>
 #include <QDir>

@@ -1,7 +1,7 @@
 // core/train: PCA whitening, FastICA, the back-substitution matrix of eq. 5 and region training's errors.
 #include "core/Error.h"
-#include "core/analyze/ToyEvaluation.h"
 #include "core/synth/ToyRegion.h"
+#include "core/toy/ToyEvaluation.h"
 #include "core/train/FastIca.h"
 #include "core/train/Pca.h"
 #include "core/train/SignatureBasis.h"

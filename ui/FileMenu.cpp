@@ -1,13 +1,13 @@
 #include "ui/FileMenu.h"
 
 #include "core/analyze/CurvesExport.h"
+#include "core/pipeline/CharacterVideo.h"
 #include "core/render/CharacterFolder.h"
-#include "core/render/CharacterVideo.h"
+#include "core/svg/SvgRasterizer.h"
 #include "db/ActorPack.h"
 #include "db/CharacterTransfer.h"
 #include "ui/MainWindow.h"
 #include "ui/RecentProjects.h"
-#include "ui/SvgRasterizer.h"
 
 #include <QAction>
 #include <QFileInfo>

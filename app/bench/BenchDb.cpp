@@ -1,7 +1,7 @@
 // Benchmarks of the project file (issue 5): open a project with 10 clips and 3 characters (including the quick
 // check every open runs), save a trained model (replacing it, as retraining does), write a 30 s take.
+#include "core/toy/ToyFixtures.h" // the same toy model and character the db tests use
 #include "db/Project.h"
-#include "tests/DbFixtures.h" // the same toy model and character the db tests use
 
 #include <benchmark/benchmark.h>
 

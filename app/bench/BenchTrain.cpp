@@ -1,7 +1,7 @@
 // Benchmarks of the foundation: training one region and classifying region samples (issue: foundation §6).
-#include "core/analyze/RegionClassifier.h"
-#include "core/analyze/ToyEvaluation.h"
+#include "core/model/RegionClassifier.h"
 #include "core/synth/ToyRegion.h"
+#include "core/toy/ToyEvaluation.h"
 #include "core/train/SignatureBasis.h"
 
 #include <benchmark/benchmark.h>

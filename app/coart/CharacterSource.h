@@ -7,9 +7,9 @@
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
 #include "core/render/CharacterFolder.h"
+#include "core/svg/SvgRasterizer.h"
 #include "db/CharacterTransfer.h"
 #include "db/Project.h"
-#include "ui/SvgRasterizer.h"
 
 #include <CLI/CLI.hpp>
 

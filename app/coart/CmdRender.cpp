@@ -3,7 +3,7 @@
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
-#include "core/render/CharacterVideo.h"
+#include "core/pipeline/CharacterVideo.h"
 #include "core/render/CurvesCsv.h"
 
 #include "db/ActorModels.h"

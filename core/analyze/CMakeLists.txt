@@ -1,6 +1,5 @@
-target_sources(coart_core PRIVATE
-  RegionClassifier.h RegionClassifier.cpp
-  ToyEvaluation.h ToyEvaluation.cpp
+# core/analyze — frames to muscle curves (paper §5): separation, smoothing, the stream analyser, curve export.
+coart_core_module(analyze DEPS io model face SOURCES
   CoarticulationSeparation.h CoarticulationSeparation.cpp
   FrameAnalyzer.h FrameAnalyzer.cpp
   Evaluation.h Evaluation.cpp

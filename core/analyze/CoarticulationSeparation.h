@@ -3,7 +3,7 @@
 // separating co-actuated muscles to future work, §5.1.1 and §8): estimate up to two active muscles of a region
 // from the pure-muscle training alone, by searching pairs of training states whose signature-space coordinates
 // add up to the sample's.
-#include "core/analyze/RegionClassifier.h"
+#include "core/model/RegionClassifier.h"
 
 #include <vector>
 

@@ -3,8 +3,8 @@
 // "CR's are analyzed in a new image and a CR state vector is extracted"). Stateless per frame; temporal smoothing
 // and hold-on-loss are TemporalFilter's job.
 #include "core/analyze/CoarticulationSeparation.h"
-#include "core/analyze/RegionClassifier.h"
 #include "core/model/ActorModel.h"
+#include "core/model/RegionClassifier.h"
 #include "core/model/RegionSampler.h"
 
 #include <opencv2/core.hpp>

@@ -1,6 +1,6 @@
 # core/face — face normalisation (paper §4): the landmark and marker aligners, lighting normalisation, the
 # align job. dlib is linked privately and included by FaceLandmarker.cpp alone.
-target_sources(coart_core PRIVATE
+coart_core_module(face DEPS io model PRIVATE_LIBS dlib::dlib opencv_video SOURCES
   AlignJob.h AlignJob.cpp
   FaceAligner.h FaceAligner.cpp
   FaceLandmarker.h FaceLandmarker.cpp
@@ -10,4 +10,3 @@ target_sources(coart_core PRIVATE
   Lighting.h Lighting.cpp
   OneEuroFilter.h OneEuroFilter.cpp
   Transform2D.h Transform2D.cpp)
-target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio PRIVATE dlib::dlib opencv_video)

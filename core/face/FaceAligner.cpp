@@ -51,17 +51,6 @@ bool smoothsByDefault(const std::string& aligner)
     throw Error("aligner \"" + aligner + "\": unknown; use landmarks or markers");
 }
 
-std::optional<bool> parseTransformSmoothing(const std::string& name)
-{
-    if (name.empty())
-        return std::nullopt;
-    if (name == "one-euro" || name == "none")
-        return name == "one-euro";
-    throw Error("transform smoothing \"" + name + "\": unknown; use one-euro or none");
-}
-
-const char* transformSmoothingName(bool smooth) { return smooth ? "one-euro" : "none"; }
-
 FaceAligner::FaceAligner(AlignerOptions options) : options_(std::move(options))
 {
     validate(options_);

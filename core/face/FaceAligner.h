@@ -13,6 +13,7 @@
 #include "core/face/NeutralReference.h"
 #include "core/face/OneEuroFilter.h"
 #include "core/model/CanonicalFace.h"
+#include "core/model/TransformSmoothing.h"
 
 #include <opencv2/core.hpp>
 
@@ -65,10 +66,6 @@ struct AlignedFace {
 /// nuisance, and active-muscle accuracy went 0.82–0.92 → 0.97 without it: the README's "Accuracy"). The
 /// landmarks, yes: dlib's points jitter by about a pixel on a still face. Throws coart::Error for an unknown name.
 bool smoothsByDefault(const std::string& aligner);
-/// Transform smoothing by name, as the CLI and the project file spell it: "one-euro" → true, "none" → false,
-/// "" → unset (the aligner's default). Throws coart::Error naming the value otherwise.
-std::optional<bool> parseTransformSmoothing(const std::string& name);
-const char* transformSmoothingName(bool smooth); ///< "one-euro" | "none"
 
 class FaceAligner {
 public:

@@ -1,9 +1,15 @@
-target_sources(coart_core PRIVATE
+# core/io — files, video, zip and text I/O; the bottom of the order. Error.h and StepProgress.h (core/) belong
+# here. The OpenCV modules, Eigen and nlohmann::json are public for every module above.
+# ZipArchive: the packs' shared zip reading and writing (libzip, private).
+coart_core_module(io
+  LIBS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE_LIBS libzip::zip
+  SOURCES
+  ../Error.h
+  ../StepProgress.h
   VideoWriter.h VideoWriter.cpp
   TextFile.h TextFile.cpp
   FrameSource.h FrameSource.cpp
   ZipArchive.h ZipArchive.cpp
   JsonFields.h
   Base64.h Base64.cpp)
-# ZipArchive: the packs' shared zip reading and writing.
-target_link_libraries(coart_core PRIVATE libzip::zip)

@@ -1,6 +1,6 @@
 # core/render — characters and compositing (paper §6). Reads PNG art (imgcodecs), writes video (videoio) and
 # reads and writes character packs (zip via core/io/ZipArchive).
-target_sources(coart_core PRIVATE
+coart_core_module(render DEPS io model SOURCES
   Character.h Character.cpp
   FeatherMask.h FeatherMask.cpp
   StateMapping.h StateMapping.cpp
@@ -12,7 +12,4 @@ target_sources(coart_core PRIVATE
   CharacterSheet.h CharacterSheet.cpp
   CurvesCsv.h CurvesCsv.cpp
   FrameWriter.h FrameWriter.cpp
-  RenderCurves.h RenderCurves.cpp
-  CharacterVideo.h CharacterVideo.cpp)
-target_link_libraries(coart_core PUBLIC opencv_imgcodecs opencv_videoio)
-
+  RenderCurves.h RenderCurves.cpp)

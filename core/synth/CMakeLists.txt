@@ -1,4 +1,5 @@
-target_sources(coart_core PRIVATE
+# core/synth — the synthetic actor (test-and-demo code, not part of coart::core).
+coart_core_module(synth DEPS io model SOURCES
   ToyRegion.h ToyRegion.cpp
   SynthRandom.h
   SynthIdentity.h SynthIdentity.cpp

@@ -1,8 +1,8 @@
 #include "core/train/ActorTrainer.h"
 
 #include "core/Error.h"
-#include "core/analyze/RegionClassifier.h"
 #include "core/face/FaceAligner.h"
+#include "core/model/RegionClassifier.h"
 #include "core/model/RegionMask.h"
 #include "core/model/RegionSampler.h"
 

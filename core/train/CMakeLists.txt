@@ -1,4 +1,5 @@
-target_sources(coart_core PRIVATE
+# core/train — bounded gestures, region sampling into training sets, PCA/FastICA signature bases, the trainer.
+coart_core_module(train DEPS io model face SOURCES
   Pca.h Pca.cpp
   FastIca.h FastIca.cpp
   SignatureBasis.h SignatureBasis.cpp

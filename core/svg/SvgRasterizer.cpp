@@ -1,4 +1,4 @@
-#include "ui/SvgRasterizer.h"
+#include "core/svg/SvgRasterizer.h"
 
 #include <QByteArray>
 #include <QImage>

@@ -1,7 +1,7 @@
 #pragma once
-// Test data for the project database tests: a trained actor model (every region of the default template trained
-// on a ToyRegion, so it is a real model that validateRegionModel accepts), a character with art for every state,
-// and a real video file written with OpenCV's FFmpeg backend.
+// Test data for the project database tests and benchmarks (app/bench): a trained actor model (every region of
+// the default template trained on a ToyRegion, so it is a real model that validateRegionModel accepts), a
+// character with art for every state, and a real video file written with OpenCV's FFmpeg backend.
 #include "core/Error.h"
 #include "core/model/ActorModel.h"
 #include "core/render/Character.h"

@@ -1,6 +1,6 @@
-#include "core/analyze/ToyEvaluation.h"
+#include "core/toy/ToyEvaluation.h"
 
-#include "core/analyze/RegionClassifier.h"
+#include "core/model/RegionClassifier.h"
 #include "core/synth/ToyRegion.h"
 
 #include <cmath>

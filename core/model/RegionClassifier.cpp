@@ -1,4 +1,4 @@
-#include "core/analyze/RegionClassifier.h"
+#include "core/model/RegionClassifier.h"
 
 #include "core/Error.h"
 

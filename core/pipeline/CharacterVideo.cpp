@@ -1,4 +1,4 @@
-#include "core/render/CharacterVideo.h"
+#include "core/pipeline/CharacterVideo.h"
 
 #include "core/Error.h"
 #include "core/io/FrameSource.h"
