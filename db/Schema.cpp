@@ -9,7 +9,7 @@ namespace coart::db {
 
 namespace {
 
-// Version 1: the first schema. Child tables carry ON DELETE CASCADE so deleting an actor, clip, model or
+// Version 1: the first schema, exactly as first released (commit fd333fc). Frozen: never edit a version. Child tables carry ON DELETE CASCADE so deleting an actor, clip, model or
 // character removes everything that belongs to it in the same transaction; references that are provenance
 // only (a sample's source clip, a take's model) become NULL instead.
 constexpr const char* kVersion1 = R"sql(
@@ -36,8 +36,7 @@ CREATE TABLE gesture_ranges (
 CREATE TABLE models (
   id INTEGER PRIMARY KEY, actor_id INTEGER NOT NULL REFERENCES actors(id) ON DELETE CASCADE,
   name TEXT NOT NULL, basis TEXT NOT NULL, template_json TEXT NOT NULL, normalisation_json TEXT NOT NULL,
-  training_json TEXT NOT NULL, report_json TEXT NOT NULL, proposed_template_json TEXT, created_at TEXT NOT NULL,
-  UNIQUE (actor_id, name));
+  training_json TEXT NOT NULL, report_json TEXT NOT NULL, created_at TEXT NOT NULL, UNIQUE (actor_id, name));
 CREATE TABLE model_regions (
   id INTEGER PRIMARY KEY, model_id INTEGER NOT NULL REFERENCES models(id) ON DELETE CASCADE,
   idx INTEGER NOT NULL, region TEXT NOT NULL, basis TEXT NOT NULL, dimension INTEGER NOT NULL,
@@ -47,7 +46,7 @@ CREATE TABLE model_regions (
 CREATE TABLE model_entries (
   id INTEGER PRIMARY KEY, region_id INTEGER NOT NULL REFERENCES model_regions(id) ON DELETE CASCADE,
   idx INTEGER NOT NULL, name TEXT NOT NULL, muscles TEXT NOT NULL, phi BLOB NOT NULL, levels BLOB NOT NULL,
-  norms BLOB, UNIQUE (region_id, idx));
+  UNIQUE (region_id, idx));
 CREATE TABLE characters (
   id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, width INTEGER NOT NULL, height INTEGER NOT NULL,
   feather INTEGER NOT NULL, neutral BLOB NOT NULL, created_at TEXT NOT NULL);
@@ -74,8 +73,35 @@ CREATE TABLE take_frames (
   time REAL NOT NULL, levels BLOB NOT NULL, PRIMARY KEY (take_id, frame)) WITHOUT ROWID;
 )sql";
 
-// Migration N takes a file from version N-1 to N. Append only.
-constexpr std::array<const char*, 1> kMigrations = {kVersion1};
+bool hasColumn(Connection& c, const std::string& table, const std::string& column)
+{
+    Statement s(c, "SELECT count(*) FROM pragma_table_info(?1) WHERE name = ?2");
+    s.bind(1, table).bind(2, column);
+    s.step();
+    return s.getInt(0) > 0;
+}
+
+void runSql(Connection& c, const char* sql) { c.exec(sql); }
+
+// Version 2: the signature norms of each model entry (LevelRule::Nearest) and the model's proposed template.
+// They were first added to version 1 in place (commit 043dcab), so a file that says version 1 may have them
+// already; this adds whichever is missing, and every version-2 file has the same columns.
+void version2(Connection& c)
+{
+    if (!hasColumn(c, "models", "proposed_template_json"))
+        c.exec("ALTER TABLE models ADD COLUMN proposed_template_json TEXT");
+    if (!hasColumn(c, "model_entries", "norms"))
+        c.exec("ALTER TABLE model_entries ADD COLUMN norms BLOB");
+}
+
+using Migration = void (*)(Connection&);
+
+// Migration N takes a file from version N-1 to N. Append only: a released version is never edited (the
+// fixtures of tests/data/schema/ and test_db's migration tests hold every version to that).
+const std::array<Migration, 2> kMigrations = {
+    [](Connection& c) { runSql(c, kVersion1); },
+    version2,
+};
 
 } // namespace
 
@@ -84,7 +110,7 @@ int currentSchemaVersion() { return static_cast<int>(kMigrations.size()); }
 void migrate(Connection& c, int from, int to)
 {
     for (int v = from + 1; v <= to && v <= currentSchemaVersion(); ++v) {
-        c.exec(kMigrations[static_cast<std::size_t>(v - 1)]);
+        kMigrations[static_cast<std::size_t>(v - 1)](c);
         // A pragma takes no bound parameters; v is our own integer, never input.
         c.exec("PRAGMA user_version = " + std::to_string(v));
     }

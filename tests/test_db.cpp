@@ -487,6 +487,38 @@ private slots:
         }
     }
 
+    void version1EditedInPlaceMigratesToVersion2()
+    {
+        // Version 1 exists in two shapes: as first released, and with the two columns of version 2 already added
+        // in place (files made before the schema was frozen). Both must reach version 2 and keep a model's
+        // signature norms and proposed template.
+        for (const bool inPlace : {false, true}) {
+            QTemporaryDir dir;
+            const fs::path file = in(dir, "v1.coart");
+            {
+                Connection c(file, Connection::Mode::ReadWriteCreate);
+                Transaction t(c);
+                c.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+                migrate(c, 0, 1);
+                if (inPlace) {
+                    c.exec("ALTER TABLE models ADD COLUMN proposed_template_json TEXT");
+                    c.exec("ALTER TABLE model_entries ADD COLUMN norms BLOB");
+                }
+                t.commit();
+            }
+            Project p = Project::open(file);
+            QCOMPARE(p.schemaVersion(), 2);
+            QCOMPARE(p.integrityCheck(), std::string("ok"));
+            ActorModel m = testing::toyActorModel("ann");
+            m.proposedTemplate = m.faceTemplate;
+            const long long id = p.models().save(p.actors().add("ann"), "default", m);
+            const ActorModel back = p.models().load(id);
+            QVERIFY(back.regions[0].entries[0].norms.size() > 0);
+            QVERIFY(sameMatrix(back.regions[0].entries[0].norms, m.regions[0].entries[0].norms));
+            QCOMPARE(writeTemplateJson(back.proposedTemplate), writeTemplateJson(m.proposedTemplate));
+        }
+    }
+
     void newerVersionIsRefused()
     {
         QTemporaryDir dir;
@@ -591,7 +623,7 @@ private slots:
         const QString file = dir.filePath("p.coart");
         Run r = coartCli({"new", file});
         QCOMPARE(r.code, 0);
-        QVERIFY(r.out.contains("schema version 1"));
+        QVERIFY(r.out.contains("schema version " + QByteArray::number(currentSchemaVersion())));
         r = coartCli({"new", file});
         QCOMPARE(r.code, 1);
         QVERIFY2(r.err.startsWith("coart new: " + file.toUtf8()) && r.err.count('\n') == 1, r.err.constData());
