@@ -18,4 +18,6 @@ target_sources(coart_db PRIVATE
   ModelStore.h ModelStore.cpp
   CharacterStore.h CharacterStore.cpp
   CharacterTransfer.h CharacterTransfer.cpp
-  TakeStore.h TakeStore.cpp)
+  TakeStore.h TakeStore.cpp
+  CharacterEdits.h CharacterEdits.cpp
+  ProjectEntities.h ProjectEntities.cpp)

@@ -11,4 +11,16 @@ target_sources(coart_ui PRIVATE
   ProgressTask.h ProgressTask.cpp
   ProjectTree.h ProjectTree.cpp
   FileMenu.h FileMenu.cpp
-  StudioScreenshot.h StudioScreenshot.cpp)
+  StudioScreenshot.h StudioScreenshot.cpp
+  ProjectDocument.h ProjectDocument.cpp
+  ProjectTreeModel.h ProjectTreeModel.cpp
+  ImageConvert.h ImageConvert.cpp
+  StateSlot.h StateSlot.cpp
+  DiscretisationEditor.h DiscretisationEditor.cpp
+  PosePreview.h PosePreview.cpp
+  RegionView.h RegionView.cpp
+  RegionEditor.h RegionEditor.cpp
+  CharacterEditor.h CharacterEditor.cpp
+  commands/DocumentCommand.h commands/DocumentCommand.cpp
+  commands/CharacterCommands.h commands/CharacterCommands.cpp
+  commands/EntityCommands.h commands/EntityCommands.cpp)

@@ -1,35 +1,97 @@
 #include "ui/MainWindow.h"
 
+#include "core/Error.h"
+#include "core/render/CharacterEditing.h"
+#include "core/render/CharacterFolder.h"
 #include "db/SqliteVersion.h"
+#include "ui/CharacterEditor.h"
 #include "ui/FileMenu.h"
+#include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
+#include "ui/ProjectTreeModel.h"
 #include "ui/RecentProjects.h"
+#include "ui/SvgRasterizer.h"
+#include "ui/commands/EntityCommands.h"
 
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSplitter>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTreeWidget>
+#include <QUndoGroup>
+#include <QUndoStack>
+#include <QUndoView>
 
 namespace coart::ui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), prompts_(StudioPrompts::dialogs(this))
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+QDockWidget* dock(QMainWindow* w, const char* name, const QString& title, QWidget* content, Qt::DockWidgetArea area)
 {
+    auto* d = new QDockWidget(title, w);
+    d->setObjectName(name);
+    d->setWidget(content);
+    w->addDockWidget(area, d);
+    return d;
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), undoGroup_(new QUndoGroup(this)), prompts_(StudioPrompts::dialogs(this))
+{
+    setObjectName("mainWindow");
     setWindowTitle(tr("CoArt Studio"));
-    auto* splitter = new QSplitter(this);
-    projectTree_ = new ProjectTree(splitter);
-    templateView_ = new QTreeWidget(splitter);
+    setDockNestingEnabled(true);
+
+    central_ = new QStackedWidget(this);
+    auto* welcome = new QLabel(tr("<h2>CoArt Studio</h2><p>Open a project (File ▸ Open), then select a character in "
+                                  "the project tree to edit it, or make one with Character ▸ New Character.</p>"),
+                               central_);
+    welcome->setObjectName("welcome");
+    welcome->setAlignment(Qt::AlignCenter);
+    welcome->setWordWrap(true);
+    central_->addWidget(welcome);
+    setCentralWidget(central_);
+
+    projectTree_ = new ProjectTree(this);
+    QDockWidget* projectDock = dock(this, "projectDock", tr("Project"), projectTree_, Qt::LeftDockWidgetArea);
+    templateView_ = new QTreeWidget(this);
     templateView_->setObjectName("templateView");
     templateView_->setHeaderLabels({tr("Region / muscle"), tr("Effect")});
     templateView_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-    splitter->setStretchFactor(0, 1);
-    splitter->setStretchFactor(1, 1);
-    setCentralWidget(splitter);
+    QDockWidget* templateDock = dock(this, "templateDock", tr("Template"), templateView_, Qt::LeftDockWidgetArea);
+    auto* undoView = new QUndoView(undoGroup_, this);
+    undoView->setObjectName("undoView");
+    undoView->setEmptyLabel(tr("<opened>"));
+    QDockWidget* undoDock = dock(this, "undoDock", tr("Undo History"), undoView, Qt::RightDockWidgetArea);
+    log_ = new QPlainTextEdit(this);
+    log_->setObjectName("logView");
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(2000);
+    QDockWidget* logDock = dock(this, "logDock", tr("Log"), log_, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(projectDock, templateDock);
+    projectDock->raise();
+    logDock->hide();
+    connect(projectTree_, &ProjectTree::entitySelected, this, [this] { showSelection(); });
 
     fileMenu_ = new FileMenu(*this, menuBar()->addMenu(tr("&File")));
+    buildEditMenu();
+    buildCharacterMenu();
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : {projectDock, templateDock, undoDock, logDock})
+        viewMenu_->addAction(d->toggleViewAction());
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About"), this, [this] {
         QMessageBox::about(this, tr("About CoArt Studio"),
@@ -38,10 +100,71 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), prompts_(StudioPr
                                .arg(QString::fromStdString(db::sqliteVersion()), qVersion()));
     });
     setTemplate(defaultTemplate());
-    resize(960, 600);
+    resize(1280, 800);
+    const QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    updateActions();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The editor refers to the document: it goes first.
+    delete characterEditor_;
+    characterEditor_ = nullptr;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::buildEditMenu()
+{
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName("actionUndo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName("actionRedo");
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    renameAction_ = edit->addAction(tr("Re&name"), this, &MainWindow::renameSelected);
+    renameAction_->setObjectName("actionRename");
+    renameAction_->setShortcut(Qt::Key_F2);
+    deleteAction_ = edit->addAction(tr("&Delete…"), this, &MainWindow::deleteSelected);
+    deleteAction_->setObjectName("actionDelete");
+    deleteAction_->setShortcut(QKeySequence::Delete);
+    projectTree_->setContextActions({renameAction_, deleteAction_});
+    projectTree_->setEditTriggers(QAbstractItemView::DoubleClicked);
+}
+
+void MainWindow::buildCharacterMenu()
+{
+    QMenu* menu = menuBar()->addMenu(tr("&Character"));
+    QAction* create = menu->addAction(tr("&New Character…"), this, &MainWindow::newCharacter);
+    create->setObjectName("actionNewCharacter");
+    create->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+    needWritable_ << create;
+    copyCharacterAction_ = menu->addAction(tr("&Copy Character…"), this, &MainWindow::copyCharacter);
+    copyCharacterAction_->setObjectName("actionCopyCharacter");
+}
+
+void MainWindow::updateActions()
+{
+    const bool writable = document_ && !document_->isReadOnly();
+    for (QAction* a : needWritable_)
+        a->setEnabled(writable);
+    const auto e = projectTree_->currentEntity();
+    renameAction_->setEnabled(writable && e.has_value());
+    deleteAction_->setEnabled(writable && e.has_value());
+    copyCharacterAction_->setEnabled(writable && e && e->first == db::EntityKind::Character);
+}
 
 bool MainWindow::openProject(const QString& path)
 {
@@ -73,39 +196,88 @@ bool MainWindow::newProject(const QString& path)
 
 void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly)
 {
-    project_ = std::move(project);
-    readOnly_ = readOnly;
-    const QString path = QString::fromStdString(project_->path().string());
+    closeProject();
+    document_ = std::make_unique<ProjectDocument>(std::move(project), readOnly);
+    undoGroup_->addStack(document_->undoStack());
+    undoGroup_->setActiveStack(document_->undoStack());
+    connect(document_.get(), &ProjectDocument::failed, this,
+            [this](const QString& title, const QString& text) { reportError(title, QString(), text); });
+    connect(document_.get(), &ProjectDocument::removed, this, [this](db::EntityKind kind, long long id) {
+        if (kind == db::EntityKind::Character && characterEditor_ && characterEditor_->character() == id) {
+            characterEditor_->setCharacter(0);
+            central_->setCurrentIndex(0);
+        }
+        updateActions();
+    });
+    connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] { updateStatus(); });
+    characterEditor_ = new CharacterEditor(*document_, &prompts_, central_);
+    central_->addWidget(characterEditor_);
+    projectTree_->setDocument(document_.get());
+    const QString path = document_->path();
     RecentProjects().add(path);
     setWindowTitle(tr("%1%2 — CoArt Studio").arg(path, readOnly ? tr(" [read-only]") : QString()));
-    setTemplate(project_->faceTemplate());
-    refreshProject();
+    setTemplate(document_->faceTemplate());
+    log(tr("opened %1%2").arg(path, readOnly ? tr(" read-only") : QString()));
+    updateStatus();
+    updateActions();
+    emit projectChanged();
 }
 
 void MainWindow::closeProject()
 {
-    project_.reset();
-    readOnly_ = false;
+    if (characterEditor_) {
+        central_->removeWidget(characterEditor_);
+        delete characterEditor_;
+        characterEditor_ = nullptr;
+    }
+    central_->setCurrentIndex(0);
+    projectTree_->setDocument(nullptr);
+    if (document_) {
+        undoGroup_->removeStack(document_->undoStack());
+        log(tr("closed %1").arg(document_->path()));
+        document_.reset();
+    }
     setWindowTitle(tr("CoArt Studio"));
     setTemplate(defaultTemplate());
-    refreshProject();
+    updateActions();
+    emit projectChanged();
 }
+
+db::Project* MainWindow::project() const { return document_ ? &document_->project() : nullptr; }
+
+bool MainWindow::isReadOnly() const { return document_ && document_->isReadOnly(); }
 
 void MainWindow::refreshProject()
 {
-    projectTree_->showProject(project_.get());
-    if (project_)
-        statusBar()->showMessage(tr("%1: %2 actors, %3 clips, %4 characters")
-                                     .arg(QString::fromStdString(project_->path().string()))
-                                     .arg(project_->actors().list().size())
-                                     .arg(project_->clips().listAll().size())
-                                     .arg(project_->characters().list().size()));
+    if (document_)
+        document_->contentsChanged();
+    updateStatus();
+    updateActions();
     emit projectChanged();
+}
+
+void MainWindow::updateStatus()
+{
+    if (!document_)
+        return;
+    db::Project& p = document_->project();
+    statusBar()->showMessage(tr("%1: %2 actors, %3 clips, %4 characters")
+                                 .arg(document_->path())
+                                 .arg(p.actors().list().size())
+                                 .arg(p.clips().listAll().size())
+                                 .arg(p.characters().list().size()));
 }
 
 void MainWindow::reportError(const QString& title, const QString& file, const QString& text)
 {
-    prompts_.showError(title, file.isEmpty() || text.contains(file) ? text : file + ": " + text);
+    const QString message = file.isEmpty() || text.contains(file) ? text : file + ": " + text;
+    log(title + ": " + message);
+    prompts_.showError(title, message);
+}
+
+void MainWindow::log(const QString& text)
+{
+    log_->appendPlainText(QDateTime::currentDateTime().toString("HH:mm:ss ") + text);
 }
 
 void MainWindow::setTemplate(const FaceTemplate& t)
@@ -123,6 +295,95 @@ void MainWindow::setTemplate(const FaceTemplate& t)
                                  .arg(t.muscles.size())
                                  .arg(t.gestures.size())
                                  .arg(t.regions.size()));
+}
+
+void MainWindow::showSelection()
+{
+    updateActions();
+    const auto e = projectTree_->currentEntity();
+    if (e && e->first == db::EntityKind::Character && characterEditor_) {
+        if (characterEditor_->character() != e->second)
+            characterEditor_->setCharacter(e->second);
+        central_->setCurrentWidget(characterEditor_);
+    }
+}
+
+void MainWindow::editCharacter(long long id)
+{
+    projectTree_->select(db::EntityKind::Character, id);
+    showSelection();
+}
+
+void MainWindow::newCharacter()
+{
+    if (!document_)
+        return;
+    const QString name = prompts_.askText(tr("New character"), tr("Name:"), QString());
+    if (name.isEmpty())
+        return;
+    const QString file = prompts_.openFile(tr("Neutral face of %1").arg(name), tr("Art (*.png *.svg)"));
+    if (file.isEmpty())
+        return;
+    const QString canvasText = prompts_.askText(tr("Canvas size"), tr("Width x height in pixels (empty: the PNG's own size, 512x512 for an SVG):"),
+                                                QStringLiteral("512x512"));
+    try {
+        cv::Size canvas;
+        if (!canvasText.isEmpty()) {
+            const QStringList wh = canvasText.toLower().split('x');
+            bool okW = false, okH = false;
+            canvas = wh.size() == 2 ? cv::Size(wh[0].trimmed().toInt(&okW), wh[1].trimmed().toInt(&okH)) : cv::Size();
+            if (!okW || !okH || canvas.width <= 0 || canvas.height <= 0 || canvas.width > int(kMaxArtSide) ||
+                canvas.height > int(kMaxArtSide))
+                throw Error("canvas \"" + canvasText.toStdString() + "\": expected WIDTHxHEIGHT, e.g. 512x512");
+        }
+        const cv::Mat art = loadArt(file.toStdString(), canvas.empty() ? cv::Size(512, 512) : canvas, svgRasterizer(),
+                                    "the neutral face of \"" + name.toStdString() + "\"");
+        auto* command = new AddCharacterCommand(
+            *document_, coart::newCharacter(name.toStdString(), art, canvas, document_->faceTemplate()),
+            tr("New character %1").arg(name));
+        if (document_->push(command))
+            editCharacter(command->characterId());
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot create the character"), file, q(e.what()));
+    }
+}
+
+void MainWindow::copyCharacter()
+{
+    const auto e = projectTree_->currentEntity();
+    if (!document_ || !e || e->first != db::EntityKind::Character)
+        return;
+    Character copy = document_->character(e->second);
+    const QString name = prompts_.askText(tr("Copy character"), tr("Name of the copy:"), q(copy.name) + tr(" copy"));
+    if (name.isEmpty())
+        return;
+    copy.name = name.toStdString();
+    auto* command = new AddCharacterCommand(*document_, std::move(copy), tr("Copy character as %1").arg(name));
+    if (document_->push(command))
+        editCharacter(command->characterId());
+}
+
+void MainWindow::renameSelected()
+{
+    const QModelIndex i = projectTree_->currentIndex();
+    if (document_ && projectTree_->currentEntity())
+        projectTree_->edit(i.siblingAtColumn(0));
+}
+
+void MainWindow::deleteSelected()
+{
+    const auto e = projectTree_->currentEntity();
+    if (!document_ || !e)
+        return;
+    const QString what = tr("%1 \"%2\"").arg(db::entityKindName(e->first),
+                                             q(db::entityName(document_->project(), e->first, e->second)));
+    const QString owns = e->first == db::EntityKind::Actor     ? tr(" with its sessions, clips and trained models")
+                         : e->first == db::EntityKind::Session ? tr(" with its clips")
+                         : e->first == db::EntityKind::Character ? tr(" with all its art")
+                                                                  : QString();
+    if (!prompts_.confirm(tr("Delete"), tr("Delete %1%2? Edit ▸ Undo brings it back.").arg(what, owns)))
+        return;
+    document_->push(new RemoveEntityCommand(*document_, e->first, e->second));
 }
 
 } // namespace coart::ui

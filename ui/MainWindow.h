@@ -1,8 +1,8 @@
 #pragma once
-// MainWindow — the studio's top-level window: the open project (its path in the title, its actors, clips and
-// characters in the project tree) beside the face template (muscles and co-articulation regions). The File menu
-// (ui/FileMenu.h) creates, opens, copies and closes projects and moves characters and curves in and out; the
-// editors, the live preview and the training wizard dock into it as they arrive.
+// MainWindow — the studio's top-level window, in Tiled's shape: the open project's ProjectDocument, docks for the
+// project tree, the face template, the undo history and a log, and in the centre the editor of what the tree has
+// selected (the character editor for a character). Menus: File (ui/FileMenu.h), Edit (undo, redo, rename,
+// delete), Character (new, copy) and View (the docks). Window and dock layout are kept in QSettings.
 //
 // One project is open at a time, read-write (every change is one transaction in the file, db/Project.h), or
 // read-only when the file cannot be written. A project that fails to open never replaces the one shown.
@@ -14,11 +14,16 @@
 
 #include <memory>
 
+class QPlainTextEdit;
+class QStackedWidget;
 class QTreeWidget;
+class QUndoGroup;
 
 namespace coart::ui {
 
+class CharacterEditor;
 class FileMenu;
+class ProjectDocument;
 class ProjectTree;
 
 class MainWindow : public QMainWindow {
@@ -40,34 +45,63 @@ public:
     void closeProject();
 
     /// The open project, or null.
-    db::Project* project() const { return project_.get(); }
-    bool isReadOnly() const { return readOnly_; }
-    /// Shows the project's contents again after a change (an import).
+    db::Project* project() const;
+    /// The open project's document (undo stack, change signals), or null.
+    ProjectDocument* document() const { return document_.get(); }
+    bool isReadOnly() const;
+    /// Tells every view that a step outside the undo stack (an import) changed the project.
     void refreshProject();
 
-    /// Tells the user a step failed; `text` is made to name `file` when it does not already.
+    /// Tells the user a step failed; `text` is made to name `file` when it does not already. Also logged.
     void reportError(const QString& title, const QString& file, const QString& text);
+    /// Adds a line to the log dock.
+    void log(const QString& text);
     /// Replaces the dialogs the window asks and reports through (tests install non-interactive ones).
     void setPrompts(StudioPrompts prompts) { prompts_ = std::move(prompts); }
     const StudioPrompts& prompts() const { return prompts_; }
 
     FileMenu* fileMenu() const { return fileMenu_; }
     const QTreeWidget* templateView() const { return templateView_; }
-    const ProjectTree* projectTree() const { return projectTree_; }
+    ProjectTree* projectTree() const { return projectTree_; }
+    CharacterEditor* characterEditor() const { return characterEditor_; }
+    QPlainTextEdit* logView() const { return log_; }
+
+    /// Opens the character in the central editor (and selects it in the tree).
+    void editCharacter(long long id);
 
 signals:
     /// A project was opened, created, closed or changed.
     void projectChanged();
 
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
     void showProject(std::unique_ptr<db::Project> project, bool readOnly);
+    void buildEditMenu();
+    void buildCharacterMenu();
+    void showSelection();
+    void updateActions();
+    void newCharacter();
+    void copyCharacter();
+    void renameSelected();
+    void deleteSelected();
+    void updateStatus();
 
     QTreeWidget* templateView_ = nullptr;
     ProjectTree* projectTree_ = nullptr;
     FileMenu* fileMenu_ = nullptr;
+    QStackedWidget* central_ = nullptr;
+    QPlainTextEdit* log_ = nullptr;
+    QUndoGroup* undoGroup_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
     StudioPrompts prompts_;
-    std::unique_ptr<db::Project> project_;
-    bool readOnly_ = false;
+    std::unique_ptr<ProjectDocument> document_;
+    CharacterEditor* characterEditor_ = nullptr;
+    QList<QAction*> needWritable_;
+    QAction* renameAction_ = nullptr;
+    QAction* deleteAction_ = nullptr;
+    QAction* copyCharacterAction_ = nullptr;
 };
 
 } // namespace coart::ui

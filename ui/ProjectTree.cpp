@@ -1,67 +1,60 @@
 #include "ui/ProjectTree.h"
 
-#include "db/Project.h"
+#include "ui/ProjectTreeModel.h"
 
+#include <QContextMenuEvent>
 #include <QHeaderView>
+#include <QMenu>
 
 namespace coart::ui {
 
-namespace {
-
-QString q(const std::string& s) { return QString::fromStdString(s); }
-
-QString sizeText(long long bytes)
-{
-    return bytes >= 1 << 20 ? QObject::tr("%1 MB").arg(bytes / double(1 << 20), 0, 'f', 1)
-                            : QObject::tr("%1 kB").arg((bytes + 1023) / 1024);
-}
-
-} // namespace
-
-ProjectTree::ProjectTree(QWidget* parent) : QTreeWidget(parent)
+ProjectTree::ProjectTree(QWidget* parent) : QTreeView(parent), model_(new ProjectTreeModel(this))
 {
     setObjectName("projectTree");
-    setHeaderLabels({tr("Project"), tr("Details")});
+    setModel(model_);
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
+    setSelectionMode(QAbstractItemView::SingleSelection);
+    connect(selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& current) { emit entitySelected(model_->entityAt(current)); });
+    // New rows (a new character, a restored actor) show their children at once.
+    connect(model_, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex& parent, int first, int last) {
+        expand(parent);
+        for (int r = first; r <= last; ++r)
+            expandRecursively(model_->index(r, 0, parent));
+    });
+    connect(model_, &QAbstractItemModel::modelReset, this, &QTreeView::expandAll);
 }
 
-void ProjectTree::showProject(const db::Project* project)
+void ProjectTree::setDocument(ProjectDocument* document)
 {
-    clear();
-    actors_ = characters_ = nullptr;
-    if (!project)
+    model_->setDocument(document);
+    expandAll();
+}
+
+std::optional<std::pair<db::EntityKind, long long>> ProjectTree::currentEntity() const
+{
+    return model_->entityAt(currentIndex());
+}
+
+void ProjectTree::select(db::EntityKind kind, long long id)
+{
+    const QModelIndex i = model_->indexOf(kind, id);
+    if (!i.isValid())
         return;
-    const auto actors = project->actors().list();
-    actors_ = new QTreeWidgetItem(this, {tr("Actors"), tr("%n actor(s)", nullptr, int(actors.size()))});
-    for (const auto& a : actors) {
-        auto* actor = new QTreeWidgetItem(actors_, {q(a.name), q(a.notes)});
-        actor->setExpanded(true);
-        for (const auto& m : project->models().list(a.id))
-            new QTreeWidgetItem(actor, {tr("model %1").arg(q(m.name)),
-                                        tr("%1 regions, %2").arg(m.regions).arg(sizeText(m.bytes))});
-        for (const auto& s : project->actors().sessions(a.id)) {
-            auto* session = new QTreeWidgetItem(actor, {tr("session %1").arg(q(s.name)), q(s.createdAt)});
-            session->setExpanded(true);
-            for (const auto& c : project->clips().list(s.id))
-                new QTreeWidgetItem(session, {q(c.name), tr("%1, %2 frames, %3x%4, %5")
-                                                             .arg(q(c.gesture))
-                                                             .arg(c.video.frameCount)
-                                                             .arg(c.video.size.width)
-                                                             .arg(c.video.size.height)
-                                                             .arg(sizeText(c.mediaBytes))});
-        }
-    }
-    const auto characters = project->characters().list();
-    characters_ = new QTreeWidgetItem(this, {tr("Characters"), tr("%n character(s)", nullptr, int(characters.size()))});
-    for (const auto& c : characters)
-        new QTreeWidgetItem(characters_, {q(c.name), tr("%1x%2, %3 regions, %4 states, %5")
-                                                         .arg(c.size.width)
-                                                         .arg(c.size.height)
-                                                         .arg(c.regions)
-                                                         .arg(c.samples)
-                                                         .arg(sizeText(c.bytes))});
-    actors_->setExpanded(true);
-    characters_->setExpanded(true);
+    setCurrentIndex(i);
+    scrollTo(i);
+}
+
+void ProjectTree::contextMenuEvent(QContextMenuEvent* event)
+{
+    const QModelIndex at = indexAt(event->pos());
+    if (!model_->entityAt(at))
+        return;
+    setCurrentIndex(at);
+    QMenu menu(this);
+    menu.addActions(contextActions_);
+    menu.exec(event->globalPos());
 }
 
 } // namespace coart::ui

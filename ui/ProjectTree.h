@@ -1,30 +1,45 @@
 #pragma once
-// ProjectTree — what the open project holds, as the studio's left pane: its actors (each with its trained models
-// and its training sessions' clips) and its characters. Read from the db stores' list functions; the window
-// calls showProject() again after every change (an import), so the tree never shows a stale project.
-#include <QTreeWidget>
+// ProjectTree — the studio's project dock: a tree view over ProjectTreeModel (actors with their models, sessions
+// and clips; characters; takes). Selecting an entity tells the window which editor to open; F2 or a double
+// click renames it in place, and its context menu offers the window's Rename and Delete actions.
+#include "db/ProjectEntities.h"
 
-namespace coart::db {
-class Project;
-}
+#include <QTreeView>
+
+#include <optional>
+#include <utility>
 
 namespace coart::ui {
 
-class ProjectTree : public QTreeWidget {
+class ProjectDocument;
+class ProjectTreeModel;
+
+class ProjectTree : public QTreeView {
     Q_OBJECT
 public:
     explicit ProjectTree(QWidget* parent = nullptr);
 
-    /// Rebuilds the tree from `project`; nullptr (no project open) empties it.
-    void showProject(const db::Project* project);
+    /// Shows `document` (null: nothing open).
+    void setDocument(ProjectDocument* document);
+    ProjectTreeModel* treeModel() const { return model_; }
 
-    /// The top-level "Actors" and "Characters" items (null when no project is shown).
-    QTreeWidgetItem* actorsItem() const { return actors_; }
-    QTreeWidgetItem* charactersItem() const { return characters_; }
+    /// The selected entity, if the selection is one.
+    std::optional<std::pair<db::EntityKind, long long>> currentEntity() const;
+    /// Selects (and scrolls to) an entity.
+    void select(db::EntityKind kind, long long id);
+    /// Actions the context menu shows (the window's Rename and Delete).
+    void setContextActions(const QList<QAction*>& actions) { contextActions_ = actions; }
+
+signals:
+    /// The selection moved to an entity (or to nothing, `kind` unset).
+    void entitySelected(std::optional<std::pair<coart::db::EntityKind, long long>> entity);
+
+protected:
+    void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
-    QTreeWidgetItem* actors_ = nullptr;
-    QTreeWidgetItem* characters_ = nullptr;
+    ProjectTreeModel* model_;
+    QList<QAction*> contextActions_;
 };
 
 } // namespace coart::ui

@@ -2,6 +2,7 @@
 
 #include <QFileDialog>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 
 namespace coart::ui {
@@ -20,6 +21,15 @@ StudioPrompts StudioPrompts::dialogs(QWidget* parent)
         bool ok = false;
         const QString item = QInputDialog::getItem(parent, title, label, items, 0, false, &ok);
         return ok ? item : QString();
+    };
+    p.confirm = [parent](const QString& title, const QString& text) {
+        return QMessageBox::question(parent, title, text, QMessageBox::Yes | QMessageBox::No, QMessageBox::No) ==
+               QMessageBox::Yes;
+    };
+    p.askText = [parent](const QString& title, const QString& label, const QString& initial) {
+        bool ok = false;
+        const QString text = QInputDialog::getText(parent, title, label, QLineEdit::Normal, initial, &ok);
+        return ok ? text.trimmed() : QString();
     };
     p.showError = [parent](const QString& title, const QString& text) {
         auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, parent);

@@ -1,5 +1,5 @@
 #pragma once
-// StudioPrompts — every question the studio's File menu asks the user (which file, which folder, which actor) and
+// StudioPrompts — every question the studio asks the user (which file, which folder, which actor) and
 // how it tells them a step failed, as replaceable functions. The window uses real dialogs; tests install their own
 // functions, since native file dialogs cannot be driven and a modal message box would block a test.
 #include <QString>
@@ -20,6 +20,10 @@ struct StudioPrompts {
     std::function<QString(const QString& title)> chooseFolder;
     /// One of `items` (never empty when called); empty on cancel.
     std::function<QString(const QString& title, const QString& label, const QStringList& items)> chooseItem;
+    /// A yes/no question (deleting, scaling art of another size); true for yes.
+    std::function<bool(const QString& title, const QString& text)> confirm;
+    /// A line of text, starting at `initial` (a name, a size); empty on cancel.
+    std::function<QString(const QString& title, const QString& label, const QString& initial)> askText;
     /// Tells the user that a step failed; `text` names the file and what is wrong. Must not block.
     std::function<void(const QString& title, const QString& text)> showError;
 

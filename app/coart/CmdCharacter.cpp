@@ -3,11 +3,16 @@
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/render/CharacterEditing.h"
 #include "core/render/CharacterSheet.h"
+#include "core/render/SampleArt.h"
+#include "db/CharacterEdits.h"
+#include "db/ProjectEntities.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <iostream>
 
 namespace coart::cli {
@@ -85,16 +90,180 @@ void addList(CLI::App* cmd)
     });
 }
 
+/// Template muscle `name` (or its index); coart::Error listing the template's muscles otherwise.
+int muscleOf(const FaceTemplate& t, const std::string& name)
+{
+    const int m = t.muscleIndex(name);
+    if (m >= 0)
+        return m;
+    try {
+        std::size_t used = 0;
+        const int i = std::stoi(name, &used);
+        if (used == name.size() && i >= 0 && i < static_cast<int>(t.muscles.size()))
+            return i;
+    } catch (const std::exception&) {
+    }
+    std::string names;
+    for (const auto& mg : t.muscles)
+        names += (names.empty() ? "" : ", ") + mg.name;
+    throw Error("template \"" + t.name + "\" has no muscle \"" + name + "\" (it has " + names + ")");
+}
+
+long long characterId(const db::Project& p, const std::string& name)
+{
+    if (const auto c = p.characters().find(name))
+        return c->id;
+    throw Error(p.path().string() + ": no character \"" + name + "\" (the project has " + characterNames(p) + ")");
+}
+
+cv::Size parseCanvas(const std::string& text)
+{
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w <= 0 ||
+        h <= 0 || w > int(kMaxArtSide) || h > int(kMaxArtSide))
+        throw Error("--canvas " + text + ": expected WIDTHxHEIGHT, e.g. 512x512 (at most " +
+                    std::to_string(kMaxArtSide) + " a side)");
+    return {w, h};
+}
+
+void addNew(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("new", "Create a character from a neutral image, the template's regions placed on it");
+    static std::string project, name, neutral, canvas;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("--name", name, "The character's name")->required();
+    sub->add_option("--neutral", neutral, "The neutral face (PNG, or SVG drawn at the canvas)")->required();
+    sub->add_option("--canvas", canvas, "Canvas size WxH (default: the PNG's size; 512x512 for an SVG)");
+    sub->callback([] {
+        db::Project p = db::Project::open(project);
+        if (p.characters().find(name))
+            throw Error(project + ": a character \"" + name + "\" exists already");
+        const cv::Size size = canvas.empty() ? cv::Size() : parseCanvas(canvas);
+        const cv::Mat art = loadArt(neutral, size.empty() ? cv::Size(512, 512) : size, ui::svgRasterizer(),
+                                    "character \"" + name + "\" neutral image");
+        const Character c = newCharacter(name, art, size, p.faceTemplate());
+        const long long id = p.characters().save(c);
+        std::cout << project << ": new character \"" << name << "\" (#" << id << "), " << c.canvas().width << "x"
+                  << c.canvas().height << ", " << c.regions.size() << " regions placed from template \""
+                  << p.faceTemplate().name << "\"\n";
+    });
+}
+
+void addRename(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("rename", "Rename a character");
+    static std::string project, name, newName;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("NAME", name, "The character")->required();
+    sub->add_option("NEW_NAME", newName, "Its new name")->required();
+    sub->callback([] {
+        db::Project p = db::Project::open(project);
+        db::renameEntity(p, db::EntityKind::Character, characterId(p, name), newName);
+        std::cout << project << ": renamed character \"" << name << "\" to \"" << newName << "\"\n";
+    });
+}
+
+void addRemove(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("remove", "Delete a character and its art");
+    static std::string project, name;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("NAME", name, "The character")->required();
+    sub->callback([] {
+        db::Project p = db::Project::open(project);
+        const auto snap = db::removeEntity(p, db::EntityKind::Character, characterId(p, name));
+        std::cout << project << ": removed character \"" << name << "\" (" << snap.bytes() << " bytes)\n";
+    });
+}
+
+void addCopy(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("copy", "Copy a character under a new name");
+    static std::string project, name, newName;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("NAME", name, "The character")->required();
+    sub->add_option("NEW_NAME", newName, "The copy's name")->required();
+    sub->callback([] {
+        db::Project p = db::Project::open(project);
+        Character c = p.characters().load(characterId(p, name));
+        if (p.characters().find(newName))
+            throw Error(project + ": a character \"" + newName + "\" exists already");
+        c.name = newName;
+        const long long id = p.characters().save(c);
+        std::cout << project << ": copied character \"" << name << "\" to \"" << newName << "\" (#" << id << ")\n";
+    });
+}
+
+void addSetStates(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("set-states", "Set the number of states (the discretisation) of one muscle");
+    static std::string project, name, muscle;
+    static int states = 0;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("NAME", name, "The character")->required();
+    sub->add_option("--muscle", muscle, "Muscle name (or template index)")->required();
+    sub->add_option("--states", states, "States, not counting neutral (>= 1)")->required();
+    sub->callback([] {
+        db::Project p = db::Project::open(project);
+        const long long id = characterId(p, name);
+        const int m = muscleOf(p.faceTemplate(), muscle);
+        const std::string region = regionOfMuscle(p.characters().load(id), m).name;
+        db::setMuscleStates(p, id, region, m, states);
+        std::cout << project << ": character \"" << name << "\" region \"" << region << "\" muscle \"" << muscle
+                  << "\": " << states << " states\n";
+    });
+}
+
+void addSetSample(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("set-sample", "Set one state's sample from a PNG or SVG file (or clear it)");
+    static std::string project, name, muscle, file;
+    static int state = 0;
+    static bool scale = false, clear = false;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("NAME", name, "The character")->required();
+    sub->add_option("--muscle", muscle, "Muscle name (or template index)")->required();
+    sub->add_option("--state", state, "The state, 1..n")->required();
+    auto* f = sub->add_option("FILE", file, "Art at the canvas size (cropped to the region) or at the region's size");
+    sub->add_flag("--scale", scale, "Scale art of any other size to the region");
+    sub->add_flag("--clear", clear, "Put the neutral placeholder back instead")->excludes(f);
+    sub->callback([] {
+        db::Project p = db::Project::open(project);
+        const long long id = characterId(p, name);
+        const int m = muscleOf(p.faceTemplate(), muscle);
+        const Character c = p.characters().load(id);
+        const CharacterRegion& region = regionOfMuscle(c, m);
+        if (clear) {
+            db::clearStateSample(p, id, region.name, m, state);
+            std::cout << project << ": character \"" << name << "\" " << muscle << " state " << state << " cleared\n";
+            return;
+        }
+        if (file.empty())
+            throw Error("set-sample: give FILE, or --clear");
+        const cv::Mat art = loadArt(file, c.canvas(), ui::svgRasterizer(), file);
+        db::setStateSample(p, id, region.name, fileSample(art, c, region, m, state, scale, file));
+        std::cout << project << ": character \"" << name << "\" region \"" << region.name << "\" " << muscle
+                  << " state " << state << " <- " << file << "\n";
+    });
+}
+
 } // namespace
 
 void addCharacterCommand(CLI::App& app)
 {
-    auto* cmd = app.add_subcommand("character", "Import, list and check characters and render their sheets");
+    auto* cmd = app.add_subcommand("character", "Create, edit, import, list and check characters and render their sheets");
     cmd->require_subcommand(1);
     addImport(cmd);
     addList(cmd);
     addSheet(cmd);
     addCheck(cmd);
+    addNew(cmd);
+    addRename(cmd);
+    addRemove(cmd);
+    addCopy(cmd);
+    addSetStates(cmd);
+    addSetSample(cmd);
 }
 
 } // namespace coart::cli

@@ -12,4 +12,6 @@ coart_core_module(render DEPS io model SOURCES
   CharacterSheet.h CharacterSheet.cpp
   CurvesCsv.h CurvesCsv.cpp
   FrameWriter.h FrameWriter.cpp
-  RenderCurves.h RenderCurves.cpp)
+  RenderCurves.h RenderCurves.cpp
+  SampleArt.h SampleArt.cpp
+  CharacterEditing.h CharacterEditing.cpp)

@@ -128,18 +128,26 @@ cv::Mat1b pngMask(const fs::path& file, cv::Size size, const std::string& where)
 
 } // namespace
 
-cv::Mat loadArtImage(const fs::path& file, cv::Size size, const SvgRasteriser& svg, const std::string& what)
+cv::Mat loadArt(const fs::path& file, cv::Size svgSize, const SvgRasteriser& svg, const std::string& what)
 {
     const std::string bytes = readBytes(file, what);
     cv::Mat image;
     if (isPng(bytes)) {
+        // The IHDR's size is checked before the decoder runs: a hostile PNG must not make us allocate gigabytes.
+        if (bytes.size() < 24)
+            throw Error(what + ": " + file.string() + " is a corrupt PNG");
+        const auto be32 = [&](std::size_t at) {
+            return (std::uint32_t(std::uint8_t(bytes[at])) << 24) | (std::uint32_t(std::uint8_t(bytes[at + 1])) << 16) |
+                   (std::uint32_t(std::uint8_t(bytes[at + 2])) << 8) | std::uint32_t(std::uint8_t(bytes[at + 3]));
+        };
+        const std::uint32_t w = be32(16), h = be32(20);
+        if (w == 0 || h == 0 || w > kMaxArtSide || h > kMaxArtSide)
+            throw Error(what + ": " + file.string() + " is " + std::to_string(w) + "x" + std::to_string(h) +
+                        " pixels; art may be at most " + std::to_string(kMaxArtSide) + " pixels on a side");
         const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
         image = toBgra(cv::imdecode(raw, cv::IMREAD_UNCHANGED));
         if (image.empty())
             throw Error(what + ": " + file.string() + " is a corrupt PNG");
-        if (image.size() != size)
-            throw Error(what + ": " + file.string() + " is " + sizeText(image.size()) + ", expected " +
-                        sizeText(size));
         return image;
     }
     if (!isSvg(bytes))
@@ -147,15 +155,20 @@ cv::Mat loadArtImage(const fs::path& file, cv::Size size, const SvgRasteriser& s
     if (!svg)
         throw Error(what + ": " + file.string() + " is SVG, and no SVG rasteriser was given");
     try {
-        image = svg(bytes, size);
+        image = svg(bytes, svgSize);
     } catch (const std::exception& e) {
         throw Error(what + ": " + file.string() + " is a corrupt SVG (" + e.what() + ")");
     }
     if (image.empty() || image.type() != CV_8UC4)
         throw Error(what + ": " + file.string() + " is a corrupt SVG");
+    return image;
+}
+
+cv::Mat loadArtImage(const fs::path& file, cv::Size size, const SvgRasteriser& svg, const std::string& what)
+{
+    const cv::Mat image = loadArt(file, size, svg, what);
     if (image.size() != size)
-        throw Error(what + ": " + file.string() + " rendered at " + sizeText(image.size()) + ", expected " +
-                    sizeText(size));
+        throw Error(what + ": " + file.string() + " is " + sizeText(image.size()) + ", expected " + sizeText(size));
     return image;
 }
 

@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -22,6 +23,14 @@ using SvgRasteriser = std::function<cv::Mat(const std::string& svg, cv::Size siz
 /// for a missing or unreadable file, a corrupt PNG or SVG, an SVG without a rasteriser, or a PNG of another size.
 cv::Mat loadArtImage(const std::filesystem::path& file, cv::Size size, const SvgRasteriser& svg,
                      const std::string& what);
+
+/// The longest side a PNG of art may have (checked in its header before it is decoded).
+constexpr std::uint32_t kMaxArtSide = 8192;
+
+/// Reads one art file at its own size as BGRA: a PNG as it is (refused before decoding when a side exceeds
+/// kMaxArtSide), an SVG rendered at `svgSize` (SVG has no pixel size of its own; a character's art is drawn at
+/// its canvas). Errors as loadArtImage.
+cv::Mat loadArt(const std::filesystem::path& file, cv::Size svgSize, const SvgRasteriser& svg, const std::string& what);
 
 /// Loads and validates `dir/manifest.json` against the template (muscle and region names): the neutral image at
 /// the canvas size, each region's placement and mask (polygon in canvas pixels, or a placement-sized PNG), and

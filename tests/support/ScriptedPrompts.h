@@ -40,6 +40,13 @@ struct ScriptedPrompts {
                 unexpected << title + ": \"" + a + "\" is not among " + items.join(", ");
             return a;
         };
+        p.confirm = [this](const QString& title, const QString&) {
+            const QString a = answer(title);
+            if (a != "yes" && a != "no")
+                unexpected << title + ": a confirmation answers \"yes\" or \"no\", not \"" + a + "\"";
+            return a == "yes";
+        };
+        p.askText = [this](const QString& title, const QString&, const QString&) { return answer(title); };
         p.showError = [this](const QString& title, const QString& text) { errors << title + ": " + text; };
         w.setPrompts(p);
     }

@@ -1,0 +1,209 @@
+#include "core/render/CharacterEditing.h"
+
+#include "core/Error.h"
+#include "core/render/SampleArt.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <set>
+
+namespace coart {
+
+namespace {
+
+std::string regionList(const Character& c)
+{
+    std::string s;
+    for (const auto& r : c.regions)
+        s += (s.empty() ? "" : ", ") + r.name;
+    return s.empty() ? "none" : s;
+}
+
+std::size_t muscleSlot(const CharacterRegion& region, int muscle)
+{
+    const auto it = std::find(region.muscles.begin(), region.muscles.end(), muscle);
+    if (it == region.muscles.end())
+        throw Error("region \"" + region.name + "\" has no muscle " + std::to_string(muscle));
+    return static_cast<std::size_t>(it - region.muscles.begin());
+}
+
+void sortSamples(CharacterRegion& region)
+{
+    std::sort(region.samples.begin(), region.samples.end(), [](const StateSample& a, const StateSample& b) {
+        return std::pair(a.muscle, a.state) < std::pair(b.muscle, b.state);
+    });
+}
+
+} // namespace
+
+CharacterRegion& regionNamed(Character& character, const std::string& name)
+{
+    for (auto& r : character.regions)
+        if (r.name == name)
+            return r;
+    throw Error("character \"" + character.name + "\" has no region \"" + name + "\" (it has " +
+                regionList(character) + ")");
+}
+
+const CharacterRegion& regionNamed(const Character& character, const std::string& name)
+{
+    return regionNamed(const_cast<Character&>(character), name);
+}
+
+StateSample placeholderSample(const Character& character, const CharacterRegion& region, int muscle, int state)
+{
+    StateSample s;
+    s.muscle = muscle;
+    s.state = state;
+    s.image = character.neutral(region.placement).clone();
+    s.provenance.kind = SampleProvenance::Kind::Generated;
+    return s;
+}
+
+bool isPlaceholder(const Character& character, const CharacterRegion& region, const StateSample& sample)
+{
+    if (sample.provenance.kind != SampleProvenance::Kind::Generated || sample.image.size() != region.placement.size())
+        return false;
+    cv::Mat diff;
+    cv::absdiff(sample.image, character.neutral(region.placement), diff);
+    return cv::countNonZero(diff.reshape(1)) == 0;
+}
+
+Character newCharacter(const std::string& name, const cv::Mat& neutral, cv::Size canvas, const FaceTemplate& t)
+{
+    if (name.empty())
+        throw Error("a character needs a name");
+    Character c;
+    c.name = name;
+    c.neutral = toBgra(neutral, "character \"" + name + "\" neutral image");
+    if (!canvas.empty() && canvas != c.neutral.size()) {
+        cv::Mat scaled;
+        const bool shrinking = canvas.width < c.neutral.cols || canvas.height < c.neutral.rows;
+        cv::resize(c.neutral, scaled, canvas, 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_CUBIC);
+        c.neutral = scaled;
+    }
+    for (const Region& region : t.regions) {
+        CharacterRegion r = placeTemplateRegion(region, c.canvas());
+        r.states.assign(r.muscles.size(), 1);
+        for (int m : r.muscles)
+            r.samples.push_back(placeholderSample(c, r, m, 1));
+        c.regions.push_back(std::move(r));
+    }
+    return c;
+}
+
+void setRegionPlacement(CharacterRegion& region, const cv::Rect& placement)
+{
+    if (placement.size() != region.placement.size() && !placement.empty()) {
+        cv::Mat mask;
+        cv::resize(region.mask, mask, placement.size(), 0, 0, cv::INTER_LINEAR);
+        cv::threshold(mask, region.mask, 127, 255, cv::THRESH_BINARY);
+        for (auto& s : region.samples) {
+            cv::Mat scaled;
+            const bool shrinking = placement.width < s.image.cols || placement.height < s.image.rows;
+            cv::resize(s.image, scaled, placement.size(), 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_CUBIC);
+            s.image = scaled;
+        }
+    }
+    region.placement = placement;
+}
+
+void setMuscleStateCount(const Character& character, CharacterRegion& region, int muscle, int states)
+{
+    const std::size_t slot = muscleSlot(region, muscle);
+    if (states < 1)
+        throw Error("region \"" + region.name + "\": a muscle needs at least one state");
+    std::erase_if(region.samples, [&](const StateSample& s) { return s.muscle == muscle && s.state > states; });
+    for (int k = region.states[slot] + 1; k <= states; ++k)
+        region.samples.push_back(placeholderSample(character, region, muscle, k));
+    region.states[slot] = states;
+    sortSamples(region);
+}
+
+std::vector<StateSample> muscleSamples(const CharacterRegion& region, int muscle)
+{
+    std::vector<StateSample> out;
+    for (const auto& s : region.samples)
+        if (s.muscle == muscle)
+            out.push_back(s);
+    std::sort(out.begin(), out.end(), [](const StateSample& a, const StateSample& b) { return a.state < b.state; });
+    return out;
+}
+
+void setMuscleSamples(CharacterRegion& region, int muscle, std::vector<StateSample> samples)
+{
+    const std::size_t slot = muscleSlot(region, muscle);
+    if (samples.empty())
+        throw Error("region \"" + region.name + "\": a muscle needs at least one state");
+    std::erase_if(region.samples, [&](const StateSample& s) { return s.muscle == muscle; });
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        samples[k].muscle = muscle;
+        samples[k].state = static_cast<int>(k) + 1;
+        region.samples.push_back(std::move(samples[k]));
+    }
+    region.states[slot] = static_cast<int>(samples.size());
+    sortSamples(region);
+}
+
+void setStateSample(CharacterRegion& region, StateSample sample)
+{
+    const std::size_t slot = muscleSlot(region, sample.muscle);
+    if (sample.state < 1 || sample.state > region.states[slot])
+        throw Error("region \"" + region.name + "\", muscle " + std::to_string(sample.muscle) + ": no state " +
+                    std::to_string(sample.state) + " (it has " + std::to_string(region.states[slot]) + ")");
+    std::erase_if(region.samples,
+                  [&](const StateSample& s) { return s.muscle == sample.muscle && s.state == sample.state; });
+    region.samples.push_back(std::move(sample));
+    sortSamples(region);
+}
+
+std::vector<cv::Point> maskOutline(const cv::Mat1b& mask, double tolerance)
+{
+    std::vector<std::vector<cv::Point>> contours;
+    // Padded by one pixel so a mask touching its element's border still has a closed outline along it.
+    cv::Mat1b padded;
+    cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+    cv::findContours(padded, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, {-1, -1});
+    if (contours.empty())
+        return {};
+    const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+        return cv::contourArea(a) < cv::contourArea(b);
+    });
+    std::vector<cv::Point> polygon;
+    cv::approxPolyDP(*largest, polygon, tolerance, true);
+    return polygon;
+}
+
+cv::Mat1b maskFromPolygon(const std::vector<cv::Point>& polygon, cv::Size size)
+{
+    cv::Mat1b mask(size, 0);
+    if (polygon.size() >= 3)
+        cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{polygon}, 255);
+    return mask;
+}
+
+void paintMask(cv::Mat1b& mask, const std::vector<cv::Point>& points, int radius, bool erase)
+{
+    const int value = erase ? 0 : 255;
+    const int r = std::max(1, radius);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (i > 0)
+            cv::line(mask, points[i - 1], points[i], value, 2 * r, cv::LINE_8);
+        cv::circle(mask, points[i], r, value, cv::FILLED, cv::LINE_8);
+    }
+}
+
+void setRegionOrder(Character& character, const std::vector<std::string>& order)
+{
+    const std::set<std::string> names(order.begin(), order.end());
+    if (names.size() != order.size() || order.size() != character.regions.size())
+        throw Error("character \"" + character.name + "\": the new order must name each of its " +
+                    std::to_string(character.regions.size()) + " regions once");
+    std::vector<CharacterRegion> regions;
+    for (const auto& name : order)
+        regions.push_back(regionNamed(character, name));
+    character.regions = std::move(regions);
+}
+
+} // namespace coart

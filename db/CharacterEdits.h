@@ -1,0 +1,39 @@
+#pragma once
+// CharacterEdits — the fine-grained changes of a stored character that the studio's undo commands and
+// `coart character …` make (core/render/CharacterEditing.h has the changes themselves). Each call is one
+// transaction: it loads the stored character, applies the change, validates the whole character
+// (validateCharacter) and writes only the rows that changed — one region's row and its samples, one sample, or
+// the character's own row. An edit that would make the character invalid throws coart::Error naming the project,
+// the character and the problem, and writes nothing. Each returns the character as now stored, so a caller that
+// keeps it in memory (the studio's document) need not read it back.
+#include "core/render/Character.h"
+#include "db/Project.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace coart::db {
+
+/// Replaces the stored region of that name (placement, mask, states and samples; its muscles must not change).
+Character setCharacterRegion(Project& project, long long character, const CharacterRegion& region);
+/// Moves or resizes a region (a new size scales its mask and samples: core setRegionPlacement).
+Character setRegionPlacement(Project& project, long long character, const std::string& region, const cv::Rect& placement);
+/// Replaces a region's mask (placement-sized, non-empty).
+Character setRegionMask(Project& project, long long character, const std::string& region, const cv::Mat1b& mask);
+/// The compositing order: every region name once, bottom first.
+Character setRegionOrder(Project& project, long long character, const std::vector<std::string>& order);
+/// The width of the alpha ramp at every mask's edge (paper §6: 10 pixels), >= 0.
+Character setCharacterFeather(Project& project, long long character, int pixels);
+/// The number of states of one muscle of a region: new states hold placeholders, removed ones lose their samples.
+Character setMuscleStates(Project& project, long long character, const std::string& region, int muscle, int states);
+/// Every sample of one muscle of a region (states 1..n in order; n becomes its state count).
+Character setMuscleSamples(Project& project, long long character, const std::string& region, int muscle,
+                           const std::vector<StateSample>& samples);
+/// One state's sample (its muscle and state say which slot).
+Character setStateSample(Project& project, long long character, const std::string& region, const StateSample& sample);
+/// Puts the placeholder (the neutral face under the placement) back into one state's slot.
+Character clearStateSample(Project& project, long long character, const std::string& region, int muscle, int state);
+
+} // namespace coart::db

@@ -1,0 +1,77 @@
+#pragma once
+// ProjectDocument — the open project as the studio's views see it (Tiled's Document): it owns the db::Project,
+// the undo stack and the read-only flag, and tells every view what changed through typed signals. Views never
+// write the project: they build a command (ui/commands/) and push() it; the command changes the file through
+// the db/ operations (one transaction per redo or undo) and reports the change back here, which updates the
+// character cache and emits the signal every view listens to.
+//
+// A command whose first redo fails (an invalid character, a taken name, a full disk) is not pushed: the stack
+// and the file stay as they were, and failed() carries the message for a dialog.
+#include "core/model/FaceTemplate.h"
+#include "core/render/Character.h"
+#include "db/Project.h"
+#include "db/ProjectEntities.h"
+
+#include <QObject>
+#include <QString>
+
+#include <map>
+#include <memory>
+
+class QUndoStack;
+
+namespace coart::ui {
+
+class DocumentCommand;
+
+class ProjectDocument : public QObject {
+    Q_OBJECT
+public:
+    ProjectDocument(std::unique_ptr<db::Project> project, bool readOnly, QObject* parent = nullptr);
+    ~ProjectDocument() override;
+
+    db::Project& project() const { return *project_; }
+    QString path() const;
+    bool isReadOnly() const { return readOnly_; }
+    QUndoStack* undoStack() const { return undoStack_; }
+    /// The project's template, read once (it changes only through setFaceTemplate in a later issue).
+    const FaceTemplate& faceTemplate() const { return template_; }
+
+    /// The stored character `id`, from a cache this document keeps equal to the file (throws coart::Error).
+    const Character& character(long long id);
+
+    /// Applies the command and puts it on the undo stack. A command that fails (or any command on a read-only
+    /// project) is deleted, failed() is emitted with the reason, and false is returned; nothing changed.
+    bool push(DocumentCommand* command);
+    /// The message of the last failed push().
+    const QString& lastError() const { return lastError_; }
+
+    // --- for commands: what they changed (they call these after each successful redo and undo)
+    void characterStored(long long id, const Character& character, const QString& region = {});
+    void entityAdded(db::EntityKind kind, long long id);
+    void entityRemoved(db::EntityKind kind, long long id);
+    void entityRenamed(db::EntityKind kind, long long id);
+    /// A step outside the undo stack changed the project (an import through the File menu): every view reloads.
+    void contentsChanged();
+    /// A redo or undo that failed after the first time (the command then drops out of the stack).
+    void reportFailure(const QString& title, const QString& text);
+
+signals:
+    /// A region of character `id` changed (its name), or the character as a whole (empty region).
+    void characterChanged(long long id, const QString& region);
+    void added(coart::db::EntityKind kind, long long id);
+    void removed(coart::db::EntityKind kind, long long id);
+    void renamed(coart::db::EntityKind kind, long long id);
+    void reset();
+    void failed(const QString& title, const QString& text);
+
+private:
+    std::unique_ptr<db::Project> project_;
+    bool readOnly_;
+    QUndoStack* undoStack_;
+    FaceTemplate template_;
+    std::map<long long, Character> characters_;
+    QString lastError_;
+};
+
+} // namespace coart::ui

@@ -1,0 +1,44 @@
+#include "ui/commands/DocumentCommand.h"
+
+#include "ui/ProjectDocument.h"
+
+#include <exception>
+
+namespace coart::ui {
+
+int nextGesture()
+{
+    static int gesture = 0;
+    return ++gesture;
+}
+
+DocumentCommand::DocumentCommand(ProjectDocument& document, const QString& text) : document_(document)
+{
+    setText(text);
+}
+
+void DocumentCommand::redo()
+{
+    if (skipRedo_) {
+        skipRedo_ = false;
+        return;
+    }
+    try {
+        apply();
+    } catch (const std::exception& e) {
+        setObsolete(true);
+        document_.reportFailure(QObject::tr("Cannot redo %1").arg(text().toLower()), QString::fromStdString(e.what()));
+    }
+}
+
+void DocumentCommand::undo()
+{
+    try {
+        revert();
+    } catch (const std::exception& e) {
+        setObsolete(true);
+        document_.reportFailure(QObject::tr("Cannot undo %1").arg(text().toLower()), QString::fromStdString(e.what()));
+    }
+}
+
+} // namespace coart::ui
