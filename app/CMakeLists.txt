@@ -38,7 +38,8 @@ if(COART_BUILD_BENCH)
     bench/BenchFace.cpp
     bench/BenchRender.cpp
     bench/BenchDb.cpp
-    bench/BenchActor.cpp)
+    bench/BenchActor.cpp
+    bench/BenchStudio.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db coart::toy benchmark::benchmark)
   # BM_OscSendFrame's receiver socket is a liblo server.
   target_sources(coart-bench PRIVATE bench/BenchLive.cpp)

@@ -57,6 +57,8 @@ coart_add_test(test_studio_file LABEL ui SOURCES test_studio_file.cpp LIBS coart
 add_dependencies(test_studio_file coart coart-studio)
 coart_add_test(test_studio_video LABEL ui SOURCES test_studio_video.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_studio_video coart)
+# The character authoring workspace: document, undo commands, editors, real drops and mouse drags.
+coart_add_test(test_studio_edit LABEL ui SOURCES test_studio_edit.cpp support/ScriptedPrompts.h LIBS coart::ui coart::toy opencv_videoio)
 # Live output over OSC: a liblo receiver in the test gets what the sender (and `coart analyze --osc`) sends.
 coart_add_test(test_live LABEL core SOURCES test_live.cpp support/OscReceiver.h LIBS coart::core liblo::lo)
 coart_add_test(test_live_cli LABEL app SOURCES test_live_cli.cpp support/OscReceiver.h LIBS coart::core liblo::lo Qt6::Core)

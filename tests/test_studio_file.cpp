@@ -7,6 +7,7 @@
 #include "ui/FileMenu.h"
 #include "ui/MainWindow.h"
 #include "ui/ProjectTree.h"
+#include "ui/ProjectTreeModel.h"
 
 #include <QAction>
 #include <QDir>
@@ -32,13 +33,13 @@ namespace {
 
 QString pipFolder() { return qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"; }
 
-QStringList childNames(const QTreeWidgetItem* item)
-{
-    QStringList names;
-    for (int i = 0; item && i < item->childCount(); ++i)
-        names << item->child(i)->text(0);
-    return names;
-}
+using Group = coart::ui::ProjectTreeModel::Group;
+
+const coart::ui::ProjectTreeModel& treeOf(const MainWindow& w) { return *w.projectTree()->treeModel(); }
+
+QStringList childNames(const MainWindow& w, const QModelIndex& parent) { return treeOf(w).childNames(parent); }
+
+QModelIndex actorsIndex(const MainWindow& w) { return treeOf(w).groupIndex(Group::Actors); }
 
 QByteArray fileBytes(const QString& path)
 {
@@ -61,7 +62,7 @@ private:
     void install(MainWindow& w) { prompts_.install(w); }
     void trigger(MainWindow& w, const char* name, const QStringList& answers) { prompts_.trigger(w, name, answers); }
 
-    QStringList characters(const MainWindow& w) const { return childNames(w.projectTree()->charactersItem()); }
+    QStringList characters(const MainWindow& w) const { return childNames(w, treeOf(w).groupIndex(Group::Characters)); }
 
     /// Presses the progress dialog's Cancel button once `done` reaches `at` (the step waits for it).
     void cancelAt(MainWindow& w, qint64 at, qint64* seenTotal = nullptr)
@@ -137,7 +138,7 @@ private slots:
         trigger(w, "actionCloseProject", {});
         QVERIFY(!w.project());
         QCOMPARE(w.windowTitle(), QString("CoArt Studio"));
-        QVERIFY(!w.projectTree()->charactersItem());
+        QVERIFY(!treeOf(w).groupIndex(Group::Characters).isValid());
 
         // Reopen through Open Recent: b.coart is the most recent, then a.coart.
         const QList<QAction*> recent = w.fileMenu()->recentMenu()->actions();
@@ -240,12 +241,12 @@ private slots:
         MainWindow w;
         install(w);
         QVERIFY(w.openProject(path("actor.coart")));
-        QCOMPARE(childNames(w.projectTree()->actorsItem()), QStringList{"ann"});
+        QCOMPARE(childNames(w, actorsIndex(w)), QStringList{"ann"});
         // The actor's model and its session with the 10 clips training imported.
-        const QTreeWidgetItem* ann = w.projectTree()->actorsItem()->child(0);
-        QCOMPARE(childNames(ann), (QStringList{"model default", "session session"}));
-        QCOMPARE(ann->child(1)->childCount(), 10);
-        QVERIFY(childNames(ann->child(1)).contains("neutral"));
+        const QModelIndex ann = treeOf(w).index(0, 0, actorsIndex(w));
+        QCOMPARE(childNames(w, ann), (QStringList{"model default", "session session"}));
+        QCOMPARE(treeOf(w).rowCount(treeOf(w).index(1, 0, ann)), 10);
+        QVERIFY(childNames(w, treeOf(w).index(1, 0, ann)).contains("neutral"));
         qint64 total = 0;
         connect(w.fileMenu(), &coart::ui::FileMenu::taskProgress, this,
                 [&](qint64, qint64 t, QProgressDialog*) { total = t; });
@@ -283,8 +284,8 @@ private slots:
         QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("\n")));
         trigger(w, "actionImportActor", {path("ann.zip")});
         QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("\n")));
-        QCOMPARE(childNames(w.projectTree()->actorsItem()), QStringList{"ann"});
-        QCOMPARE(childNames(w.projectTree()->actorsItem()->child(0)), QStringList{"model default"});
+        QCOMPARE(childNames(w, actorsIndex(w)), QStringList{"ann"});
+        QCOMPARE(childNames(w, treeOf(w).index(0, 0, actorsIndex(w))), QStringList{"model default"});
         // Importing it again clashes with the name: an error naming the pack, and the project as it was.
         trigger(w, "actionImportActor", {path("ann.zip")});
         QCOMPARE(errors_.size(), 1);
@@ -294,8 +295,8 @@ private slots:
         errors_.clear();
         w.closeProject();
         QVERIFY(w.openProject(path("other.coart")));
-        QCOMPARE(childNames(w.projectTree()->actorsItem()), QStringList{"ann"});
-        QCOMPARE(childNames(w.projectTree()->actorsItem()->child(0)), QStringList{"model default"});
+        QCOMPARE(childNames(w, actorsIndex(w)), QStringList{"ann"});
+        QCOMPARE(childNames(w, treeOf(w).index(0, 0, actorsIndex(w))), QStringList{"model default"});
     }
 
     void exportCurvesFromAnImageFolder()

@@ -9,7 +9,7 @@
 #include "ui/ProjectDocument.h"
 #include "ui/StateSlot.h"
 #include "ui/StudioPrompts.h"
-#include "ui/SvgRasterizer.h"
+#include "core/svg/SvgRasterizer.h"
 #include "ui/commands/CharacterCommands.h"
 
 #include <QDragEnterEvent>

@@ -10,7 +10,7 @@
 #include "ui/ProjectTree.h"
 #include "ui/ProjectTreeModel.h"
 #include "ui/RecentProjects.h"
-#include "ui/SvgRasterizer.h"
+#include "core/svg/SvgRasterizer.h"
 #include "ui/commands/EntityCommands.h"
 
 #include <QApplication>

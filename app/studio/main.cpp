@@ -1,15 +1,55 @@
 // coart-studio — the CoArt Studio desktop application.
-//   coart-studio [PROJECT.coart]                    open the studio (on a project)
+//   coart-studio [PROJECT.coart]                    open the studio (on a project; without one, on the last one)
 //   coart-studio --screenshot OUT.png PROJECT.coart  save a picture of the window with the project open, and exit
+//       [--character NAME [--region REGION] [--pose MUSCLE=LEVEL,…] [--view window|regions|states|pose]]
+//       with the character open in its editor: the whole window, or one of its three panes
+#include "core/Error.h"
+#include "ui/CharacterEditor.h"
+#include "ui/DiscretisationEditor.h"
 #include "ui/MainWindow.h"
+#include "ui/PosePreview.h"
+#include "ui/ProjectDocument.h"
+#include "ui/RecentProjects.h"
+#include "ui/RegionEditor.h"
+#include "ui/RegionView.h"
 #include "ui/StudioScreenshot.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QSettings>
 #include <QTemporaryDir>
 
 #include <cstdio>
+
+namespace {
+
+/// Opens `character` in the editor as --region/--pose say; an error message, or empty.
+QString showCharacter(coart::ui::MainWindow& window, const QString& character, const QString& region,
+                      const QString& pose)
+{
+    const auto info = window.project()->characters().find(character.toStdString());
+    if (!info)
+        return QString("%1: no character \"%2\"").arg(QString::fromStdString(window.project()->path().string()), character);
+    window.editCharacter(info->id);
+    coart::ui::CharacterEditor* editor = window.characterEditor();
+    if (!region.isEmpty())
+        editor->regionEditor()->view()->selectRegion(region);
+    const coart::FaceTemplate& t = window.document()->faceTemplate();
+    for (const QString& item : pose.split(',', Qt::SkipEmptyParts)) {
+        const QStringList kv = item.split('=');
+        const int m = kv.size() == 2 ? t.muscleIndex(kv[0].trimmed().toStdString()) : -1;
+        bool ok = false;
+        const double level = kv.size() == 2 ? kv[1].toDouble(&ok) : 0;
+        if (m < 0 || !ok)
+            return QString("--pose %1: expected MUSCLE=LEVEL with a muscle of template \"%2\"")
+                .arg(item, QString::fromStdString(t.name));
+        editor->posePreview()->setLevel(m, level);
+    }
+    return {};
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -21,13 +61,18 @@ int main(int argc, char** argv)
     parser.setApplicationDescription("CoArt Studio — co-articulation region analysis for control of 2D characters");
     parser.addHelpOption();
     parser.addOption({"screenshot", "Save a PNG of the window (with PROJECT open) to FILE and exit.", "FILE"});
+    parser.addOption({"character", "With --screenshot: open character NAME in its editor.", "NAME"});
+    parser.addOption({"region", "With --character: select REGION in the region editor.", "REGION"});
+    parser.addOption({"pose", "With --character: set pose sliders, e.g. zygomaticus-major-left=1,mentalis=0.5.", "LEVELS"});
+    parser.addOption({"view", "With --character: window (default), regions, states or pose.", "PANE", "window"});
+    parser.addOption({"size", "With --screenshot: the window's size, WxH (default 960x600, 1400x860 with --character).", "WxH"});
     parser.addPositionalArgument("PROJECT", "The project file (*.coart) to open.");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
 
     const QString screenshot = parser.value("screenshot");
     // A screenshot is rendered off screen at a fixed size with settings of its own (an Open Recent list of just
-    // PROJECT, and the user's list untouched), so the picture is the same on every machine and display.
+    // PROJECT, the user's list and window layout untouched), so the picture is the same on every machine and display.
     const QTemporaryDir settingsDir;
     if (!screenshot.isEmpty())
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
@@ -39,18 +84,62 @@ int main(int argc, char** argv)
         };
         window.setPrompts(prompts);
         window.setAttribute(Qt::WA_DontShowOnScreen);
-        window.resize(960, 600);
+        const bool editor = parser.isSet("character");
+        QSize size = editor ? QSize(1400, 860) : QSize(960, 600);
+        if (parser.isSet("size")) {
+            const QStringList wh = parser.value("size").split('x');
+            size = wh.size() == 2 ? QSize(wh[0].toInt(), wh[1].toInt()) : QSize();
+            if (size.width() < 200 || size.height() < 150) {
+                std::fprintf(stderr, "coart-studio: --size %s: expected WxH of at least 200x150\n", qPrintable(parser.value("size")));
+                return 1;
+            }
+        }
+        window.resize(size);
         window.show();
         if (!args.isEmpty() && !window.openProject(args.first()))
             return 1;
-        if (!coart::ui::studioScreenshot(window).save(screenshot)) {
+        QImage picture;
+        if (editor) {
+            if (!window.project()) {
+                std::fprintf(stderr, "coart-studio: --character needs a PROJECT\n");
+                return 1;
+            }
+            const QString error = showCharacter(window, parser.value("character"), parser.value("region"), parser.value("pose"));
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "coart-studio: %s\n", qPrintable(error));
+                return 1;
+            }
+            QApplication::processEvents();
+            const QString view = parser.value("view");
+            coart::ui::CharacterEditor* e = window.characterEditor();
+            QWidget* pane = view == "regions" ? static_cast<QWidget*>(e->regionEditor())
+                            : view == "states" ? static_cast<QWidget*>(e->discretisationEditor()->parentWidget())
+                            : view == "pose"   ? static_cast<QWidget*>(e->posePreview())
+                            : view == "window" ? static_cast<QWidget*>(&window)
+                                               : nullptr;
+            if (!pane) {
+                std::fprintf(stderr, "coart-studio: --view %s: expected window, regions, states or pose\n", qPrintable(view));
+                return 1;
+            }
+            picture = pane->grab().toImage();
+        } else {
+            picture = coart::ui::studioScreenshot(window);
+        }
+        if (!picture.save(screenshot)) {
             std::fprintf(stderr, "coart-studio: %s: cannot write the screenshot\n", qPrintable(screenshot));
             return 1;
         }
         return 0;
     }
     window.show();
-    if (!args.isEmpty())
-        window.openProject(args.first());
+    QString project = args.isEmpty() ? QString() : args.first();
+    // Without a project on the command line the studio reopens the last one, as it was left.
+    if (project.isEmpty()) {
+        const QStringList recent = coart::ui::RecentProjects().paths();
+        if (!recent.isEmpty() && QFileInfo::exists(recent.first()))
+            project = recent.first();
+    }
+    if (!project.isEmpty())
+        window.openProject(project);
     return QApplication::exec();
 }

@@ -1,0 +1,565 @@
+// ui: the character authoring workspace driven as an artist drives it — the Character menu, real drop events
+// with file URLs on the state slots, real mouse drags on the region editor, the feather box and the order list
+// — on real project files. After every step the database is read back (through a second, read-only
+// connection, as a fresh open would), and every command is undone and redone.
+#include "core/render/CharacterEditing.h"
+#include "core/render/Compositor.h"
+#include "db/Project.h"
+#include "db/ProjectEntities.h"
+#include "db/VideoProbe.h"
+#include "core/toy/ToyFixtures.h"
+#include "tests/support/ScriptedPrompts.h"
+#include "ui/CharacterEditor.h"
+#include "ui/DiscretisationEditor.h"
+#include "ui/MainWindow.h"
+#include "ui/PosePreview.h"
+#include "ui/ProjectDocument.h"
+#include "ui/ProjectTree.h"
+#include "ui/ProjectTreeModel.h"
+#include "ui/RegionEditor.h"
+#include "ui/RegionView.h"
+#include "ui/StateSlot.h"
+#include "ui/commands/CharacterCommands.h"
+
+#include <QDropEvent>
+#include <QFile>
+#include <QListWidget>
+#include <QMimeData>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QUrl>
+#include <QtTest>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+using coart::ui::MainWindow;
+using namespace coart;
+
+namespace {
+
+QByteArray fileBytes(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// The project file and its write-ahead log: what "the project's bytes" are while it is open.
+QByteArray projectBytes(const QString& path) { return fileBytes(path) + "|" + fileBytes(path + "-wal"); }
+
+/// The character as a fresh read-only open of the file sees it.
+Character stored(const QString& path, const std::string& name)
+{
+    const db::Project p = db::Project::open(path.toStdString(), db::Project::Access::ReadOnly);
+    const auto info = p.characters().find(name);
+    if (!info)
+        throw Error("no character " + name);
+    return p.characters().load(info->id);
+}
+
+bool samePixels(const cv::Mat& a, const cv::Mat& b)
+{
+    if (a.size() != b.size() || a.type() != b.type())
+        return false;
+    cv::Mat d;
+    cv::absdiff(a, b, d);
+    return cv::countNonZero(d.reshape(1)) == 0;
+}
+
+/// Sends a real drag-enter and drop of `files` (as file URLs) to `target`; true when the drop was accepted.
+bool dropFiles(QWidget* target, const QStringList& files)
+{
+    QMimeData mime;
+    QList<QUrl> urls;
+    for (const QString& f : files)
+        urls << QUrl::fromLocalFile(f);
+    mime.setUrls(urls);
+    const QPointF at(target->width() / 2.0, target->height() / 2.0);
+    QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(target, &enter);
+    if (!enter.isAccepted())
+        return false;
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(target, &drop);
+    QCoreApplication::processEvents(); // the editor rebuilds its slots after the drop handler returns
+    return drop.isAccepted();
+}
+
+const int kSmileLeft = 9; // zygomaticus-major-left, in mouth-left
+
+} // namespace
+
+class TestStudioEdit : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    test::ScriptedPrompts prompts_;
+    QString neutralPng_, smilePng_, smileSvg_, oddPng_;
+    QString path(const QString& name) const { return dir_.filePath(name); }
+
+    /// A window on a new project with a character "kit" made through Character ▸ New Character.
+    std::unique_ptr<MainWindow> windowWithCharacter(const QString& file)
+    {
+        auto w = std::make_unique<MainWindow>();
+        prompts_.install(*w);
+        w->resize(1400, 850);
+        w->show();
+        prompts_.trigger(*w, "actionNewProject", {file});
+        prompts_.trigger(*w, "actionNewCharacter", {"kit", neutralPng_, "256x256"});
+        return w;
+    }
+
+    long long kitId(MainWindow& w) { return w.project()->characters().find("kit")->id; }
+    ui::DiscretisationEditor* states(MainWindow& w) { return w.characterEditor()->discretisationEditor(); }
+
+    void selectRegion(MainWindow& w, const QString& region)
+    {
+        w.characterEditor()->regionEditor()->view()->selectRegion(region);
+        QCOMPARE(states(w)->region(), region);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, path("settings"));
+        QCoreApplication::setOrganizationName("CoArtTest");
+        QCoreApplication::setApplicationName("test_studio_edit");
+        // Art the way an artist hands it over: a 256x256 neutral face, canvas-sized art for a state (PNG and SVG),
+        // and a picture of neither the canvas' nor a region's size.
+        cv::Mat neutral(256, 256, CV_8UC3);
+        for (int y = 0; y < 256; ++y)
+            for (int x = 0; x < 256; ++x)
+                neutral.at<cv::Vec3b>(y, x) = {uchar(x), uchar(y), uchar(128)};
+        cv::circle(neutral, {128, 128}, 100, {200, 170, 150}, cv::FILLED);
+        neutralPng_ = path("neutral.png");
+        QVERIFY(cv::imwrite(neutralPng_.toStdString(), neutral));
+        cv::Mat smile = neutral.clone();
+        cv::ellipse(smile, {128, 190}, {60, 25}, 0, 0, 180, {30, 30, 160}, 8);
+        smilePng_ = path("smile.png");
+        QVERIFY(cv::imwrite(smilePng_.toStdString(), smile));
+        smileSvg_ = path("smile.svg");
+        QFile svg(smileSvg_);
+        QVERIFY(svg.open(QIODevice::WriteOnly));
+        svg.write("<svg xmlns='http://www.w3.org/2000/svg' width='256' height='256' viewBox='0 0 256 256'>"
+                  "<rect width='256' height='256' fill='#3060c0'/></svg>");
+        svg.close();
+        oddPng_ = path("odd.png");
+        QVERIFY(cv::imwrite(oddPng_.toStdString(), cv::Mat(37, 23, CV_8UC3, cv::Scalar(0, 255, 0))));
+    }
+
+    void init() { prompts_.errors.clear(); }
+
+    void newCharacterPlacesTheTemplateAndUndoes()
+    {
+        const QString file = path("new.coart");
+        auto w = windowWithCharacter(file);
+        QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));
+        const Character c = stored(file, "kit");
+        QCOMPARE(c.canvas(), cv::Size(256, 256));
+        QCOMPARE(c.regions.size(), defaultTemplate().regions.size());
+        for (const auto& r : c.regions) {
+            QVERIFY(cv::countNonZero(r.mask) > 0);
+            for (std::size_t i = 0; i < r.muscles.size(); ++i) {
+                QCOMPARE(r.states[i], 1); // one state each, holding the neutral face as its placeholder
+                QVERIFY(isPlaceholder(c, r, *r.sample(r.muscles[i], 1)));
+            }
+        }
+        // The editor shows it, and the tree lists it.
+        QCOMPARE(w->characterEditor()->character(), kitId(*w));
+        QCOMPARE(w->projectTree()->treeModel()->childNames(
+                     w->projectTree()->treeModel()->groupIndex(ui::ProjectTreeModel::Group::Characters)),
+                 QStringList{"kit"});
+        const long long id = kitId(*w);
+        w->document()->undoStack()->undo();
+        QVERIFY(!db::Project::open(file.toStdString(), db::Project::Access::ReadOnly).characters().find("kit"));
+        w->document()->undoStack()->redo();
+        QCOMPARE(db::Project::open(file.toStdString(), db::Project::Access::ReadOnly).characters().find("kit")->id, id);
+
+        // A name that is taken is refused with a message, and nothing changes.
+        const QByteArray before = projectBytes(file);
+        prompts_.trigger(*w, "actionNewCharacter", {"kit", neutralPng_, "256x256"});
+        QCOMPARE(prompts_.errors.size(), 1);
+        QVERIFY(prompts_.errors.first().contains("exists already"));
+        QCOMPARE(projectBytes(file), before);
+    }
+
+    void pngAndSvgDroppedOnSlots()
+    {
+        const QString file = path("drop.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), {smilePng_}));
+        QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));
+        Character c = stored(file, "kit");
+        const CharacterRegion& r = regionNamed(c, "mouth-left");
+        const StateSample* s = r.sample(kSmileLeft, 1);
+        QCOMPARE(s->provenance.kind, SampleProvenance::Kind::File);
+        QCOMPARE(QString::fromStdString(s->provenance.file), QString("smile.png"));
+        // Canvas-sized art is cropped to the region's placement.
+        cv::Mat smile;
+        cv::cvtColor(cv::imread(smilePng_.toStdString()), smile, cv::COLOR_BGR2BGRA);
+        QVERIFY(samePixels(s->image, smile(r.placement)));
+        QVERIFY(states(*w)->slot(kSmileLeft, 1)->source().contains("smile.png"));
+
+        // An SVG drawn at the canvas is rendered at the canvas and cropped the same way.
+        QVERIFY(w->characterEditor()->discretisationEditor()->addState(kSmileLeft));
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 2), {smileSvg_}));
+        c = stored(file, "kit");
+        const StateSample* blue = regionNamed(c, "mouth-left").sample(kSmileLeft, 2);
+        QCOMPARE(QString::fromStdString(blue->provenance.file), QString("smile.svg"));
+        const cv::Vec4b px = blue->image.at<cv::Vec4b>(0, 0);
+        QCOMPARE(int(px[0]), 0xc0); // #3060c0 as BGRA
+        QCOMPARE(int(px[2]), 0x30);
+
+        // Undo takes back the SVG, the added state and the PNG, one at a time; redo puts them back.
+        QUndoStack* stack = w->document()->undoStack();
+        stack->undo();
+        QVERIFY(isPlaceholder(stored(file, "kit"), regionNamed(stored(file, "kit"), "mouth-left"),
+                              *regionNamed(stored(file, "kit"), "mouth-left").sample(kSmileLeft, 2)));
+        stack->undo();
+        QCOMPARE(regionNamed(stored(file, "kit"), "mouth-left").statesOf(kSmileLeft), 1);
+        stack->undo();
+        c = stored(file, "kit");
+        QVERIFY(isPlaceholder(c, regionNamed(c, "mouth-left"), *regionNamed(c, "mouth-left").sample(kSmileLeft, 1)));
+        stack->redo();
+        stack->redo();
+        stack->redo();
+        c = stored(file, "kit");
+        QCOMPARE(QString::fromStdString(regionNamed(c, "mouth-left").sample(kSmileLeft, 2)->provenance.file),
+                 QString("smile.svg"));
+        // What a fresh read-only open shows is what the document shows.
+        const Character& shown = w->document()->character(kitId(*w));
+        QVERIFY(samePixels(regionNamed(shown, "mouth-left").sample(kSmileLeft, 1)->image,
+                           regionNamed(c, "mouth-left").sample(kSmileLeft, 1)->image));
+    }
+
+    void artOfAnotherSizeAsksToScale()
+    {
+        const QString file = path("scale.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "nose");
+        const int snarl = 8;
+        const QByteArray before = projectBytes(file);
+        prompts_.answers = {"no"};
+        QVERIFY(dropFiles(states(*w)->slot(snarl, 1), {oddPng_}));
+        QVERIFY(prompts_.answers.isEmpty());
+        QCOMPARE(projectBytes(file), before); // "no": nothing stored
+        prompts_.answers = {"yes"};
+        QVERIFY(dropFiles(states(*w)->slot(snarl, 1), {oddPng_}));
+        const Character c = stored(file, "kit");
+        const CharacterRegion& nose = regionNamed(c, "nose");
+        const StateSample* s = nose.sample(snarl, 1);
+        QCOMPARE(s->image.size(), nose.placement.size()); // scaled to the placement
+        QCOMPARE(int(s->image.at<cv::Vec4b>(nose.placement.height / 2, nose.placement.width / 2)[1]), 255);
+    }
+
+    void badFilesAreRefusedAndChangeNothing()
+    {
+        const QString file = path("bad.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "chin");
+        const QString corrupt = path("corrupt.png"), text = path("notes.png"), huge = path("huge.png");
+        {
+            QByteArray png = fileBytes(smilePng_);
+            png.truncate(png.size() / 3);
+            QFile f(corrupt);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(png);
+        }
+        {
+            QFile f(text);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("this is not a picture\n");
+        }
+        {
+            // A 20,000 x 20,000 PNG (compressed to a few hundred kB): refused from its header, never decoded.
+            cv::Mat1b big(20000, 20000, uchar(0));
+            QVERIFY(cv::imwrite(huge.toStdString(), big, {cv::IMWRITE_PNG_COMPRESSION, 9}));
+        }
+        const QByteArray before = projectBytes(file);
+        for (const QString& bad : {corrupt, text, huge}) {
+            prompts_.errors.clear();
+            dropFiles(states(*w)->slot(15, 1), {bad});
+            QCOMPARE(prompts_.errors.size(), 1);
+            QVERIFY2(prompts_.errors.first().contains(QFileInfo(bad).fileName()), qPrintable(prompts_.errors.first()));
+            QCOMPARE(projectBytes(file), before);
+        }
+        QVERIFY(prompts_.errors.first().contains("20000x20000"));
+        // One bad file among good ones refuses the whole drop.
+        prompts_.errors.clear();
+        dropFiles(states(*w)->slot(15, 1), {smilePng_, text});
+        QCOMPARE(prompts_.errors.size(), 1);
+        QCOMPARE(projectBytes(file), before);
+        QCOMPARE(w->document()->undoStack()->count(), 1); // just the new character
+    }
+
+    void severalFilesFillARowInNameOrder()
+    {
+        const QString file = path("row.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        const QStringList names{"c.png", "a.png", "b.png"};
+        QStringList files;
+        for (int i = 0; i < names.size(); ++i) {
+            files << path(names[i]);
+            QVERIFY(cv::imwrite(files.last().toStdString(), cv::Mat(256, 256, CV_8UC3, cv::Scalar(10.0 * i, 0, 0))));
+        }
+        // Dropped on the muscle's label: slots 1.. in name order, states added as needed.
+        QWidget* row = states(*w)->slot(kSmileLeft, 0)->parentWidget()->findChildren<QLabel*>().first();
+        for (QLabel* l : states(*w)->slot(kSmileLeft, 0)->parentWidget()->findChildren<QLabel*>())
+            if (l->acceptDrops())
+                row = l;
+        QVERIFY(dropFiles(row, files));
+        const Character c = stored(file, "kit");
+        const CharacterRegion& r = regionNamed(c, "mouth-left");
+        QCOMPARE(r.statesOf(kSmileLeft), 3);
+        QCOMPARE(QString::fromStdString(r.sample(kSmileLeft, 1)->provenance.file), QString("a.png"));
+        QCOMPARE(QString::fromStdString(r.sample(kSmileLeft, 2)->provenance.file), QString("b.png"));
+        QCOMPARE(QString::fromStdString(r.sample(kSmileLeft, 3)->provenance.file), QString("c.png"));
+        QCOMPARE(int(r.sample(kSmileLeft, 1)->image.at<cv::Vec4b>(0, 0)[0]), 10); // a.png was written second
+        w->document()->undoStack()->undo();
+        QCOMPARE(regionNamed(stored(file, "kit"), "mouth-left").statesOf(kSmileLeft), 1);
+    }
+
+    void removingAStateIsUndoneWithItsSample()
+    {
+        const QString file = path("states.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        QVERIFY(states(*w)->addState(kSmileLeft));
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 2), {smilePng_}));
+        QCOMPARE(regionNamed(stored(file, "kit"), "mouth-left").statesOf(kSmileLeft), 2);
+        QVERIFY(states(*w)->removeState(kSmileLeft));
+        QCOMPARE(regionNamed(stored(file, "kit"), "mouth-left").statesOf(kSmileLeft), 1);
+        QVERIFY(!states(*w)->slot(kSmileLeft, 2));
+        // The last state cannot go: refused with a message, nothing changes.
+        const QByteArray before = projectBytes(file);
+        const int commands = w->document()->undoStack()->count();
+        QVERIFY(!states(*w)->removeState(kSmileLeft));
+        QVERIFY(w->document()->lastError().contains("at least one state"));
+        QCOMPARE(w->document()->undoStack()->count(), commands);
+        QCOMPARE(projectBytes(file), before);
+        w->document()->undoStack()->undo();
+        const Character c = stored(file, "kit");
+        QCOMPARE(regionNamed(c, "mouth-left").statesOf(kSmileLeft), 2);
+        QCOMPARE(QString::fromStdString(regionNamed(c, "mouth-left").sample(kSmileLeft, 2)->provenance.file),
+                 QString("smile.png"));
+    }
+
+    void regionDraggedWithTheMouse()
+    {
+        const QString file = path("drag.coart");
+        auto w = windowWithCharacter(file);
+        ui::RegionView* view = w->characterEditor()->regionEditor()->view();
+        const cv::Rect start = regionNamed(stored(file, "kit"), "nose").placement;
+        const QPoint centre = view->mapFromScene(QPointF(start.x + start.width / 2.0, start.y + start.height / 2.0));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, centre);
+        QCOMPARE(view->selectedRegion(), QString("nose"));
+        QCOMPARE(w->characterEditor()->regionEditor()->orderList()->currentItem()->text(), QString("nose"));
+        const int commands = w->document()->undoStack()->count();
+        // One drag of 20 canvas pixels right and 10 down, in four moves.
+        const double zoom = view->transform().m11();
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, centre);
+        for (int i = 1; i <= 4; ++i)
+            QTest::mouseMove(view->viewport(), centre + QPoint(int(std::lround(5 * i * zoom)), int(std::lround(2.5 * i * zoom))));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, centre + QPoint(int(std::lround(20 * zoom)), int(std::lround(10 * zoom))));
+        const cv::Rect moved = regionNamed(stored(file, "kit"), "nose").placement;
+        QVERIFY2(std::abs(moved.x - start.x - 20) <= 1 && std::abs(moved.y - start.y - 10) <= 1,
+                 qPrintable(QString("%1,%2 -> %3,%4").arg(start.x).arg(start.y).arg(moved.x).arg(moved.y)));
+        QCOMPARE(moved.size(), start.size());
+        QCOMPARE(w->document()->undoStack()->count(), commands + 1); // the four moves merged into one step
+        w->document()->undoStack()->undo();
+        QCOMPARE(regionNamed(stored(file, "kit"), "nose").placement, start);
+    }
+
+    void resizeScalesTheArtAndUndoRestoresIt()
+    {
+        const QString file = path("resize.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), {smilePng_}));
+        const Character before = stored(file, "kit");
+        const CharacterRegion& r0 = regionNamed(before, "mouth-left");
+        ui::RegionView* view = w->characterEditor()->regionEditor()->view();
+        // Drag the bottom-right corner 16 canvas pixels out.
+        const QPoint corner = view->mapFromScene(QPointF(r0.placement.br().x, r0.placement.br().y));
+        const double zoom = view->transform().m11();
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, corner);
+        QTest::mouseMove(view->viewport(), corner + QPoint(int(8 * zoom), int(8 * zoom)));
+        QTest::mouseMove(view->viewport(), corner + QPoint(int(16 * zoom), int(16 * zoom)));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, corner + QPoint(int(16 * zoom), int(16 * zoom)));
+        const Character after = stored(file, "kit");
+        const CharacterRegion& r1 = regionNamed(after, "mouth-left");
+        QCOMPARE(r1.placement.tl(), r0.placement.tl());
+        QVERIFY(std::abs(r1.placement.width - r0.placement.width - 16) <= 1);
+        QCOMPARE(r1.sample(kSmileLeft, 1)->image.size(), r1.placement.size());
+        QCOMPARE(r1.mask.size(), r1.placement.size());
+        w->document()->undoStack()->undo();
+        const Character undone = stored(file, "kit");
+        QVERIFY(samePixels(regionNamed(undone, "mouth-left").sample(kSmileLeft, 1)->image, r0.sample(kSmileLeft, 1)->image));
+        QVERIFY(samePixels(regionNamed(undone, "mouth-left").mask, r0.mask));
+    }
+
+    void maskVerticesAndPaint()
+    {
+        const QString file = path("mask.coart");
+        auto w = windowWithCharacter(file);
+        ui::RegionView* view = w->characterEditor()->regionEditor()->view();
+        selectRegion(*w, "chin");
+        const cv::Mat1b mask0 = regionNamed(stored(file, "kit"), "chin").mask.clone();
+        const cv::Rect pl = regionNamed(stored(file, "kit"), "chin").placement;
+        // Vertices: drag the first vertex of the outline 6 canvas pixels inwards.
+        view->setTool(ui::RegionView::Tool::Vertices);
+        const auto outline = view->selectedOutline();
+        QVERIFY(outline.size() >= 3);
+        const QPoint v = view->mapFromScene(QPointF(outline[0].x + 0.5, outline[0].y + 0.5));
+        const cv::Point inward = cv::Point(pl.x + pl.width / 2, pl.y + pl.height / 2) - outline[0];
+        const double len = std::hypot(inward.x, inward.y);
+        const double zoom = view->transform().m11();
+        const QPoint to = v + QPoint(int(std::lround(6 * inward.x / len * zoom)), int(std::lround(6 * inward.y / len * zoom)));
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, v);
+        QTest::mouseMove(view->viewport(), (v + to) / 2);
+        QTest::mouseMove(view->viewport(), to);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
+        const cv::Mat1b mask1 = regionNamed(stored(file, "kit"), "chin").mask.clone();
+        QVERIFY(cv::countNonZero(mask1) < cv::countNonZero(mask0)); // the vertex went in: the mask shrank
+        // Paint: a stroke across the whole placement fills a band of it.
+        view->setTool(ui::RegionView::Tool::Erase);
+        const QPoint a = view->mapFromScene(QPointF(pl.x + 1, pl.y + pl.height / 2.0));
+        const QPoint b = view->mapFromScene(QPointF(pl.br().x - 2, pl.y + pl.height / 2.0));
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, a);
+        QTest::mouseMove(view->viewport(), (a + b) / 2);
+        QTest::mouseMove(view->viewport(), b);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, b);
+        const cv::Mat1b mask2 = regionNamed(stored(file, "kit"), "chin").mask.clone();
+        QCOMPARE(int(mask2(pl.height / 2, pl.width / 2)), 0); // erased through the middle
+        QVERIFY(cv::countNonZero(mask2) < cv::countNonZero(mask1));
+        QUndoStack* stack = w->document()->undoStack();
+        stack->undo();
+        QVERIFY(samePixels(regionNamed(stored(file, "kit"), "chin").mask, mask1));
+        stack->undo();
+        QVERIFY(samePixels(regionNamed(stored(file, "kit"), "chin").mask, mask0));
+    }
+
+    void featherEditsMergeAndOrderIsDragged()
+    {
+        const QString file = path("feather.coart");
+        auto w = windowWithCharacter(file);
+        QSpinBox* feather = w->characterEditor()->regionEditor()->featherBox();
+        QCOMPARE(feather->value(), 10);
+        const int commands = w->document()->undoStack()->count();
+        for (int v : {11, 12, 13, 14})
+            feather->setValue(v);
+        QCOMPARE(stored(file, "kit").featherPixels, 14);
+        QCOMPARE(w->document()->undoStack()->count(), commands + 1); // the slider's steps are one command
+        w->document()->undoStack()->undo();
+        QCOMPARE(stored(file, "kit").featherPixels, 10);
+        QCOMPARE(feather->value(), 10);
+
+        // The order list: the first region moved to the end (as a drag in the list does).
+        QListWidget* order = w->characterEditor()->regionEditor()->orderList();
+        const QString first = order->item(0)->text();
+        QVERIFY(order->model()->moveRow({}, 0, {}, order->count()));
+        QCoreApplication::processEvents();
+        const Character c = stored(file, "kit");
+        QCOMPARE(QString::fromStdString(c.regions.back().name), first);
+        w->document()->undoStack()->undo();
+        QCOMPARE(QString::fromStdString(stored(file, "kit").regions.front().name), first);
+        QCOMPARE(order->item(0)->text(), first);
+    }
+
+    void renameAndDeleteAreUndoneWithTheirIds()
+    {
+        const QString file = path("entities.coart");
+        auto w = windowWithCharacter(file);
+        db::Project& p = *w->project();
+        // An actor with a session, a clip and a trained model, and a take that refers to the model.
+        const long long actor = p.actors().add("ann");
+        const long long session = p.actors().addSession(actor, "s1");
+        const auto video = std::filesystem::path(path("clip.mkv").toStdString());
+        testing::writeToyVideo(video, 6);
+        const long long clip = p.clips().import(session, "smile", "smile", video, db::probeVideo(video));
+        const long long model = p.models().save(actor, "default", testing::toyActorModel("ann"));
+        db::Take take;
+        take.name = "t1";
+        take.model = model;
+        take.frames = {{0.0, std::vector<double>(16, 0.5)}};
+        p.takes().save(take);
+        w->refreshProject();
+        ui::ProjectTreeModel* tree = w->projectTree()->treeModel();
+        const QModelIndex actors = tree->groupIndex(ui::ProjectTreeModel::Group::Actors);
+        QCOMPARE(tree->childNames(actors), QStringList{"ann"});
+        QCOMPARE(tree->childNames(tree->index(0, 0, actors)), (QStringList{"model default", "session s1"}));
+
+        // Rename in place (what editing the tree's item does); the index survives: the tree is not rebuilt.
+        const QPersistentModelIndex kit = tree->indexOf(db::EntityKind::Character, kitId(*w));
+        QVERIFY(tree->setData(kit, "kat"));
+        QVERIFY(kit.isValid());
+        QCOMPARE(kit.data().toString(), QString("kat"));
+        QVERIFY(stored(file, "kat").regions.size() > 0);
+        w->document()->undoStack()->undo();
+        QCOMPARE(kit.data().toString(), QString("kit"));
+        // A taken name is refused.
+        QVERIFY(!tree->setData(tree->index(0, 0, actors), ""));
+
+        const auto dump = [&] {
+            QStringList rows;
+            db::Project ro = db::Project::open(file.toStdString(), db::Project::Access::ReadOnly);
+            for (const auto& a : ro.actors().list())
+                rows << QString("actor %1 %2").arg(a.id).arg(QString::fromStdString(a.name));
+            for (const auto& c : ro.clips().listAll())
+                rows << QString("clip %1 %2 %3").arg(c.id).arg(QString::fromStdString(c.name)).arg(ro.clips().media(c.id).size());
+            for (const auto& m : ro.models().list(actor))
+                rows << QString("model %1 %2").arg(m.id).arg(QString::fromStdString(m.name));
+            for (const auto& t : ro.takes().list())
+                rows << QString("take %1 model %2").arg(t.id).arg(t.model);
+            return rows;
+        };
+        const QStringList before = dump();
+        QVERIFY(before.contains(QString("take 1 model %1").arg(model)));
+        w->projectTree()->select(db::EntityKind::Actor, actor);
+        prompts_.trigger(*w, "actionDelete", {"no"});
+        QCOMPARE(dump(), before);
+        prompts_.trigger(*w, "actionDelete", {"yes"});
+        QCOMPARE(dump(), QStringList{"take 1 model 0"}); // the take's reference to the model is cleared
+        QCOMPARE(tree->childNames(actors), QStringList{});
+        w->document()->undoStack()->undo();
+        QCOMPARE(dump(), before); // the same ids, the media, and the take's reference
+        QCOMPARE(tree->childNames(actors), QStringList{"ann"});
+        QVERIFY(clip > 0);
+    }
+
+    void posePreviewComposesAsRenderDoes()
+    {
+        const QString file = path("pose.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), {smilePng_}));
+        ui::PosePreview* preview = w->characterEditor()->posePreview();
+        preview->setLevel(kSmileLeft, 1.0);
+        const Character c = stored(file, "kit");
+        std::vector<double> levels(16, 0.0);
+        levels[kSmileLeft] = 1.0;
+        const Compositor compositor(c);
+        const cv::Mat expected = compositor.compose(characterMix(c, levels, BlendMode::Hard));
+        QVERIFY(samePixels(preview->frame(), expected));
+        QVERIFY(!samePixels(preview->frame(), compositor.compose(characterMix(c, std::vector<double>(16, 0.0), BlendMode::Hard))));
+        // A state picked for the region overrides the sliders: neutral.
+        preview->setRegionState("mouth-left", -1, 0);
+        QVERIFY(samePixels(preview->frame(), compositor.compose(characterMix(c, std::vector<double>(16, 0.0), BlendMode::Hard))));
+        // A state edit refreshes the preview (its time is measured in the bench, reported in the README).
+        preview->setRegionState("mouth-left", kSmileLeft, 1);
+        QVERIFY(samePixels(preview->frame(), expected));
+        w->document()->undoStack()->undo(); // the smile goes back to its placeholder
+        const Character undone = stored(file, "kit");
+        QVERIFY(samePixels(preview->frame(), Compositor(undone).compose(characterMix(undone, levels, BlendMode::Hard))));
+        QVERIFY(!samePixels(preview->frame(), expected));
+        QVERIFY(preview->lastRefreshMs() > 0);
+    }
+};
+
+QTEST_MAIN(TestStudioEdit)
+#include "test_studio_edit.moc"
