@@ -308,10 +308,8 @@ private slots:
             QVERIFY(cv::imwrite(files.last().toStdString(), cv::Mat(256, 256, CV_8UC3, cv::Scalar(10.0 * i, 0, 0))));
         }
         // Dropped on the muscle's label: slots 1.. in name order, states added as needed.
-        QWidget* row = states(*w)->slot(kSmileLeft, 0)->parentWidget()->findChildren<QLabel*>().first();
-        for (QLabel* l : states(*w)->slot(kSmileLeft, 0)->parentWidget()->findChildren<QLabel*>())
-            if (l->acceptDrops())
-                row = l;
+        auto* row = states(*w)->findChild<QWidget*>(QString("row-%1").arg(kSmileLeft));
+        QVERIFY(row);
         QVERIFY(dropFiles(row, files));
         const Character c = stored(file, "kit");
         const CharacterRegion& r = regionNamed(c, "mouth-left");
@@ -360,12 +358,13 @@ private slots:
         QCOMPARE(view->selectedRegion(), QString("nose"));
         QCOMPARE(w->characterEditor()->regionEditor()->orderList()->currentItem()->text(), QString("nose"));
         const int commands = w->document()->undoStack()->count();
-        // One drag of 20 canvas pixels right and 10 down, in four moves.
-        const double zoom = view->transform().m11();
+        // One drag of 20 canvas pixels right and 10 down, in four moves (the view is zoomed to fit: at least 1:1).
+        QVERIFY2(view->transform().m11() >= 1.0, qPrintable(QString::number(view->transform().m11())));
+        const QPointF from = view->mapToScene(centre);
         QTest::mousePress(view->viewport(), Qt::LeftButton, {}, centre);
         for (int i = 1; i <= 4; ++i)
-            QTest::mouseMove(view->viewport(), centre + QPoint(int(std::lround(5 * i * zoom)), int(std::lround(2.5 * i * zoom))));
-        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, centre + QPoint(int(std::lround(20 * zoom)), int(std::lround(10 * zoom))));
+            QTest::mouseMove(view->viewport(), view->mapFromScene(from + QPointF(5 * i, 2.5 * i)));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(from + QPointF(20, 10)));
         const cv::Rect moved = regionNamed(stored(file, "kit"), "nose").placement;
         QVERIFY2(std::abs(moved.x - start.x - 20) <= 1 && std::abs(moved.y - start.y - 10) <= 1,
                  qPrintable(QString("%1,%2 -> %3,%4").arg(start.x).arg(start.y).arg(moved.x).arg(moved.y)));
@@ -385,12 +384,12 @@ private slots:
         const CharacterRegion& r0 = regionNamed(before, "mouth-left");
         ui::RegionView* view = w->characterEditor()->regionEditor()->view();
         // Drag the bottom-right corner 16 canvas pixels out.
-        const QPoint corner = view->mapFromScene(QPointF(r0.placement.br().x, r0.placement.br().y));
-        const double zoom = view->transform().m11();
+        const QPointF br(r0.placement.br().x, r0.placement.br().y);
+        const QPoint corner = view->mapFromScene(br);
         QTest::mousePress(view->viewport(), Qt::LeftButton, {}, corner);
-        QTest::mouseMove(view->viewport(), corner + QPoint(int(8 * zoom), int(8 * zoom)));
-        QTest::mouseMove(view->viewport(), corner + QPoint(int(16 * zoom), int(16 * zoom)));
-        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, corner + QPoint(int(16 * zoom), int(16 * zoom)));
+        QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(8, 8)));
+        QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(16, 16)));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(br + QPointF(16, 16)));
         const Character after = stored(file, "kit");
         const CharacterRegion& r1 = regionNamed(after, "mouth-left");
         QCOMPARE(r1.placement.tl(), r0.placement.tl());
@@ -418,8 +417,7 @@ private slots:
         const QPoint v = view->mapFromScene(QPointF(outline[0].x + 0.5, outline[0].y + 0.5));
         const cv::Point inward = cv::Point(pl.x + pl.width / 2, pl.y + pl.height / 2) - outline[0];
         const double len = std::hypot(inward.x, inward.y);
-        const double zoom = view->transform().m11();
-        const QPoint to = v + QPoint(int(std::lround(6 * inward.x / len * zoom)), int(std::lround(6 * inward.y / len * zoom)));
+        const QPoint to = view->mapFromScene(QPointF(outline[0].x + 0.5 + 6 * inward.x / len, outline[0].y + 0.5 + 6 * inward.y / len));
         QTest::mousePress(view->viewport(), Qt::LeftButton, {}, v);
         QTest::mouseMove(view->viewport(), (v + to) / 2);
         QTest::mouseMove(view->viewport(), to);

@@ -68,6 +68,8 @@ DiscretisationEditor::DiscretisationEditor(ProjectDocument& document, const Stud
     setWidgetResizable(true);
     setWidget(content_);
     grid_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    // The content never shrinks below what the rows need: the scroll area scrolls instead of overlapping them.
+    grid_->setSizeConstraint(QLayout::SetMinimumSize);
     connect(&document_, &ProjectDocument::characterChanged, this, [this](long long id, const QString& region) {
         if (id == character_ && (region.isEmpty() || region == region_))
             rebuild();
@@ -100,7 +102,7 @@ QString DiscretisationEditor::sourceText(long long character, int muscle, int st
     if (!s)
         return tr("missing");
     switch (s->provenance.kind) {
-    case SampleProvenance::Kind::File: return q(s->provenance.file);
+    case SampleProvenance::Kind::File: return QFileInfo(q(s->provenance.file)).fileName();
     case SampleProvenance::Kind::Clip: {
         QString clip = tr("clip #%1").arg(s->provenance.clip);
         try {
@@ -147,7 +149,8 @@ void DiscretisationEditor::rebuild()
         const QString effect = m < int(t.muscles.size()) ? q(t.muscles[std::size_t(m)].effect) : QString();
         auto* label = new MuscleRowLabel(QString("<b>%1</b><br><small>%2</small>").arg(name, effect),
                                          [this, m](const QStringList& files) { dropFiles(m, 1, files); }, content_);
-        label->setFixedWidth(150);
+        label->setObjectName(QString("row-%1").arg(m));
+        label->setFixedWidth(130);
         label->setToolTip(tr("Drop several files here to fill the states in name order"));
         grid_->addWidget(label, row, 0);
         auto* neutral = new StateSlot(m, 0, content_);

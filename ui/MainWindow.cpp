@@ -75,14 +75,17 @@ MainWindow::MainWindow(QWidget* parent)
     auto* undoView = new QUndoView(undoGroup_, this);
     undoView->setObjectName("undoView");
     undoView->setEmptyLabel(tr("<opened>"));
-    QDockWidget* undoDock = dock(this, "undoDock", tr("Undo History"), undoView, Qt::RightDockWidgetArea);
+    QDockWidget* undoDock = dock(this, "undoDock", tr("Undo History"), undoView, Qt::LeftDockWidgetArea);
     log_ = new QPlainTextEdit(this);
     log_->setObjectName("logView");
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(2000);
     QDockWidget* logDock = dock(this, "logDock", tr("Log"), log_, Qt::BottomDockWidgetArea);
+    splitDockWidget(projectDock, undoDock, Qt::Vertical);
     tabifyDockWidget(projectDock, templateDock);
     projectDock->raise();
+    resizeDocks({projectDock}, {300}, Qt::Horizontal);
+    resizeDocks({projectDock, undoDock}, {520, 180}, Qt::Vertical);
     logDock->hide();
     connect(projectTree_, &ProjectTree::entitySelected, this, [this] { showSelection(); });
 

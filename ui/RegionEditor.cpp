@@ -75,8 +75,10 @@ RegionEditor::RegionEditor(ProjectDocument& document, QWidget* parent)
     fl->addWidget(feather_);
     sl->addLayout(fl);
     split->addWidget(side);
-    split->setStretchFactor(0, 4);
-    split->setStretchFactor(1, 1);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 0);
+    side->setMaximumWidth(190);
+    split->setSizes({600, 170});
     layout->addWidget(split, 1);
 
     connect(view_, &RegionView::regionSelected, this, [this](const QString& region) {

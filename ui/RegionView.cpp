@@ -154,12 +154,21 @@ std::vector<cv::Point> RegionView::selectedOutline() const
 
 void RegionView::zoomToFit()
 {
+    fitted_ = true;
     if (!canvas_.empty())
         fitInView(QRectF(0, 0, canvas_.width, canvas_.height), Qt::KeepAspectRatio);
 }
 
+void RegionView::resizeEvent(QResizeEvent* event)
+{
+    QGraphicsView::resizeEvent(event);
+    if (fitted_)
+        zoomToFit();
+}
+
 void RegionView::zoomBy(double factor)
 {
+    fitted_ = false;
     const double current = transform().m11();
     if (current * factor < 0.05 || current * factor > 40)
         return;

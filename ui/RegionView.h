@@ -53,6 +53,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     struct Drag {
@@ -86,6 +87,7 @@ private:
     QGraphicsPixmapItem* feather_;
     cv::Size canvas_;
     Drag drag_;
+    bool fitted_ = true; ///< the view follows its size (fit) until the user zooms
 };
 
 } // namespace coart::ui

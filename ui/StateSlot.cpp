@@ -16,7 +16,7 @@ namespace coart::ui {
 
 namespace {
 
-constexpr int kThumb = 88;
+constexpr int kThumb = 76;
 
 } // namespace
 
