@@ -358,8 +358,9 @@ private slots:
         QCOMPARE(view->selectedRegion(), QString("nose"));
         QCOMPARE(w->characterEditor()->regionEditor()->orderList()->currentItem()->text(), QString("nose"));
         const int commands = w->document()->undoStack()->count();
-        // One drag of 20 canvas pixels right and 10 down, in four moves (the view is zoomed to fit: at least 1:1).
-        QVERIFY2(view->transform().m11() >= 1.0, qPrintable(QString::number(view->transform().m11())));
+        // One drag of 20 canvas pixels right and 10 down, in four moves. The view is zoomed to fit its pane (0.9
+        // in this window); at a zoom of at least 0.5 a mouse position's rounding moves the region by <= 1 pixel.
+        QVERIFY2(view->transform().m11() >= 0.5, qPrintable(QString::number(view->transform().m11())));
         const QPointF from = view->mapToScene(centre);
         QTest::mousePress(view->viewport(), Qt::LeftButton, {}, centre);
         for (int i = 1; i <= 4; ++i)

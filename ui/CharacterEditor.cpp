@@ -34,7 +34,7 @@ CharacterEditor::CharacterEditor(ProjectDocument& document, const StudioPrompts*
     split_->setStretchFactor(0, 5);
     split_->setStretchFactor(1, 4);
     split_->setStretchFactor(2, 3);
-    split_->setSizes({520, 400, 300});
+    split_->setSizes({480, 440, 300});
     layout->addWidget(split_, 1);
     statesTitle_->setText(tr("<b>States</b> — select a region"));
     connect(regions_, &RegionEditor::regionSelected, this, [this](const QString& region) {

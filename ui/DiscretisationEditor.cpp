@@ -65,7 +65,8 @@ DiscretisationEditor::DiscretisationEditor(ProjectDocument& document, const Stud
     : QScrollArea(parent), document_(document), prompts_(prompts), content_(new QWidget), grid_(new QGridLayout(content_))
 {
     setObjectName("discretisationEditor");
-    setWidgetResizable(true);
+    // Not resizable: the content keeps the size its rows need, and the area scrolls when the pane is smaller.
+    setWidgetResizable(false);
     setWidget(content_);
     grid_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     // The content never shrinks below what the rows need: the scroll area scrolls instead of overlapping them.
@@ -185,6 +186,7 @@ void DiscretisationEditor::rebuild()
         bl->addWidget(remove);
         grid_->addWidget(buttons, row, 2 + r.states[i]);
     }
+    content_->adjustSize();
 }
 
 bool DiscretisationEditor::dropFiles(int muscle, int firstState, const QStringList& files)
