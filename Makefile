@@ -21,7 +21,7 @@ DEB_PACKAGES := \
   libopencv-video-dev \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
   libsqlite3-dev libsqlitecpp-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
-  liblo-dev \
+  liblo-dev libexpat1-dev libmagick++-6.q16-dev \
   xvfb xauth
 
 .PHONY: all build deps test demo bench clean

@@ -24,6 +24,8 @@ target_sources(coart PRIVATE
 target_link_libraries(coart PRIVATE coart::core coart::db coart::svg coart::toy CLI11::CLI11)
 coart_target_warnings(coart)
 target_sources(coart PRIVATE coart/CmdOscMapping.cpp) # live output over OSC (core/live)
+# Characters from layered drawings (core/art) and from an actor's clips (db/VideoExtraction).
+target_sources(coart PRIVATE coart/CmdCharacterLayered.cpp coart/CmdCharacterExtract.cpp)
 
 add_executable(coart-studio studio/main.cpp)
 target_link_libraries(coart-studio PRIVATE coart::ui)
@@ -44,5 +46,7 @@ if(COART_BUILD_BENCH)
   # BM_OscSendFrame's receiver socket is a liblo server.
   target_sources(coart-bench PRIVATE bench/BenchLive.cpp)
   target_link_libraries(coart-bench PRIVATE liblo::lo)
+  # BM_ReadOpenRaster / BM_ImportLayeredOra: layered art import (core/art).
+  target_sources(coart-bench PRIVATE bench/BenchArt.cpp)
   coart_target_warnings(coart-bench)
 endif()

@@ -16,6 +16,10 @@ add_library(libzip::zip ALIAS PkgConfig::LIBZIP)
 # liblo (OSC live output, core/live), as liblo::lo. Debian 12's liblo-dev ships only a pkg-config file.
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET GLOBAL liblo>=0.29)
 add_library(liblo::lo ALIAS PkgConfig::LIBLO)
+# Layered art (core/art): expat parses OpenRaster's stack.xml; ImageMagick's Magick++ reads PSD layers.
+find_package(EXPAT REQUIRED)                           # EXPAT::EXPAT
+pkg_check_modules(MAGICKXX REQUIRED IMPORTED_TARGET GLOBAL Magick++)
+add_library(ImageMagick::Magick++ ALIAS PkgConfig::MAGICKXX)
 if(COART_BUILD_BENCH)
   find_package(benchmark REQUIRED)                     # benchmark::benchmark
 endif()

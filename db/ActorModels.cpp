@@ -9,6 +9,17 @@
 
 namespace coart::db {
 
+namespace {
+
+// The session a manifest is stored as: named after its folder.
+std::string sessionNameOf(const SessionManifest& manifest)
+{
+    const std::string name = manifest.directory.filename().string();
+    return name.empty() ? "session" : name;
+}
+
+} // namespace
+
 long long storeTrainedActor(Project& project, const std::string& actor, const SessionManifest& manifest,
                             const ActorModel& model, const std::string& modelName)
 {
@@ -16,9 +27,7 @@ long long storeTrainedActor(Project& project, const std::string& actor, const Se
     ActorStore actors = project.actors();
     const auto existing = actors.find(actor);
     const long long actorId = existing ? existing->id : actors.add(actor);
-    std::string sessionName = manifest.directory.filename().string();
-    if (sessionName.empty())
-        sessionName = "session";
+    const std::string sessionName = sessionNameOf(manifest);
     // A retrained session replaces the stored one of the same name.
     if (const auto old = actors.findSession(actorId, sessionName))
         actors.removeSession(old->id);
@@ -31,6 +40,25 @@ long long storeTrainedActor(Project& project, const std::string& actor, const Se
     const long long id = project.models().save(actorId, modelName, model);
     t.commit();
     return id;
+}
+
+std::vector<long long> storedClipIds(const Project& project, const std::string& actor, const SessionManifest& manifest)
+{
+    const std::string where = project.path().string() + ": actor \"" + actor + "\"";
+    const auto a = project.actors().find(actor);
+    if (!a)
+        throw Error(project.path().string() + ": no actor \"" + actor + "\"");
+    const auto session = project.actors().findSession(a->id, sessionNameOf(manifest));
+    if (!session)
+        throw Error(where + " has no session \"" + sessionNameOf(manifest) + "\"");
+    std::vector<long long> ids;
+    for (const auto& c : manifest.clips) {
+        const auto clip = project.clips().find(session->id, c.name);
+        if (!clip)
+            throw Error(where + ", session \"" + session->name + "\" has no clip \"" + c.name + "\"");
+        ids.push_back(clip->id);
+    }
+    return ids;
 }
 
 ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName)

@@ -6,6 +6,7 @@
 #include "db/Project.h"
 
 #include <string>
+#include <vector>
 
 namespace coart::db {
 
@@ -14,6 +15,10 @@ namespace coart::db {
 /// error nothing is changed. Returns the model's id.
 long long storeTrainedActor(Project& project, const std::string& actor, const SessionManifest& manifest,
                             const ActorModel& model, const std::string& modelName = "default");
+
+/// The project's row ids of the clips storeTrainedActor stored for `manifest`, in the manifest's clip order (what
+/// a sample extracted from manifest clip i records as its provenance). Throws coart::Error when one is missing.
+std::vector<long long> storedClipIds(const Project& project, const std::string& actor, const SessionManifest& manifest);
 
 /// The actor's model called `modelName`; throws coart::Error naming the project, actor and model when absent.
 ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName = "default");

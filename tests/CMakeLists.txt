@@ -66,3 +66,9 @@ add_dependencies(test_live_cli coart)
 # The real clip (../shared/data/real/single_face.mp4, skipped without it): neutral + smile through the CLI, dlib landmarks.
 coart_add_test(test_realclip LABEL app SOURCES test_realclip.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_realclip coart)
+# Layered art (core/art): ORA written with libzip, PSD with ImageMagick's writer; the CLI's import-layered.
+coart_add_test(test_art LABEL app SOURCES test_art.cpp LIBS coart::core coart::db libzip::zip ImageMagick::Magick++ Qt6::Core)
+add_dependencies(test_art coart)
+# Samples from video: Suggest on the synthetic actor's clips against its truth; `coart character extract`; demo.
+coart_add_test(test_extract LABEL app SOURCES test_extract.cpp LIBS coart::core coart::db coart::synth libzip::zip Qt6::Core)
+add_dependencies(test_extract coart)

@@ -264,6 +264,8 @@ void addCharacterCommand(CLI::App& app)
     addCopy(cmd);
     addSetStates(cmd);
     addSetSample(cmd);
+    addCharacterImportLayered(cmd);
+    addCharacterExtract(cmd);
 }
 
 } // namespace coart::cli

@@ -38,9 +38,10 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 void step(int n, const std::string& what) { std::cout << "[" << n << "/7] " << what << std::endl; }
 
-// The canonical frames of the training clips with their true levels: the material of a video character.
+// The canonical frames of the training clips with their true levels: the material of a video character. `clipIds`
+// are the clips' rows in the project (storedClipIds), which the samples keep as their provenance.
 std::vector<CanonicalFrame> canonicalMaterial(const SessionManifest& manifest, const std::vector<TrainingClip>& clips,
-                                              const FaceTemplate& t)
+                                              const std::vector<long long>& clipIds, const FaceTemplate& t)
 {
     std::vector<int> toTemplate;
     for (const auto& m : manifest.muscles)
@@ -56,7 +57,7 @@ std::vector<CanonicalFrame> canonicalMaterial(const SessionManifest& manifest, c
             for (std::size_t m = 0; m < toTemplate.size(); ++m)
                 if (toTemplate[m] >= 0)
                     cf.levels[static_cast<std::size_t>(toTemplate[m])] = manifest.clips[c].levels[f][m];
-            cf.clip = static_cast<long long>(c);
+            cf.clip = clipIds[c];
             cf.frame = static_cast<int>(f);
             frames.push_back(std::move(cf));
         }
@@ -142,7 +143,8 @@ void addDemoCommand(CLI::App& app)
 
         step(5, "building the video-extracted character from the training clips");
         const Character video = extractVideoCharacter("synth-" + std::to_string(identity) + "-video", t,
-                                                      canonicalMaterial(manifest, clips, t));
+                                                      canonicalMaterial(manifest, clips,
+                                                                        db::storedClipIds(project, model.actor, manifest), t));
         project.characters().save(pip);
         project.characters().save(video);
 

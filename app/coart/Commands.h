@@ -13,6 +13,9 @@ void addEvalCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addAlignCommand(CLI::App& app);
 void addCharacterCommand(CLI::App& app);
+// `coart character import-layered` and `coart character extract`, registered by addCharacterCommand.
+void addCharacterImportLayered(CLI::App* character);
+void addCharacterExtract(CLI::App* character);
 void addRenderCommand(CLI::App& app);
 void addNewCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);

@@ -12,4 +12,5 @@ coart_core_module(io
   FrameSource.h FrameSource.cpp
   ZipArchive.h ZipArchive.cpp
   JsonFields.h
+  PngHeader.h
   Base64.h Base64.cpp)

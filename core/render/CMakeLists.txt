@@ -9,6 +9,7 @@ coart_core_module(render DEPS io model SOURCES
   CharacterFolder.h CharacterFolder.cpp
   CharacterPack.h CharacterPack.cpp
   VideoCharacter.h VideoCharacter.cpp
+  VideoSamples.h VideoSamples.cpp
   CharacterSheet.h CharacterSheet.cpp
   CurvesCsv.h CurvesCsv.cpp
   FrameWriter.h FrameWriter.cpp

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/JsonFields.h"
+#include "core/io/PngHeader.h"
 #include "core/io/ZipArchive.h"
 
 #include <nlohmann/json.hpp>
@@ -58,25 +59,17 @@ ZipReadLimits zipLimits(const PackLimits& limits)
     return z;
 }
 
-std::uint32_t bigEndian(const std::vector<uchar>& b, std::size_t at)
-{
-    return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) | (std::uint32_t(b[at + 2]) << 8) | b[at + 3];
-}
-
 // Decodes one PNG entry after checking its signature and IHDR size, so a hostile entry cannot make the decoder
 // allocate an image other than the one the manifest describes.
 cv::Mat readPng(const ZipReader& zip, const std::string& name, cv::Size expected, bool mask, const std::string& what)
 {
     const std::vector<uchar> bytes = zip.read(name, what);
     const std::string where = zip.file() + ": entry " + inQuotes(name) + " (" + what + ")";
-    static const uchar signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (bytes.size() < 33 || !std::equal(signature, signature + 8, bytes.begin()) ||
-        std::string(bytes.begin() + 12, bytes.begin() + 16) != "IHDR")
+    const std::optional<cv::Size> header = pngSize(bytes);
+    if (!header)
         throw Error(where + ": not a PNG");
-    const cv::Size header(static_cast<int>(std::min<std::uint32_t>(bigEndian(bytes, 16), 1u << 30)),
-                          static_cast<int>(std::min<std::uint32_t>(bigEndian(bytes, 20), 1u << 30)));
-    if (header != expected)
-        throw Error(where + ": the PNG is " + sizeText(header) + ", expected " + sizeText(expected));
+    if (*header != expected)
+        throw Error(where + ": the PNG is " + sizeText(*header) + ", expected " + sizeText(expected));
     cv::Mat image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
     if (image.empty() || image.size() != expected)
         throw Error(where + ": a corrupt PNG");

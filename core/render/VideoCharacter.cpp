@@ -1,32 +1,12 @@
 #include "core/render/VideoCharacter.h"
 
 #include "core/Error.h"
+#include "core/render/SampleArt.h"
 
-#include <opencv2/imgproc.hpp>
-
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 namespace coart {
-
-namespace {
-
-cv::Mat toBgra(const cv::Mat& image)
-{
-    cv::Mat out;
-    switch (image.channels()) {
-    case 1: cv::cvtColor(image, out, cv::COLOR_GRAY2BGRA); break;
-    case 3: cv::cvtColor(image, out, cv::COLOR_BGR2BGRA); break;
-    default: out = image.clone(); break;
-    }
-    return out;
-}
-
-double maxLevel(const CanonicalFrame& f) { return *std::max_element(f.levels.begin(), f.levels.end()); }
-
-} // namespace
 
 Character extractVideoCharacter(const std::string& name, const FaceTemplate& t, const std::vector<CanonicalFrame>& frames,
                                 const VideoCharacterOptions& o)
@@ -51,50 +31,22 @@ Character extractVideoCharacter(const std::string& name, const FaceTemplate& t, 
     Character c;
     c.name = name;
     c.featherPixels = o.featherPixels;
-    const auto neutral = std::min_element(frames.begin(), frames.end(), [](const auto& a, const auto& b) {
-        return maxLevel(a) < maxLevel(b);
-    });
-    c.neutral = toBgra(neutral->image);
+    c.neutral = toBgra(frames[mostNeutralFrame(frames)].image, who + ", neutral frame");
 
     for (const Region& tr : t.regions) {
         CharacterRegion r = placeTemplateRegion(tr, size);
         for (int m : tr.muscles) {
             r.states.push_back(o.statesPerMuscle);
-            for (int k = 1; k <= o.statesPerMuscle; ++k) {
-                const double target = static_cast<double>(k) / o.statesPerMuscle;
-                // Closest level of this muscle; among equals, the frame whose other region muscles rest most.
-                std::size_t best = 0;
-                double bestError = std::numeric_limits<double>::infinity();
-                double bestOthers = std::numeric_limits<double>::infinity();
-                for (std::size_t i = 0; i < frames.size(); ++i) {
-                    const double error = std::abs(frames[i].levels[static_cast<std::size_t>(m)] - target);
-                    double others = 0.0;
-                    for (int o2 : tr.muscles)
-                        if (o2 != m)
-                            others += frames[i].levels[static_cast<std::size_t>(o2)];
-                    const double score = error + others, bestScore = bestError + bestOthers;
-                    if (score < bestScore - 1e-12) {
-                        best = i;
-                        bestError = error;
-                        bestOthers = others;
-                    }
-                }
-                if (bestError > o.maxLevelError) {
+            for (const StateSuggestion& s : suggestStates(frames, tr, m, o.statesPerMuscle)) {
+                const CanonicalFrame& f = frames[s.frame];
+                if (std::abs(s.level - s.target) > o.maxLevelError) {
                     std::ostringstream msg;
                     msg << who << ", region \"" << tr.name << "\", muscle \"" << t.muscles[static_cast<std::size_t>(m)].name
-                        << "\" state " << k << ": no frame near level " << target << " (closest: "
-                        << frames[best].levels[static_cast<std::size_t>(m)] << " in clip " << frames[best].clip
-                        << " frame " << frames[best].frame << ")";
+                        << "\" state " << s.state << ": no frame near level " << s.target << " (closest: " << s.level
+                        << " in clip " << f.clip << " frame " << f.frame << ")";
                     throw Error(msg.str());
                 }
-                StateSample s;
-                s.muscle = m;
-                s.state = k;
-                s.image = toBgra(frames[best].image(r.placement));
-                s.provenance.kind = SampleProvenance::Kind::Clip;
-                s.provenance.clip = frames[best].clip;
-                s.provenance.frame = frames[best].frame;
-                r.samples.push_back(std::move(s));
+                r.samples.push_back(frameSample(f, c, r, tr, m, s.state));
             }
         }
         c.regions.push_back(std::move(r));

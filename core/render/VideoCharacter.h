@@ -5,20 +5,12 @@
 // region's other muscles as relaxed as possible, gives the pixels under the region's mask.
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
+#include "core/render/VideoSamples.h"
 
 #include <string>
 #include <vector>
 
 namespace coart {
-
-/// One canonical-frame image of a training clip and the muscle levels known for it (from the bounded gesture's
-/// ramp or from analysis), indexed by template muscle.
-struct CanonicalFrame {
-    cv::Mat image;              ///< the canonical face frame: CV_8UC1, CV_8UC3 or CV_8UC4, all the same size
-    std::vector<double> levels; ///< one per template muscle, in [0,1]
-    long long clip = 0;         ///< kept as the sample's provenance
-    int frame = 0;
-};
 
 struct VideoCharacterOptions {
     int statesPerMuscle = 3;    ///< the discretisation, the same for every muscle
@@ -28,7 +20,8 @@ struct VideoCharacterOptions {
 
 /// Throws coart::Error for no frames, frames of different sizes or types, levels not covering the template, or a
 /// state no frame comes close to (naming the region, muscle, state and the closest level found). The neutral image
-/// is the frame with the lowest maximum level; masks come from the template at the frames' size.
+/// is the frame with the lowest maximum level (mostNeutralFrame); masks come from the template at the frames'
+/// size; each state's frame is suggestStates' choice (VideoSamples.h).
 Character extractVideoCharacter(const std::string& name, const FaceTemplate& faceTemplate,
                                 const std::vector<CanonicalFrame>& frames, const VideoCharacterOptions& options = {});
 
