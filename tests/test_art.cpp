@@ -407,6 +407,9 @@ private slots:
                          }),
                          {"no layer named \"neutral\""}});
         cases.push_back({"truncated psd", {goodPsd.begin(), goodPsd.begin() + goodPsd.size() * 2 / 3}, {"PSD"}});
+        // Cut inside the merged image that closes the file: ImageMagick alone reads this without a warning.
+        cases.push_back({"psd cut in the merged image", {goodPsd.begin(), goodPsd.end() - 100},
+                         {"truncated PSD (the merged image data runs past the end of the file"}});
         cases.push_back({"truncated psd header", {goodPsd.begin(), goodPsd.begin() + 30}, {"truncated PSD"}});
         cases.push_back({"huge psd canvas", [&] {
                              std::vector<uchar> b = goodPsd;

@@ -70,16 +70,9 @@ const char* attribute(const XML_Char** attrs, const char* name)
     return nullptr;
 }
 
-bool parseInt(const char* text, int& out)
-{
-    if (!text)
-        return false;
-    const std::string s(text);
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-bool parseDouble(const char* text, double& out)
+// The whole attribute as one number (int or double): "12", "0.5"; not "12px", not "".
+template <typename T>
+bool parseNumber(const char* text, T& out)
 {
     if (!text)
         return false;
@@ -106,7 +99,7 @@ void onStart(void* data, const XML_Char* element, const XML_Char** attrs)
             return s.fail("<image> must be the one root element");
         s.sawImage = true;
         int w = 0, h = 0;
-        if (!parseInt(attribute(attrs, "w"), w) || !parseInt(attribute(attrs, "h"), h))
+        if (!parseNumber(attribute(attrs, "w"), w) || !parseNumber(attribute(attrs, "h"), h))
             return s.fail("<image> needs integer w and h");
         s.canvas = {w, h};
         if (const std::string why = layerSizeProblem(s.canvas, *s.limits); !why.empty())
@@ -116,7 +109,7 @@ void onStart(void* data, const XML_Char* element, const XML_Char** attrs)
     if (!s.sawImage)
         return s.fail("the root element is <" + name + ">, not <image>");
     double opacity = 1.0;
-    if (const char* o = attribute(attrs, "opacity"); o && (!parseDouble(o, opacity) || opacity < 0 || opacity > 1))
+    if (const char* o = attribute(attrs, "opacity"); o && (!parseNumber(o, opacity) || opacity < 0 || opacity > 1))
         return s.fail("<" + name + "> opacity " + inQuotes(o) + " is not a number in [0, 1]");
     const char* n = attribute(attrs, "name");
     if (name == "stack") {
@@ -141,7 +134,7 @@ void onStart(void* data, const XML_Char* element, const XML_Char** attrs)
                       ")");
     for (const char* axis : {"x", "y"}) {
         int v = 0;
-        if (const char* a = attribute(attrs, axis); a && (!parseInt(a, v) || v < -s.limits->maxSide ||
+        if (const char* a = attribute(attrs, axis); a && (!parseNumber(a, v) || v < -s.limits->maxSide ||
                                                          v > s.limits->maxSide))
             return s.fail("layer " + inQuotes(e.layer.name) + " " + axis + " " + inQuotes(a) +
                           " is not an integer within ±" + std::to_string(s.limits->maxSide));

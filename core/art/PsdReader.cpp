@@ -60,7 +60,8 @@ PsdHeader readHeader(const std::vector<std::uint8_t>& bytes, const std::string& 
     const auto version = c.read(2, "header");
     if (version != 1 && version != 2)
         throw Error(file + ": PSD version " + std::to_string(version) + " is neither PSD (1) nor PSB (2)");
-    c.skip(6 + 2, "header");
+    c.skip(6, "header");
+    const auto channels = c.read(2, "header");
     PsdHeader h;
     const auto height = c.read(4, "header"), width = c.read(4, "header");
     h.canvas = {static_cast<int>(std::min<std::uint64_t>(width, 1u << 30)),
@@ -69,26 +70,42 @@ PsdHeader readHeader(const std::vector<std::uint8_t>& bytes, const std::string& 
     const auto depth = c.read(2, "header");
     if (depth != 1 && depth != 8 && depth != 16 && depth != 32)
         throw Error(file + ": PSD depth " + std::to_string(depth) + " is not 1, 8, 16 or 32");
-    c.skip(2, "header");
+    c.skip(2, "header"); // the colour mode: ImageMagick converts any to RGB
     c.skip(c.read(4, "colour mode data"), "colour mode data");
     c.skip(c.read(4, "image resources"), "image resources");
     const int lengthBytes = version == 1 ? 4 : 8;
     const auto layerAndMask = c.read(lengthBytes, "layer and mask section");
-    if (layerAndMask == 0)
-        return h;
     if (layerAndMask > bytes.size())
         throw Error(file + ": truncated PSD (the layer and mask section declares " + std::to_string(layerAndMask) +
                     " bytes, more than the file's " + std::to_string(bytes.size()) + ")");
-    const auto layerInfo = c.read(lengthBytes, "layer info");
-    if (layerInfo == 0)
-        return h;
-    if (layerInfo > layerAndMask)
-        throw Error(file + ": corrupt PSD (the layer info is longer than its section)");
-    const auto count = static_cast<std::int16_t>(c.read(2, "layer count"));
-    h.layers = count < 0 ? -count : count; // negative: the first alpha channel is the merged image's transparency
-    if (h.layers > limits.maxLayers)
-        throw Error(file + ": " + std::to_string(h.layers) + " layers, more than the " +
-                    std::to_string(limits.maxLayers) + " allowed");
+    if (layerAndMask > 0) {
+        PsdCursor section = c;
+        const auto layerInfo = section.read(lengthBytes, "layer info");
+        if (layerInfo > layerAndMask)
+            throw Error(file + ": corrupt PSD (the layer info is longer than its section)");
+        if (layerInfo > 0) {
+            const auto count = static_cast<std::int16_t>(section.read(2, "layer count"));
+            h.layers = count < 0 ? -count : count; // negative: the first alpha channel is the merged transparency
+            if (h.layers > limits.maxLayers)
+                throw Error(file + ": " + std::to_string(h.layers) + " layers, more than the " +
+                            std::to_string(limits.maxLayers) + " allowed");
+        }
+        c.skip(layerAndMask, "layer and mask section");
+    }
+    // The merged image closes the file. ImageMagick reads a PSD cut inside it without a word (the layers are
+    // whole), so its size is checked here: raw data has a known size, RLE a table of row byte counts.
+    const auto compression = c.read(2, "merged image data");
+    const std::uint64_t rows = std::uint64_t(channels) * static_cast<std::uint64_t>(h.canvas.height);
+    if (compression == 0) {
+        const std::uint64_t row = depth == 1 ? (static_cast<std::uint64_t>(h.canvas.width) + 7) / 8
+                                             : static_cast<std::uint64_t>(h.canvas.width) * (depth / 8);
+        c.skip(rows * row, "merged image data");
+    } else if (compression == 1) {
+        std::uint64_t data = 0;
+        for (std::uint64_t r = 0; r < rows; ++r)
+            data += c.read(lengthBytes / 2, "merged image's row table");
+        c.skip(data, "merged image data");
+    }
     return h;
 }
 
