@@ -2,6 +2,7 @@
 // with file URLs on the state slots, real mouse drags on the region editor, the feather box and the order list
 // — on real project files. After every step the database is read back (through a second, read-only
 // connection, as a fresh open would), and every command is undone and redone.
+#include "core/io/ZipArchive.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/Compositor.h"
 #include "db/Project.h"
@@ -25,6 +26,7 @@
 #include <QFile>
 #include <QListWidget>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTemporaryDir>
@@ -529,6 +531,59 @@ private slots:
         QCOMPARE(dump(), before); // the same ids, the media, and the take's reference
         QCOMPARE(tree->childNames(actors), QStringList{"ann"});
         QVERIFY(clip > 0);
+    }
+
+    void layeredFileImportedFromTheMenu()
+    {
+        const QString file = path("layered.coart");
+        auto w = windowWithCharacter(file);
+        // An OpenRaster file as Krita writes one: mimetype, stack.xml, PNG layers (docs/layered-art.md's names).
+        const QString ora = path("face.ora");
+        {
+            const auto png = [](const std::string& f) {
+                std::vector<std::uint8_t> out;
+                cv::imencode(".png", cv::imread(f, cv::IMREAD_UNCHANGED), out);
+                return out;
+            };
+            ZipWriter zip(ora.toStdString());
+            const std::string mime = "image/openraster";
+            zip.add("mimetype", {mime.begin(), mime.end()}, false);
+            const std::string stack =
+                "<?xml version='1.0' encoding='UTF-8'?><image w='256' h='256'><stack>"
+                "<layer name='doodle' src='data/doodle.png' x='0' y='0'/>"
+                "<layer name='mouth-left/zygomaticus-major-left/2' src='data/smile.png' x='0' y='0'/>"
+                "<layer name='neutral' src='data/neutral.png' x='0' y='0'/></stack></image>";
+            zip.add("stack.xml", {stack.begin(), stack.end()}, true);
+            zip.add("data/neutral.png", png(neutralPng_.toStdString()), false);
+            zip.add("data/smile.png", png(smilePng_.toStdString()), false);
+            zip.add("data/doodle.png", png(oddPng_.toStdString()), false);
+            zip.close();
+        }
+        prompts_.trigger(*w, "actionImportLayered", {ora, "New character", "layered"});
+        QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));
+        const Character c = stored(file, "layered");
+        const CharacterRegion& r = regionNamed(c, "mouth-left");
+        QCOMPARE(r.statesOf(kSmileLeft), 2); // as many states as the highest K; state 1 keeps its placeholder
+        QVERIFY(isPlaceholder(c, r, *r.sample(kSmileLeft, 1)));
+        cv::Mat smile;
+        cv::cvtColor(cv::imread(smilePng_.toStdString()), smile, cv::COLOR_BGR2BGRA);
+        QVERIFY(samePixels(r.sample(kSmileLeft, 2)->image, smile(r.placement)));
+        QVERIFY(w->logView()->toPlainText().contains("unmatched layer \"doodle\""));
+        QCOMPARE(w->characterEditor()->character(), w->project()->characters().find("layered")->id);
+        w->document()->undoStack()->undo();
+        QVERIFY(!db::Project::open(file.toStdString(), db::Project::Access::ReadOnly).characters().find("layered"));
+        // A truncated file is refused with a message naming it; nothing changes.
+        QByteArray bytes = fileBytes(ora);
+        bytes.truncate(bytes.size() / 2);
+        QFile cut(path("cut.ora"));
+        QVERIFY(cut.open(QIODevice::WriteOnly));
+        cut.write(bytes);
+        cut.close();
+        const QByteArray before = projectBytes(file);
+        prompts_.trigger(*w, "actionImportLayered", {path("cut.ora"), "kit"});
+        QCOMPARE(prompts_.errors.size(), 1);
+        QVERIFY2(prompts_.errors.first().contains("cut.ora"), qPrintable(prompts_.errors.first()));
+        QCOMPARE(projectBytes(file), before);
     }
 
     void posePreviewComposesAsRenderDoes()

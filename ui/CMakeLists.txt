@@ -2,7 +2,7 @@
 add_library(coart_ui STATIC)
 add_library(coart::ui ALIAS coart_ui)
 set_target_properties(coart_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(coart_ui PUBLIC coart::core coart::db coart::svg Qt6::Widgets Qt6::Gui)
+target_link_libraries(coart_ui PUBLIC coart::core coart::art coart::db coart::svg Qt6::Widgets Qt6::Gui)
 coart_target_warnings(coart_ui)
 target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
@@ -21,6 +21,7 @@ target_sources(coart_ui PRIVATE
   RegionView.h RegionView.cpp
   RegionEditor.h RegionEditor.cpp
   CharacterEditor.h CharacterEditor.cpp
+  CharacterImports.h CharacterImports.cpp
   commands/DocumentCommand.h commands/DocumentCommand.cpp
   commands/CharacterCommands.h commands/CharacterCommands.cpp
   commands/EntityCommands.h commands/EntityCommands.cpp)

@@ -5,6 +5,7 @@
 #include "core/render/CharacterFolder.h"
 #include "db/SqliteVersion.h"
 #include "ui/CharacterEditor.h"
+#include "ui/CharacterImports.h"
 #include "ui/FileMenu.h"
 #include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
@@ -156,6 +157,12 @@ void MainWindow::buildCharacterMenu()
     needWritable_ << create;
     copyCharacterAction_ = menu->addAction(tr("&Copy Character…"), this, &MainWindow::copyCharacter);
     copyCharacterAction_->setObjectName("actionCopyCharacter");
+    menu->addSeparator();
+    QAction* layered = menu->addAction(tr("Import &Layered Art (ORA, PSD)…"), this, [this] { importLayeredArt(*this); });
+    layered->setObjectName("actionImportLayered");
+    QAction* video = menu->addAction(tr("&Extract States from Video…"), this, [this] { extractStatesFromVideo(*this); });
+    video->setObjectName("actionExtractFromVideo");
+    needWritable_ << layered << video;
 }
 
 void MainWindow::updateActions()

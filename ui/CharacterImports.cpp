@@ -1,0 +1,164 @@
+#include "ui/CharacterImports.h"
+
+#include "core/Error.h"
+#include "core/art/LayerMapping.h"
+#include "core/art/LayeredImage.h"
+#include "db/VideoExtraction.h"
+#include "ui/MainWindow.h"
+#include "ui/ProgressTask.h"
+#include "ui/ProjectDocument.h"
+#include "ui/commands/CharacterCommands.h"
+#include "ui/commands/EntityCommands.h"
+
+#include <QFileInfo>
+
+#include <optional>
+
+namespace coart::ui {
+
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+/// Stores `character` as one command: a new one, or in place of the character of id `existing`.
+bool storeAsCommand(MainWindow& w, Character character, long long existing, const QString& text)
+{
+    ProjectDocument& doc = *w.document();
+    if (existing > 0)
+        return doc.push(new ReplaceCharacterCommand(doc, existing, std::move(character), text));
+    auto* add = new AddCharacterCommand(doc, std::move(character), text);
+    if (!doc.push(add))
+        return false;
+    w.editCharacter(add->characterId());
+    return true;
+}
+
+/// "New character" or one of the project's characters; nothing on cancel. `existing` is its id (0: new).
+std::optional<QString> chooseTarget(MainWindow& w, const QString& title, long long& existing)
+{
+    const QString fresh = QObject::tr("New character");
+    QStringList items{fresh};
+    const auto characters = w.project()->characters().list();
+    for (const auto& c : characters)
+        items << q(c.name);
+    const QString choice = w.prompts().chooseItem(title, QObject::tr("Into which character?"), items);
+    if (choice.isEmpty())
+        return std::nullopt;
+    existing = 0;
+    for (const auto& c : characters)
+        if (q(c.name) == choice)
+            existing = c.id;
+    return choice == fresh ? QString() : choice;
+}
+
+} // namespace
+
+void importLayeredArt(MainWindow& w)
+{
+    if (!w.document() || w.isReadOnly())
+        return;
+    const QString file = w.prompts().openFile(QObject::tr("Import layered art"),
+                                              QObject::tr("Layered art (*.ora *.psd);;All files (*)"));
+    if (file.isEmpty())
+        return;
+    long long existing = 0;
+    const auto target = chooseTarget(w, QObject::tr("Import %1").arg(QFileInfo(file).fileName()), existing);
+    if (!target)
+        return;
+    QString name = *target;
+    if (existing == 0) {
+        name = w.prompts().askText(QObject::tr("New character"), QObject::tr("Name:"), QFileInfo(file).baseName());
+        if (name.isEmpty())
+            return;
+    }
+    std::optional<LayeredImage> art;
+    ProgressTask task(&w, QObject::tr("Reading %1…").arg(QFileInfo(file).fileName()));
+    const ProgressTask::Result r = task.run([&](const StepProgress& progress) {
+        art = readLayeredFile(file.toStdString(), {}, progress);
+    });
+    if (r.outcome == ProgressTask::Outcome::Cancelled)
+        return;
+    if (r.outcome == ProgressTask::Outcome::Failed) {
+        w.reportError(QObject::tr("Cannot import layered art"), file, r.error);
+        return;
+    }
+    try {
+        ProjectDocument& doc = *w.document();
+        const LayeredImport imported = existing > 0 ? importLayeredInto(*art, doc.character(existing), doc.faceTemplate())
+                                                    : importLayeredAsNew(*art, name.toStdString(), doc.faceTemplate());
+        if (!storeAsCommand(w, imported.character, existing,
+                            QObject::tr("Import %1 into %2").arg(QFileInfo(file).fileName(), name)))
+            return;
+        w.log(QObject::tr("%1: %2 layers mapped into \"%3\", %4 unmatched")
+                  .arg(file)
+                  .arg(imported.mapped.size())
+                  .arg(name)
+                  .arg(imported.unmatched.size()));
+        for (const auto& u : imported.unmatched)
+            w.log(QObject::tr("  unmatched layer \"%1\": %2 — assign it by dropping it on a state slot")
+                      .arg(q(u.layer), q(u.reason)));
+    } catch (const std::exception& e) {
+        w.reportError(QObject::tr("Cannot import layered art"), file, q(e.what()));
+    }
+}
+
+void extractStatesFromVideo(MainWindow& w)
+{
+    if (!w.document() || w.isReadOnly())
+        return;
+    db::Project& p = *w.project();
+    QStringList actors;
+    for (const auto& a : p.actors().list())
+        if (!p.models().list(a.id).empty())
+            actors << q(a.name);
+    if (actors.isEmpty()) {
+        w.reportError(QObject::tr("Nothing to extract from"), w.document()->path(),
+                      QObject::tr("the project has no trained actor (train one with coart train)"));
+        return;
+    }
+    db::VideoExtractionRequest request;
+    const QString actor = w.prompts().chooseItem(QObject::tr("Extract states from video"), QObject::tr("Actor:"), actors);
+    if (actor.isEmpty())
+        return;
+    request.actor = actor.toStdString();
+    const auto a = p.actors().find(request.actor);
+    request.model = p.models().list(a->id).front().name;
+    QStringList clips;
+    for (const auto& s : p.actors().sessions(a->id))
+        for (const auto& c : p.clips().list(s.id))
+            if (c.gesture != "neutral" && !clips.contains(q(c.name)))
+                clips << q(c.name);
+    if (clips.isEmpty()) {
+        w.reportError(QObject::tr("Nothing to extract from"), w.document()->path(),
+                      QObject::tr("actor \"%1\" has no gesture clips").arg(actor));
+        return;
+    }
+    const QString clip = w.prompts().chooseItem(QObject::tr("Extract states from video"), QObject::tr("Clip:"), clips);
+    if (clip.isEmpty())
+        return;
+    request.clip = clip.toStdString();
+    long long existing = 0;
+    const auto target = chooseTarget(w, QObject::tr("Extract states from %1").arg(clip), existing);
+    if (!target)
+        return;
+    request.character = target->isEmpty() ? std::string() : target->toStdString();
+    std::optional<db::VideoExtraction> x;
+    ProgressTask task(&w, QObject::tr("Analysing clip %1…").arg(clip));
+    const ProgressTask::Result r = task.run([&](const StepProgress& progress) { x = db::extractFromClip(p, request, progress); });
+    if (r.outcome == ProgressTask::Outcome::Cancelled)
+        return;
+    if (r.outcome == ProgressTask::Outcome::Failed) {
+        w.reportError(QObject::tr("Cannot extract states"), w.document()->path(), r.error);
+        return;
+    }
+    if (x->created && w.project()->characters().find(x->character.name))
+        existing = w.project()->characters().find(x->character.name)->id;
+    if (storeAsCommand(w, x->character, x->created ? 0 : existing,
+                       QObject::tr("Extract states of %1 from %2").arg(q(x->character.name), clip)))
+        w.log(QObject::tr("%1 states of \"%2\" from clip \"%3\" (%4 frames with the face)")
+                  .arg(x->states.size())
+                  .arg(q(x->character.name), clip)
+                  .arg(x->framesAnalysed));
+}
+
+} // namespace coart::ui
