@@ -38,6 +38,8 @@ if(COART_BUILD_BENCH)
     bench/BenchTrain.cpp
     bench/BenchSynth.cpp
     bench/BenchFace.cpp
+    bench/BenchFacePhoto.h
+    bench/BenchFacePhoto.cpp
     bench/BenchRender.cpp
     bench/BenchDb.cpp
     bench/BenchActor.cpp

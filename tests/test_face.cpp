@@ -19,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <QDir>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -149,6 +150,15 @@ double cornerError(const cv::Matx23d& a, const cv::Matx23d& b)
                                 cv::Point2d(kCanonical.width, kCanonical.height), cv::Point2d(0, kCanonical.height)})
         worst = std::max(worst, cv::norm(apply(ia, c) - apply(ib, c)));
     return worst;
+}
+
+// a ∘ b: b applied first.
+cv::Matx23d compose(const cv::Matx23d& a, const cv::Matx23d& b)
+{
+    const cv::Matx33d ha(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2), 0, 0, 1);
+    const cv::Matx33d hb(b(0, 0), b(0, 1), b(0, 2), b(1, 0), b(1, 1), b(1, 2), 0, 0, 1);
+    const cv::Matx33d c = ha * hb;
+    return {c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2)};
 }
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
@@ -639,6 +649,100 @@ private slots:
         bad.reference = cv::Mat(10, 10, CV_8UC1, cv::Scalar(0));
         QVERIFY(throwsErrorWith([&] { LandmarkAligner a(bad); }, "reference"));
         QVERIFY(throwsErrorWith([] { meanCanonical({}); }, "no aligned neutral frame"));
+    }
+
+    void neutralReferenceRegistersRealFaces()
+    {
+        // Real faces (dlib's example photos), each the size a webcam sees (≈180 px wide in 640x480), with synthetic
+        // head motion added by warping the frame: the truth for the moved frame is the still frame's pose composed
+        // with the warp, and the still frame's canonical face is the reference. The landmark pose of each moved frame
+        // (its own dlib fit) starts the registration, which must bring the corners close to the truth.
+        const QDir folder(kDlibFaces);
+        const QStringList photos = folder.entryList({"*.jpg"}, QDir::Files, QDir::Name);
+        if (photos.isEmpty())
+            QSKIP(qPrintable(kDlibFaces + " not found (Debian package libdlib19.1)"));
+        FaceLandmarker landmarker;
+        AlignerOptions o;
+        o.smooth = false;
+        LandmarkAligner aligner(o);
+        double landmarkSum = 0, eccSum = 0, lkSum = 0, lkWorst = 0;
+        int faces = 0, cases = 0;
+        for (const QString& name : photos) {
+            const cv::Mat photo = cv::imread(folder.filePath(name).toStdString(), cv::IMREAD_GRAYSCALE);
+            QVERIFY2(!photo.empty(), qPrintable(name));
+            const auto found = landmarker.detect(photo, 2.0);
+            if (found.empty())
+                continue; // dogs.jpg
+            const cv::Rect2d box = std::max_element(found.begin(), found.end(), [](const auto& a, const auto& b) {
+                                       return a.box.area() < b.box.area();
+                                   })->box;
+            // The face scaled to 180 px and centred in a 640x480 frame.
+            const double s = 180 / box.width;
+            const cv::Matx23d place(s, 0, 320 - s * (box.x + box.width / 2), 0, s, 240 - s * (box.y + box.height / 2));
+            cv::Mat frame;
+            cv::warpAffine(photo, frame, cv::Mat(place), {640, 480}, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+            aligner.reset(); // each frame detected afresh (one aligner: its detector takes 0.2 s to make)
+            const AlignedFace base = aligner.align(frame);
+            if (!base.found)
+                continue;
+            ++faces;
+            NeutralReference lk(base.canonical), ecc(base.canonical, RegistrationMethod::Ecc);
+            for (int m = 0; m < 6; ++m) {
+                // ±3° roll, ±4 % scale, up to 6 px of translation.
+                const cv::Matx23d move = similarity(1 + 0.04 * std::sin(m * 1.3), 3 * std::cos(m * 2.1),
+                                                    6 * std::sin(m * 0.9), 4 * std::cos(m * 1.7));
+                const cv::Point2d c(320, 240);
+                cv::Matx23d about = move; // about the frame's centre
+                const cv::Point2d t = c - cv::Point2d(move(0, 0) * c.x + move(0, 1) * c.y, move(1, 0) * c.x + move(1, 1) * c.y);
+                about(0, 2) += t.x, about(1, 2) += t.y;
+                cv::Mat moved;
+                cv::warpAffine(frame, moved, cv::Mat(about), frame.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+                const cv::Matx23d truth = compose(base.transform, invert(about)); // moved image → canonical
+                aligner.reset();
+                const AlignedFace seen = aligner.align(moved);
+                if (!seen.found)
+                    continue;
+                ++cases;
+                lk.reset(); // each moved frame on its own: no warm start from an unrelated motion
+                const double el = cornerError(seen.transform, truth);
+                const double ee = cornerError(ecc.registerFrame(moved, seen.transform), truth);
+                const double ek = cornerError(lk.registerFrame(moved, seen.transform), truth);
+                landmarkSum += el, eccSum += ee, lkSum += ek;
+                lkWorst = std::max(lkWorst, ek);
+            }
+        }
+        QVERIFY2(faces >= 8, "dlib's example photos: fewer than 8 faces aligned");
+        const double n = std::max(1, cases);
+        qInfo("registration onto the neutral face, %d real faces x 6 synthetic head motions (%d cases): mean corner "
+              "error %.3f px landmarks alone, %.3f px ECC, %.3f px inverse-compositional LK (worst %.3f px)",
+              faces, cases, landmarkSum / n, eccSum / n, lkSum / n, lkWorst);
+        // Measured: 11 faces, 66 cases; 5.18 px landmarks alone, 0.68 px ECC, 0.047 px Lucas–Kanade (worst 0.115):
+        // the landmark poses of the small faces upscaled are off by up to 25 px, and both registrations recover.
+        QVERIFY(cases >= 6 * faces - 2);
+        QVERIFY(lkSum / n < 0.15);
+        QVERIFY(lkSum / n < eccSum / n); // at least as accurate as the ECC it replaced
+        QVERIFY(lkWorst < 0.4);
+        // A face covered by a hand-sized patch of other texture: the registration finds nothing like the reference
+        // there, gives up and keeps the landmark pose, instead of sliding off somewhere.
+        const cv::Mat frame = letterbox(cv::imread(folder.filePath("2008_002506.jpg").toStdString(),
+                                                   cv::IMREAD_GRAYSCALE), {640, 480});
+        aligner.reset();
+        const AlignedFace base = aligner.align(frame);
+        QVERIFY(base.found);
+        cv::Mat covered = frame.clone(), hand(frame.size(), CV_32F);
+        cv::theRNG().state = 11;
+        cv::randn(hand, 0, 1);
+        cv::GaussianBlur(hand, hand, {0, 0}, 5);
+        cv::normalize(hand, hand, 60, 200, cv::NORM_MINMAX);
+        std::vector<cv::Point2f> canonicalFrame; // the whole canonical face, forehead included, in the image
+        for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(kCanonical.width, 0),
+                                    cv::Point2d(kCanonical.width, kCanonical.height), cv::Point2d(0, kCanonical.height)})
+            canonicalFrame.emplace_back(apply(invert(base.transform), c));
+        const cv::Rect faceBox = cv::boundingRect(canonicalFrame) & cv::Rect(0, 0, frame.cols, frame.rows);
+        hand(faceBox).convertTo(covered(faceBox), CV_8U);
+        NeutralReference reference(base.canonical);
+        const cv::Matx23d kept = reference.registerFrame(covered, base.transform);
+        QCOMPARE(cornerError(kept, base.transform), 0.0);
     }
 
     void markersStandOutOfPaleSkin()

@@ -427,6 +427,48 @@ private slots:
         QVERIFY(blinks >= 2);
     }
 
+    void performerBlinksLikeAPerson()
+    {
+        // A minute of performance: every blink closes both lids together in 100–150 ms (3–5 frames at 30 fps, the
+        // lid's first movement to its most-closed frame), a fifth of them only half way; winks are rare.
+        PerformanceOptions o;
+        o.identity = 2;
+        o.seed = 9;
+        o.seconds = 60;
+        const auto frames = planPerformance(o);
+        int blinks = 0, both = 0, half = 0;
+        double closingSum = 0;
+        for (std::size_t f = 1; f < frames.size(); ++f) {
+            const auto lid = [&](std::size_t i, int m) { return frames[i].levels[static_cast<std::size_t>(m)]; };
+            if (!(std::max(lid(f, 6), lid(f, 7)) > 0 && std::max(lid(f - 1, 6), lid(f - 1, 7)) == 0))
+                continue; // not the first frame of a lid movement
+            std::size_t peak = f, end = f;
+            while (end < frames.size() && std::max(lid(end, 6), lid(end, 7)) > 0) {
+                if (std::max(lid(end, 6), lid(end, 7)) > std::max(lid(peak, 6), lid(peak, 7)))
+                    peak = end;
+                ++end;
+            }
+            ++blinks;
+            const bool together = std::abs(lid(peak, 6) - lid(peak, 7)) < 1e-9;
+            both += together;
+            const double depth = std::max(lid(peak, 6), lid(peak, 7));
+            half += depth < 0.75;
+            // From the last open frame to the most-closed one: the 100–150 ms closure (plus up to a frame shut)
+            // quantised to whole frames, so 2–6 frames.
+            const double closing = static_cast<double>(peak - f + 1) / o.fps;
+            closingSum += closing;
+            QVERIFY2(closing >= 0.06 && closing <= 0.21, qPrintable(QString("blink at frame %1 closes in %2 s")
+                                                                       .arg(f).arg(closing)));
+            QVERIFY(depth < 0.75 || depth > 0.8); // a full blink's most-closed frame is within a frame of shut
+        }
+        qInfo("60 s performance: %d blinks, %d on both lids, %d half blinks, closing in %.3f s on average", blinks,
+              both, half, closingSum / std::max(1, blinks));
+        QVERIFY(closingSum / std::max(1, blinks) >= 0.1 && closingSum / std::max(1, blinks) <= 0.18);
+        QVERIFY(blinks >= 10 && blinks <= 30);
+        QVERIFY(both >= blinks * 8 / 10);
+        QVERIFY(half >= 1 && half <= blinks / 2);
+    }
+
     void commandLineWritesPerformanceAndSheet()
     {
         QTemporaryDir dir;

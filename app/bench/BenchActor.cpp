@@ -2,6 +2,7 @@
 // normalised frame, and the whole per-frame pipeline (align + analyse + composite) on 640x480 input.
 #include "core/analyze/FrameAnalyzer.h"
 #include "core/analyze/StreamAnalyzer.h"
+#include "core/face/LandmarkAligner.h"
 #include "core/io/FrameSource.h"
 #include "core/render/Compositor.h"
 #include "core/render/StateMapping.h"
@@ -9,7 +10,11 @@
 #include "core/synth/SessionGenerator.h"
 #include "core/train/SessionLoader.h"
 
+#include "BenchFacePhoto.h"
+
 #include <benchmark/benchmark.h>
+
+#include <opencv2/imgproc.hpp>
 
 #include <filesystem>
 
@@ -85,11 +90,11 @@ void BM_AnalyzeFrame(benchmark::State& state)
 }
 BENCHMARK(BM_AnalyzeFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-void BM_FramePipeline(benchmark::State& state)
+// The whole per-frame pipeline: StreamAnalyzer (align + lighting + 9 regions + smoothing) and a 512x512 character
+// with every region's states, like BM_CompositeFrame's, from the model's own template.
+void framePipeline(benchmark::State& state, const ActorModel& model, const std::vector<cv::Mat>& frames)
 {
-    const Fixture& f = fixture();
-    // A 512x512 character with every region's states, like BM_CompositeFrame's, from the model's own template.
-    const FaceTemplate& t = f.model.faceTemplate;
+    const FaceTemplate& t = model.faceTemplate;
     Character c;
     c.name = "bench";
     c.neutral = cv::Mat(512, 512, CV_8UC4, cv::Scalar(180, 200, 220, 255));
@@ -103,15 +108,53 @@ void BM_FramePipeline(benchmark::State& state)
         c.regions.push_back(std::move(r));
     }
     const Compositor compositor(c);
-    StreamAnalyzer stream(f.model);
+    StreamAnalyzer stream(model);
     std::size_t i = 0;
     for (auto _ : state) {
-        const CurveFrame out = stream.push(f.performance[i % f.performance.size()], 0.0);
+        const CurveFrame out = stream.push(frames[i % frames.size()], 0.0);
         benchmark::DoNotOptimize(compositor.compose(characterMix(c, out.analysis.levels, BlendMode::Linear)));
         ++i;
     }
+}
+
+void BM_FramePipeline(benchmark::State& state)
+{
+    const Fixture& f = fixture();
+    framePipeline(state, f.model, f.performance);
     state.SetLabel("640x480 in: markers (affine) + DoG + 9 regions + smoothing + 512x512 composite");
 }
 BENCHMARK(BM_FramePipeline)->Unit(benchmark::kMillisecond);
+
+void BM_FramePipelineLandmarks(benchmark::State& state)
+{
+    // The markerless pipeline on a real face (BenchFacePhoto.h) under 30 frames of synthetic head motion, in BGR as a
+    // camera gives it: track (or detect) + 68 landmarks + registration onto the neutral face + DoG + 9 regions +
+    // smoothing + composite. The model is the standard session's, told to align by landmarks with the photo's own
+    // canonical face as its neutral reference: its levels mean nothing on this face, its cost is the markerless one.
+    const cv::Mat photo = bench::vgaFace();
+    if (!bench::needFace(state, photo))
+        return;
+    ActorModel model = fixture().model;
+    model.normalisation.aligner = "landmarks";
+    model.normalisation.smoothTransform = false; // as training stores it for a registered model
+    {
+        AlignerOptions o;
+        o.smooth = false;
+        LandmarkAligner aligner(o);
+        const AlignedFace face = aligner.align(photo);
+        if (face.lost) {
+            state.SkipWithError("no face detected in the benchmark photo");
+            return;
+        }
+        model.normalisation.reference = face.canonical;
+    }
+    std::vector<cv::Mat> frames = bench::movingHead(photo, 30);
+    for (cv::Mat& f : frames)
+        cv::cvtColor(f, f, cv::COLOR_GRAY2BGR);
+    framePipeline(state, model, frames);
+    state.SetLabel("640x480 BGR in: tracked landmarks + registration + DoG + 9 regions + smoothing + 512x512 composite");
+}
+const auto* const kFramePipelineLandmarks =
+    benchmark::RegisterBenchmark("BM_FramePipeline/landmarks", BM_FramePipelineLandmarks)->Unit(benchmark::kMillisecond);
 
 } // namespace

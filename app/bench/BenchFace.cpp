@@ -1,11 +1,13 @@
 // Benchmarks of face normalisation (issue 4): detection, the bare landmark fit, tracked alignment and marker
 // alignment, all on 640x480 frames. The landmark cases use a real photo Debian ships with dlib
-// (libdlib19.1's examples), letterboxed to 640x480; they report an error when it is absent.
+// (libdlib19.1's examples), letterboxed to 640x480 (BenchFacePhoto.h); they report an error when it is absent.
 #include "core/face/FaceLandmarker.h"
 #include "core/face/LandmarkAligner.h"
 #include "core/face/MarkerAligner.h"
 #include "core/face/NeutralReference.h"
 #include "core/face/Transform2D.h"
+
+#include "BenchFacePhoto.h"
 
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
@@ -15,31 +17,8 @@ namespace {
 
 using namespace coart;
 
-const char* const kFacePhoto = "/usr/share/doc/libdlib19.1/examples/faces/2008_002506.jpg";
-const cv::Size kVga{640, 480};
-
-// The photo scaled to fit 640x480 and centred on a grey background (empty when the file is absent).
-cv::Mat vgaFace()
-{
-    const cv::Mat photo = cv::imread(kFacePhoto, cv::IMREAD_GRAYSCALE);
-    if (photo.empty())
-        return {};
-    const double s = std::min(double(kVga.width) / photo.cols, double(kVga.height) / photo.rows);
-    cv::Mat scaled;
-    cv::resize(photo, scaled, {}, s, s, cv::INTER_LINEAR);
-    cv::Mat frame(kVga, CV_8UC1, cv::Scalar(128));
-    scaled.copyTo(frame(cv::Rect((kVga.width - scaled.cols) / 2, (kVga.height - scaled.rows) / 2, scaled.cols,
-                                 scaled.rows)));
-    return frame;
-}
-
-bool needFace(benchmark::State& state, const cv::Mat& frame)
-{
-    if (!frame.empty())
-        return true;
-    state.SkipWithError((std::string(kFacePhoto) + " not found (Debian package libdlib19.1)").c_str());
-    return false;
-}
+using bench::needFace;
+using bench::vgaFace;
 
 void BM_DetectFace(benchmark::State& state)
 {
@@ -92,8 +71,9 @@ BENCHMARK(BM_AlignFrame)->Arg(320)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_RegisterToReference(benchmark::State& state)
 {
-    // The registration onto the neutral face alone (NeutralReference.h): the photo's own aligned crop as reference,
-    // the frame's landmark transform nudged by a pixel, as dlib's jitter does.
+    // The registration onto the neutral face alone (NeutralReference.h), on a real face: the photo's own aligned crop
+    // is the reference, and the stream is the photo under 30 frames of small synthetic head motion, each with the
+    // pose dlib's landmarks give it (so the landmark jitter and the motion are real work for the registration).
     const cv::Mat frame = vgaFace();
     if (!needFace(state, frame))
         return;
@@ -105,19 +85,37 @@ void BM_RegisterToReference(benchmark::State& state)
         state.SkipWithError("no face detected in the benchmark photo");
         return;
     }
-    cv::Matx23d start = face.transform;
-    start(0, 2) += 1.0;
-    const NeutralReference reference(face.canonical);
-    for (auto _ : state)
-        benchmark::DoNotOptimize(reference.registerFrame(frame, start));
-    state.SetLabel("affine ECC of the rigid face onto the neutral reference, 160x200 canonical");
+    const std::vector<cv::Mat> frames = bench::movingHead(frame, 30);
+    std::vector<cv::Matx23d> poses;
+    for (const cv::Mat& f : frames)
+        poses.push_back(aligner.align(f).transform);
+    const int mode = static_cast<int>(state.range(0));
+    NeutralReference reference(face.canonical,
+                               mode == 2 ? RegistrationMethod::Ecc : RegistrationMethod::InverseCompositional);
+    std::size_t i = 0;
+    long iterations = 0;
+    for (auto _ : state) {
+        if (mode == 1)
+            reference.reset();
+        benchmark::DoNotOptimize(reference.registerFrame(frames[i % frames.size()], poses[i % frames.size()]));
+        iterations += reference.lastIterations();
+        ++i;
+    }
+    if (mode != 2)
+        state.counters["iterations"] = benchmark::Counter(static_cast<double>(iterations) / static_cast<double>(i));
+    static const char* const labels[] = {
+        "inverse-compositional affine LK, 3 levels, warm-started, real face moving, 160x200 canonical",
+        "inverse-compositional affine LK, 3 levels, from the landmark pose each frame, real face moving",
+        "affine ECC at full resolution (the former registration), real face moving"};
+    state.SetLabel(labels[mode]);
 }
-BENCHMARK(BM_RegisterToReference)->Unit(benchmark::kMillisecond);
+// Arg: 0 inverse-compositional LK warm-started (the default), 1 the same started cold every frame, 2 ECC.
+BENCHMARK(BM_RegisterToReference)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_MarkerAlign(benchmark::State& state)
 {
     // A mid-grey noisy frame with the head frame's four markers (radius 4 px) under a 1.8x scale, 5° roll.
-    cv::Mat frame(kVga, CV_8UC1);
+    cv::Mat frame(cv::Size(640, 480), CV_8UC1);
     cv::randn(frame, 110, 25);
     const cv::Matx23d toImage(1.8 * std::cos(0.087), -1.8 * std::sin(0.087), 180, 1.8 * std::sin(0.087),
                               1.8 * std::cos(0.087), 60);

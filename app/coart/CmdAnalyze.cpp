@@ -81,14 +81,18 @@ void addAnalyzeCommand(CLI::App& app)
     cmd->callback([] {
         if (out.empty() && osc.address.empty())
             throw Error("give --out FILE, --osc HOST:PORT or both");
+        const auto begin = std::chrono::steady_clock::now(); // the model's decoding and the aligner's start-up count
         const ActorModel model = src.model();
         // Before opening the input, so a bad address or mapping fails at once.
         const std::unique_ptr<OscSender> sender = osc.makeSender(model);
         auto source = openFrameSource(src.input);
         FramePacer pacer;
         const auto start = std::chrono::steady_clock::now();
+        double firstFrame = -1; // s from the command's start to the first frame's curves
         const std::vector<CurveFrame> frames =
             analyzeSource(*source, model, src.streamOptions(), [&](const cv::Mat&, const CurveFrame& f) {
+                if (firstFrame < 0)
+                    firstFrame = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
                 if (osc.realtime)
                     pacer.waitUntil(f.time);
                 if (sender)
@@ -105,6 +109,8 @@ void addAnalyzeCommand(CLI::App& app)
             found += f.analysis.found;
         std::cout << src.input << ": " << frames.size() << " frames (face found in " << found << ") at "
                   << frames.size() / seconds << " fps";
+        if (firstFrame >= 0)
+            std::cout << ", first frame " << firstFrame << " s after start";
         if (!out.empty())
             std::cout << " → " << out;
         if (sender)

@@ -79,13 +79,19 @@ cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
                 " channels; it must be grey (1) or BGR (3) — drop the alpha channel first");
 }
 
-void FaceAligner::warp(const cv::Mat& grey, AlignedFace& face) const
+void FaceAligner::warp(const cv::Mat& grey, AlignedFace& face)
 {
     if (reference_)
         face.transform = reference_->registerFrame(grey, face.transform);
     cv::warpAffine(grey, face.canonical, cv::Mat(face.transform), options_.canonicalSize, cv::INTER_LINEAR,
                    cv::BORDER_REPLICATE);
     face.normalised = normaliseLighting(face.canonical, options_.lighting);
+}
+
+void FaceAligner::forgetRegistration()
+{
+    if (reference_)
+        reference_->reset();
 }
 
 std::vector<std::string> alignerNames() { return {"landmarks", "markers"}; }

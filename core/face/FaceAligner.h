@@ -85,8 +85,10 @@ protected:
     explicit FaceAligner(AlignerOptions options);
     /// Checks the frame (see align()) and returns it as 8-bit grey.
     cv::Mat toGrey(const cv::Mat& frame) const;
-    /// Fills canonical + normalised from `grey` warped by `transform`.
-    void warp(const cv::Mat& grey, AlignedFace& face) const;
+    /// Fills canonical + normalised from `grey` warped by `transform` (refined onto the reference first, if any).
+    void warp(const cv::Mat& grey, AlignedFace& face);
+    /// Forget the reference registration's warm start (for reset()).
+    void forgetRegistration();
 
     AlignerOptions options_;
 

@@ -45,11 +45,14 @@ void requireGrey(const cv::Mat& grey, const char* what)
         throw Error(std::string("FaceLandmarker::") + what + ": expects a non-empty 8-bit grey image (CV_8UC1)");
 }
 
-// Loaded predictors shared by path: the file is 99 MB and takes ≈0.5 s to read.
+// Loaded predictors shared by path: the file is 99 MB and takes ≈0.5 s to read. The last one loaded stays loaded
+// after its landmarkers are gone, so a process that makes aligner after aligner (training aligns the neutral clip,
+// then every clip registered; the studio's previews) reads it once.
 std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& path)
 {
     static std::mutex mutex;
     static std::map<std::string, std::weak_ptr<const dlib::shape_predictor>> cache;
+    static std::shared_ptr<const dlib::shape_predictor> last;
     const std::lock_guard lock(mutex);
     if (auto loaded = cache[path].lock())
         return loaded;
@@ -68,7 +71,17 @@ std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& pa
         throw Error("dlib landmark model " + path + ": has " + std::to_string(predictor->num_parts()) +
                     " landmarks; the aligner needs the 68-point iBUG model");
     cache[path] = predictor;
+    last = predictor;
     return predictor;
+}
+
+// dlib's HOG detector is stored compressed in its library and decoding it takes ≈0.35 s (a third of an aligner's
+// start-up, 11 % of a whole BM_FramePipeline/landmarks run that made one aligner per run). Decoded once per process;
+// each landmarker gets a copy (copying takes 0.1 ms), since detecting writes to the detector's scratch buffers.
+const dlib::frontal_face_detector& detectorPrototype()
+{
+    static const dlib::frontal_face_detector prototype = dlib::get_frontal_face_detector();
+    return prototype;
 }
 
 } // namespace
@@ -82,7 +95,7 @@ std::string defaultDlibModelPath()
 struct FaceLandmarker::Impl {
     std::string path;
     std::shared_ptr<const dlib::shape_predictor> predictor;
-    dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
+    dlib::frontal_face_detector detector = detectorPrototype();
 };
 
 FaceLandmarker::FaceLandmarker(const std::string& modelPath) : impl_(std::make_unique<Impl>())

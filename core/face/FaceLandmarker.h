@@ -4,7 +4,8 @@
 //
 // The 68-point model is Debian's libdlib-data file; its path is, in order of precedence, the constructor
 // argument, the environment variable COART_DLIB_MODEL, then kDefaultDlibModel. Loading it takes ≈0.5 s, so
-// instances created for the same path share one loaded model (the predictor is read-only once loaded).
+// instances created for the same path share one loaded model (the predictor is read-only once loaded), and the last
+// model loaded stays in memory for the next instance; the HOG detector is decoded once per process and copied.
 #include <opencv2/core.hpp>
 
 #include <memory>

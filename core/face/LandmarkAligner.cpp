@@ -79,6 +79,7 @@ void LandmarkAligner::reset()
     previous_.clear();
     filter_.reset();
     sinceVerified_ = 0;
+    forgetRegistration();
 }
 
 LandmarkAligner::Fit LandmarkAligner::fitIn(const cv::Mat& grey, const cv::Rect2d& box) const

@@ -121,6 +121,7 @@ void MarkerAligner::reset()
     haveGood_ = false;
     held_ = 0;
     filter_.reset();
+    forgetRegistration();
 }
 
 AlignedFace MarkerAligner::align(const cv::Mat& frame)

@@ -97,14 +97,27 @@ std::vector<SynthFrame> planPerformance(const PerformanceOptions& o)
         e.release = uniform(rng, 0.3, 0.8);
         events.push_back(std::move(e));
     }
-    // Blinks every 2–6 s (both lids, 0.1 s down, 0.15 s up); now and then a single lid (a wink).
+    // Blinks every 2–6 s, as people blink (Kwon et al., "High-speed camera characterization of voluntary eye
+    // blinking kinematics", J R Soc Interface 2013: the lid closes in ≈100 ms and reopens more slowly): both lids
+    // close together in 100–150 ms, stay shut for up to one frame and reopen in 150–250 ms; one blink in five is a
+    // half blink (the lids stop at 40–70 % closure), and now and then a single lid closes (a wink). Their shapes are
+    // drawn from a stream of their own, so the expression events and the head motion stay what they were.
     struct Blink {
         double start;
         int side; // -1 both, 6 or 7 one lid
+        double close, shut, open, depth;
     };
     std::vector<Blink> blinks;
-    for (double t = uniform(rng, 0.5, 3.0); t < duration; t += uniform(rng, 2.0, 6.0))
-        blinks.push_back({t, uniform(rng) < 0.1 ? (uniform(rng) < 0.5 ? 6 : 7) : -1});
+    std::mt19937_64 blinkRng(synthrandom::mix(o.seed, 0xB1E4));
+    for (double t = uniform(rng, 0.5, 3.0); t < duration; t += uniform(rng, 2.0, 6.0)) {
+        Blink b{t, uniform(rng) < 0.1 ? (uniform(rng) < 0.5 ? 6 : 7) : -1, 0, 0, 0, 1};
+        b.close = uniform(blinkRng, 0.10, 0.15);
+        b.shut = uniform(blinkRng, 0.0, 1.0 / o.fps);
+        b.open = uniform(blinkRng, 0.15, 0.25);
+        if (uniform(blinkRng) < 0.2)
+            b.depth = uniform(blinkRng, 0.4, 0.7);
+        blinks.push_back(b);
+    }
 
     MotionAmplitude amplitude;
     amplitude.dx = 12;
@@ -133,7 +146,12 @@ std::vector<SynthFrame> planPerformance(const PerformanceOptions& o)
         }
         for (const Blink& b : blinks) {
             const double u = t - b.start;
-            const double closed = u < 0 ? 0 : u < 0.1 ? u / 0.1 : u < 0.25 ? 1 - (u - 0.1) / 0.15 : 0;
+            const double closed = b.depth * (u < 0                   ? 0
+                                             : u < b.close          ? u / b.close
+                                             : u < b.close + b.shut ? 1
+                                             : u < b.close + b.shut + b.open
+                                                 ? 1 - (u - b.close - b.shut) / b.open
+                                                 : 0);
             for (int lid : {6, 7})
                 if (b.side < 0 || b.side == lid)
                     s.levels[static_cast<std::size_t>(lid)] = std::max(s.levels[static_cast<std::size_t>(lid)], closed);
