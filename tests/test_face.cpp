@@ -878,6 +878,39 @@ private slots:
         QVERIFY2(err.startsWith("coart align: ") && err.contains("nothing-here.mp4: no such file"), err);
         QCOMPARE(err.count('\n'), 1);
     }
+
+    void detectorIsCachedDecoded()
+    {
+        // dlib's detector is decoded once and left uncompressed in the user's cache folder (FaceLandmarker.cpp):
+        // later runs read it, find the same face, and a damaged cache is decoded again and replaced.
+        const QString photo = kDlibFaces + "/2008_002506.jpg";
+        if (!QFile::exists(photo))
+            QSKIP(qPrintable(photo + " not found (Debian package libdlib19.1)"));
+        QTemporaryDir dir;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("XDG_CACHE_HOME", dir.filePath("cache"));
+        auto align = [&](const QString& out) {
+            QProcess p;
+            p.setProcessEnvironment(env);
+            p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", {"align", photo, "--out", dir.filePath(out)});
+            if (!p.waitForFinished(120000) || p.exitCode() != 0)
+                return QByteArray("failed: ") + p.readAllStandardError();
+            QFile csv(dir.filePath(out + "/align.csv"));
+            return csv.open(QIODevice::ReadOnly) ? csv.readAll() : QByteArray("no align.csv");
+        };
+        const QByteArray first = align("a");
+        QVERIFY2(first.contains("\n0,"), first.constData());
+        const QStringList cached = QDir(dir.filePath("cache/coart")).entryList({"frontal_face_detector-dlib-*.dat"});
+        QCOMPARE(cached.size(), 1);
+        QFile cache(dir.filePath("cache/coart/" + cached.front()));
+        const qint64 size = cache.size();
+        QVERIFY(size > 100000); // 155 kB measured
+        QCOMPARE(align("b"), first); // read from the cache: the same face, to the digit
+        QVERIFY(cache.resize(100));  // damaged
+        QCOMPARE(align("c"), first);
+        QCOMPARE(QFile(cache.fileName()).size(), size); // decoded again and replaced
+        QCOMPARE(QDir(dir.filePath("cache/coart")).entryList(QDir::Files).size(), 1); // no temporary left behind
+    }
 };
 
 QTEST_GUILESS_MAIN(TestFace)

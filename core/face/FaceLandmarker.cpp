@@ -5,12 +5,16 @@
 
 #include <dlib/image_processing.h>
 #include <dlib/image_processing/frontal_face_detector.h>
+#include <dlib/revision.h>
 #include <opencv2/imgproc.hpp>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
+
+#include <unistd.h>
 
 namespace coart {
 namespace {
@@ -75,12 +79,68 @@ std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& pa
     return predictor;
 }
 
-// dlib's HOG detector is stored compressed in its library and decoding it takes ≈0.35 s (a third of an aligner's
-// start-up, 11 % of a whole BM_FramePipeline/landmarks run that made one aligner per run). Decoded once per process;
-// each landmarker gets a copy (copying takes 0.1 ms), since detecting writes to the detector's scratch buffers.
+// Where the decoded detector is kept between runs: $XDG_CACHE_HOME/coart, else ~/.cache/coart; empty when neither
+// is known. Named after dlib's version, whose detector it is.
+std::filesystem::path detectorCachePath()
+{
+    const char* xdg = std::getenv("XDG_CACHE_HOME");
+    const char* home = std::getenv("HOME");
+    std::filesystem::path dir;
+    if (xdg && *xdg)
+        dir = std::filesystem::path(xdg) / "coart";
+    else if (home && *home)
+        dir = std::filesystem::path(home) / ".cache" / "coart";
+    else
+        return {};
+    return dir / ("frontal_face_detector-dlib-" + std::to_string(DLIB_MAJOR_VERSION) + "." +
+                  std::to_string(DLIB_MINOR_VERSION) + "." + std::to_string(DLIB_PATCH_VERSION) + ".dat");
+}
+
+// dlib's HOG detector is stored compressed in its library, and decoding it (get_frontal_face_detector()) took
+// 0.35 s of CPU, more than a quarter of a whole `coart analyze` of a 72-frame clip; read back uncompressed it takes
+// 0.03 s. So the first process decodes it and leaves it, uncompressed (155 kB), in the user's cache folder
+// (written to a temporary name, then renamed, so a concurrent reader never sees half of it); later processes read
+// that, and fall back to decoding when it is missing, unreadable or not a detector. Each landmarker gets a copy of
+// the process's one detector (0.1 ms), since detecting writes to the detector's scratch buffers.
+dlib::frontal_face_detector decodeDetector()
+{
+    const std::filesystem::path cache = detectorCachePath();
+    if (!cache.empty()) {
+        std::ifstream in(cache, std::ios::binary);
+        if (in) {
+            try {
+                dlib::frontal_face_detector cached;
+                dlib::deserialize(cached, in);
+                if (cached.num_detectors() > 0)
+                    return cached;
+            } catch (const std::exception&) {
+                // a stale or damaged cache: decode again and replace it
+            }
+        }
+    }
+    dlib::frontal_face_detector decoded = dlib::get_frontal_face_detector();
+    if (!cache.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(cache.parent_path(), ec);
+        const std::filesystem::path part = cache.string() + "." + std::to_string(::getpid()) + ".part";
+        {
+            std::ofstream out(part, std::ios::binary);
+            if (out) {
+                dlib::serialize(decoded, out);
+                out.close();
+            }
+            if (!out)
+                std::filesystem::remove(part, ec);
+        }
+        if (std::filesystem::exists(part, ec))
+            std::filesystem::rename(part, cache, ec); // a read-only cache folder is no error: the next run decodes
+    }
+    return decoded;
+}
+
 const dlib::frontal_face_detector& detectorPrototype()
 {
-    static const dlib::frontal_face_detector prototype = dlib::get_frontal_face_detector();
+    static const dlib::frontal_face_detector prototype = decodeDetector();
     return prototype;
 }
 
