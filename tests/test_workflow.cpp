@@ -11,6 +11,9 @@
 #include <QImage>
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
+
 namespace {
 
 using Run = coart::test::CliRun;
@@ -29,6 +32,39 @@ class TestWorkflow : public QObject {
 private:
     QTemporaryDir dir_;
     QString path(const QString& name) const { return dir_.filePath(name); }
+
+    // Every blink of the performance (both lids at least 80 % closed in the truth) is seen on both eyes at its
+    // most-closed frame, near the true level. Measured on this 6 s performance: 2 blinks, both on both eyes, level
+    // error at closure 0.01–0.13 (eyelid-left 0.92 / 0.92, eyelid-right 0.92 / 0.80 against truth 1.00 / 0.93).
+    void blinksReachBothEyes(const QList<QByteArray>& curves)
+    {
+        QFile truthFile(path("perf/truth.csv"));
+        QVERIFY(truthFile.open(QIODevice::ReadOnly));
+        const QList<QByteArray> truth = truthFile.readAll().trimmed().split('\n');
+        const auto column = [](const QList<QByteArray>& table, const char* name) {
+            return static_cast<int>(table[0].split(',').indexOf(name));
+        };
+        const int tl = column(truth, "eyelid-left"), tr = column(truth, "eyelid-right");
+        const int cl = column(curves, "eyelid-left"), cr = column(curves, "eyelid-right");
+        QVERIFY(tl > 0 && tr > 0 && cl > 0 && cr > 0);
+        QCOMPARE(truth.size(), curves.size());
+        const auto at = [](const QList<QByteArray>& table, int row, int col) { return table[row].split(',')[col].toDouble(); };
+        int blinks = 0;
+        for (int row = 2; row + 1 < truth.size(); ++row) {
+            const double closed = std::min(at(truth, row, tl), at(truth, row, tr));
+            // The most-closed frame of a blink: a local maximum of both lids' truth above 0.8.
+            if (!(closed > 0.8 && closed >= std::min(at(truth, row - 1, tl), at(truth, row - 1, tr)) &&
+                  closed > std::min(at(truth, row + 1, tl), at(truth, row + 1, tr))))
+                continue;
+            ++blinks;
+            for (const auto& [t, c] : {std::pair{tl, cl}, std::pair{tr, cr}}) {
+                const double error = std::abs(at(curves, row, c) - at(truth, row, t));
+                QVERIFY2(error < 0.25, qPrintable(QString("blink at frame %1: lid level %2, truth %3")
+                                                     .arg(row - 1).arg(at(curves, row, c)).arg(at(truth, row, t))));
+            }
+        }
+        QVERIFY(blinks >= 2);
+    }
 
 private slots:
     void initTestCase()
@@ -70,6 +106,7 @@ private slots:
         const QList<QByteArray> lines = csv.readAll().trimmed().split('\n');
         QCOMPARE(lines.size(), 1 + 180);
         QVERIFY(lines[0].startsWith("frame,time,found,frontalis-left,"));
+        blinksReachBothEyes(lines);
 
         const Run eval = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
                                 path("perf/truth.csv")});
