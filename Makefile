@@ -20,7 +20,7 @@ DEB_PACKAGES := \
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-photo-dev \
   libopencv-video-dev \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
-  libsqlite3-dev libsqlitecpp-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
+  libsqlite3-dev zlib1g-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
   liblo-dev libexpat1-dev libmagick++-6.q16-dev \
   xvfb xauth
 

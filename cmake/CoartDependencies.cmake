@@ -1,11 +1,12 @@
 # Third-party packages, all from Debian (see `make deps`). Imported targets only, so their headers come in
 # as system headers and project warnings stay about project code.
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg SvgWidgets Multimedia MultimediaWidgets Test)
+# Multimedia: kept for the live camera preview. No SvgWidgets/MultimediaWidgets: nothing uses their widgets.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Multimedia Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)            # Eigen3::Eigen
 find_package(dlib REQUIRED)                            # dlib::dlib
 find_package(SQLite3 REQUIRED)                         # SQLite::SQLite3
-find_package(SQLiteCpp REQUIRED)                       # SQLiteCpp
+find_package(ZLIB REQUIRED)                            # ZLIB::ZLIB (CRC-32)
 find_package(nlohmann_json 3 REQUIRED)                 # nlohmann_json::nlohmann_json
 find_package(CLI11 REQUIRED)                           # CLI11::CLI11
 # libzip (character packs), as libzip::zip. Not through its CMake package: on Debian 12 that also imports the

@@ -1,7 +1,8 @@
 # coart::db — the project file (*.coart, SQLite). All the SQL of the project lives here; no Qt at all.
 add_library(coart_db STATIC)
 add_library(coart::db ALIAS coart_db)
-target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 opencv_imgcodecs opencv_videoio)
+# zlib: MatrixBlob's and the clips' CRC-32.
+target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 ZLIB::ZLIB opencv_imgcodecs opencv_videoio)
 coart_target_warnings(coart_db)
 target_sources(coart_db PRIVATE
   SqliteVersion.h SqliteVersion.cpp

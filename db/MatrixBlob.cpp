@@ -2,7 +2,8 @@
 
 #include "core/Error.h"
 
-#include <array>
+#include <zlib.h>
+
 #include <bit>
 #include <cstring>
 
@@ -33,28 +34,12 @@ T get(const std::vector<std::uint8_t>& in, std::size_t at)
     return v;
 }
 
-std::array<std::uint32_t, 256> crcTable()
-{
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-        std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k)
-            c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-        t[i] = c;
-    }
-    return t;
-}
-
 } // namespace
 
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc)
 {
-    static const std::array<std::uint32_t, 256> table = crcTable();
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    crc = ~crc;
-    for (std::size_t i = 0; i < size; ++i)
-        crc = table[(crc ^ p[i]) & 0xff] ^ (crc >> 8);
-    return ~crc;
+    // zlib's (already linked through libzip and OpenCV); crc32_z takes a size_t length.
+    return static_cast<std::uint32_t>(::crc32_z(crc, static_cast<const Bytef*>(data), size));
 }
 
 std::vector<std::uint8_t> encodeMatrix(const Eigen::MatrixXd& m)

@@ -132,8 +132,14 @@ NormalisationSettings normalisationFromJson(const nlohmann::json& j)
     n.markerTransform = j.value("marker_transform", std::string("similarity"));
     if (n.markerTransform != "similarity" && n.markerTransform != "affine")
         throw Error("marker transform \"" + n.markerTransform + "\" unknown");
-    // Models stored before the setting existed were trained with the transform One Euro filtered.
-    n.smoothTransform = parseTransformSmoothing(j.value("transform_smoothing", std::string("one-euro"))).value_or(true);
+    // Models stored before the setting existed were trained with the transform One Euro filtered. A stored value
+    // must name one of the two settings: "" (the CLI's "the aligner's default") is as unknown here as a misspelling,
+    // and is refused like an unknown marker transform rather than read as one-euro.
+    const std::string smoothing = j.value("transform_smoothing", std::string("one-euro"));
+    const std::optional<bool> smooth = smoothing.empty() ? std::nullopt : parseTransformSmoothing(smoothing);
+    if (!smooth)
+        throw Error("transform smoothing \"" + smoothing + "\" unknown");
+    n.smoothTransform = *smooth;
     const auto& s = j.at("canonical_size");
     n.canonicalSize = {s.at(0).get<int>(), s.at(1).get<int>()};
     if (n.canonicalSize.width <= 0 || n.canonicalSize.height <= 0 || n.canonicalSize.width > 4096 ||

@@ -1,6 +1,7 @@
 #include "db/Project.h"
 
 #include "core/Error.h"
+#include "core/Version.h"
 #include "core/model/TemplateJson.h"
 #include "db/Schema.h"
 #include "db/Sqlite.h"
@@ -102,7 +103,9 @@ Project Project::create(const fs::path& path, const FaceTemplate& faceTemplate)
             Statement meta(*c, "INSERT INTO meta (key, value) VALUES (?1, ?2)");
             meta.bind(1, "created_at").bind(2, firstRow(*c, "SELECT strftime('%Y-%m-%dT%H:%M:%SZ', 'now')")).run();
             meta.reset();
-            meta.bind(1, "created_by").bind(2, "coart 0.1.0 (SQLite " + std::string(sqlite3_libversion()) + ")").run();
+            meta.bind(1, "created_by")
+                .bind(2, std::string("coart ") + kVersion + " (SQLite " + sqlite3_libversion() + ")")
+                .run();
             Statement tpl(*c, "INSERT INTO templates (id, name, json) VALUES (1, ?1, ?2)");
             tpl.bind(1, faceTemplate.name).bind(2, writeTemplateJson(faceTemplate)).run();
             t.commit();

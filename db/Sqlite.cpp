@@ -4,6 +4,12 @@
 
 #include <sqlite3.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <system_error>
+
 namespace coart::db {
 
 namespace {
@@ -26,6 +32,31 @@ std::string describe(int rc)
     }
 }
 
+// The folder of `path` cannot be written and no -wal file lies beside it.
+bool readOnlyWithoutSharedMemory(const std::filesystem::path& path)
+{
+    const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    std::error_code ec;
+    return ::access(folder.c_str(), W_OK) != 0 && !std::filesystem::exists(path.string() + "-wal", ec);
+}
+
+// `path` for an SQLite URI: '%', '?' and '#' percent-encoded (https://sqlite.org/uri.html).
+std::string uriPath(const std::string& path)
+{
+    std::string out;
+    for (const char c : path) {
+        if (c == '%' || c == '?' || c == '#') {
+            static constexpr char kHex[] = "0123456789ABCDEF";
+            out += '%';
+            out += kHex[static_cast<unsigned char>(c) >> 4];
+            out += kHex[static_cast<unsigned char>(c) & 0xF];
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path)
@@ -36,7 +67,15 @@ Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(pat
     case Mode::ReadWriteCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
     case Mode::ReadOnly: flags |= SQLITE_OPEN_READONLY; break;
     }
-    const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+    std::string target = path.string();
+    if (mode == Mode::ReadOnly && readOnlyWithoutSharedMemory(path)) {
+        // A WAL database opened read-only needs its -shm file, which SQLite cannot create in a folder it may not
+        // write (a read-only mount, another user's folder): "unable to open database file". With no -wal beside
+        // it no writer has the file open (a writer keeps its -wal until it closes), so it is opened immutable.
+        flags |= SQLITE_OPEN_URI;
+        target = "file:" + uriPath(target) + "?mode=ro&immutable=1";
+    }
+    const int rc = sqlite3_open_v2(target.c_str(), &db_, flags, nullptr);
     if (rc != SQLITE_OK) {
         const std::string why = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
         sqlite3_close(db_);

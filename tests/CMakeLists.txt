@@ -10,6 +10,10 @@ function(coart_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  # A QSKIP shows in CTest as skipped (with QtTest's message naming the missing data), not inside a "Passed":
+  # QtTest counts initTestCase/cleanupTestCase as passed, so the test is skipped when a slot skipped and none
+  # failed. A failure still fails the test.
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped")
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;COART_SOURCE_DIR=${PROJECT_SOURCE_DIR};COART_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
 endfunction()
@@ -20,6 +24,7 @@ coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core
 coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
 coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_cli coart)
+target_compile_definitions(test_cli PRIVATE COART_EXPECTED_VERSION="${PROJECT_VERSION}")
 coart_add_test(test_synth LABEL core SOURCES test_synth.cpp LIBS coart::core coart::synth Qt6::Core)
 add_dependencies(test_synth coart)
 

@@ -178,7 +178,11 @@ private slots:
         const double cvAccuracy = model.report["summary"]["cross_validation"]["accuracy"].get<double>();
         qInfo("cross-validated accuracy %.3f, actuation MAE %.3f", cvAccuracy,
               model.report["summary"]["cross_validation"]["actuation_mae"].get<double>());
-        QVERIFY(cvAccuracy > 0.9);
+        // Each fold holds out a contiguous block of every gesture (core/train/ActorTrainer.cpp): measured 0.917 (ICA)
+        // and 0.922 (PCA), actuation MAE 0.154 / 0.152. Holding out every 4th state instead gave 0.976 / 0.085 — its
+        // neighbours on both sides were in training.
+        QVERIFY(cvAccuracy > 0.88);
+        QVERIFY(model.report["summary"]["cross_validation"]["actuation_mae"].get<double>() < 0.2);
         // Every bounded range found lies inside the true rise [4, 17] of its clip.
         for (const auto& r : model.report["regions"])
             for (const auto& e : r["entries"]) {

@@ -25,7 +25,10 @@ private slots:
         QVERIFY(help.out.contains("template"));
         QVERIFY(help.out.contains("demo"));
         QVERIFY(help.out.contains("train"));
-        QCOMPARE(runCli({"--version"}).code, 0);
+        const Run version = runCli({"--version"});
+        QCOMPARE(version.code, 0);
+        // The version comes from CMake's project(VERSION), as this test's definition does.
+        QVERIFY2(version.out.startsWith("coart " COART_EXPECTED_VERSION " (SQLite 3."), version.out.constData());
         QVERIFY(runCli({"no-such-command"}).code != 0);
         QVERIFY(runCli({}).code != 0);
     }
@@ -59,6 +62,24 @@ private slots:
         QCOMPARE(runCli({"template", "check", dir.filePath("missing.json")}).code, 1);
     }
 
+    void corruptBytesAreEscapedInTheMessage()
+    {
+        // A template whose bytes are not UTF-8, with a control character: the JSON reader's message quotes them.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("bad.json");
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"\xff\xfe\x1b[31m\"}");
+        f.close();
+        const Run r = runCli({"template", "check", file});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.startsWith("coart template check: " + file.toUtf8()), r.err.constData());
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY2(r.err.contains("\\xFF"), r.err.constData());
+        QVERIFY2(!r.err.contains('\xff') && !r.err.contains('\x1b'), r.err.constData());
+        QVERIFY(QString::fromUtf8(r.err).toUtf8() == r.err); // valid UTF-8: decodes and encodes back unchanged
+    }
+
     void demoRunsEndToEnd()
     {
         QTemporaryDir dir;
@@ -72,7 +93,12 @@ private slots:
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject report = QJsonDocument::fromJson(f.readAll()).object();
         QCOMPARE(report["frames"].toInt(), 90);
-        QVERIFY(report["actuation_mae"].toDouble() < 0.15);
+        // Measured 0.008 / 1.0 / 1.0 (3 s, actor 3, pip): bounds a regression would cross.
+        qInfo("demo: actuation MAE %.4f, active muscle %.3f, neutral %.3f", report["actuation_mae"].toDouble(),
+              report["active_muscle_accuracy"].toDouble(), report["neutral_accuracy"].toDouble());
+        QVERIFY(report["actuation_mae"].toDouble() < 0.02);
+        QVERIFY(report["active_muscle_accuracy"].toDouble() >= 0.97);
+        QVERIFY(report["neutral_accuracy"].toDouble() >= 0.97);
         // The project holds the trained actor and both characters.
         const QJsonObject info = QJsonDocument::fromJson(runCli({"info", dir.filePath("demo.coart"), "--json"}).out).object();
         QCOMPARE(info["models"].toInt(), 1);

@@ -280,6 +280,11 @@ private slots:
         nlohmann::json bad = j;
         bad["transform_smoothing"] = "kalman";
         QVERIFY2(expectError([&] { normalisationFromJson(bad); }, {"transform smoothing", "kalman"}).isEmpty(), "");
+        bad["transform_smoothing"] = ""; // once read as one-euro
+        QVERIFY2(expectError([&] { normalisationFromJson(bad); }, {"transform smoothing \"\" unknown"}).isEmpty(), "");
+        bad["marker_transform"] = "projective";
+        bad["transform_smoothing"] = "none";
+        QVERIFY2(expectError([&] { normalisationFromJson(bad); }, {"marker transform", "projective"}).isEmpty(), "");
         // The landmarks' neutral reference travels as a PNG, bit for bit; a damaged or wrong-sized one is refused.
         QVERIFY(!j.contains("neutral_reference_png"));
         NormalisationSettings r = n;

@@ -423,7 +423,8 @@ private slots:
         }
         const cv::Mat photo = cv::imread((kDlibFaces + "/2008_002506.jpg").toStdString(), cv::IMREAD_GRAYSCALE);
         if (photo.empty())
-            return;
+            QSKIP(qPrintable(kDlibFaces + "/2008_002506.jpg not found (Debian package libdlib19.1): the recovery after a "
+                                          "lost face is not tested"));
         // Face → no face → face: lost in between, recovered by itself.
         const cv::Mat frame = letterbox(photo, {640, 480});
         QVERIFY(aligner->align(frame).found);

@@ -5,11 +5,12 @@
 // zygomaticus level rising in the second half while the first frames stay neutral.
 //
 // The clip, looked at frame by frame: neutral up to frame ~16, the smile rises over frames ~17–31 and is held to
-// the end. What is held out and what is not: training sees frames 0–kNeutralLast as neutral and the smile clip's
-// range kSmileFirst–kSmileLast, in which the bounded gesture (onset → peak) is detected automatically. Frames
-// kNeutralLast+1 .. kLastNeutral (neutral) and kSmileLast+1 .. 71 (the held smile) are never trained on; the
-// first-third vs last-third comparison runs over the whole clip, and its last third lies entirely in the held-out
-// smile.
+// the end. What is held out and what is not: training sees frames 0–kNeutralLast as neutral and, of the smile
+// clip's range kSmileFirst–kSmileLast, only the bounded gesture (onset → peak) detected in it automatically
+// (measured: onsets at frames 15 and 16, the two mouth regions' own). So frames kNeutralLast+1 .. onset−1 (neutral,
+// inside the smile clip but before its gesture) and kSmileLast+1 .. 71 (the held smile) are never trained on; the
+// test asserts the onsets that make this true. The first-third vs last-third comparison runs over the whole clip,
+// and its last third lies entirely in the held-out smile.
 #include "tests/support/CoartProcess.h"
 
 #include <QDir>
@@ -20,11 +21,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+
 namespace {
 
 constexpr int kFrames = 72;
 constexpr int kNeutralLast = 11;
 constexpr int kLastNeutral = 16; // the last frame before the smile starts (seen in the video)
+constexpr int kFirstOnset = 14, kLastOnset = 18; // where a detected onset may lie: measured 15 and 16
 constexpr int kSmileFirst = 12;
 constexpr int kSmileLast = 45;
 
@@ -134,7 +138,20 @@ private slots:
         };
         const int third = kFrames / 3;
         const double early = meanSmile(0, third - 1), late = meanSmile(kFrames - third, kFrames - 1);
-        const double heldOutNeutral = meanSmile(kNeutralLast + 1, kLastNeutral);
+        // The detected gestures (clip frames + kSmileFirst = video frames): the onset bounds the held-out neutral.
+        int onset = kFrames;
+        QString ranges;
+        for (const auto& r : report["regions"].toArray())
+            for (const auto& e : r.toObject()["entries"].toArray()) {
+                const QJsonArray detected = e.toObject()["range"].toArray();
+                const int first = detected[0].toInt() + kSmileFirst, last = detected[1].toInt() + kSmileFirst;
+                ranges += QString(" %1 [%2, %3]").arg(r.toObject()["region"].toString()).arg(first).arg(last);
+                QVERIFY2(first >= kFirstOnset && first <= kLastOnset, qPrintable("onset" + ranges));
+                QVERIFY2(last > first + 5 && last <= kSmileLast, qPrintable("peak" + ranges));
+                onset = std::min(onset, first);
+            }
+        QVERIFY(onset < kFrames); // the mouth regions were trained
+        const double heldOutNeutral = meanSmile(kNeutralLast + 1, onset - 1);
         const double heldOutSmile = meanSmile(kSmileLast + 1, kFrames - 1);
         // Mouth regions neutral on the neutral frames: state -1 in curves.csv.
         int neutralMouth = 0;
@@ -145,25 +162,20 @@ private slots:
         for (int f = 0; f < kFrames; ++f)
             for (const char* m : {"frontalis-left", "orbicularis-oculi-left", "eyelid-right", "mentalis"})
                 untrainedActive += curves.value(f, m) != 0.0;
-        QString trace, ranges;
+        QString trace;
         for (int f = 0; f < kFrames; f += 4)
             trace += QString(" %1:%2").arg(f).arg(smile(f), 0, 'f', 2);
-        for (const auto& r : report["regions"].toArray())
-            for (const auto& e : r.toObject()["entries"].toArray()) {
-                const QJsonArray detected = e.toObject()["range"].toArray();
-                ranges += QString(" %1 [%2, %3]").arg(r.toObject()["region"].toString())
-                              .arg(detected[0].toInt() + kSmileFirst).arg(detected[1].toInt() + kSmileFirst);
-            }
         qInfo("real clip: detected smile (video frames):%s", qPrintable(ranges));
         qInfo("real clip: mean zygomaticus level, frames 0-%d %.3f, frames %d-%d %.3f; held-out neutral %d-%d %.3f, "
               "held-out smile %d-%d %.3f; mouth neutral on %d/%d neutral frames", third - 1, early, kFrames - third,
-              kFrames - 1, late, kNeutralLast + 1, kLastNeutral, heldOutNeutral, kSmileLast + 1, kFrames - 1,
+              kFrames - 1, late, kNeutralLast + 1, onset - 1, heldOutNeutral, kSmileLast + 1, kFrames - 1,
               heldOutSmile, neutralMouth, kLastNeutral + 1);
         qInfo("smile level by frame:%s", qPrintable(trace));
-        QVERIFY2(late > early + 0.3, "the smile level does not rise clearly in the second half");
-        QVERIFY(heldOutSmile > 0.5);
-        QVERIFY(heldOutNeutral < 0.1);
-        QVERIFY(neutralMouth >= (kLastNeutral + 1) * 8 / 10);
+        // Measured: 0.090 → 0.858; held-out smile 0.869, held-out neutral 0.000, mouth neutral on 17/17 frames.
+        QVERIFY2(late > early + 0.6, "the smile level does not rise clearly in the second half");
+        QVERIFY(heldOutSmile > 0.75);
+        QVERIFY(heldOutNeutral < 0.05);
+        QVERIFY(neutralMouth >= kLastNeutral); // all 17 measured; one may flicker
         QCOMPARE(untrainedActive, 0);
     }
 };

@@ -27,6 +27,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <unistd.h>
+
+#include <utility>
+
 using coart::ui::MainWindow;
 
 namespace {
@@ -84,6 +88,22 @@ private slots:
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, path("settings"));
         QCoreApplication::setOrganizationName("CoArtTest");
         QCoreApplication::setApplicationName("test_studio_file");
+        if (qEnvironmentVariableIsSet("COART_RO_DIR"))
+            return; // the read-only child (readOnlyFileOpensReadOnly) needs none of the fixtures below
+        // The fixtures every slot may use, made here so that each slot runs alone (`-functions` lists them): a
+        // project holding pip and pip's pack, and a small synthetic actor — all made by the CLI as a user would
+        // (tests/test_workflow.cpp trains the same actor).
+        using coart::test::runCoart;
+        const auto check = [](const coart::test::CliRun& r) { QVERIFY2(r.code == 0, r.err.constData()); };
+        check(runCoart({"new", path("fixture-pip.coart")}));
+        check(runCoart({"character", "import", path("fixture-pip.coart"), pipFolder()}));
+        check(runCoart({"export", path("fixture-pip.coart"), "--character", "pip", "--out", path("fixture-pip.zip")}));
+        check(runCoart({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--out", path("session")}));
+        check(runCoart({"synth", "performance", "--identity", "3", "--seed", "2", "--seconds", "2", "--markers",
+                        "--out", path("perf")}));
+        check(runCoart({"new", path("actor.coart")}));
+        check(runCoart({"train", path("actor.coart"), "--actor", "ann", "--session", path("session/manifest.json"),
+                        "--folds", "0"}));
     }
 
     void init()
@@ -172,7 +192,7 @@ private slots:
         install(w);
         trigger(w, "actionNewProject", {path("cancel-pack.coart")});
         cancelAt(w, 3);
-        trigger(w, "actionImportCharacterPack", {path("pip.zip")});
+        trigger(w, "actionImportCharacterPack", {path("fixture-pip.zip")});
         QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("\n")));
         QCOMPARE(characters(w), QStringList());
         QCOMPARE(w.project()->characters().list().size(), std::size_t(0));
@@ -199,14 +219,14 @@ private slots:
     {
         MainWindow w;
         install(w);
-        QVERIFY(w.openProject(path("a.coart")));
+        QVERIFY(w.openProject(path("fixture-pip.coart")));
         const QString title = w.windowTitle();
         // Garbage, and a real project cut in half.
         QFile garbage(path("garbage.coart"));
         QVERIFY(garbage.open(QIODevice::WriteOnly));
         garbage.write("this is not a CoArt project, just text that ends in .coart\n");
         garbage.close();
-        const QByteArray real = fileBytes(path("b-copy.coart"));
+        const QByteArray real = fileBytes(path("fixture-pip.coart"));
         QVERIFY(real.size() > 8192);
         QFile half(path("half.coart"));
         QVERIFY(half.open(QIODevice::WriteOnly));
@@ -217,23 +237,10 @@ private slots:
             trigger(w, "actionOpenProject", {bad});
             QCOMPARE(errors_.size(), 1);
             QVERIFY2(errors_[0].contains(bad), qPrintable(errors_[0]));
-            QCOMPARE(QString::fromStdString(w.project()->path().string()), path("a.coart"));
+            QCOMPARE(QString::fromStdString(w.project()->path().string()), path("fixture-pip.coart"));
             QCOMPARE(w.windowTitle(), title);
             QCOMPARE(characters(w), QStringList{"pip"});
         }
-    }
-
-    void actorSetup()
-    {
-        // A small synthetic actor, trained by the CLI as a user would (tests/test_workflow.cpp does the same).
-        using coart::test::runCoart;
-        const auto check = [](const coart::test::CliRun& r) { QVERIFY2(r.code == 0, r.err.constData()); };
-        check(runCoart({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--out", path("session")}));
-        check(runCoart({"synth", "performance", "--identity", "3", "--seed", "2", "--seconds", "2", "--markers",
-                        "--out", path("perf")}));
-        check(runCoart({"new", path("actor.coart")}));
-        check(runCoart({"train", path("actor.coart"), "--actor", "ann", "--session", path("session/manifest.json"),
-                        "--folds", "0"}));
     }
 
     void exportCurvesWritesOneRowPerFrame()
@@ -347,18 +354,60 @@ private slots:
 
     void readOnlyFileOpensReadOnly()
     {
-        QVERIFY(QFile::copy(path("b-copy.coart"), path("ro.coart")));
-        QVERIFY(QFile::setPermissions(path("ro.coart"), QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
-        if (QFileInfo(path("ro.coart")).isWritable())
-            QSKIP("running as root: every file is writable, so there is no read-only file to open");
+        // A project file the user may not write. Root (how CI runs) writes through any permission bits, so as root
+        // the slot runs again in a child that sees the file's folder as a read-only mount (a private mount
+        // namespace, `unshare`), or failing that as the unprivileged user nobody (`setpriv`): the real read-only
+        // path either way, never a skip for being root.
+        const QString roDir = qEnvironmentVariable("COART_RO_DIR");
+        if (roDir.isEmpty() && geteuid() == 0) {
+            QVERIFY(QDir().mkpath(path("ro")));
+            QVERIFY(QFile::copy(path("fixture-pip.coart"), path("ro/ro.coart")));
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert("COART_RO_DIR", path("ro"));
+            const QString self = QCoreApplication::applicationFilePath();
+            const auto runChild = [&](const QString& program, const QStringList& args) {
+                QProcess child;
+                child.setProcessEnvironment(env);
+                child.start(program, args);
+                child.waitForFinished(120000);
+                const QByteArray out = child.readAllStandardOutput() + child.readAllStandardError();
+                const bool ok = child.exitStatus() == QProcess::NormalExit && child.exitCode() == 0 &&
+                                out.contains("PASS   : TestStudioFile::readOnlyFileOpensReadOnly()");
+                return std::make_pair(ok, out);
+            };
+            auto [ok, out] = runChild("unshare", {"--mount", "--propagation", "private", "--", "sh", "-c",
+                                                  "mount --bind \"$1\" \"$1\" && mount -o remount,bind,ro \"$1\" \"$1\" "
+                                                  "&& shift && exec \"$@\"",
+                                                  "sh", path("ro"), self, "readOnlyFileOpensReadOnly"});
+            if (!ok) {
+                // No mount namespace here (no CAP_SYS_ADMIN): the same check as nobody, on a file nobody may read.
+                QFile::setPermissions(path("ro/ro.coart"), QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther);
+                QFile::setPermissions(path("ro"), QFile::ReadOwner | QFile::ExeOwner | QFile::ReadGroup |
+                                                      QFile::ExeGroup | QFile::ReadOther | QFile::ExeOther);
+                QFile::setPermissions(dir_.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner |
+                                                       QFile::ExeGroup | QFile::ExeOther);
+                const auto second = runChild("setpriv", {"--reuid=65534", "--regid=65534", "--clear-groups", "--",
+                                                         self, "readOnlyFileOpensReadOnly"});
+                QVERIFY2(second.first, qPrintable("as a read-only mount:\n" + out + "\nas nobody:\n" + second.second));
+            }
+            return;
+        }
+        QString file = roDir + "/ro.coart";
+        if (roDir.isEmpty()) { // not root: permissions are enough
+            file = path("ro.coart");
+            QVERIFY(QFile::copy(path("fixture-pip.coart"), file));
+            QVERIFY(QFile::setPermissions(file, QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
+        }
+        QVERIFY(!QFileInfo(file).isWritable());
         MainWindow w;
         install(w);
-        QVERIFY(w.openProject(path("ro.coart")));
+        QVERIFY2(w.openProject(file), qPrintable(errors_.join("\n")));
         QVERIFY(w.isReadOnly());
         QVERIFY(w.windowTitle().contains("[read-only]"));
         QCOMPARE(characters(w), QStringList{"pip"});
         QVERIFY(!w.findChild<QAction*>("actionImportCharacterPack")->isEnabled());
         QVERIFY(w.findChild<QAction*>("actionExportCharacterPack")->isEnabled());
+        QVERIFY(!QFile::exists(file + "-wal")); // nothing written beside it
     }
 
     void screenshotCommand()
@@ -366,18 +415,22 @@ private slots:
         // The command the README's picture comes from.
         QProcess p;
         p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart-studio",
-                {"--screenshot", path("shot.png"), path("a.coart")});
+                {"--screenshot", path("shot.png"), path("fixture-pip.coart")});
         QVERIFY(p.waitForFinished(60000));
         QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
         const QImage shot(path("shot.png"));
         // The 960x600 window under a drawn title strip, the File menu beside it.
         QVERIFY(shot.width() > 960 + 100);
         QVERIFY(shot.height() >= 600 + 28);
+        QFile garbage(path("shot-garbage.coart"));
+        QVERIFY(garbage.open(QIODevice::WriteOnly));
+        garbage.write("not a project\n");
+        garbage.close();
         p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart-studio",
-                {"--screenshot", path("no.png"), path("garbage.coart")});
+                {"--screenshot", path("no.png"), path("shot-garbage.coart")});
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 1);
-        QVERIFY(p.readAllStandardError().contains(path("garbage.coart").toLocal8Bit()));
+        QVERIFY(p.readAllStandardError().contains(path("shot-garbage.coart").toLocal8Bit()));
         QVERIFY(!QFile::exists(path("no.png")));
     }
 };

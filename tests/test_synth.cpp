@@ -7,12 +7,14 @@
 #include "core/model/RegionMask.h"
 #include "core/model/SessionManifest.h"
 #include "core/model/TruthCsv.h"
+#include "core/synth/ContactSheet.h"
 #include "core/synth/FaceRenderer.h"
 #include "core/synth/PerformanceGenerator.h"
 #include "core/synth/PoseTransform.h"
 #include "core/synth/SessionGenerator.h"
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -482,7 +484,16 @@ private slots:
         QCOMPARE(loadTruthCsv(dir.filePath("p/truth.csv").toStdString()).rows.size(), std::size_t(30));
         const Run sheet = runCoart({"synth", "sheet", "--identity", "6", "--out", dir.filePath("sheet.png")});
         QCOMPARE(sheet.code, 0);
-        QVERIFY(QFileInfo(dir.filePath("sheet.png")).size() > 10000);
+        // The file is the sheet itself, pixel for pixel: 16 muscles at 0, 0.5 and 1 (2248x1092 measured), and not blank.
+        const cv::Mat written = cv::imread(dir.filePath("sheet.png").toStdString(), cv::IMREAD_COLOR);
+        const cv::Mat3b expected = renderContactSheet(6);
+        QCOMPARE(written.cols, 2248);
+        QCOMPARE(written.rows, 1092);
+        QCOMPARE(cv::norm(written, expected, cv::NORM_INF), 0.0);
+        cv::Scalar mean, stddev;
+        cv::meanStdDev(written, mean, stddev);
+        qInfo("contact sheet: blue channel mean %.1f, standard deviation %.1f", mean[0], stddev[0]);
+        QVERIFY(stddev[0] > 30); // faces and labels on the background (measured 44), not one colour
     }
 
     void truthReaderNamesTheLine()

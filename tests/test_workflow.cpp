@@ -32,6 +32,8 @@ class TestWorkflow : public QObject {
 private:
     QTemporaryDir dir_;
     QString path(const QString& name) const { return dir_.filePath(name); }
+    Run train_;   ///< `coart train --json` of actor "ann" (markers), run once for every slot
+    Run analyze_; ///< `coart analyze` of the performance with "ann" into curves.csv
 
     // Every blink of the performance (both lids at least 80 % closed in the truth) is seen on both eyes at its
     // most-closed frame, near the true level. Measured on this 6 s performance: 2 blinks, both on both eyes, level
@@ -74,13 +76,18 @@ private slots:
         QCOMPARE(runCli({"synth", "performance", "--identity", "3", "--seed", "2", "--seconds", "6", "--markers", "--out",
                         path("perf")}).code, 0);
         QCOMPARE(runCli({"new", path("p.coart")}).code, 0);
+        // Every slot uses actor "ann" and its curves: trained and analysed here, so each slot runs alone.
+        train_ = runCli({"train", path("p.coart"), "--actor", "ann", "--session", path("session/manifest.json"), "--json",
+                         "--folds", "3"});
+        QVERIFY2(train_.code == 0, train_.err.constData());
+        analyze_ = runCli({"analyze", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--out",
+                           path("curves.csv")});
+        QVERIFY2(analyze_.code == 0, analyze_.err.constData());
     }
 
     void trainAnalyseEvaluate()
     {
-        const Run train = runCli({"train", path("p.coart"), "--actor", "ann", "--session", path("session/manifest.json"),
-                                 "--json", "--folds", "3"});
-        QVERIFY2(train.code == 0, train.err.constData());
+        const Run& train = train_;
         const QJsonObject report = QJsonDocument::fromJson(train.out).object();
         QCOMPARE(report["regions"].toArray().size(), 9);
         QVERIFY(report["summary"].toObject().contains("cross_validation"));
@@ -98,9 +105,6 @@ private slots:
         QCOMPARE(n["transform_smoothing"].toString(), QString("none"));
         QCOMPARE(n["lighting"].toString(), QString("dog"));
 
-        const Run analyze = runCli({"analyze", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--out",
-                                   path("curves.csv")});
-        QVERIFY2(analyze.code == 0, analyze.err.constData());
         QFile csv(path("curves.csv"));
         QVERIFY(csv.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = csv.readAll().trimmed().split('\n');
@@ -135,9 +139,17 @@ private slots:
 
         const Run sep = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
                                path("perf/truth.csv"), "--mode", "separate"});
-        QCOMPARE(sep.code, 0);
-        qInfo("separate: actuation MAE %.3f",
-              QJsonDocument::fromJson(sep.out).object()["actuation_mae"].toDouble());
+        QVERIFY2(sep.code == 0, sep.err.constData());
+        const QJsonObject s = QJsonDocument::fromJson(sep.out).object();
+        qInfo("separate: actuation MAE %.3f, active muscle %.3f, neutral %.3f", s["actuation_mae"].toDouble(),
+              s["active_muscle_accuracy"].toDouble(), s["neutral_accuracy"].toDouble());
+        QCOMPARE(s["mode"].toString(), QString("separate"));
+        QCOMPARE(s["frames"].toInt(), 180);
+        // Measured 0.019 / 0.924 / 0.996 (single: 0.018 / 0.922 / 0.996): separation changes little on a
+        // performance of one muscle group at a time, and must not cost accuracy.
+        QVERIFY(s["actuation_mae"].toDouble() <= 0.03);
+        QVERIFY(s["active_muscle_accuracy"].toDouble() >= 0.90);
+        QVERIFY(s["neutral_accuracy"].toDouble() >= 0.98);
     }
 
     void markerlessTrainingRegistersOntoTheNeutralFace()
@@ -180,8 +192,12 @@ private slots:
         // Input (360x240 scaled to 180x120) beside the 120x120 character.
         const QImage first(path("frames/") + pngs.first());
         QCOMPARE(first.size(), QSize(180 + 120, 120));
-        QCOMPARE(runCli({"render", path("p.coart"), "--character", "pip", "--curves", path("curves.csv"), "--side-by-side",
-                         "--out", path("x.mp4")}).code, 1);
+        // Curves alone have no input frames to show beside the character.
+        const Run noFrames = runCli({"render", path("p.coart"), "--character", "pip", "--curves", path("curves.csv"),
+                                     "--side-by-side", "--out", path("x.mp4")});
+        QCOMPARE(noFrames.code, 1);
+        QVERIFY2(noFrames.err.startsWith("coart render: --side-by-side needs --actor"), noFrames.err.constData());
+        QVERIFY(!QFile::exists(path("x.mp4")));
     }
 
     void badInputLeavesTheProjectAsItWas()
@@ -210,8 +226,13 @@ private slots:
         // An actor that does not exist, a truth file that does not match.
         QVERIFY(runCli({"analyze", project, path("perf/performance.mkv"), "--actor", "nobody", "--out", path("x.csv")})
                     .err.contains("no actor \"nobody\""));
-        QCOMPARE(runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
-                        path("curves.csv")}).code, 1);
+        // curves.csv is not a truth file: its header is refused, naming the file and the line.
+        const Run wrongTruth = runCli({"eval", path("p.coart"), path("perf/performance.mkv"), "--actor", "ann", "--truth",
+                                       path("curves.csv")});
+        QCOMPARE(wrongTruth.code, 1);
+        QVERIFY2(wrongTruth.err.startsWith("coart eval: " + path("curves.csv").toUtf8() + ": line 1: "),
+                 wrongTruth.err.constData());
+        QCOMPARE(wrongTruth.err.count('\n'), 1);
     }
 };
 

@@ -1,6 +1,8 @@
 // coart — the CoArt Studio command line. Everything the studio can do is possible from here.
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/Version.h"
+#include "core/io/PrintableText.h"
 #include "db/SqliteVersion.h"
 
 #include <iostream>
@@ -9,7 +11,8 @@ int main(int argc, char** argv)
 {
     CLI::App app{"coart — co-articulation region analysis for control of 2D characters"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", std::string("coart 0.1.0 (SQLite ") + coart::db::sqliteVersion() + ")");
+    app.set_version_flag("--version",
+                         std::string("coart ") + coart::kVersion + " (SQLite " + coart::db::sqliteVersion() + ")");
     coart::cli::addTemplateCommand(app);
     coart::cli::addDemoCommand(app);
     coart::cli::addTrainCommand(app);
@@ -35,7 +38,8 @@ int main(int argc, char** argv)
             sub = sub->get_subcommands().front();
             command += " " + sub->get_name();
         }
-        std::cerr << "coart" << command << ": " << e.what() << "\n";
+        // The message may quote bytes of a corrupt input: escaped, so stderr stays one line of valid UTF-8.
+        std::cerr << "coart" << command << ": " << coart::printableText(e.what()) << "\n";
         return 1;
     }
     return 0;

@@ -1,20 +1,18 @@
 #include "core/analyze/FrameAnalyzer.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 #include "core/model/RegionMask.h"
 
 namespace coart {
 
-const char* separationModeName(SeparationMode mode) { return mode == SeparationMode::Single ? "single" : "separate"; }
+namespace {
+constexpr EnumNames<SeparationMode, 2> kModes{{{SeparationMode::Single, "single"}, {SeparationMode::Separate, "separate"}}};
+} // namespace
 
-SeparationMode separationModeFromName(const std::string& name)
-{
-    if (name == "single")
-        return SeparationMode::Single;
-    if (name == "separate")
-        return SeparationMode::Separate;
-    throw Error("unknown analysis mode \"" + name + "\" (expected single or separate)");
-}
+const char* separationModeName(SeparationMode mode) { return enumName(kModes, mode); }
+
+SeparationMode separationModeFromName(const std::string& name) { return enumFromName(kModes, name, "analysis mode"); }
 
 FrameAnalyzer::FrameAnalyzer(ActorModel model, SeparationMode mode, LevelRule level)
     : model_(std::move(model)), mode_(mode), level_(level)

@@ -1,6 +1,7 @@
 #include "core/face/Lighting.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -9,12 +10,8 @@
 namespace coart {
 
 namespace {
-struct Named {
-    Lighting method;
-    const char* name;
-};
-constexpr Named kNames[] = {
-    {Lighting::Laplacian, "laplacian"}, {Lighting::LoG, "log"}, {Lighting::DoG, "dog"}, {Lighting::None, "none"}};
+constexpr EnumNames<Lighting, 4> kNames{
+    {{Lighting::Laplacian, "laplacian"}, {Lighting::LoG, "log"}, {Lighting::DoG, "dog"}, {Lighting::None, "none"}}};
 } // namespace
 
 std::vector<std::string> lightingNames()
@@ -25,21 +22,9 @@ std::vector<std::string> lightingNames()
     return out;
 }
 
-Lighting parseLighting(const std::string& name)
-{
-    for (const auto& n : kNames)
-        if (name == n.name)
-            return n.method;
-    throw Error("lighting \"" + name + "\": unknown; use laplacian, log, dog or none");
-}
+Lighting parseLighting(const std::string& name) { return enumFromName(kNames, name, "lighting"); }
 
-std::string lightingName(Lighting l)
-{
-    for (const auto& n : kNames)
-        if (l == n.method)
-            return n.name;
-    return "unknown";
-}
+std::string lightingName(Lighting l) { return enumName(kNames, l); }
 
 cv::Mat normaliseLighting(const cv::Mat& grey, Lighting method)
 {

@@ -13,4 +13,9 @@ coart_core_module(io
   ZipArchive.h ZipArchive.cpp
   JsonFields.h
   PngHeader.h
-  Base64.h Base64.cpp)
+  Base64.h Base64.cpp
+  PrintableText.h PrintableText.cpp
+  EnumNames.h)
+# core/Version.h, generated from the project's version.
+configure_file("${PROJECT_SOURCE_DIR}/core/Version.h.in" "${PROJECT_BINARY_DIR}/generated/core/Version.h" @ONLY)
+target_include_directories(coart_io PUBLIC "${PROJECT_BINARY_DIR}/generated")

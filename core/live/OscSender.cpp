@@ -1,6 +1,7 @@
 #include "core/live/OscSender.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 #include <lo/lo.h>
 #include <netdb.h>
@@ -132,16 +133,13 @@ private:
 
 } // namespace
 
-const char* oscSchemeName(OscScheme scheme) { return scheme == OscScheme::Vmc ? "vmc" : "coart"; }
+namespace {
+constexpr EnumNames<OscScheme, 2> kSchemes{{{OscScheme::Vmc, "vmc"}, {OscScheme::Coart, "coart"}}};
+} // namespace
 
-OscScheme oscSchemeFromName(const std::string& name)
-{
-    if (name == "vmc")
-        return OscScheme::Vmc;
-    if (name == "coart")
-        return OscScheme::Coart;
-    throw Error("unknown OSC scheme \"" + name + "\" (expected vmc or coart)");
-}
+const char* oscSchemeName(OscScheme scheme) { return enumName(kSchemes, scheme); }
+
+OscScheme oscSchemeFromName(const std::string& name) { return enumFromName(kSchemes, name, "OSC scheme"); }
 
 struct OscSender::Impl {
     OscSenderOptions options;

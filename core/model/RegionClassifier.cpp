@@ -1,6 +1,7 @@
 #include "core/model/RegionClassifier.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,16 +9,13 @@
 
 namespace coart {
 
-const char* levelRuleName(LevelRule rule) { return rule == LevelRule::Nearest ? "nearest" : "cosine"; }
+namespace {
+constexpr EnumNames<LevelRule, 2> kLevelRules{{{LevelRule::Nearest, "nearest"}, {LevelRule::Cosine, "cosine"}}};
+} // namespace
 
-LevelRule levelRuleFromName(const std::string& name)
-{
-    if (name == "nearest")
-        return LevelRule::Nearest;
-    if (name == "cosine")
-        return LevelRule::Cosine;
-    throw Error("level rule \"" + name + "\": unknown; use nearest or cosine");
-}
+const char* levelRuleName(LevelRule rule) { return enumName(kLevelRules, rule); }
+
+LevelRule levelRuleFromName(const std::string& name) { return enumFromName(kLevelRules, name, "level rule"); }
 
 namespace {
 

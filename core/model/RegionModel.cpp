@@ -1,6 +1,7 @@
 #include "core/model/RegionModel.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 #include <algorithm>
 
@@ -8,16 +9,13 @@
 
 namespace coart {
 
-const char* basisKindName(BasisKind kind) { return kind == BasisKind::Ica ? "ica" : "pca"; }
+namespace {
+constexpr EnumNames<BasisKind, 2> kBasisKinds{{{BasisKind::Ica, "ica"}, {BasisKind::Pca, "pca"}}};
+} // namespace
 
-BasisKind basisKindFromName(const std::string& name)
-{
-    if (name == "ica")
-        return BasisKind::Ica;
-    if (name == "pca")
-        return BasisKind::Pca;
-    throw Error("unknown basis \"" + name + "\" (expected ica or pca)");
-}
+const char* basisKindName(BasisKind kind) { return enumName(kBasisKinds, kind); }
+
+BasisKind basisKindFromName(const std::string& name) { return enumFromName(kBasisKinds, name, "basis"); }
 
 void validateRegionModel(const RegionModel& m)
 {

@@ -1,18 +1,21 @@
 #include "core/model/TransformSmoothing.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 namespace coart {
+
+namespace {
+constexpr EnumNames<bool, 2> kSmoothing{{{true, "one-euro"}, {false, "none"}}};
+} // namespace
 
 std::optional<bool> parseTransformSmoothing(const std::string& name)
 {
     if (name.empty())
         return std::nullopt;
-    if (name == "one-euro" || name == "none")
-        return name == "one-euro";
-    throw Error("transform smoothing \"" + name + "\": unknown; use one-euro or none");
+    return enumFromName(kSmoothing, name, "transform smoothing");
 }
 
-const char* transformSmoothingName(bool smooth) { return smooth ? "one-euro" : "none"; }
+const char* transformSmoothingName(bool smooth) { return enumName(kSmoothing, smooth); }
 
 } // namespace coart

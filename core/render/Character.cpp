@@ -1,6 +1,7 @@
 #include "core/render/Character.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 #include "core/model/RegionMask.h"
 
 #include <opencv2/imgproc.hpp>
@@ -89,24 +90,20 @@ void validateCharacter(const Character& c)
     }
 }
 
-const char* provenanceKindName(SampleProvenance::Kind kind)
-{
-    switch (kind) {
-    case SampleProvenance::Kind::Clip: return "clip";
-    case SampleProvenance::Kind::Generated: return "generated";
-    case SampleProvenance::Kind::File: break;
-    }
-    return "file";
-}
+namespace {
+constexpr EnumNames<SampleProvenance::Kind, 3> kProvenanceKinds{{{SampleProvenance::Kind::File, "file"},
+                                                                 {SampleProvenance::Kind::Clip, "clip"},
+                                                                 {SampleProvenance::Kind::Generated, "generated"}}};
+} // namespace
+
+const char* provenanceKindName(SampleProvenance::Kind kind) { return enumName(kProvenanceKinds, kind); }
 
 bool provenanceKindFromName(const std::string& name, SampleProvenance::Kind& kind)
 {
-    for (const auto k : {SampleProvenance::Kind::File, SampleProvenance::Kind::Clip, SampleProvenance::Kind::Generated})
-        if (name == provenanceKindName(k)) {
-            kind = k;
-            return true;
-        }
-    return false;
+    const auto k = findEnum(kProvenanceKinds, name);
+    if (k)
+        kind = *k;
+    return k.has_value();
 }
 
 } // namespace coart

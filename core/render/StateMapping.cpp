@@ -1,20 +1,18 @@
 #include "core/render/StateMapping.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace coart {
 
-BlendMode parseBlendMode(const std::string& name)
-{
-    if (name == "hard")
-        return BlendMode::Hard;
-    if (name == "linear")
-        return BlendMode::Linear;
-    throw Error("blend mode \"" + name + "\" is not one of hard, linear");
-}
+namespace {
+constexpr EnumNames<BlendMode, 2> kBlendModes{{{BlendMode::Hard, "hard"}, {BlendMode::Linear, "linear"}}};
+} // namespace
+
+BlendMode parseBlendMode(const std::string& name) { return enumFromName(kBlendModes, name, "blend mode"); }
 
 StatePosition statePosition(double level, int states)
 {

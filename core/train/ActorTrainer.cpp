@@ -68,7 +68,9 @@ std::vector<int> intersect(const std::vector<int>& a, const std::vector<int>& b)
     return out;
 }
 
-// Cross-validation over the frames of the bounded gestures: fold f holds out every F-th state of each entry.
+// Cross-validation over the frames of the bounded gestures: fold f holds out one contiguous block of each entry's
+// states, [f·n/F, (f+1)·n/F). A gesture is a smooth ramp, so holding out every F-th state instead would leave both
+// neighbours of each held-out state in training and flatter the figure.
 json crossValidate(const RegionTrainingSet& set, const BasisOptions& basis, int folds)
 {
     std::map<std::string, std::pair<int, int>> right; // entry → (right muscle, tried)
@@ -89,7 +91,7 @@ json crossValidate(const RegionTrainingSet& set, const BasisOptions& basis, int 
             std::vector<Eigen::Index> keep;
             for (Eigen::Index t = 0; t < n; ++t) {
                 const double level = src.levels.size() ? src.levels[t] : (t + 1.0) / double(n);
-                if (n >= 3 && t % folds == f)
+                if (n >= 3 && t * folds / n == f)
                     held.push_back({e, src.samples.col(t), level});
                 else
                     keep.push_back(t);

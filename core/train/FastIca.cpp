@@ -1,6 +1,7 @@
 #include "core/train/FastIca.h"
 
 #include "core/Error.h"
+#include "core/io/EnumNames.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -62,26 +63,14 @@ std::string failure(const FastIcaOptions& o, int iterations, double reached)
 
 } // namespace
 
-const char* icaContrastName(IcaContrast c)
-{
-    switch (c) {
-    case IcaContrast::LogCosh: return "logcosh";
-    case IcaContrast::Exp: return "exp";
-    case IcaContrast::Cube: return "cube";
-    }
-    return "?";
-}
+namespace {
+constexpr EnumNames<IcaContrast, 3> kContrasts{
+    {{IcaContrast::LogCosh, "logcosh"}, {IcaContrast::Exp, "exp"}, {IcaContrast::Cube, "cube"}}};
+} // namespace
 
-IcaContrast icaContrastFromName(const std::string& name)
-{
-    if (name == "logcosh")
-        return IcaContrast::LogCosh;
-    if (name == "exp")
-        return IcaContrast::Exp;
-    if (name == "cube")
-        return IcaContrast::Cube;
-    throw Error("unknown ICA contrast \"" + name + "\" (expected logcosh, exp or cube)");
-}
+const char* icaContrastName(IcaContrast c) { return enumName(kContrasts, c); }
+
+IcaContrast icaContrastFromName(const std::string& name) { return enumFromName(kContrasts, name, "ICA contrast"); }
 
 FastIcaResult fastIca(const Eigen::MatrixXd& mixtures, const FastIcaOptions& o)
 {
