@@ -26,6 +26,8 @@ coart_target_warnings(coart)
 target_sources(coart PRIVATE coart/CmdOscMapping.cpp) # live output over OSC (core/live)
 # Characters from layered drawings (core/art) and from an actor's clips (db/VideoExtraction).
 target_sources(coart PRIVATE coart/CmdCharacterLayered.cpp coart/CmdCharacterExtract.cpp)
+# Takes (issue 14) and training sessions built from one's own footage (issue 15).
+target_sources(coart PRIVATE coart/CurvesOutput.h coart/RenderOutput.h coart/CmdTake.cpp coart/CmdSession.cpp)
 
 add_executable(coart-studio studio/main.cpp)
 target_link_libraries(coart-studio PRIVATE coart::ui)
@@ -46,7 +48,7 @@ if(COART_BUILD_BENCH)
     bench/BenchStudio.cpp)
   target_link_libraries(coart-bench PRIVATE coart::core coart::db coart::toy benchmark::benchmark)
   # BM_OscSendFrame's receiver socket is a liblo server.
-  target_sources(coart-bench PRIVATE bench/BenchLive.cpp)
+  target_sources(coart-bench PRIVATE bench/BenchLive.cpp bench/BenchPipeline.cpp)
   target_link_libraries(coart-bench PRIVATE liblo::lo)
   # BM_ReadOpenRaster / BM_ImportLayeredOra: layered art import (core/art).
   target_sources(coart-bench PRIVATE bench/BenchArt.cpp)

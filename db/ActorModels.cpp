@@ -5,7 +5,7 @@
 #include "db/ClipStore.h"
 #include "db/ModelStore.h"
 #include "db/Sqlite.h"
-#include "db/VideoProbe.h"
+#include "core/io/VideoProbe.h"
 
 namespace coart::db {
 
@@ -61,7 +61,7 @@ std::vector<long long> storedClipIds(const Project& project, const std::string& 
     return ids;
 }
 
-ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName)
+long long actorModelId(const Project& project, const std::string& actor, const std::string& modelName)
 {
     const auto a = project.actors().find(actor);
     if (!a)
@@ -69,7 +69,12 @@ ActorModel loadActorModel(const Project& project, const std::string& actor, cons
     const auto m = project.models().find(a->id, modelName);
     if (!m)
         throw Error(project.path().string() + ": actor \"" + actor + "\" has no model \"" + modelName + "\"");
-    return project.models().load(m->id);
+    return m->id;
+}
+
+ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName)
+{
+    return project.models().load(actorModelId(project, actor, modelName));
 }
 
 } // namespace coart::db

@@ -20,6 +20,9 @@ long long storeTrainedActor(Project& project, const std::string& actor, const Se
 /// a sample extracted from manifest clip i records as its provenance). Throws coart::Error when one is missing.
 std::vector<long long> storedClipIds(const Project& project, const std::string& actor, const SessionManifest& manifest);
 
+/// The id of the actor's model called `modelName` (what a take records); throws as loadActorModel does.
+long long actorModelId(const Project& project, const std::string& actor, const std::string& modelName = "default");
+
 /// The actor's model called `modelName`; throws coart::Error naming the project, actor and model when absent.
 ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName = "default");
 

@@ -12,7 +12,6 @@ target_sources(coart_db PRIVATE
   Schema.h Schema.cpp
   MatrixBlob.h MatrixBlob.cpp
   ImageBlob.h ImageBlob.cpp
-  VideoProbe.h VideoProbe.cpp
   Project.h Project.cpp
   ActorStore.h ActorStore.cpp
   ClipStore.h ClipStore.cpp
@@ -21,6 +20,7 @@ target_sources(coart_db PRIVATE
   CharacterTransfer.h CharacterTransfer.cpp
   TakeStore.h TakeStore.cpp
   CharacterEdits.h CharacterEdits.cpp
-  ProjectEntities.h ProjectEntities.cpp)
+  ProjectEntities.h ProjectEntities.cpp
+  TakeRecorder.h TakeRecorder.cpp)
 # Samples extracted from an actor's stored clips (`coart character extract`, the studio's Suggest).
 target_sources(coart_db PRIVATE VideoExtraction.h VideoExtraction.cpp)

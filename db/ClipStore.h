@@ -5,7 +5,7 @@
 //
 // Media is streamed in and out with incremental blob I/O; a CRC-32 of the bytes is kept so an export detects
 // damaged media. An import is one transaction: a failure (a full disk, an unreadable file) leaves no clip behind.
-#include "db/VideoProbe.h"
+#include "core/io/VideoProbe.h"
 
 #include <cstdint>
 #include <filesystem>

@@ -94,13 +94,22 @@ void version2(Connection& c)
         c.exec("ALTER TABLE model_entries ADD COLUMN norms BLOB");
 }
 
+// Version 3: takes keep what analysis said beside the levels, so a take exports the same curves file as
+// `coart analyze --out` (issue 14): whether the face was found, and per region its state (RegionState: entry,
+// state, level, score, confidence, energy as a regions x 6 MatrixBlob). NULL for takes saved without them.
+constexpr const char* kVersion3 = R"sql(
+ALTER TABLE take_frames ADD COLUMN found INTEGER CHECK (found IN (0, 1));
+ALTER TABLE take_frames ADD COLUMN regions BLOB;
+)sql";
+
 using Migration = void (*)(Connection&);
 
 // Migration N takes a file from version N-1 to N. Append only: a released version is never edited (the
 // fixtures of tests/data/schema/ and test_db's migration tests hold every version to that).
-const std::array<Migration, 2> kMigrations = {
+const std::array<Migration, 3> kMigrations = {
     [](Connection& c) { runSql(c, kVersion1); },
     version2,
+    [](Connection& c) { runSql(c, kVersion3); },
 };
 
 } // namespace

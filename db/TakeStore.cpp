@@ -32,10 +32,40 @@ TakeInfo infoRow(const Statement& s)
     return i;
 }
 
+constexpr int kRegionFields = 6; // RegionState: entry, state, level, score, confidence, energy
+
+std::vector<std::uint8_t> encodeRegions(const std::vector<RegionState>& regions)
+{
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(regions.size()), kRegionFields);
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+        const RegionState& s = regions[r];
+        m.row(static_cast<Eigen::Index>(r)) << s.entry, s.state, s.level, s.score, s.confidence, s.energy;
+    }
+    return encodeMatrix(m);
+}
+
+std::vector<RegionState> decodeRegions(const std::vector<std::uint8_t>& blob, const std::string& what)
+{
+    const Eigen::MatrixXd m = decodeMatrix(blob, what, {-1, kRegionFields});
+    std::vector<RegionState> regions(static_cast<std::size_t>(m.rows()));
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        RegionState& s = regions[static_cast<std::size_t>(r)];
+        s.entry = static_cast<int>(m(r, 0));
+        s.state = static_cast<int>(m(r, 1));
+        s.level = m(r, 2);
+        s.score = m(r, 3);
+        s.confidence = m(r, 4);
+        s.energy = m(r, 5);
+    }
+    return regions;
+}
+
 void checkFrames(const std::string& who, int muscles, double lastTime, const std::vector<TakeFrame>& frames)
 {
     for (std::size_t f = 0; f < frames.size(); ++f) {
         const TakeFrame& fr = frames[f];
+        if (fr.regions.size() > static_cast<std::size_t>(kMaxMuscles))
+            throw Error(who + ": frame " + std::to_string(f) + " has " + std::to_string(fr.regions.size()) + " regions");
         if (static_cast<int>(fr.levels.size()) != muscles)
             throw Error(who + ": frame " + std::to_string(f) + " has " + std::to_string(fr.levels.size()) +
                         " levels for " + std::to_string(muscles) + " muscles");
@@ -50,17 +80,38 @@ void checkFrames(const std::string& who, int muscles, double lastTime, const std
 
 void insertFrames(Connection& c, long long take, long long first, const std::vector<TakeFrame>& frames)
 {
-    Statement s(c, "INSERT INTO take_frames (take_id, frame, time, levels) VALUES (?1, ?2, ?3, ?4)");
+    Statement s(c, "INSERT INTO take_frames (take_id, frame, time, levels, found, regions) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
     for (std::size_t f = 0; f < frames.size(); ++f) {
         s.reset();
         const auto& levels = frames[f].levels;
         s.bind(1, take).bind(2, first + static_cast<long long>(f)).bind(3, frames[f].time);
         s.bindBlob(4, encodeVector(Eigen::Map<const Eigen::VectorXd>(levels.data(), static_cast<Eigen::Index>(levels.size()))));
+        s.bind(5, frames[f].found ? 1 : 0);
+        if (frames[f].regions.empty())
+            s.bindNull(6);
+        else
+            s.bindBlob(6, encodeRegions(frames[f].regions));
         s.run();
     }
 }
 
 } // namespace
+
+TakeFrame takeFrame(const CurveFrame& frame)
+{
+    return {frame.time, frame.analysis.levels, frame.analysis.found, frame.analysis.regions};
+}
+
+std::vector<CurveFrame> takeCurves(const Take& take)
+{
+    std::vector<CurveFrame> curves;
+    curves.reserve(take.frames.size());
+    for (std::size_t i = 0; i < take.frames.size(); ++i) {
+        const TakeFrame& f = take.frames[i];
+        curves.push_back({static_cast<int>(i), f.time, {f.levels, f.regions, f.found}});
+    }
+    return curves;
+}
 
 long long TakeStore::save(const Take& take)
 {
@@ -112,11 +163,16 @@ Take TakeStore::load(long long id) const
         throw Error(who + ": implausible muscle count " + std::to_string(info.muscles));
     Take take{info.name, info.model, info.character, info.muscles, info.fps, {}};
     take.frames.reserve(static_cast<std::size_t>(info.frames));
-    Statement s(c_, "SELECT frame, time, levels FROM take_frames WHERE take_id = ?1 ORDER BY frame");
+    Statement s(c_, "SELECT frame, time, levels, coalesce(found, 1), regions FROM take_frames WHERE take_id = ?1 "
+                    "ORDER BY frame");
     s.bind(1, id);
     while (s.step()) {
-        const Eigen::VectorXd v = decodeVector(s.getBlob(2), who + " frame " + std::to_string(s.getInt(0)), info.muscles);
-        take.frames.push_back({s.getDouble(1), std::vector<double>(v.data(), v.data() + v.size())});
+        const std::string frame = who + " frame " + std::to_string(s.getInt(0));
+        const Eigen::VectorXd v = decodeVector(s.getBlob(2), frame, info.muscles);
+        TakeFrame f{s.getDouble(1), std::vector<double>(v.data(), v.data() + v.size()), s.getInt(3) != 0, {}};
+        if (!s.isNull(4))
+            f.regions = decodeRegions(s.getBlob(4), frame + " regions");
+        take.frames.push_back(std::move(f));
     }
     return take;
 }

@@ -1,7 +1,11 @@
 #pragma once
 // TakeStore — recorded performances: per-frame muscle vectors (16 levels in [0,1] for the default template) with
 // timestamps, as analysis produces them, optionally tied to the model that analysed them and the character they
-// drove. A take can be saved whole or recorded live by appending frames (each append one transaction).
+// drove. A take can be saved whole or recorded live by appending frames (each append one transaction). Frames
+// recorded from analysis also keep whether the face was found and each region's state, so a take exports the very
+// curves file `coart analyze --out` writes (takeCurves).
+#include "core/analyze/Curves.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +17,8 @@ class Connection;
 struct TakeFrame {
     double time = 0;            ///< seconds from the start of the take
     std::vector<double> levels; ///< one level per template muscle
+    bool found = true;          ///< the face was found (false: analysis held its last pose)
+    std::vector<RegionState> regions = {}; ///< per template region, when recorded from analysis; empty otherwise
 };
 
 struct Take {
@@ -34,6 +40,11 @@ struct TakeInfo {
     double duration = 0; ///< time of the last frame
     std::string createdAt;
 };
+
+/// One analysed frame as a take frame (its levels, found flag and region states).
+TakeFrame takeFrame(const CurveFrame& frame);
+/// A take's frames as curves (frame numbers 0, 1, … in order), for the curves writers and the renderer.
+std::vector<CurveFrame> takeCurves(const Take& take);
 
 class TakeStore {
 public:

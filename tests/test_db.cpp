@@ -4,6 +4,7 @@
 #include "tests/support/CoartProcess.h"
 
 #include "core/Error.h"
+#include "core/io/VideoProbe.h"
 #include "core/model/RegionMask.h"
 #include "core/model/TemplateJson.h"
 #include "db/ActorPack.h"
@@ -12,7 +13,6 @@
 #include "db/Project.h"
 #include "db/Schema.h"
 #include "db/Sqlite.h"
-#include "db/VideoProbe.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
@@ -445,6 +445,19 @@ private slots:
         QVERIFY2(expectError([&] { p.takes().append(id, {{1.0, std::vector<double>(16, 0.0)}}); }, {"back in time"}).isEmpty(), "");
         QVERIFY2(expectError([&] { p.takes().append(id, {{4.0, std::vector<double>(3, 0.0)}}); }, {"3 levels for 16"}).isEmpty(), "");
         QCOMPARE(p.takes().load(id).frames.size(), std::size_t(91)); // the refused appends changed nothing
+        // A frame recorded from analysis keeps its found flag and region states (schema version 2).
+        TakeFrame analysed{3.5, std::vector<double>(16, 0.25), false, {}};
+        for (int r = 0; r < 9; ++r)
+            analysed.regions.push_back({r % 3 - 1, r, 0.1 * r, 0.5 + 0.01 * r, 0.9, 1.5 * r});
+        p.takes().append(id, {analysed});
+        const TakeFrame got = p.takes().load(id).frames.back();
+        QVERIFY(!got.found && back.frames[45].found && back.frames[45].regions.empty());
+        QCOMPARE(got.regions.size(), std::size_t(9));
+        for (int r = 0; r < 9; ++r) {
+            const RegionState &a = analysed.regions[std::size_t(r)], &b = got.regions[std::size_t(r)];
+            QVERIFY(a.entry == b.entry && a.state == b.state && a.level == b.level && a.score == b.score &&
+                    a.confidence == b.confidence && a.energy == b.energy);
+        }
         take.frames.resize(10);
         QCOMPARE(p.takes().save(take), id);
         QCOMPARE(p.takes().get(id).frames, 10LL);
@@ -495,7 +508,7 @@ private slots:
     void version1EditedInPlaceMigratesToVersion2()
     {
         // Version 1 exists in two shapes: as first released, and with the two columns of version 2 already added
-        // in place (files made before the schema was frozen). Both must reach version 2 and keep a model's
+        // in place (files made before the schema was frozen). Both must migrate through version 2 and keep a model's
         // signature norms and proposed template.
         for (const bool inPlace : {false, true}) {
             QTemporaryDir dir;
@@ -512,7 +525,7 @@ private slots:
                 t.commit();
             }
             Project p = Project::open(file);
-            QCOMPARE(p.schemaVersion(), 2);
+            QCOMPARE(p.schemaVersion(), currentSchemaVersion()); // through version 2, and on to the latest
             QCOMPARE(p.integrityCheck(), std::string("ok"));
             ActorModel m = testing::toyActorModel("ann");
             m.proposedTemplate = m.faceTemplate;

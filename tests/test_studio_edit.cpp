@@ -7,7 +7,7 @@
 #include "core/render/Compositor.h"
 #include "db/Project.h"
 #include "db/ProjectEntities.h"
-#include "db/VideoProbe.h"
+#include "core/io/VideoProbe.h"
 #include "core/toy/ToyFixtures.h"
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/CharacterEditor.h"
@@ -482,7 +482,7 @@ private slots:
         const long long session = p.actors().addSession(actor, "s1");
         const auto video = std::filesystem::path(path("clip.mkv").toStdString());
         testing::writeToyVideo(video, 6);
-        const long long clip = p.clips().import(session, "smile", "smile", video, db::probeVideo(video));
+        const long long clip = p.clips().import(session, "smile", "smile", video, coart::probeVideo(video));
         const long long model = p.models().save(actor, "default", testing::toyActorModel("ann"));
         db::Take take;
         take.name = "t1";

@@ -7,6 +7,7 @@
 #include "core/render/Compositor.h"
 #include "core/render/StateMapping.h"
 #include "core/synth/PerformanceGenerator.h"
+#include "core/toy/ToyFixtures.h"
 #include "core/synth/SessionGenerator.h"
 #include "core/train/SessionLoader.h"
 
@@ -94,19 +95,7 @@ BENCHMARK(BM_AnalyzeFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // with every region's states, like BM_CompositeFrame's, from the model's own template.
 void framePipeline(benchmark::State& state, const ActorModel& model, const std::vector<cv::Mat>& frames)
 {
-    const FaceTemplate& t = model.faceTemplate;
-    Character c;
-    c.name = "bench";
-    c.neutral = cv::Mat(512, 512, CV_8UC4, cv::Scalar(180, 200, 220, 255));
-    for (const Region& tr : t.regions) {
-        CharacterRegion r = placeTemplateRegion(tr, c.neutral.size());
-        for (int m : tr.muscles) {
-            r.states.push_back(3);
-            for (int k = 1; k <= 3; ++k)
-                r.samples.push_back({m, k, cv::Mat(r.placement.size(), CV_8UC4, cv::Scalar(60.0 * k, 90, 120, 255)), {}});
-        }
-        c.regions.push_back(std::move(r));
-    }
+    const Character c = testing::flatCharacter(model.faceTemplate, {512, 512}, "bench");
     const Compositor compositor(c);
     StreamAnalyzer stream(model);
     std::size_t i = 0;

@@ -1,14 +1,16 @@
 // coart analyze — muscle curves of a video, an image folder or an image, by a trained actor's model: into a
-// curves file (--out) and/or live over OSC (--osc, docs/live-output.md), optionally paced in real time.
+// curves file (--out), a take of the project (--take) and/or live over OSC (--osc, docs/live-output.md),
+// optionally paced in real time.
 #include "app/coart/AnalysisSource.h"
 #include "app/coart/Commands.h"
+#include "app/coart/CurvesOutput.h"
 #include "core/Error.h"
-#include "core/analyze/OpenFaceCsv.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/io/FrameSource.h"
 #include "core/live/BlendshapeMappingJson.h"
 #include "core/live/FramePacer.h"
 #include "core/live/OscSender.h"
+#include "db/TakeRecorder.h"
 
 #include <chrono>
 #include <iostream>
@@ -62,48 +64,58 @@ void addAnalyzeCommand(CLI::App& app)
 {
     static AnalysisSource src;
     static OscOptions osc;
-    static std::string out, columns = "coart";
-    static double auThreshold = 0.2;
-    static bool noAuPresence = false;
-    auto* cmd = app.add_subcommand("analyze", "Analyse a video or image folder into muscle curves (CSV or JSON) "
-                                              "and/or send them live over OSC");
+    static CurvesOutput curves;
+    static std::string take;
+    auto* cmd = app.add_subcommand("analyze", "Analyse a video or image folder into muscle curves (CSV or JSON), "
+                                              "a take in the project and/or live over OSC");
     src.addOptions(cmd);
-    cmd->add_option("--out", out, "curves.csv or curves.json (required unless --osc is given)");
-    cmd->add_option("--columns", columns, "CSV columns: coart, or openface (OpenFace 2.x names: AUxx_r, AUxx_c; "
-                                          "docs/curves-format.md)")
-        ->check(CLI::IsMember({"coart", "openface"}))
-        ->capture_default_str();
-    cmd->add_option("--au-threshold", auThreshold, "openface: muscle level (0..1) at which an AUxx_c is 1")
-        ->check(CLI::Range(0.0, 1.0))
-        ->capture_default_str();
-    cmd->add_flag("--no-au-presence", noAuPresence, "openface: no AUxx_c presence columns");
+    curves.addOptions(cmd, "curves.csv or curves.json (one of --out, --take, --osc is required)");
+    cmd->add_option("--take", take, "Record the analysis as a take of this name in the project, frame by frame "
+                                    "(a failure mid-stream keeps the frames so far)");
     osc.addOptions(cmd);
     cmd->callback([] {
-        if (out.empty() && osc.address.empty())
-            throw Error("give --out FILE, --osc HOST:PORT or both");
+        if (curves.out.empty() && osc.address.empty() && take.empty())
+            throw Error("give --out FILE, --osc HOST:PORT or both, and/or --take NAME");
         const auto begin = std::chrono::steady_clock::now(); // the model's decoding and the aligner's start-up count
         const ActorModel model = src.model();
         // Before opening the input, so a bad address or mapping fails at once.
         const std::unique_ptr<OscSender> sender = osc.makeSender(model);
         auto source = openFrameSource(src.input);
+        std::optional<db::Project> project;
+        std::unique_ptr<db::TakeRecorder> recorder;
+        if (!take.empty()) {
+            project = db::Project::open(src.project);
+            recorder = std::make_unique<db::TakeRecorder>(*project, take, static_cast<int>(model.faceTemplate.muscles.size()),
+                                                          source->fps() > 0 ? source->fps() : 30.0,
+                                                          db::actorModelId(*project, src.actor));
+        }
         FramePacer pacer;
         const auto start = std::chrono::steady_clock::now();
         double firstFrame = -1; // s from the command's start to the first frame's curves
-        const std::vector<CurveFrame> frames =
-            analyzeSource(*source, model, src.streamOptions(), [&](const cv::Mat&, const CurveFrame& f) {
+        std::vector<CurveFrame> frames;
+        try {
+            frames = analyzeSource(*source, model, src.streamOptions(), [&](const cv::Mat&, const CurveFrame& f) {
                 if (firstFrame < 0)
                     firstFrame = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
                 if (osc.realtime)
                     pacer.waitUntil(f.time);
+                if (recorder)
+                    recorder->append(f); // as it comes: a failure later keeps it
                 if (sender)
                     sender->send(f);
                 return true;
             });
+        } catch (const Error& e) {
+            if (recorder && recorder->frames() == 0)
+                project->takes().remove(recorder->id()); // nothing recorded: no empty take left behind
+            if (recorder && recorder->frames() > 0)
+                throw Error(std::string(e.what()) + "; take \"" + take + "\" keeps the " +
+                            std::to_string(recorder->frames()) + " frames analysed before");
+            throw;
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!out.empty() && columns == "openface")
-            writeOpenFaceCsvFile(out, model.faceTemplate, frames, {!noAuPresence, auThreshold});
-        else if (!out.empty())
-            writeCurvesFile(out, model.faceTemplate, entryNames(model), frames);
+        if (!curves.out.empty())
+            curves.write(model.faceTemplate, entryNames(model), frames);
         int found = 0;
         for (const auto& f : frames)
             found += f.analysis.found;
@@ -111,8 +123,10 @@ void addAnalyzeCommand(CLI::App& app)
                   << frames.size() / seconds << " fps";
         if (firstFrame >= 0)
             std::cout << ", first frame " << firstFrame << " s after start";
-        if (!out.empty())
-            std::cout << " → " << out;
+        if (!curves.out.empty())
+            std::cout << " → " << curves.out;
+        if (recorder)
+            std::cout << " → take \"" << take << "\"";
         if (sender)
             std::cout << " → OSC " << osc.scheme << " " << sender->target() << " (" << sender->packetsSent()
                       << " packets)";

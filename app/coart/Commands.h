@@ -22,5 +22,7 @@ void addInfoCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addImportCommand(CLI::App& app);
 void addOscMappingCommand(CLI::App& app);
+void addTakeCommand(CLI::App& app);
+void addSessionCommand(CLI::App& app);
 
 } // namespace coart::cli

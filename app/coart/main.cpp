@@ -5,10 +5,15 @@
 #include "core/io/PrintableText.h"
 #include "db/SqliteVersion.h"
 
+#include <cstdlib>
 #include <iostream>
 
 int main(int argc, char** argv)
 {
+    // Errors reach the user as one line naming the file (below); FFmpeg's own log lines about the same damage
+    // ("File ended prematurely", "moov atom not found") would make it several. A user who wants them sets
+    // OPENCV_FFMPEG_LOGLEVEL (FFmpeg's levels: 16 errors, 24 warnings) and this leaves it alone.
+    setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0); // AV_LOG_QUIET
     CLI::App app{"coart — co-articulation region analysis for control of 2D characters"};
     app.require_subcommand(1);
     app.set_version_flag("--version",
@@ -27,6 +32,8 @@ int main(int argc, char** argv)
     coart::cli::addExportCommand(app);
     coart::cli::addImportCommand(app);
     coart::cli::addOscMappingCommand(app);
+    coart::cli::addTakeCommand(app);
+    coart::cli::addSessionCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

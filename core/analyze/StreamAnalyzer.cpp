@@ -3,6 +3,8 @@
 #include "core/Error.h"
 #include "core/io/FrameSource.h"
 
+#include <chrono>
+
 namespace coart {
 
 namespace {
@@ -36,12 +38,24 @@ void StreamAnalyzer::reset()
     frame_ = 0;
 }
 
-CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* aligned)
+void StreamAnalyzer::setFilterOptions(const TemporalFilterOptions& options)
 {
+    options_.filter = options;
+    filter_ = TemporalFilter(analyzer_.model().faceTemplate, options);
+}
+
+CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* aligned, StreamStageTimes* times)
+{
+    using Clock = std::chrono::steady_clock;
+    const auto ms = [](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+    };
     CurveFrame out;
     out.frame = frame_++;
     out.time = time;
+    const Clock::time_point start = Clock::now();
     AlignedFace face = aligner_->align(frame);
+    const Clock::time_point alignedAt = Clock::now();
     if (face.lost) {
         // Hold the last pose; never classify garbage.
         out.analysis = filter_.lost();
@@ -49,6 +63,8 @@ CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* 
         const FrameAnalysis raw = analyzer_.analyze(face.normalised);
         out.analysis = options_.smooth ? filter_.update(raw) : raw;
     }
+    if (times)
+        *times = {ms(start, alignedAt), ms(alignedAt, Clock::now())};
     if (aligned)
         *aligned = std::move(face);
     return out;

@@ -23,14 +23,24 @@ struct StreamOptions {
     AlignerOptions alignment;
 };
 
+/// Where the time of one StreamAnalyzer::push went (milliseconds, steady clock), for the live preview's readout.
+struct StreamStageTimes {
+    double align = 0;    ///< alignment and lighting normalisation (the aligner)
+    double classify = 0; ///< the regions' classification and the temporal filter
+};
+
 class StreamAnalyzer {
 public:
     /// Creates the model's aligner with the model's lighting and canonical size. Throws coart::Error on a bad model.
     StreamAnalyzer(const ActorModel& model, const StreamOptions& options = {});
 
-    /// One input frame (8-bit grey or BGR) → its analysis; `aligned` receives the aligner's output if given.
-    CurveFrame push(const cv::Mat& frame, double time, AlignedFace* aligned = nullptr);
+    /// One input frame (8-bit grey or BGR) → its analysis; `aligned` receives the aligner's output and `times`
+    /// the stages' durations, if given.
+    CurveFrame push(const cv::Mat& frame, double time, AlignedFace* aligned = nullptr, StreamStageTimes* times = nullptr);
     void reset();
+    /// Per-region smoothing and hysteresis, changed while streaming (the live preview's controls); the filter
+    /// restarts from the next frame.
+    void setFilterOptions(const TemporalFilterOptions& options);
 
     const FrameAnalyzer& analyzer() const { return analyzer_; }
 

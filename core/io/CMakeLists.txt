@@ -10,6 +10,8 @@ coart_core_module(io
   VideoWriter.h VideoWriter.cpp
   TextFile.h TextFile.cpp
   FrameSource.h FrameSource.cpp
+  LiveSource.h LiveSource.cpp
+  VideoProbe.h VideoProbe.cpp
   ZipArchive.h ZipArchive.cpp
   JsonFields.h
   PngHeader.h

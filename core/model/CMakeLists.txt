@@ -10,6 +10,7 @@ coart_core_module(model DEPS io SOURCES
   RegionClassifier.h RegionClassifier.cpp
   HeadPose.h
   SessionManifest.h SessionManifest.cpp
+  SessionBuilder.h SessionBuilder.cpp
   TruthCsv.h TruthCsv.cpp
   TransformSmoothing.h TransformSmoothing.cpp
   ActorModel.h

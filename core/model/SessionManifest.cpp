@@ -150,8 +150,6 @@ void validateSessionManifest(const SessionManifest& m, const std::string& source
                 throw Error("muscle name \"" + n + "\" is empty or repeated");
         if (m.canonicalSize.width <= 0 || m.canonicalSize.height <= 0)
             throw Error("\"canonical_size\" must be positive");
-        if (m.clips.empty())
-            throw Error("the session has no clips");
         std::set<std::string> names;
         for (const auto& c : m.clips) {
             const std::string owner = "clip \"" + c.name + "\"";

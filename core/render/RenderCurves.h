@@ -6,6 +6,9 @@
 #include "core/render/CurvesCsv.h"
 #include "core/render/StateMapping.h"
 
+#include "core/render/Compositor.h"
+#include "core/render/StateCrossFade.h"
+
 #include <functional>
 
 namespace coart {
@@ -14,6 +17,25 @@ struct RenderOptions {
     BlendMode blend = BlendMode::Hard;
     int crossFadeFrames = 0; ///< 0 = switch at once
     cv::Size size;           ///< empty = the character's canvas (rounded down to even for video)
+};
+
+/// The same rendering one frame at a time, for a stream whose frames arrive live (the studio's preview): each
+/// call is the next frame of renderCurves, so a live character and a rendered take of the same levels agree.
+class CharacterRenderer {
+public:
+    /// Validates the character (Compositor); it must outlive the renderer.
+    CharacterRenderer(const Character& character, const RenderOptions& options);
+    /// The next frame (CV_8UC4) for one frame's muscle levels.
+    cv::Mat render(const std::vector<double>& levels);
+    /// Blend mode and cross-fade changed between frames; the cross-fade restarts.
+    void setOptions(const RenderOptions& options);
+    const RenderOptions& options() const { return options_; }
+
+private:
+    const Character& character_;
+    Compositor compositor_;
+    RenderOptions options_;
+    StateCrossFade fade_;
 };
 
 /// Calls `sink(frameIndex, bgra)` once per row of `curves`, in order. Throws coart::Error from the parts.

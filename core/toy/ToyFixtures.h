@@ -78,6 +78,26 @@ inline Character toyCharacter(const std::string& name, std::uint64_t seed = 1)
     return c;
 }
 
+/// A flat-coloured character over template `t` on an opaque `canvas`: every region placed where the template has
+/// it, three states per muscle, each state its own colour, so a change of state or level changes pixels (the
+/// benchmarks' and the live pipeline tests' character).
+inline Character flatCharacter(const FaceTemplate& t, cv::Size canvas, const std::string& name = "flat")
+{
+    Character c;
+    c.name = name;
+    c.neutral = cv::Mat(canvas, CV_8UC4, cv::Scalar(180, 200, 220, 255));
+    for (const Region& tr : t.regions) {
+        CharacterRegion r = placeTemplateRegion(tr, canvas);
+        for (int m : tr.muscles) {
+            r.states.push_back(3);
+            for (int k = 1; k <= 3; ++k)
+                r.samples.push_back({m, k, cv::Mat(r.placement.size(), CV_8UC4, cv::Scalar(60.0 * k, 10.0 * m, 120, 255)), {}});
+        }
+        c.regions.push_back(std::move(r));
+    }
+    return c;
+}
+
 /// Writes a real FFV1 video (the codec the project uses for lossless clips) of `frames` moving-bar frames.
 inline void writeToyVideo(const std::filesystem::path& file, int frames, cv::Size size = {64, 48}, double fps = 30)
 {

@@ -1,11 +1,12 @@
 #pragma once
 // VideoProbe — what a clip's media is (frame count, frame rate, frame size), read with OpenCV's FFmpeg backend
-// when a clip is imported, so the project can list clips without decoding them.
+// when a clip is imported (so the project can list clips without decoding them) or added to a session being
+// built (core/model/SessionBuilder.h).
 #include <opencv2/core.hpp>
 
 #include <filesystem>
 
-namespace coart::db {
+namespace coart {
 
 struct VideoInfo {
     int frameCount = 0;
@@ -16,4 +17,4 @@ struct VideoInfo {
 /// Throws coart::Error naming the file when it cannot be opened as a video or has no frames.
 VideoInfo probeVideo(const std::filesystem::path& file);
 
-} // namespace coart::db
+} // namespace coart

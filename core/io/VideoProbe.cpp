@@ -1,4 +1,4 @@
-#include "db/VideoProbe.h"
+#include "core/io/VideoProbe.h"
 
 #include "core/Error.h"
 
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace coart::db {
+namespace coart {
 
 VideoInfo probeVideo(const std::filesystem::path& file)
 {
@@ -28,4 +28,4 @@ VideoInfo probeVideo(const std::filesystem::path& file)
     return info;
 }
 
-} // namespace coart::db
+} // namespace coart

@@ -1,0 +1,48 @@
+#pragma once
+// The options that say how a character video is rendered — `--out F.mp4|DIR`, `--size`, `--blend`,
+// `--cross-fade` — shared by `coart render` and `coart take render`, which then call the same
+// renderCharacterVideo.
+#include "core/Error.h"
+#include "core/pipeline/CharacterVideo.h"
+
+#include <CLI/CLI.hpp>
+
+#include <regex>
+#include <string>
+
+namespace coart::cli {
+
+inline cv::Size parseSize(const std::string& text)
+{
+    std::smatch m;
+    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
+    if (!std::regex_match(text, m, pattern) || std::stoi(m[1]) < 2 || std::stoi(m[2]) < 2)
+        throw Error("--size \"" + text + "\" is not WIDTHxHEIGHT (e.g. 512x512)");
+    return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+struct RenderOutput {
+    std::string out, size, blend = "hard";
+    int crossFade = 0;
+
+    void addOptions(CLI::App* cmd)
+    {
+        cmd->add_option("--out", out, "out.mp4 (H.264) or a folder for PNG frames")->required();
+        cmd->add_option("--size", size, "Output WIDTHxHEIGHT (default: the character's canvas); aspect kept");
+        cmd->add_option("--blend", blend, "hard (nearest state) or linear (two nearest states)")->capture_default_str();
+        cmd->add_option("--cross-fade", crossFade, "Cross-fade state changes over this many frames (0: none)")
+            ->check(CLI::NonNegativeNumber);
+    }
+
+    CharacterVideoOptions options() const
+    {
+        CharacterVideoOptions v;
+        v.render.blend = parseBlendMode(blend);
+        v.render.crossFadeFrames = crossFade;
+        if (!size.empty())
+            v.render.size = parseSize(size);
+        return v;
+    }
+};
+
+} // namespace coart::cli

@@ -1,0 +1,205 @@
+#include "core/pipeline/LivePipeline.h"
+
+#include "core/Error.h"
+#include "core/io/LiveSource.h"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+
+namespace coart {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+void add(LiveStageTimes& sum, const LiveStageTimes& t)
+{
+    sum.wait += t.wait;
+    sum.align += t.align;
+    sum.classify += t.classify;
+    sum.compose += t.compose;
+    sum.osc += t.osc;
+    sum.latency += t.latency;
+}
+
+double percentile(std::vector<double> v, double p)
+{
+    if (v.empty())
+        return 0;
+    const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
+} // namespace
+
+LivePipeline::LivePipeline(const ActorModel& model, LivePipelineOptions options)
+    : options_(std::move(options)), analyzer_(model, options_.stream)
+{
+    for (const Character* c : options_.characters) {
+        if (!c)
+            throw Error("live pipeline: a character is missing");
+        renderers_.emplace_back(*c, options_.render);
+    }
+    if (options_.osc)
+        osc_ = std::make_unique<OscSender>(model.faceTemplate, *options_.osc);
+}
+
+LivePipeline::~LivePipeline() { stop(); }
+
+void LivePipeline::start(std::unique_ptr<FrameSource> source, FrameCallback onFrame, EndCallback onEnd)
+{
+    stop();
+    if (!source)
+        throw Error("live pipeline: no source");
+    source_ = std::move(source);
+    {
+        std::lock_guard lock(mutex_);
+        totals_ = {};
+        latencies_.clear();
+    }
+    analyzer_.reset();
+    for (auto& r : renderers_)
+        r.setOptions(r.options());
+    stopping_ = false;
+    running_ = true;
+    worker_ = std::thread([this, onFrame = std::move(onFrame), onEnd = std::move(onEnd)] {
+        run(*source_, onFrame, onEnd);
+    });
+}
+
+void LivePipeline::stop()
+{
+    stopping_ = true;
+    if (auto* live = dynamic_cast<LiveSource*>(source_.get()))
+        live->stop(); // a read() waiting for the next frame returns at once
+    if (worker_.joinable())
+        worker_.join();
+    running_ = false;
+    source_.reset();
+}
+
+void LivePipeline::setFilterOptions(const TemporalFilterOptions& options)
+{
+    std::lock_guard lock(mutex_);
+    pendingFilter_ = options;
+}
+
+void LivePipeline::setRenderOptions(const RenderOptions& options)
+{
+    std::lock_guard lock(mutex_);
+    pendingRender_ = options;
+}
+
+void LivePipeline::resetTracking()
+{
+    std::lock_guard lock(mutex_);
+    pendingReset_ = true;
+}
+
+void LivePipeline::setOsc(std::optional<OscSenderOptions> options)
+{
+    // Built on the caller's thread, so a bad address is the caller's error, not the worker's.
+    std::unique_ptr<OscSender> sender =
+        options ? std::make_unique<OscSender>(analyzer_.analyzer().model().faceTemplate, std::move(*options)) : nullptr;
+    std::lock_guard lock(mutex_);
+    pendingOsc_ = std::move(sender);
+}
+
+void LivePipeline::applyControls()
+{
+    std::lock_guard lock(mutex_);
+    if (pendingFilter_) {
+        analyzer_.setFilterOptions(*pendingFilter_);
+        pendingFilter_.reset();
+    }
+    if (pendingRender_) {
+        for (auto& r : renderers_)
+            r.setOptions(*pendingRender_);
+        pendingRender_.reset();
+    }
+    if (pendingReset_) {
+        analyzer_.reset();
+        pendingReset_ = false;
+    }
+    if (pendingOsc_) {
+        osc_ = std::move(*pendingOsc_);
+        pendingOsc_.reset();
+    }
+}
+
+LiveStats LivePipeline::stats() const
+{
+    std::lock_guard lock(mutex_);
+    LiveStats s = totals_;
+    if (s.analysed > 0) {
+        const double n = static_cast<double>(s.analysed);
+        s.mean = {s.mean.wait / n, s.mean.align / n, s.mean.classify / n, s.mean.compose / n, s.mean.osc / n,
+                  s.mean.latency / n};
+        s.fps = s.seconds > 0 ? n / s.seconds : 0;
+    }
+    s.latencyMedian = percentile(latencies_, 0.5);
+    s.latency95 = percentile(latencies_, 0.95);
+    return s;
+}
+
+void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const EndCallback& onEnd)
+{
+    const Clock::time_point start = Clock::now();
+    std::deque<Clock::time_point> lastSecond;
+    std::string error;
+    try {
+        long long analysed = 0;
+        while (!stopping_) {
+            LiveFrame out;
+            const Clock::time_point waitFrom = Clock::now();
+            if (!source.read(out.input))
+                break;
+            const Clock::time_point got = Clock::now();
+            out.stamp = source.stamp();
+            applyControls();
+            StreamStageTimes st;
+            out.curves = analyzer_.push(out.input, out.stamp.time, &out.aligned, &st);
+            out.curves.frame = out.stamp.index;
+            const Clock::time_point analysedAt = Clock::now();
+            for (auto& r : renderers_)
+                out.characters.push_back(r.render(out.curves.analysis.levels));
+            const Clock::time_point composedAt = Clock::now();
+            if (osc_)
+                osc_->send(out.curves);
+            const Clock::time_point done = Clock::now();
+            out.times = {ms(waitFrom, got), st.align, st.classify, ms(analysedAt, composedAt), ms(composedAt, done),
+                         ms(out.stamp.captured, done)};
+            out.analysed = ++analysed;
+            out.dropped = source.droppedFrames();
+            lastSecond.push_back(done);
+            while (done - lastSecond.front() > std::chrono::seconds(1))
+                lastSecond.pop_front();
+            out.fps = lastSecond.size() > 1 ? (lastSecond.size() - 1) / (ms(lastSecond.front(), done) / 1000.0) : 0;
+            {
+                std::lock_guard lock(mutex_);
+                totals_.analysed = analysed;
+                totals_.dropped = out.dropped;
+                totals_.seconds = ms(start, done) / 1000.0;
+                add(totals_.mean, out.times);
+                latencies_.push_back(out.times.latency);
+            }
+            if (onFrame)
+                onFrame(std::move(out));
+        }
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    {
+        std::lock_guard lock(mutex_);
+        totals_.dropped = source.droppedFrames();
+    }
+    running_ = false;
+    if (onEnd && !stopping_)
+        onEnd(error);
+}
+
+} // namespace coart
