@@ -15,7 +15,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # Exactly what the build, the tests and the demo use (Debian 12 names).
 DEB_PACKAGES := \
   cmake ninja-build g++ pkg-config ccache \
-  qt6-base-dev qt6-svg-dev qt6-multimedia-dev qt6-charts-dev \
+  qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev \
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good \
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-photo-dev \
   libopencv-video-dev \

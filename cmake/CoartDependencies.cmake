@@ -1,8 +1,9 @@
 # Third-party packages, all from Debian (see `make deps`). Imported targets only, so their headers come in
 # as system headers and project warnings stay about project code.
 
-# Multimedia: kept for the live camera preview. No SvgWidgets/MultimediaWidgets: nothing uses their widgets.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Multimedia Test)
+# Charts: the live preview's plots. No Multimedia: cameras and live streams come through OpenCV (V4L2, GStreamer), so
+# the same core/io/LiveSource serves the CLI, the preview and the tests.  No SvgWidgets: nothing uses its widgets.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Charts Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)            # Eigen3::Eigen
 find_package(dlib REQUIRED)                            # dlib::dlib
 find_package(SQLite3 REQUIRED)                         # SQLite::SQLite3

@@ -1,6 +1,7 @@
 #include "db/ActorModels.h"
 
 #include "core/Error.h"
+#include "core/analyze/Curves.h"
 #include "db/ActorStore.h"
 #include "db/ClipStore.h"
 #include "db/ModelStore.h"
@@ -75,6 +76,16 @@ long long actorModelId(const Project& project, const std::string& actor, const s
 ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName)
 {
     return project.models().load(actorModelId(project, actor, modelName));
+}
+
+TakeContext takeContext(const Project& project, const TakeInfo& take)
+{
+    for (const auto& m : project.models().list())
+        if (m.id == take.model) {
+            const ActorModel model = project.models().load(m.id);
+            return {model.faceTemplate, entryNames(model)};
+        }
+    return {project.faceTemplate(), {}};
 }
 
 } // namespace coart::db

@@ -26,4 +26,12 @@ long long actorModelId(const Project& project, const std::string& actor, const s
 /// The actor's model called `modelName`; throws coart::Error naming the project, actor and model when absent.
 ActorModel loadActorModel(const Project& project, const std::string& actor, const std::string& modelName = "default");
 
+/// What a take's curves are written with: the template and per-region entry names (entryNames) of the model that
+/// recorded it while that model is in the project, else the project's template with entries by index.
+struct TakeContext {
+    FaceTemplate faceTemplate;
+    std::vector<std::vector<std::string>> entries;
+};
+TakeContext takeContext(const Project& project, const TakeInfo& take);
+
 } // namespace coart::db

@@ -113,6 +113,19 @@ std::vector<CurveFrame> takeCurves(const Take& take)
     return curves;
 }
 
+MuscleCurves takeMuscleCurves(const Take& take)
+{
+    if (take.frames.empty())
+        throw Error("take \"" + take.name + "\" has no frames to render");
+    MuscleCurves m;
+    for (std::size_t i = 0; i < take.frames.size(); ++i) {
+        m.frames.push_back(static_cast<int>(i));
+        m.times.push_back(take.frames[i].time);
+        m.levels.push_back(take.frames[i].levels);
+    }
+    return m;
+}
+
 long long TakeStore::save(const Take& take)
 {
     const std::string who = c_.name() + ": take \"" + take.name + "\"";

@@ -5,6 +5,7 @@
 // recorded from analysis also keep whether the face was found and each region's state, so a take exports the very
 // curves file `coart analyze --out` writes (takeCurves).
 #include "core/analyze/Curves.h"
+#include "core/render/CurvesCsv.h"
 
 #include <optional>
 #include <string>
@@ -45,6 +46,9 @@ struct TakeInfo {
 TakeFrame takeFrame(const CurveFrame& frame);
 /// A take's frames as curves (frame numbers 0, 1, … in order), for the curves writers and the renderer.
 std::vector<CurveFrame> takeCurves(const Take& take);
+/// A take's levels as the renderer reads curves (`coart take render`, the studio's take player); throws
+/// coart::Error naming the take when it has no frames.
+MuscleCurves takeMuscleCurves(const Take& take);
 
 class TakeStore {
 public:

@@ -2,7 +2,7 @@
 add_library(coart_ui STATIC)
 add_library(coart::ui ALIAS coart_ui)
 set_target_properties(coart_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(coart_ui PUBLIC coart::core coart::art coart::db coart::svg Qt6::Widgets Qt6::Gui)
+target_link_libraries(coart_ui PUBLIC coart::core coart::art coart::db coart::svg coart::pipeline Qt6::Widgets Qt6::Gui Qt6::Charts)
 coart_target_warnings(coart_ui)
 target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
@@ -24,4 +24,8 @@ target_sources(coart_ui PRIVATE
   CharacterImports.h CharacterImports.cpp
   commands/DocumentCommand.h commands/DocumentCommand.cpp
   commands/CharacterCommands.h commands/CharacterCommands.cpp
-  commands/EntityCommands.h commands/EntityCommands.cpp)
+  commands/EntityCommands.h commands/EntityCommands.cpp
+  commands/TakeCommands.h commands/TakeCommands.cpp
+  LivePlot.h LivePlot.cpp
+  LivePreview.h LivePreview.cpp
+  TakePlayer.h TakePlayer.cpp)

@@ -7,10 +7,12 @@
 #include "ui/CharacterEditor.h"
 #include "ui/CharacterImports.h"
 #include "ui/FileMenu.h"
+#include "ui/LivePreview.h"
 #include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
 #include "ui/ProjectTreeModel.h"
 #include "ui/RecentProjects.h"
+#include "ui/TakePlayer.h"
 #include "core/svg/SvgRasterizer.h"
 #include "ui/commands/EntityCommands.h"
 
@@ -94,6 +96,10 @@ MainWindow::MainWindow(QWidget* parent)
     buildEditMenu();
     buildCharacterMenu();
     viewMenu_ = menuBar()->addMenu(tr("&View"));
+    livePreviewAction_ = viewMenu_->addAction(tr("Live &Preview…"), this, [this] { openLivePreview(); });
+    livePreviewAction_->setObjectName("actionLivePreview");
+    livePreviewAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    viewMenu_->addSeparator();
     for (QDockWidget* d : {projectDock, templateDock, undoDock, logDock})
         viewMenu_->addAction(d->toggleViewAction());
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -113,9 +119,20 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow()
 {
-    // The editor refers to the document: it goes first.
-    delete characterEditor_;
+    // The views refer to the document: they go first.
+    closeViews();
+}
+
+void MainWindow::closeViews()
+{
+    delete livePreview_; // stops its pipeline and finishes a recording
+    for (QWidget* w : {static_cast<QWidget*>(characterEditor_), static_cast<QWidget*>(takePlayer_)})
+        if (w) {
+            central_->removeWidget(w);
+            delete w;
+        }
     characterEditor_ = nullptr;
+    takePlayer_ = nullptr;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
@@ -174,6 +191,7 @@ void MainWindow::updateActions()
     renameAction_->setEnabled(writable && e.has_value());
     deleteAction_->setEnabled(writable && e.has_value());
     copyCharacterAction_->setEnabled(writable && e && e->first == db::EntityKind::Character);
+    livePreviewAction_->setEnabled(document_ != nullptr);
 }
 
 bool MainWindow::openProject(const QString& path)
@@ -217,11 +235,16 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
             characterEditor_->setCharacter(0);
             central_->setCurrentIndex(0);
         }
+        if (kind == db::EntityKind::Take && takePlayer_ && takePlayer_->take() == id &&
+            central_->currentWidget() == takePlayer_)
+            central_->setCurrentIndex(0);
         updateActions();
     });
     connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] { updateStatus(); });
     characterEditor_ = new CharacterEditor(*document_, &prompts_, central_);
     central_->addWidget(characterEditor_);
+    takePlayer_ = new TakePlayer(*document_, &prompts_, central_);
+    central_->addWidget(takePlayer_);
     projectTree_->setDocument(document_.get());
     const QString path = document_->path();
     RecentProjects().add(path);
@@ -235,11 +258,7 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
 
 void MainWindow::closeProject()
 {
-    if (characterEditor_) {
-        central_->removeWidget(characterEditor_);
-        delete characterEditor_;
-        characterEditor_ = nullptr;
-    }
+    closeViews();
     central_->setCurrentIndex(0);
     projectTree_->setDocument(nullptr);
     if (document_) {
@@ -316,6 +335,40 @@ void MainWindow::showSelection()
             characterEditor_->setCharacter(e->second);
         central_->setCurrentWidget(characterEditor_);
     }
+    if (e && e->first == db::EntityKind::Take && takePlayer_) {
+        if (takePlayer_->take() != e->second)
+            takePlayer_->setTake(e->second);
+        central_->setCurrentWidget(takePlayer_);
+    }
+}
+
+void MainWindow::playTake(long long id)
+{
+    projectTree_->select(db::EntityKind::Take, id);
+    showSelection();
+}
+
+LivePreview* MainWindow::livePreview() const { return livePreview_.data(); }
+
+LivePreview* MainWindow::openLivePreview()
+{
+    if (!document_)
+        return nullptr;
+    if (!livePreview_) {
+        livePreview_ = new LivePreview(*document_, this);
+        livePreview_->setWindowFlag(Qt::Window); // a window of its own, over the main one, closed with the project
+        livePreview_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(livePreview_, &LivePreview::failed, this,
+                [this](const QString& title, const QString& text) { reportError(title, QString(), text); });
+        connect(livePreview_, &LivePreview::takeRecorded, this, [this](long long id) {
+            log(tr("take recorded"));
+            playTake(id);
+        });
+    }
+    livePreview_->show();
+    livePreview_->raise();
+    livePreview_->activateWindow();
+    return livePreview_;
 }
 
 void MainWindow::editCharacter(long long id)

@@ -2,7 +2,9 @@
 // MainWindow — the studio's top-level window, in Tiled's shape: the open project's ProjectDocument, docks for the
 // project tree, the face template, the undo history and a log, and in the centre the editor of what the tree has
 // selected (the character editor for a character). Menus: File (ui/FileMenu.h), Edit (undo, redo, rename,
-// delete), Character (new, copy) and View (the docks). Window and dock layout are kept in QSettings.
+// delete), Character (new, copy) and View (the docks, the live preview). A take selected in the tree plays in the
+// centre (TakePlayer); the live preview is a window of its own beside the main one. Window and dock layout are
+// kept in QSettings.
 //
 // One project is open at a time, read-write (every change is one transaction in the file, db/Project.h), or
 // read-only when the file cannot be written. A project that fails to open never replaces the one shown.
@@ -11,6 +13,7 @@
 #include "ui/StudioPrompts.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <memory>
 
@@ -22,6 +25,8 @@ class QUndoGroup;
 namespace coart::ui {
 
 class CharacterEditor;
+class LivePreview;
+class TakePlayer;
 class FileMenu;
 class ProjectDocument;
 class ProjectTree;
@@ -68,6 +73,12 @@ public:
 
     /// Opens the character in the central editor (and selects it in the tree).
     void editCharacter(long long id);
+    /// Plays the take in the centre (and selects it in the tree).
+    void playTake(long long id);
+    TakePlayer* takePlayer() const { return takePlayer_; }
+    /// Opens (or raises) the live preview of the open project; null without one.
+    LivePreview* openLivePreview();
+    LivePreview* livePreview() const;
 
 signals:
     /// A project was opened, created, closed or changed.
@@ -86,6 +97,7 @@ private:
     void copyCharacter();
     void renameSelected();
     void deleteSelected();
+    void closeViews();
     void updateStatus();
 
     QTreeWidget* templateView_ = nullptr;
@@ -98,6 +110,9 @@ private:
     StudioPrompts prompts_;
     std::unique_ptr<ProjectDocument> document_;
     CharacterEditor* characterEditor_ = nullptr;
+    TakePlayer* takePlayer_ = nullptr;
+    QPointer<LivePreview> livePreview_; // its own window; closed with the project
+    QAction* livePreviewAction_ = nullptr;
     QList<QAction*> needWritable_;
     QAction* renameAction_ = nullptr;
     QAction* deleteAction_ = nullptr;

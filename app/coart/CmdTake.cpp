@@ -6,6 +6,7 @@
 #include "app/coart/RenderOutput.h"
 #include "core/Error.h"
 #include "core/pipeline/CharacterVideo.h"
+#include "db/ActorModels.h"
 #include "db/CharacterTransfer.h"
 #include "db/Project.h"
 
@@ -54,23 +55,6 @@ nlohmann::json takeJson(const db::Project& p, const db::TakeInfo& t)
             {"created_at", t.createdAt}};
 }
 
-// The template and region entry names the take's curves are written with: its model's when the model is still in
-// the project, else the project's template with entries by index.
-struct TakeContext {
-    FaceTemplate faceTemplate;
-    std::vector<std::vector<std::string>> entries;
-};
-
-TakeContext takeContext(const db::Project& p, const db::TakeInfo& t)
-{
-    for (const auto& m : p.models().list())
-        if (m.id == t.model) {
-            const ActorModel model = p.models().load(m.id);
-            return {model.faceTemplate, entryNames(model)};
-        }
-    return {p.faceTemplate(), {}};
-}
-
 } // namespace
 
 void addTakeCommand(CLI::App& app)
@@ -111,7 +95,7 @@ void addTakeCommand(CLI::App& app)
         const db::Project p = db::Project::open(project, db::Project::Access::ReadOnly);
         const db::TakeInfo info = findTake(p, name);
         const db::Take t = p.takes().load(info.id);
-        const TakeContext context = takeContext(p, info);
+        const db::TakeContext context = db::takeContext(p, info);
         nlohmann::json j = takeJson(p, info);
         long long found = 0;
         for (const auto& f : t.frames)
@@ -162,7 +146,7 @@ void addTakeCommand(CLI::App& app)
     exportCmd->callback([] {
         const db::Project p = db::Project::open(project, db::Project::Access::ReadOnly);
         const db::TakeInfo info = findTake(p, name);
-        const TakeContext context = takeContext(p, info);
+        const db::TakeContext context = db::takeContext(p, info);
         const std::vector<CurveFrame> frames = db::takeCurves(p.takes().load(info.id));
         curves.write(context.faceTemplate, context.entries, frames);
         std::cout << name << ": " << frames.size() << " frames → " << curves.out << "\n";
@@ -181,13 +165,11 @@ void addTakeCommand(CLI::App& app)
         const db::Take t = p.takes().load(info.id);
         const Character c = db::loadProjectCharacter(p, character);
         MuscleCurves m;
-        for (std::size_t i = 0; i < t.frames.size(); ++i) {
-            m.frames.push_back(static_cast<int>(i));
-            m.times.push_back(t.frames[i].time);
-            m.levels.push_back(t.frames[i].levels);
+        try {
+            m = db::takeMuscleCurves(t);
+        } catch (const Error& e) {
+            throw Error(project + ": " + e.what());
         }
-        if (m.levels.empty())
-            throw Error(project + ": take \"" + name + "\" has no frames to render");
         const CharacterVideoResult r = renderCharacterVideo(c, m, output.out, output.options());
         std::cout << output.out << ": " << r.frames << " frames of character \"" << c.name << "\" driven by take \""
                   << name << "\", " << r.size.width << "x" << r.size.height << ", " << r.codec << ", blend "

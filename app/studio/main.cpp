@@ -3,9 +3,12 @@
 //   coart-studio --screenshot OUT.png PROJECT.coart  save a picture of the window with the project open, and exit
 //       [--character NAME [--region REGION] [--pose MUSCLE=LEVEL,…] [--view window|regions|states|pose]]
 //       with the character open in its editor: the whole window, or one of its three panes
+//       [--take NAME [--character NAME] [--frame N]]      the take playing in the centre, at frame N
+//       [--live VIDEO [--character NAME] [--frame N]]     the live preview window, previewing VIDEO up to frame N
 #include "core/Error.h"
 #include "ui/CharacterEditor.h"
 #include "ui/DiscretisationEditor.h"
+#include "ui/LivePreview.h"
 #include "ui/MainWindow.h"
 #include "ui/PosePreview.h"
 #include "ui/ProjectDocument.h"
@@ -13,11 +16,13 @@
 #include "ui/RegionEditor.h"
 #include "ui/RegionView.h"
 #include "ui/StudioScreenshot.h"
+#include "ui/TakePlayer.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSettings>
+#include <QEventLoop>
 #include <QTemporaryDir>
 
 #include <cstdio>
@@ -49,6 +54,52 @@ QString showCharacter(coart::ui::MainWindow& window, const QString& character, c
     return {};
 }
 
+/// The take player on take `take` at `frame`, driving `character` (empty: the first); an error message, or empty.
+QString showTake(coart::ui::MainWindow& window, const QString& take, const QString& character, int frame)
+{
+    const auto info = window.project()->takes().find(take.toStdString());
+    if (!info)
+        return QString("%1: no take \"%2\"").arg(QString::fromStdString(window.project()->path().string()), take);
+    window.playTake(info->id);
+    coart::ui::TakePlayer* player = window.takePlayer();
+    if (!character.isEmpty() && !player->setCharacter(character))
+        return QString("%1: no character \"%2\"").arg(QString::fromStdString(window.project()->path().string()), character);
+    player->seek(frame);
+    return {};
+}
+
+/// The live preview of `video` with the project's first model and `character` (empty: the first), run until
+/// frame `frame` is shown (or the video ends): the picture of its window, or a null image with `error` set.
+QImage liveScreenshot(coart::ui::MainWindow& window, const QString& video, const QString& character, int frame,
+                      QSize size, QString& error)
+{
+    coart::ui::LivePreview* preview = window.openLivePreview();
+    preview->setAttribute(Qt::WA_DontShowOnScreen);
+    preview->resize(size);
+    preview->show();
+    if (!character.isEmpty())
+        preview->setCharacters({character});
+    preview->setSource(video);
+    QEventLoop loop;
+    QObject::connect(preview, &coart::ui::LivePreview::frameShown, &loop, [&](int shown) {
+        if (shown >= frame)
+            loop.quit();
+    });
+    QObject::connect(preview, &coart::ui::LivePreview::stopped, &loop, &QEventLoop::quit);
+    QObject::connect(preview, &coart::ui::LivePreview::failed, &loop, [&](const QString&, const QString& text) {
+        error = text;
+        loop.quit();
+    });
+    if (!preview->start())
+        return {};
+    loop.exec();
+    preview->stop();
+    if (!error.isEmpty())
+        return {};
+    QApplication::processEvents();
+    return preview->grab().toImage();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -65,6 +116,9 @@ int main(int argc, char** argv)
     parser.addOption({"region", "With --character: select REGION in the region editor.", "REGION"});
     parser.addOption({"pose", "With --character: set pose sliders, e.g. zygomaticus-major-left=1,mentalis=0.5.", "LEVELS"});
     parser.addOption({"view", "With --character: window (default), regions, states or pose.", "PANE", "window"});
+    parser.addOption({"take", "With --screenshot: play take NAME in the centre (--character: the character it drives).", "NAME"});
+    parser.addOption({"live", "With --screenshot: the live preview of VIDEO (--character: the character it drives).", "VIDEO"});
+    parser.addOption({"frame", "With --take or --live: the frame to show (default 0 for a take, 30 live).", "N"});
     parser.addOption({"size", "With --screenshot: the window's size, WxH (default 960x600, 1400x860 with --character).", "WxH"});
     parser.addPositionalArgument("PROJECT", "The project file (*.coart) to open.");
     parser.process(app);
@@ -84,8 +138,9 @@ int main(int argc, char** argv)
         };
         window.setPrompts(prompts);
         window.setAttribute(Qt::WA_DontShowOnScreen);
-        const bool editor = parser.isSet("character");
-        QSize size = editor ? QSize(1400, 860) : QSize(960, 600);
+        const bool take = parser.isSet("take"), live = parser.isSet("live");
+        const bool editor = parser.isSet("character") && !take && !live;
+        QSize size = editor || take ? QSize(1400, 860) : live ? QSize(1280, 820) : QSize(960, 600);
         if (parser.isSet("size")) {
             const QStringList wh = parser.value("size").split('x');
             size = wh.size() == 2 ? QSize(wh[0].toInt(), wh[1].toInt()) : QSize();
@@ -99,7 +154,27 @@ int main(int argc, char** argv)
         if (!args.isEmpty() && !window.openProject(args.first()))
             return 1;
         QImage picture;
-        if (editor) {
+        if ((take || live) && !window.project()) {
+            std::fprintf(stderr, "coart-studio: --take and --live need a PROJECT\n");
+            return 1;
+        }
+        if (take || live) {
+            bool ok = true;
+            const int frame = parser.value("frame").isEmpty() ? (live ? 30 : 0) : parser.value("frame").toInt(&ok);
+            QString error = ok ? QString() : QString("--frame %1: expected a frame number").arg(parser.value("frame"));
+            if (error.isEmpty() && take) {
+                error = showTake(window, parser.value("take"), parser.value("character"), frame);
+                QApplication::processEvents();
+                picture = window.grab().toImage();
+            } else if (error.isEmpty()) {
+                window.hide(); // the preview's window alone
+                picture = liveScreenshot(window, parser.value("live"), parser.value("character"), frame, size, error);
+            }
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "coart-studio: %s\n", qPrintable(error));
+                return 1;
+            }
+        } else if (editor) {
             if (!window.project()) {
                 std::fprintf(stderr, "coart-studio: --character needs a PROJECT\n");
                 return 1;

@@ -1,0 +1,328 @@
+// The studio's live preview (issue 14) on real widgets, offscreen: a small synthetic actor trained through the CLI
+// previews a synthetic performance. What the preview shows equals what the exports say — the meters of every
+// frame shown, the plot's data and a recorded take's curves are `coart analyze`'s CSV, frame for frame; the
+// character view changes when the true levels change; a truncated video keeps the take recorded before the
+// damage; a live GStreamer stream counts its drops; no camera is a clear message and the preview still works.
+#include "core/analyze/Curves.h"
+#include "db/ActorModels.h"
+#include "db/Project.h"
+#include "tests/support/CoartProcess.h"
+#include "core/render/Compositor.h"
+#include "db/CharacterTransfer.h"
+#include "tests/support/ScriptedPrompts.h"
+#include "ui/ImageConvert.h"
+#include "ui/LivePlot.h"
+#include "ui/LivePreview.h"
+#include "ui/MainWindow.h"
+#include "ui/ProjectDocument.h"
+#include "ui/TakePlayer.h"
+
+#include <opencv2/videoio/registry.hpp>
+
+#include <QDir>
+#include <QFile>
+#include <QPushButton>
+#include <QSlider>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <filesystem>
+
+namespace {
+
+using namespace coart;
+using Run = coart::test::CliRun;
+
+Run runCli(const QStringList& args) { return coart::test::runCoart(args); }
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// A CSV with a header: the column index by name, and the rows split on commas.
+struct Table {
+    QMap<QString, int> column;
+    QList<QStringList> rows;
+    double value(int row, const QString& name) const { return rows[row][column.value(name)].toDouble(); }
+};
+
+Table readTable(const QString& path)
+{
+    Table t;
+    const QList<QByteArray> lines = readAll(path).trimmed().split('\n');
+    const QStringList header = QString::fromUtf8(lines.value(0)).split(',');
+    for (int i = 0; i < header.size(); ++i)
+        t.column[header[i].trimmed()] = i;
+    for (int i = 1; i < lines.size(); ++i)
+        t.rows.append(QString::fromUtf8(lines[i]).split(','));
+    return t;
+}
+
+} // namespace
+
+class TestLivePreview : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    QString path(const QString& name) const { return dir_.filePath(name); }
+    QString performance() const { return path("perf/performance.mkv"); }
+    static constexpr int kFrames = 60; // two seconds at 30 fps
+
+    std::unique_ptr<ui::ProjectDocument> openDocument() const
+    {
+        return std::make_unique<ui::ProjectDocument>(
+            std::make_unique<db::Project>(db::Project::open(path("p.coart").toStdString())), false);
+    }
+
+    // Runs the preview on its source to the end; the frames shown and their meters and first character picture.
+    struct Shown {
+        int frame;
+        std::vector<double> levels;
+        QImage character;
+    };
+    static std::vector<Shown> runToEnd(ui::LivePreview& preview, QString* error = nullptr)
+    {
+        std::vector<Shown> shown;
+        QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
+            shown.push_back({frame, preview.meterLevels(), preview.characterImage(0)});
+        });
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        if (!preview.start())
+            return shown;
+        stopped.wait(120000);
+        if (error && !stopped.isEmpty())
+            *error = stopped.first().first().toString();
+        return shown;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        QCOMPARE(runCli({"synth", "session", "--identity", "5", "--seed", "1", "--markers", "--fps", "15", "--out",
+                         path("session")}).code, 0);
+        QCOMPARE(runCli({"synth", "performance", "--identity", "5", "--seed", "2", "--seconds", "2", "--markers",
+                         "--out", path("perf")}).code, 0);
+        QCOMPARE(runCli({"new", path("p.coart")}).code, 0);
+        const Run train = runCli({"train", path("p.coart"), "--actor", "ann", "--session",
+                                  path("session/manifest.json"), "--folds", "0"});
+        QVERIFY2(train.code == 0, train.err.constData());
+        QCOMPARE(runCli({"character", "import", path("p.coart"),
+                         qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"}).code, 0);
+        const Run analyze = runCli({"analyze", path("p.coart"), performance(), "--actor", "ann", "--out",
+                                    path("curves.csv")});
+        QVERIFY2(analyze.code == 0, analyze.err.constData());
+    }
+
+    void metersMatchAnalyzeAndTheCharacterFollows()
+    {
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        preview.show();
+        QVERIFY(preview.modelLabels().contains("ann/default"));
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setCharacters({"pip"});
+        preview.setSource(performance());
+        const std::vector<Shown> shown = runToEnd(preview);
+        const Table csv = readTable(path("curves.csv"));
+        const Table truth = readTable(path("perf/truth.csv"));
+        QCOMPARE(csv.rows.size(), kFrames);
+        // Every analysed frame is the CSV's row (its five decimals).
+        const std::vector<CurveFrame>& analysed = preview.analysedFrames();
+        QCOMPARE(analysed.size(), std::size_t(kFrames));
+        const FaceTemplate& t = document->faceTemplate();
+        for (int f = 0; f < kFrames; ++f)
+            for (std::size_t m = 0; m < t.muscles.size(); ++m)
+                QVERIFY(std::abs(analysed[std::size_t(f)].analysis.levels[m] -
+                                 csv.value(f, QString::fromStdString(t.muscles[m].name))) <= 0.5e-5);
+        // The meters of every frame shown are that frame's analysis; the plot holds every frame.
+        QVERIFY(!shown.empty());
+        for (const Shown& s : shown)
+            QCOMPARE(s.levels, analysed[std::size_t(s.frame)].analysis.levels);
+        QCOMPARE(preview.plot()->points(9).size(), qsizetype(kFrames));
+        QCOMPARE(preview.plot()->points(9).back().y(), analysed.back().analysis.levels[9]);
+        // The character follows the true levels: frames where the truth is at rest look alike and differ from
+        // frames where a muscle is strongly actuated.
+        QImage rest;
+        int restFrames = 0, activeDiffering = 0, active = 0;
+        for (const Shown& s : shown) {
+            double peak = 0;
+            for (const MuscleGroup& m : t.muscles)
+                peak = std::max(peak, truth.value(s.frame, QString::fromStdString(m.name)));
+            if (peak == 0 && rest.isNull())
+                rest = s.character;
+            restFrames += peak == 0;
+            if (peak > 0.6 && !rest.isNull()) {
+                ++active;
+                activeDiffering += s.character != rest;
+            }
+        }
+        qInfo("%zu of %d frames shown; %d at rest, %d strongly actuated of which %d changed the character",
+              shown.size(), kFrames, restFrames, active, activeDiffering);
+        QVERIFY(restFrames > 0 && active > 0);
+        QVERIFY(activeDiffering >= active * 8 / 10);
+        QVERIFY2(preview.readout().contains("fps") && preview.readout().contains("dropped 0"), qPrintable(preview.readout()));
+    }
+
+    void recordedTakeIsTheAnalysisAfterReopening()
+    {
+        {
+            auto document = openDocument();
+            ui::LivePreview preview(*document);
+            QVERIFY(preview.setModel("ann/default"));
+            preview.setSource(performance());
+            QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
+            QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+            QVERIFY(preview.start());
+            QVERIFY(preview.startRecording("live")); // before the first frame reaches the window
+            QVERIFY(stopped.wait(120000));
+            QCOMPARE(recorded.size(), 1); // the end of the source ends the recording
+            QCOMPARE(document->undoStack()->count(), 1);
+            QVERIFY(document->undoStack()->text(0).contains("live"));
+            // Undoable: undo removes the take, redo brings it back with the same id.
+            const long long id = recorded.first().first().toLongLong();
+            document->undoStack()->undo();
+            QVERIFY(!document->project().takes().find("live"));
+            document->undoStack()->redo();
+            QCOMPARE(document->project().takes().find("live")->id, id);
+        }
+        const db::Project p = db::Project::open(path("p.coart").toStdString(), db::Project::Access::ReadOnly);
+        const auto info = p.takes().find("live");
+        QVERIFY(info);
+        const ActorModel model = db::loadActorModel(p, "ann");
+        const std::string csv =
+            curvesToCsv(model.faceTemplate, entryNames(model), db::takeCurves(p.takes().load(info->id)));
+        QCOMPARE(QByteArray::fromStdString(csv), readAll(path("curves.csv")));
+    }
+
+    void recordedTakePlaysRendersAndExports()
+    {
+        // The take of recordedTakeIsTheAnalysisAfterReopening, selected in the studio's project tree.
+        ui::MainWindow w;
+        test::ScriptedPrompts prompts;
+        prompts.install(w);
+        QVERIFY(w.openProject(path("p.coart")));
+        const auto info = w.project()->takes().find("live");
+        QVERIFY(info);
+        w.playTake(info->id);
+        ui::TakePlayer* player = w.takePlayer();
+        QVERIFY(player && player->isVisibleTo(&w));
+        QCOMPARE(player->take(), info->id);
+        QCOMPARE(player->frameCount(), kFrames);
+        QVERIFY(player->setCharacter("pip"));
+        // Each frame shown is the compositor's picture of the take's stored levels, as `coart take render` draws it.
+        const db::Take take = w.project()->takes().load(info->id);
+        const Character pip = db::loadProjectCharacter(*w.project(), "pip");
+        const Compositor compositor(pip);
+        int differing = 0;
+        for (int f = 0; f < kFrames; f += 7) {
+            player->seek(f);
+            QCOMPARE(player->currentFrame(), f);
+            const QImage expected =
+                ui::toQImage(compositor.compose(characterMix(pip, take.frames[std::size_t(f)].levels, BlendMode::Hard)));
+            QCOMPARE(player->characterImage(), expected);
+            differing += player->characterImage() != ui::toQImage(compositor.compose(characterMix(pip, take.frames[0].levels, BlendMode::Hard)));
+        }
+        QVERIFY(differing > 0); // the performance moves the character
+        QCOMPARE(player->plot()->points(9).size(), qsizetype(kFrames));
+        // The slider scrubs; Play moves on by itself and stops at the end.
+        auto* slider = player->findChild<QSlider*>();
+        QVERIFY(slider);
+        slider->setValue(50);
+        QCOMPARE(player->currentFrame(), 50);
+        player->play(true);
+        QTRY_COMPARE_WITH_TIMEOUT(player->currentFrame(), kFrames - 1, 10000);
+        QTRY_VERIFY(!player->isPlaying());
+        // Render: PNG frames through the button, one per take frame.
+        auto* render = player->findChild<QPushButton*>("renderTake");
+        prompts.answers = {path("take-frames")};
+        render->click();
+        QVERIFY2(prompts.errors.isEmpty(), qPrintable(prompts.errors.join("; ")));
+        QCOMPARE(QDir(path("take-frames")).entryList({"*.png"}).size(), kFrames);
+        // A bad output name: a message naming it, nothing written.
+        prompts.answers = {path("take.txt")};
+        render->click();
+        QCOMPARE(prompts.errors.size(), 1);
+        QVERIFY2(prompts.errors.first().contains("take.txt"), qPrintable(prompts.errors.first()));
+        QVERIFY(!QFile::exists(path("take.txt")));
+        // Export: the coart columns are `coart analyze --out`'s file, byte for byte; OpenFace names its AUs.
+        auto* exportButton = player->findChild<QPushButton*>("exportCurves");
+        prompts.answers = {"coart (one column per muscle)", path("take.csv")};
+        exportButton->click();
+        QCOMPARE(readAll(path("take.csv")), readAll(path("curves.csv")));
+        prompts.answers = {"OpenFace 2.x (AUxx_r, AUxx_c)", path("take-openface.csv")};
+        exportButton->click();
+        const QByteArray openFace = readAll(path("take-openface.csv"));
+        QVERIFY(openFace.contains("AU12_r") && openFace.count('\n') == kFrames + 1);
+        QVERIFY(prompts.unexpected.isEmpty());
+    }
+
+    void truncatedSourceKeepsTheTakeSoFar()
+    {
+        const QString broken = path("broken.mkv");
+        QVERIFY(QFile::copy(performance(), broken));
+        std::filesystem::resize_file(broken.toStdString(), std::filesystem::file_size(broken.toStdString()) / 2);
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource(broken);
+        QSignalSpy failed(&preview, &ui::LivePreview::failed);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        QVERIFY(preview.start());
+        QVERIFY(preview.startRecording("broken"));
+        QVERIFY(stopped.wait(120000));
+        const QString error = stopped.first().first().toString();
+        QVERIFY2(error.contains(broken) && error.contains("truncated"), qPrintable(error));
+        QCOMPARE(failed.size(), 1);
+        QVERIFY(preview.status().contains("truncated"));
+        const auto info = document->project().takes().find("broken");
+        QVERIFY(info);
+        QVERIFY(info->frames > 0 && info->frames < kFrames);
+        QCOMPARE(info->frames, static_cast<long long>(preview.analysedFrames().size()));
+        const db::Take take = document->project().takes().load(info->id);
+        for (std::size_t f = 0; f < take.frames.size(); ++f)
+            QCOMPARE(take.frames[f].levels, preview.analysedFrames()[f].analysis.levels);
+    }
+
+    void liveStreamCountsDrops()
+    {
+        if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER))
+            QSKIP("this OpenCV has no GStreamer backend");
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource("gst:videotestsrc is-live=true num-buffers=45 pattern=black ! video/x-raw,width=320,height=240,"
+                          "framerate=30/1 ! videoconvert ! video/x-raw,format=BGR ! appsink");
+        runToEnd(preview);
+        const LiveStats s = preview.stats();
+        qInfo("black test pattern, 45 frames at 30 fps: %lld analysed, %lld dropped; %s", s.analysed, s.dropped,
+              qPrintable(preview.readout()));
+        QCOMPARE(s.analysed + s.dropped, 45LL);
+        QCOMPARE(static_cast<long long>(preview.analysedFrames().size()), s.analysed);
+        QCOMPARE(preview.trackingState(), QString("lost")); // no face (nor markers) in black frames: held, then lost
+    }
+
+    void noCameraIsAClearMessage()
+    {
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource("camera:7");
+        QSignalSpy failed(&preview, &ui::LivePreview::failed);
+        QVERIFY(!preview.start());
+        QCOMPARE(failed.size(), 1);
+        QVERIFY2(preview.status().startsWith("no camera: /dev/video7 does not exist"), qPrintable(preview.status()));
+        QVERIFY(!preview.isRunning());
+        // Nothing else breaks: the same preview then plays a video.
+        preview.setSource(performance());
+        runToEnd(preview);
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(kFrames));
+    }
+};
+
+QTEST_MAIN(TestLivePreview)
+#include "test_livepreview.moc"

@@ -1,0 +1,627 @@
+#include "ui/LivePreview.h"
+
+#include "core/Error.h"
+#include "core/io/FrameSource.h"
+#include "core/io/LiveSource.h"
+#include "core/live/OscEndpoint.h"
+#include "db/Project.h"
+#include "db/TakeRecorder.h"
+#include "ui/ImageConvert.h"
+#include "ui/LivePlot.h"
+#include "ui/ProjectDocument.h"
+#include "ui/commands/TakeCommands.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPainter>
+#include <QPainterPath>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace coart::ui {
+
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+QPointF mapBack(const cv::Matx23d& toImage, double x, double y)
+{
+    return {toImage(0, 0) * x + toImage(0, 1) * y + toImage(0, 2), toImage(1, 0) * x + toImage(1, 1) * y + toImage(1, 2)};
+}
+
+// The input frame with what alignment found: the landmarks or markers, the canonical box and the template's
+// regions mapped back onto the face (through the inverse of the image → canonical transform).
+QImage overlay(const LiveFrame& f, const FaceTemplate& t)
+{
+    QImage image = toQImage(f.input);
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QColor colour = f.aligned.found ? QColor(40, 220, 90) : QColor(230, 160, 30);
+    p.setPen(Qt::NoPen);
+    p.setBrush(colour);
+    for (const cv::Point2f& pt : f.aligned.points)
+        p.drawEllipse(QPointF(pt.x, pt.y), 2.0, 2.0);
+    if (!f.aligned.lost) {
+        cv::Matx23d toImage;
+        cv::invertAffineTransform(f.aligned.transform, toImage);
+        const double w = t.canonicalSize.width, h = t.canonicalSize.height;
+        p.setBrush(Qt::NoBrush);
+        p.setPen(QPen(colour, 1.5));
+        p.drawPolygon(QPolygonF{mapBack(toImage, 0, 0), mapBack(toImage, w, 0), mapBack(toImage, w, h),
+                                mapBack(toImage, 0, h)});
+        p.setPen(QPen(QColor(90, 170, 255, 200), 1.0, Qt::DashLine));
+        for (const Region& r : t.regions) {
+            QPolygonF outline;
+            for (const cv::Point2d& v : r.polygon) // normalised canonical coordinates
+                outline << mapBack(toImage, v.x * w, v.y * h);
+            if (outline.size() >= 3)
+                p.drawPolygon(outline);
+        }
+    }
+    return image;
+}
+
+void setPicture(QLabel* label, const QImage& image)
+{
+    if (!label || image.isNull())
+        return;
+    label->setPixmap(QPixmap::fromImage(image).scaled(label->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+}
+
+QLabel* pictureLabel(const QString& placeholder)
+{
+    auto* l = new QLabel(placeholder);
+    l->setAlignment(Qt::AlignCenter);
+    l->setMinimumSize(200, 160);
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+    l->setFrameShape(QFrame::StyledPanel);
+    return l;
+}
+
+} // namespace
+
+LivePreview::LivePreview(ProjectDocument& document, QWidget* parent) : QWidget(parent), document_(document)
+{
+    setWindowTitle(tr("Live Preview — %1").arg(document.path()));
+    buildUi();
+    const QStringList models = modelLabels();
+    if (!models.isEmpty())
+        setModel(models.first());
+    const QStringList characters = characterNames();
+    if (!characters.isEmpty())
+        setCharacters({characters.first()});
+}
+
+LivePreview::~LivePreview()
+{
+    if (pipeline_)
+        pipeline_->stop();
+    if (recorder_)
+        stopRecording();
+}
+
+void LivePreview::buildUi()
+{
+    auto* controls = new QGroupBox(tr("Source and analysis"));
+    auto* form = new QGridLayout(controls);
+    sourceEdit_ = new QLineEdit;
+    sourceEdit_->setPlaceholderText(tr("video file, image folder, camera, camera:N or gst:PIPELINE"));
+    connect(sourceEdit_, &QLineEdit::editingFinished, this, [this] { source_ = sourceEdit_->text(); });
+    realTimeBox_ = new QCheckBox(tr("Real time"));
+    connect(realTimeBox_, &QCheckBox::toggled, this, [this](bool on) { realTime_ = on; });
+    auto* camera = new QPushButton(tr("Camera"));
+    connect(camera, &QPushButton::clicked, this, [this] { setSource("camera"); });
+    auto* test = new QPushButton(tr("Test stream"));
+    connect(test, &QPushButton::clicked, this, [this] {
+        setSource("gst:videotestsrc is-live=true ! video/x-raw,width=640,height=480,framerate=30/1 ! videoconvert ! "
+                  "video/x-raw,format=BGR ! appsink");
+    });
+    modelBox_ = new QComboBox;
+    modelBox_->addItems(modelLabels());
+    connect(modelBox_, &QComboBox::currentTextChanged, this, [this](const QString& m) { setModel(m); });
+    for (int i = 0; i < 2; ++i) {
+        characterBox_[i] = new QComboBox;
+        characterBox_[i]->addItem(i == 0 ? tr("(no character)") : tr("(no second character)"), QString());
+        for (const QString& c : characterNames())
+            characterBox_[i]->addItem(c, c);
+        connect(characterBox_[i], &QComboBox::currentIndexChanged, this, [this] {
+            setCharacters({characterBox_[0]->currentData().toString(), characterBox_[1]->currentData().toString()});
+        });
+    }
+    blendBox_ = new QComboBox;
+    blendBox_->addItem(tr("hard"), int(BlendMode::Hard));
+    blendBox_->addItem(tr("linear"), int(BlendMode::Linear));
+    crossFadeBox_ = new QSpinBox;
+    crossFadeBox_->setRange(0, 30);
+    crossFadeBox_->setSuffix(tr(" frames cross-fade"));
+    auto blendChanged = [this] { setBlend(BlendMode(blendBox_->currentData().toInt()), crossFadeBox_->value()); };
+    connect(blendBox_, &QComboBox::currentIndexChanged, this, blendChanged);
+    connect(crossFadeBox_, &QSpinBox::valueChanged, this, blendChanged);
+    regionBox_ = new QComboBox;
+    for (const Region& r : document_.faceTemplate().regions)
+        regionBox_->addItem(q(r.name));
+    alphaBox_ = new QDoubleSpinBox;
+    alphaBox_->setRange(0.05, 1.0);
+    alphaBox_->setSingleStep(0.05);
+    alphaBox_->setPrefix(tr("level weight "));
+    switchBox_ = new QSpinBox;
+    switchBox_->setRange(1, 15);
+    switchBox_->setPrefix(tr("switch after "));
+    auto showSmoothing = [this] {
+        const int r = regionBox_->currentIndex();
+        if (r < 0)
+            return;
+        const RegionSmoothing s = filter_.perRegion.empty()
+                                      ? defaultSmoothing(document_.faceTemplate().regions[static_cast<std::size_t>(r)].name)
+                                      : filter_.perRegion[static_cast<std::size_t>(r)];
+        const QSignalBlocker a(alphaBox_), b(switchBox_);
+        alphaBox_->setValue(s.levelAlpha);
+        switchBox_->setValue(s.switchFrames);
+    };
+    connect(regionBox_, &QComboBox::currentIndexChanged, this, showSmoothing);
+    auto smoothingChanged = [this] {
+        setRegionSmoothing(regionBox_->currentIndex(), {alphaBox_->value(), switchBox_->value()});
+    };
+    connect(alphaBox_, &QDoubleSpinBox::valueChanged, this, smoothingChanged);
+    connect(switchBox_, &QSpinBox::valueChanged, this, smoothingChanged);
+    showSmoothing();
+    oscBox_ = new QCheckBox(tr("OSC/VMC out"));
+    oscEdit_ = new QLineEdit("127.0.0.1:39539");
+    connect(oscBox_, &QCheckBox::toggled, this, [this](bool on) {
+        if (!setOsc(on, oscEdit_->text())) {
+            const QSignalBlocker b(oscBox_);
+            oscBox_->setChecked(false);
+        }
+    });
+    normalisedBox_ = new QCheckBox(tr("Normalised face"));
+    startButton_ = new QPushButton(tr("Start"));
+    connect(startButton_, &QPushButton::clicked, this, [this] {
+        if (isRunning())
+            stop();
+        else
+            start();
+    });
+    auto* reset = new QPushButton(tr("Reset to neutral"));
+    connect(reset, &QPushButton::clicked, this, &LivePreview::resetTracking);
+    takeEdit_ = new QLineEdit(tr("take-1"));
+    recordButton_ = new QPushButton(tr("Record"));
+    connect(recordButton_, &QPushButton::clicked, this, [this] {
+        if (isRecording())
+            stopRecording();
+        else
+            startRecording(takeEdit_->text());
+    });
+    form->addWidget(new QLabel(tr("Source")), 0, 0);
+    form->addWidget(sourceEdit_, 0, 1, 1, 3);
+    form->addWidget(realTimeBox_, 0, 4);
+    form->addWidget(camera, 0, 5);
+    form->addWidget(test, 0, 6);
+    form->addWidget(new QLabel(tr("Actor")), 1, 0);
+    form->addWidget(modelBox_, 1, 1);
+    form->addWidget(characterBox_[0], 1, 2);
+    form->addWidget(characterBox_[1], 1, 3);
+    form->addWidget(blendBox_, 1, 4);
+    form->addWidget(crossFadeBox_, 1, 5, 1, 2);
+    form->addWidget(new QLabel(tr("Smoothing")), 2, 0);
+    form->addWidget(regionBox_, 2, 1);
+    form->addWidget(alphaBox_, 2, 2);
+    form->addWidget(switchBox_, 2, 3);
+    form->addWidget(oscBox_, 2, 4);
+    form->addWidget(oscEdit_, 2, 5, 1, 2);
+    form->addWidget(startButton_, 3, 0);
+    form->addWidget(reset, 3, 1);
+    form->addWidget(normalisedBox_, 3, 2);
+    form->addWidget(takeEdit_, 3, 3, 1, 2);
+    form->addWidget(recordButton_, 3, 5, 1, 2);
+
+    inputView_ = pictureLabel(tr("input"));
+    normalisedView_ = pictureLabel(tr("normalised face"));
+    normalisedView_->setVisible(false);
+    connect(normalisedBox_, &QCheckBox::toggled, normalisedView_, &QWidget::setVisible);
+    characterView_[0] = pictureLabel(tr("character"));
+    characterView_[1] = pictureLabel(tr("second character"));
+    characterView_[1]->setVisible(false);
+    auto* pictures = new QSplitter(Qt::Horizontal);
+    pictures->addWidget(inputView_);
+    pictures->addWidget(normalisedView_);
+    pictures->addWidget(characterView_[0]);
+    pictures->addWidget(characterView_[1]);
+
+    auto* meters = new QWidget;
+    auto* grid = new QGridLayout(meters);
+    grid->setVerticalSpacing(1);
+    const FaceTemplate& t = document_.faceTemplate();
+    for (std::size_t m = 0; m < t.muscles.size(); ++m) {
+        auto* bar = new QProgressBar;
+        bar->setRange(0, 1000);
+        bar->setTextVisible(false);
+        bar->setMaximumHeight(12);
+        auto* info = new QLabel(tr("neutral"));
+        grid->addWidget(new QLabel(q(t.muscles[m].name)), static_cast<int>(m), 0);
+        grid->addWidget(bar, static_cast<int>(m), 1);
+        grid->addWidget(info, static_cast<int>(m), 2);
+        meters_.push_back(bar);
+        meterInfo_.push_back(info);
+    }
+    grid->setColumnStretch(1, 1);
+    auto* meterScroll = new QScrollArea;
+    meterScroll->setWidget(meters);
+    meterScroll->setWidgetResizable(true);
+    meterScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    meterScroll->setMinimumWidth(meters->sizeHint().width() + 140); // the info column's "neutral · conf 0.93"
+    plot_ = new LivePlot;
+    std::vector<std::string> names;
+    for (const MuscleGroup& m : t.muscles)
+        names.push_back(m.name);
+    plot_->setMuscles(names);
+    auto* numbers = new QSplitter(Qt::Horizontal);
+    numbers->addWidget(meterScroll);
+    numbers->addWidget(plot_);
+    numbers->setStretchFactor(1, 2);
+
+    auto* views = new QSplitter(Qt::Vertical);
+    views->addWidget(pictures);
+    views->addWidget(numbers);
+    views->setStretchFactor(0, 3); // the pictures are what the artist watches
+    views->setStretchFactor(1, 2);
+    views->setSizes({600, 400}); // the same proportion before the first resize
+    readoutLabel_ = new QLabel;
+    statusLabel_ = new QLabel;
+    statusLabel_->setWordWrap(true);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(controls);
+    layout->addWidget(views, 1);
+    layout->addWidget(readoutLabel_);
+    layout->addWidget(statusLabel_);
+    resize(1100, 760);
+}
+
+QStringList LivePreview::modelLabels() const
+{
+    QStringList labels;
+    const db::Project& p = document_.project();
+    for (const auto& m : p.models().list())
+        labels << q(p.actors().get(m.actor).name + "/" + m.name);
+    return labels;
+}
+
+QStringList LivePreview::characterNames() const
+{
+    QStringList names;
+    for (const auto& c : document_.project().characters().list())
+        names << q(c.name);
+    return names;
+}
+
+void LivePreview::setSource(const QString& spec)
+{
+    source_ = spec;
+    if (sourceEdit_->text() != spec)
+        sourceEdit_->setText(spec);
+}
+
+void LivePreview::setRealTime(bool on)
+{
+    realTime_ = on;
+    const QSignalBlocker b(realTimeBox_);
+    realTimeBox_->setChecked(on);
+}
+
+bool LivePreview::setModel(const QString& label)
+{
+    const db::Project& p = document_.project();
+    for (const auto& m : p.models().list())
+        if (q(p.actors().get(m.actor).name + "/" + m.name) == label) {
+            model_ = m.id;
+            const QSignalBlocker b(modelBox_);
+            modelBox_->setCurrentText(label);
+            return true;
+        }
+    return false;
+}
+
+void LivePreview::setCharacters(const QStringList& names)
+{
+    characterNames_.clear();
+    for (const QString& n : names)
+        if (!n.isEmpty())
+            characterNames_ << n;
+    for (int i = 0; i < 2; ++i) {
+        const QSignalBlocker b(characterBox_[i]);
+        const int index = characterBox_[i]->findData(i < characterNames_.size() ? characterNames_[i] : QString());
+        characterBox_[i]->setCurrentIndex(std::max(0, index));
+    }
+    characterView_[1]->setVisible(characterNames_.size() > 1);
+}
+
+bool LivePreview::start()
+{
+    stop();
+    try {
+        if (!model_)
+            throw Error(document_.path().toStdString() + ": no trained actor to preview with (train one first)");
+        loadedModel_ = std::make_unique<ActorModel>(document_.project().models().load(model_));
+        characters_.clear();
+        LivePipelineOptions o;
+        for (const QString& name : characterNames_) {
+            const auto info = document_.project().characters().find(name.toStdString());
+            if (!info)
+                throw Error(document_.path().toStdString() + ": no character \"" + name.toStdString() + "\"");
+            characters_.push_back(std::make_unique<Character>(document_.character(info->id)));
+            o.characters.push_back(characters_.back().get());
+        }
+        o.render.blend = blend_;
+        o.render.crossFadeFrames = crossFade_;
+        o.stream.filter = filter_;
+        o.osc = osc_;
+        auto pipeline = std::make_unique<LivePipeline>(*loadedModel_, o);
+        const std::string spec = source_.toStdString();
+        std::unique_ptr<FrameSource> source;
+        if (spec.rfind("gst:", 0) == 0 || spec.rfind("camera", 0) == 0 || realTime_)
+            source = openLiveSource(spec);
+        else
+            source = openFrameSource(spec);
+        sourceFps_ = source->fps();
+        analysed_.clear();
+        plot_->clear();
+        shownFrame_ = -1;
+        pipeline_ = std::move(pipeline);
+        pipeline_->start(
+            std::move(source), [this](LiveFrame&& f) { onFrame(std::move(f)); },
+            [this](const std::string& error) {
+                QMetaObject::invokeMethod(this, [this, e = q(error)] { finish(e); }, Qt::QueuedConnection);
+            });
+    } catch (const Error& e) {
+        reportFailure(tr("Cannot start the live preview"), q(e.what()));
+        return false;
+    }
+    startButton_->setText(tr("Stop"));
+    status_ = tr("Previewing %1").arg(source_);
+    statusLabel_->setText(status_);
+    return true;
+}
+
+void LivePreview::stop()
+{
+    if (!pipeline_)
+        return;
+    pipeline_->stop();
+    drain();
+    if (recorder_)
+        stopRecording();
+    startButton_->setText(tr("Start"));
+}
+
+bool LivePreview::isRunning() const { return pipeline_ && pipeline_->running(); }
+
+LiveStats LivePreview::stats() const { return pipeline_ ? pipeline_->stats() : LiveStats{}; }
+
+void LivePreview::finish(const QString& error)
+{
+    if (!pipeline_)
+        return;
+    pipeline_->stop(); // joins the worker, which has already left its loop
+    drain();
+    if (recorder_)
+        stopRecording();
+    startButton_->setText(tr("Start"));
+    if (error.isEmpty())
+        status_ = tr("%1: the source ended after %2 frames").arg(source_).arg(analysed_.size());
+    else
+        reportFailure(tr("The live source failed"), error);
+    statusLabel_->setText(status_);
+    emit stopped(error);
+}
+
+void LivePreview::reportFailure(const QString& title, const QString& text)
+{
+    status_ = text;
+    statusLabel_->setText(text);
+    emit failed(title, text);
+}
+
+void LivePreview::onFrame(LiveFrame&& frame)
+{
+    {
+        std::lock_guard lock(pendingMutex_);
+        pendingCurves_.push_back(frame.curves);
+        pendingLatest_ = std::move(frame);
+    }
+    // One queued call at a time: a GUI that falls behind gets the newest picture, and every curve, when it comes.
+    if (!posted_.exchange(true))
+        QMetaObject::invokeMethod(this, &LivePreview::drain, Qt::QueuedConnection);
+}
+
+void LivePreview::drain()
+{
+    posted_ = false;
+    std::vector<CurveFrame> curves;
+    std::optional<LiveFrame> latest;
+    {
+        std::lock_guard lock(pendingMutex_);
+        curves.swap(pendingCurves_);
+        latest.swap(pendingLatest_);
+    }
+    for (const CurveFrame& c : curves) {
+        analysed_.push_back(c);
+        plot_->append(c);
+        if (recorder_) {
+            try {
+                // A take's times count from its own first frame.
+                if (!recordFrom_)
+                    recordFrom_ = c.time;
+                CurveFrame shifted = c;
+                shifted.time -= *recordFrom_;
+                recorder_->append(shifted);
+            } catch (const Error& e) {
+                recorder_.reset(); // what is recorded so far stays in the file
+                reportFailure(tr("Recording stopped"), q(e.what()));
+            }
+        }
+    }
+    if (latest)
+        showFrame(*latest);
+}
+
+void LivePreview::showFrame(const LiveFrame& f)
+{
+    const FaceTemplate& t = loadedModel_ ? loadedModel_->faceTemplate : document_.faceTemplate();
+    input_ = overlay(f, t);
+    setPicture(inputView_, input_);
+    if (normalisedView_->isVisible() && !f.aligned.canonical.empty())
+        setPicture(normalisedView_, toQImage(f.aligned.canonical));
+    characterImages_.clear();
+    for (std::size_t i = 0; i < f.characters.size(); ++i) {
+        characterImages_.push_back(toQImage(f.characters[i]));
+        if (i < 2)
+            setPicture(characterView_[i], characterImages_.back());
+    }
+    shownLevels_ = f.curves.analysis.levels;
+    shownFrame_ = f.curves.frame;
+    for (std::size_t m = 0; m < meters_.size() && m < shownLevels_.size(); ++m)
+        meters_[m]->setValue(static_cast<int>(std::lround(1000 * shownLevels_[m])));
+    // Per muscle, the state of its region when it is the region's winning entry; "neutral" when the region is
+    // gated neutral; the confidence either way.
+    for (std::size_t m = 0; m < meterInfo_.size(); ++m) {
+        QString text = tr("neutral");
+        for (std::size_t r = 0; r < t.regions.size() && r < f.curves.analysis.regions.size(); ++r) {
+            const auto& muscles = t.regions[r].muscles;
+            if (std::find(muscles.begin(), muscles.end(), static_cast<int>(m)) == muscles.end())
+                continue;
+            const RegionState& s = f.curves.analysis.regions[r];
+            const bool wins = loadedModel_ && s.entry >= 0 &&
+                              static_cast<std::size_t>(s.entry) < loadedModel_->regions[r].entries.size() &&
+                              loadedModel_->regions[r].entries[static_cast<std::size_t>(s.entry)].name == t.muscles[m].name;
+            // ω: the winning signature (eq. 3), the level's position on the gesture's ramp.
+            text = wins ? tr("ω %1 · conf %2").arg(s.state).arg(s.confidence, 0, 'f', 2)
+                        : (s.neutral() ? tr("neutral · conf %1").arg(s.confidence, 0, 'f', 2) : QString("—"));
+        }
+        meterInfo_[m]->setText(text);
+    }
+    tracking_ = f.aligned.found ? tr("found") : (f.aligned.lost ? tr("lost") : tr("holding"));
+    const double display =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.stamp.captured).count();
+    readout_ = tr("%1 · %2 fps · dropped %3 · latency %4 ms capture→display (align %5, classify %6, compose %7 ms)")
+                   .arg(tracking_)
+                   .arg(f.fps, 0, 'f', 1)
+                   .arg(f.dropped)
+                   .arg(display, 0, 'f', 0)
+                   .arg(f.times.align, 0, 'f', 1)
+                   .arg(f.times.classify, 0, 'f', 1)
+                   .arg(f.times.compose, 0, 'f', 1);
+    readoutLabel_->setText(readout_ + (isRecording() ? tr(" · ● recording") : QString()));
+    emit frameShown(shownFrame_);
+}
+
+QImage LivePreview::characterImage(int index) const
+{
+    return index >= 0 && index < static_cast<int>(characterImages_.size()) ? characterImages_[static_cast<std::size_t>(index)]
+                                                                           : QImage();
+}
+
+QString LivePreview::readout() const { return readout_; }
+QString LivePreview::trackingState() const { return tracking_; }
+QString LivePreview::status() const { return status_; }
+
+void LivePreview::setBlend(BlendMode mode, int crossFadeFrames)
+{
+    blend_ = mode;
+    crossFade_ = crossFadeFrames;
+    if (pipeline_)
+        pipeline_->setRenderOptions({mode, crossFadeFrames, {}});
+}
+
+void LivePreview::setRegionSmoothing(int region, const RegionSmoothing& smoothing)
+{
+    const FaceTemplate& t = document_.faceTemplate();
+    if (region < 0 || region >= static_cast<int>(t.regions.size()))
+        return;
+    if (filter_.perRegion.empty())
+        for (const Region& r : t.regions)
+            filter_.perRegion.push_back(defaultSmoothing(r.name));
+    filter_.perRegion[static_cast<std::size_t>(region)] = smoothing;
+    applyFilter();
+}
+
+void LivePreview::applyFilter()
+{
+    if (pipeline_)
+        pipeline_->setFilterOptions(filter_);
+}
+
+bool LivePreview::setOsc(bool on, const QString& hostPort)
+{
+    try {
+        std::optional<OscSenderOptions> o;
+        if (on) {
+            o.emplace();
+            o->endpoint = parseOscEndpoint(hostPort.toStdString());
+            if (loadedModel_)
+                o->entryNames = entryNames(*loadedModel_);
+        }
+        if (pipeline_)
+            pipeline_->setOsc(o); // builds the sender here: a host that does not resolve fails now
+        osc_ = o;
+        return true;
+    } catch (const Error& e) {
+        reportFailure(tr("Cannot send OSC"), q(e.what()));
+        return false;
+    }
+}
+
+void LivePreview::resetTracking()
+{
+    if (pipeline_)
+        pipeline_->resetTracking();
+}
+
+bool LivePreview::startRecording(const QString& name)
+{
+    try {
+        if (document_.isReadOnly())
+            throw Error(document_.path().toStdString() + ": the project is read-only; takes cannot be recorded");
+        if (!isRunning() || !loadedModel_)
+            throw Error("start the preview before recording");
+        recorder_ = std::make_unique<db::TakeRecorder>(document_.project(), name.toStdString(),
+                                                       static_cast<int>(loadedModel_->faceTemplate.muscles.size()),
+                                                       sourceFps_ > 0 ? sourceFps_ : 30.0, model_);
+        recordFrom_.reset();
+    } catch (const Error& e) {
+        reportFailure(tr("Cannot record"), q(e.what()));
+        return false;
+    }
+    recordButton_->setText(tr("Stop recording"));
+    return true;
+}
+
+long long LivePreview::stopRecording()
+{
+    if (!recorder_)
+        return 0;
+    const long long id = recorder_->id();
+    const long long frames = recorder_->frames();
+    const QString name = q(recorder_->name());
+    recorder_.reset();
+    recordButton_->setText(tr("Record"));
+    document_.push(new RecordTakeCommand(document_, id, tr("Record take %1").arg(name)));
+    status_ = tr("Take \"%1\": %2 frames recorded").arg(name).arg(frames);
+    statusLabel_->setText(status_);
+    emit takeRecorded(id);
+    return id;
+}
+
+} // namespace coart::ui

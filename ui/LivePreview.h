@@ -1,0 +1,172 @@
+#pragma once
+// LivePreview — the studio's live preview (issue 14, DESIGN.md's LivePreview): a face from a camera, a live
+// stream or a video, analysed by a trained actor, beside the character it drives, with per-muscle meters, a
+// scrolling plot of the last seconds, the tracking state and fps · dropped frames · latency; Record keeps the
+// performance as a take of the project.
+//
+// The engine is core/pipeline/LivePipeline: capture and analysis run on their own threads and hand every result
+// to this widget, which keeps two things apart — the pictures show only the newest result (latest frame wins; a
+// GUI thread that falls behind skips pictures, never stalls the analysis), while the numbers take every analysed
+// frame (the plot, analysedFrames() and a recording get each one, in order). So the meters show exactly what
+// `coart analyze` writes for the same video and model, and a recorded take's curves are that analysis.
+//
+// The project is read through the ProjectDocument; recording appends frames to the file as they come
+// (db/TakeRecorder: a crash keeps them) and, when it stops, puts one undoable "Record take" step on the
+// document's undo stack (ui/commands/TakeCommands.h), which tells every view that the take is there.
+#include "core/pipeline/LivePipeline.h"
+
+#include <QImage>
+#include <QStringList>
+#include <QWidget>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace coart::db {
+class TakeRecorder;
+}
+
+namespace coart::ui {
+
+class LivePlot;
+class ProjectDocument;
+
+class LivePreview : public QWidget {
+    Q_OBJECT
+public:
+    explicit LivePreview(ProjectDocument& document, QWidget* parent = nullptr);
+    ~LivePreview() override;
+
+    // ---- set-up (the controls call these; so do the tests) -------------------------------------------------
+    /// A video file or image folder, "gst:PIPELINE" (a GStreamer live stream) or "camera" / "camera:N".
+    void setSource(const QString& spec);
+    /// A video played at its own frame rate, as a camera would deliver it (frames dropped when analysis lags);
+    /// off: every frame analysed, as fast as analysis goes.
+    void setRealTime(bool on);
+    /// "actor/model" as the model list shows it; false when the project has no such model.
+    bool setModel(const QString& label);
+    /// One or two characters of the project by name (an empty name: none).
+    void setCharacters(const QStringList& names);
+    QStringList modelLabels() const;
+    QStringList characterNames() const;
+
+    // ---- running ----------------------------------------------------------------------------------------------
+    /// Opens the source and starts analysing. False, with the reason in status() and failed(), when the model,
+    /// a character or the source cannot be opened ("no camera: …").
+    bool start();
+    /// Stops (the frames analysed so far stay in analysedFrames()); a recording in progress is finished.
+    void stop();
+    bool isRunning() const;
+
+    // ---- live controls, applied from the next frame --------------------------------------------------------------
+    void setBlend(BlendMode mode, int crossFadeFrames);
+    void setRegionSmoothing(int region, const RegionSmoothing& smoothing);
+    /// OSC/VMC output to "HOST:PORT" (the sender of `coart analyze --osc`); false, with the reason, on a bad address.
+    bool setOsc(bool on, const QString& hostPort = {});
+    void resetTracking();
+
+    // ---- takes ----------------------------------------------------------------------------------------------------
+    /// Starts recording the frames as they are analysed into a new take `name`; false when the name is taken,
+    /// the project is read-only or nothing runs.
+    bool startRecording(const QString& name);
+    /// Ends the recording; the take becomes one undoable step. Returns its id (0 when none was recording).
+    long long stopRecording();
+    bool isRecording() const { return recorder_ != nullptr; }
+
+    // ---- what the window shows --------------------------------------------------------------------------------
+    const std::vector<double>& meterLevels() const { return shownLevels_; } ///< of the frame shown
+    int shownFrame() const { return shownFrame_; }                          ///< its frame number, -1 before any
+    QImage inputImage() const { return input_; }                            ///< with the alignment overlay
+    QImage characterImage(int index = 0) const;
+    QString readout() const;       ///< fps · dropped · latency
+    QString trackingState() const; ///< "found", "holding" or "lost"
+    QString status() const;        ///< the last message (an error, the end of the source, a take recorded)
+    /// Every frame analysed since start(), in order (the plot's data; a recording's frames).
+    const std::vector<CurveFrame>& analysedFrames() const { return analysed_; }
+    LiveStats stats() const;
+    LivePlot* plot() const { return plot_; }
+
+signals:
+    void frameShown(int frame);
+    /// The source ended ("") or failed (its message), and the preview stopped.
+    void stopped(const QString& error);
+    void takeRecorded(long long id);
+    void failed(const QString& title, const QString& text);
+
+private:
+    void buildUi();
+    void reportFailure(const QString& title, const QString& text);
+    void onFrame(LiveFrame&& frame);   // worker thread
+    void drain();                      // GUI thread: the pending frames into plot, recording and views
+    void showFrame(const LiveFrame& frame);
+    void finish(const QString& error); // GUI thread, after the pipeline ended by itself
+    void applyFilter();
+
+    ProjectDocument& document_;
+    QString source_;
+    bool realTime_ = false;
+    long long model_ = 0;
+    QStringList characterNames_;
+    BlendMode blend_ = BlendMode::Hard;
+    int crossFade_ = 0;
+    TemporalFilterOptions filter_;
+    std::optional<OscSenderOptions> osc_;
+
+    std::vector<std::unique_ptr<Character>> characters_; // copies the pipeline reads on its thread
+    std::unique_ptr<ActorModel> loadedModel_;
+    std::unique_ptr<LivePipeline> pipeline_;
+
+    std::mutex pendingMutex_; // frames from the worker, not yet shown
+    std::vector<CurveFrame> pendingCurves_;
+    std::optional<LiveFrame> pendingLatest_;
+    std::atomic<bool> posted_{false};
+
+    std::vector<CurveFrame> analysed_;
+    std::unique_ptr<db::TakeRecorder> recorder_;
+    std::optional<double> recordFrom_; // the stream time of the take's first frame
+    double sourceFps_ = 0;
+    std::vector<double> shownLevels_;
+    int shownFrame_ = -1;
+    QImage input_;
+    std::vector<QImage> characterImages_;
+    QString readout_, tracking_, status_;
+
+    // widgets
+    QLineEdit* sourceEdit_ = nullptr;
+    QCheckBox* realTimeBox_ = nullptr;
+    QComboBox* modelBox_ = nullptr;
+    QComboBox* characterBox_[2] = {nullptr, nullptr};
+    QComboBox* blendBox_ = nullptr;
+    QSpinBox* crossFadeBox_ = nullptr;
+    QComboBox* regionBox_ = nullptr;
+    QDoubleSpinBox* alphaBox_ = nullptr;
+    QSpinBox* switchBox_ = nullptr;
+    QCheckBox* oscBox_ = nullptr;
+    QLineEdit* oscEdit_ = nullptr;
+    QCheckBox* normalisedBox_ = nullptr;
+    QPushButton* startButton_ = nullptr;
+    QPushButton* recordButton_ = nullptr;
+    QLineEdit* takeEdit_ = nullptr;
+    QLabel* inputView_ = nullptr;
+    QLabel* normalisedView_ = nullptr;
+    QLabel* characterView_[2] = {nullptr, nullptr};
+    std::vector<QProgressBar*> meters_;
+    std::vector<QLabel*> meterInfo_;
+    LivePlot* plot_ = nullptr;
+    QLabel* readoutLabel_ = nullptr;
+    QLabel* statusLabel_ = nullptr;
+};
+
+} // namespace coart::ui

@@ -1,0 +1,335 @@
+#include "ui/TakePlayer.h"
+
+#include "core/Error.h"
+#include "core/analyze/OpenFaceCsv.h"
+#include "core/pipeline/CharacterVideo.h"
+#include "core/render/Compositor.h"
+#include "db/ActorModels.h"
+#include "ui/ImageConvert.h"
+#include "ui/LivePlot.h"
+#include "ui/ProgressTask.h"
+#include "ui/ProjectDocument.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSplitter>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace coart::ui {
+
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+} // namespace
+
+TakePlayer::TakePlayer(ProjectDocument& document, const StudioPrompts* prompts, QWidget* parent)
+    : QWidget(parent), document_(document), prompts_(prompts)
+{
+    buildUi();
+    reloadCharacters();
+    // A character edited, renamed or removed elsewhere: the list and the picture follow.
+    connect(&document_, &ProjectDocument::characterChanged, this, [this](long long id, const QString&) {
+        if (id == character_) {
+            compositor_.reset();
+            showFrame();
+        }
+    });
+    for (auto signal : {&ProjectDocument::added, &ProjectDocument::removed, &ProjectDocument::renamed})
+        connect(&document_, signal, this, [this](db::EntityKind kind, long long) {
+            if (kind == db::EntityKind::Character)
+                reloadCharacters();
+        });
+    connect(&document_, &ProjectDocument::removed, this, [this](db::EntityKind kind, long long id) {
+        if (kind == db::EntityKind::Take && id == take_)
+            setTake(0);
+    });
+    connect(&document_, &ProjectDocument::renamed, this, [this](db::EntityKind kind, long long id) {
+        if (kind == db::EntityKind::Take && id == take_)
+            setTake(take_); // the title names it
+    });
+    connect(&document_, &ProjectDocument::reset, this, [this] {
+        reloadCharacters();
+        setTake(take_);
+    });
+}
+
+TakePlayer::~TakePlayer() = default;
+
+void TakePlayer::buildUi()
+{
+    title_ = new QLabel;
+    title_->setWordWrap(true);
+    characterBox_ = new QComboBox;
+    connect(characterBox_, &QComboBox::currentIndexChanged, this, [this] {
+        character_ = characterBox_->currentData().toLongLong();
+        compositor_.reset();
+        showFrame();
+    });
+    blendBox_ = new QComboBox;
+    blendBox_->addItem(tr("hard blend"), int(BlendMode::Hard));
+    blendBox_->addItem(tr("linear blend"), int(BlendMode::Linear));
+    connect(blendBox_, &QComboBox::currentIndexChanged, this,
+            [this] { setBlend(BlendMode(blendBox_->currentData().toInt())); });
+    auto* render = new QPushButton(tr("Render…"));
+    render->setObjectName("renderTake");
+    render->setToolTip(tr("Render the character driven by this take to an MP4 or a folder of PNG frames"));
+    connect(render, &QPushButton::clicked, this, [this] {
+        if (!prompts_ || !prompts_->saveFile)
+            return;
+        const QString out = prompts_->saveFile(tr("Render Take"), tr("H.264 video (*.mp4);;PNG frames folder (*)"),
+                                               q(loaded_.name) + ".mp4");
+        if (!out.isEmpty())
+            renderTo(out);
+    });
+    auto* exportButton = new QPushButton(tr("Export Curves…"));
+    exportButton->setObjectName("exportCurves");
+    exportButton->setToolTip(tr("Write the take's muscle curves as CSV or JSON (the columns of coart analyze)"));
+    connect(exportButton, &QPushButton::clicked, this, [this] {
+        if (!prompts_ || !prompts_->saveFile || !prompts_->chooseItem)
+            return;
+        const QString columns = prompts_->chooseItem(tr("Export Curves"), tr("Columns"),
+                                                     {tr("coart (one column per muscle)"), tr("OpenFace 2.x (AUxx_r, AUxx_c)")});
+        if (columns.isEmpty())
+            return;
+        const bool openFace = columns.startsWith("OpenFace");
+        const QString out = prompts_->saveFile(tr("Export Curves"),
+                                               openFace ? tr("CSV (*.csv)") : tr("CSV (*.csv);;JSON (*.json)"),
+                                               q(loaded_.name) + ".csv");
+        if (!out.isEmpty())
+            exportTo(out, openFace);
+    });
+    auto* top = new QHBoxLayout;
+    top->addWidget(title_, 1);
+    top->addWidget(characterBox_);
+    top->addWidget(blendBox_);
+    top->addWidget(render);
+    top->addWidget(exportButton);
+
+    view_ = new QLabel(tr("no character"));
+    view_->setAlignment(Qt::AlignCenter);
+    view_->setMinimumSize(240, 240);
+    view_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+    plot_ = new LivePlot;
+    auto* split = new QSplitter(Qt::Vertical);
+    split->addWidget(view_);
+    split->addWidget(plot_);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+
+    playButton_ = new QPushButton(tr("Play"));
+    playButton_->setCheckable(true);
+    connect(playButton_, &QPushButton::toggled, this, &TakePlayer::play);
+    slider_ = new QSlider(Qt::Horizontal);
+    slider_->setRange(0, 0);
+    connect(slider_, &QSlider::valueChanged, this, &TakePlayer::seek);
+    frameLabel_ = new QLabel;
+    frameLabel_->setMinimumWidth(150);
+    auto* transport = new QHBoxLayout;
+    transport->addWidget(playButton_);
+    transport->addWidget(slider_, 1);
+    transport->addWidget(frameLabel_);
+
+    timer_ = new QTimer(this);
+    connect(timer_, &QTimer::timeout, this, [this] {
+        if (frame_ + 1 >= frameCount())
+            playButton_->setChecked(false); // the end: stop, and the next Play starts over
+        else
+            seek(frame_ + 1);
+    });
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addWidget(split, 1);
+    layout->addLayout(transport);
+}
+
+void TakePlayer::reloadCharacters()
+{
+    const long long keep = character_;
+    const QSignalBlocker b(characterBox_);
+    characterBox_->clear();
+    characterBox_->addItem(tr("(no character)"), 0LL);
+    for (const auto& c : document_.project().characters().list())
+        characterBox_->addItem(q(c.name), c.id);
+    int index = characterBox_->findData(keep);
+    if (index < 0 && characterBox_->count() > 1)
+        index = 1; // the first character, as the live preview picks
+    characterBox_->setCurrentIndex(std::max(0, index));
+    if (characterBox_->currentData().toLongLong() != keep) {
+        character_ = characterBox_->currentData().toLongLong();
+        compositor_.reset();
+    }
+    showFrame();
+}
+
+void TakePlayer::setTake(long long id)
+{
+    play(false);
+    take_ = 0;
+    loaded_ = {};
+    try {
+        if (id) {
+            loaded_ = document_.project().takes().load(id);
+            take_ = id;
+        }
+    } catch (const Error& e) {
+        fail(tr("Cannot show the take"), q(e.what()));
+    }
+    plot_->clear();
+    if (take_) {
+        const db::TakeInfo info = document_.project().takes().get(take_);
+        const db::TakeContext context = db::takeContext(document_.project(), info);
+        std::vector<std::string> names;
+        for (const MuscleGroup& m : context.faceTemplate.muscles)
+            names.push_back(m.name);
+        plot_->setMuscles(names);
+        plot_->setCurves(db::takeCurves(loaded_));
+        title_->setText(tr("<b>%1</b> — %2 frames at %3 fps, %4 s")
+                            .arg(q(info.name).toHtmlEscaped())
+                            .arg(info.frames)
+                            .arg(info.fps, 0, 'f', 1)
+                            .arg(info.duration, 0, 'f', 2));
+    } else {
+        title_->setText(tr("no take"));
+    }
+    const QSignalBlocker b(slider_);
+    slider_->setRange(0, std::max(0, frameCount() - 1));
+    frame_ = -1;
+    seek(0);
+}
+
+bool TakePlayer::setCharacter(const QString& name)
+{
+    const int index = characterBox_->findText(name);
+    if (index < 0)
+        return false;
+    characterBox_->setCurrentIndex(index);
+    return true;
+}
+
+void TakePlayer::setBlend(BlendMode mode)
+{
+    blend_ = mode;
+    const QSignalBlocker b(blendBox_);
+    blendBox_->setCurrentIndex(std::max(0, blendBox_->findData(int(mode))));
+    showFrame();
+}
+
+void TakePlayer::seek(int frame)
+{
+    frame = std::clamp(frame, 0, std::max(0, frameCount() - 1));
+    if (frame == frame_)
+        return;
+    frame_ = frame;
+    {
+        const QSignalBlocker b(slider_);
+        slider_->setValue(frame);
+    }
+    showFrame();
+    emit frameShown(frame_);
+}
+
+void TakePlayer::play(bool on)
+{
+    if (on && frameCount() > 1) {
+        if (frame_ + 1 >= frameCount())
+            seek(0);
+        timer_->start(static_cast<int>(std::lround(1000.0 / (loaded_.fps > 0 ? loaded_.fps : 30.0))));
+    } else {
+        timer_->stop();
+    }
+    const QSignalBlocker b(playButton_);
+    playButton_->setChecked(timer_->isActive());
+    playButton_->setText(timer_->isActive() ? tr("Pause") : tr("Play"));
+}
+
+bool TakePlayer::isPlaying() const { return timer_->isActive(); }
+
+void TakePlayer::showFrame()
+{
+    const bool any = frame_ >= 0 && frame_ < frameCount();
+    frameLabel_->setText(any ? tr("frame %1 / %2 · %3 s")
+                                   .arg(frame_ + 1)
+                                   .arg(frameCount())
+                                   .arg(loaded_.frames[static_cast<std::size_t>(frame_)].time, 0, 'f', 2)
+                             : tr("no frames"));
+    if (any)
+        plot_->setMarker(loaded_.frames[static_cast<std::size_t>(frame_)].time);
+    picture_ = {};
+    if (!any || !character_) {
+        view_->setPixmap({});
+        view_->setText(character_ ? tr("no frames") : tr("no character"));
+        return;
+    }
+    try {
+        if (!compositor_) {
+            characterCopy_ = std::make_unique<Character>(document_.character(character_));
+            compositor_ = std::make_unique<Compositor>(*characterCopy_);
+        }
+        const std::vector<double>& levels = loaded_.frames[static_cast<std::size_t>(frame_)].levels;
+        picture_ = toQImage(compositor_->compose(characterMix(*characterCopy_, levels, blend_)));
+    } catch (const Error& e) {
+        // A character that does not match the take's template: say so in the view rather than in a dialog per frame.
+        compositor_.reset();
+        view_->setPixmap({});
+        view_->setText(q(e.what()));
+        return;
+    }
+    view_->setPixmap(QPixmap::fromImage(picture_).scaled(view_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+}
+
+bool TakePlayer::renderTo(const QString& out)
+{
+    play(false);
+    try {
+        if (!take_)
+            throw Error("no take to render");
+        if (!character_)
+            throw Error("choose the character the take drives first");
+        const MuscleCurves curves = db::takeMuscleCurves(loaded_);
+        const Character character = document_.character(character_);
+        CharacterVideoOptions options;
+        options.render.blend = blend_;
+        ProgressTask task(this, tr("Rendering take \"%1\"…").arg(q(loaded_.name)));
+        const auto result = task.run([&](const StepProgress& progress) {
+            renderCharacterVideo(character, curves, out.toStdString(), options, progress);
+        });
+        if (result.outcome == ProgressTask::Outcome::Failed)
+            throw Error(result.error.toStdString());
+        return result.outcome == ProgressTask::Outcome::Done;
+    } catch (const Error& e) {
+        fail(tr("Cannot render the take"), q(e.what()));
+        return false;
+    }
+}
+
+bool TakePlayer::exportTo(const QString& out, bool openFace)
+{
+    try {
+        if (!take_)
+            throw Error("no take to export");
+        const db::TakeContext context = db::takeContext(document_.project(), document_.project().takes().get(take_));
+        const std::vector<CurveFrame> frames = db::takeCurves(loaded_);
+        if (openFace)
+            writeOpenFaceCsvFile(out.toStdString(), context.faceTemplate, frames);
+        else
+            writeCurvesFile(out.toStdString(), context.faceTemplate, context.entries, frames);
+        return true;
+    } catch (const Error& e) {
+        fail(tr("Cannot export the curves"), q(e.what()));
+        return false;
+    }
+}
+
+void TakePlayer::fail(const QString& title, const QString& text)
+{
+    if (prompts_ && prompts_->showError)
+        prompts_->showError(title, text);
+}
+
+} // namespace coart::ui
