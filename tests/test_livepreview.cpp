@@ -4,6 +4,7 @@
 // character view changes when the true levels change; a truncated video keeps the take recorded before the
 // damage; a live GStreamer stream counts its drops; no camera is a clear message and the preview still works.
 #include "core/analyze/Curves.h"
+#include "core/io/LiveSource.h"
 #include "db/ActorModels.h"
 #include "db/Project.h"
 #include "tests/support/CoartProcess.h"
@@ -21,6 +22,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QMenu>
 #include <QPushButton>
 #include <QSlider>
 #include <QSignalSpy>
@@ -261,6 +263,52 @@ private slots:
         QVERIFY(prompts.unexpected.isEmpty());
     }
 
+    void pausedVideoStepsAndScrubs()
+    {
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource(performance());
+        preview.setPaused(true); // held before the first frame
+        QSignalSpy shown(&preview, &ui::LivePreview::frameShown);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        QVERIFY(preview.start());
+        QCOMPARE(preview.sourceFrames(), kFrames);
+        QTest::qWait(300);
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(0));
+        // Step: one frame at a time, in order.
+        preview.step();
+        QTRY_COMPARE(preview.shownFrame(), 0);
+        preview.step();
+        QTRY_COMPARE(preview.shownFrame(), 1);
+        QTest::qWait(200);
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(2));
+        // Scrub: the slider jumps there, the frame is analysed and shown, and the pipeline holds again.
+        auto* slider = preview.findChild<QSlider*>("scrubSlider");
+        QVERIFY(slider && slider->isEnabled());
+        QCOMPARE(slider->maximum(), kFrames - 1);
+        slider->setValue(40);
+        QTRY_COMPARE(preview.shownFrame(), 40);
+        QTest::qWait(200);
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(3));
+        QCOMPARE(preview.analysedFrames().back().frame, 40);
+        // Play on from there to the end: frames 41..59.
+        preview.setPaused(false);
+        QVERIFY(stopped.wait(120000));
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(3 + kFrames - 41));
+        QCOMPARE(preview.analysedFrames().back().frame, kFrames - 1);
+        // While recording, scrubbing is refused with a message (a take's time only runs forward).
+        QVERIFY(preview.start());
+        QVERIFY(preview.startRecording("scrubbed"));
+        QSignalSpy failed(&preview, &ui::LivePreview::failed);
+        preview.seek(10);
+        QCOMPARE(failed.size(), 1);
+        QVERIFY(preview.status().contains("stop recording"));
+        preview.stop();
+        QVERIFY(document->project().takes().find("scrubbed"));
+        document->undoStack()->undo(); // leave the project as the other cases expect it
+    }
+
     void truncatedSourceKeepsTheTakeSoFar()
     {
         const QString broken = path("broken.mkv");
@@ -317,6 +365,17 @@ private slots:
         QCOMPARE(failed.size(), 1);
         QVERIFY2(preview.status().startsWith("no camera: /dev/video7 does not exist"), qPrintable(preview.status()));
         QVERIFY(!preview.isRunning());
+        // The Camera menu lists the devices present when it opens: here none, and says so.
+        auto* camera = preview.findChild<QPushButton*>("cameraButton");
+        QVERIFY(camera && camera->menu());
+        emit camera->menu()->aboutToShow();
+        const QList<QAction*> entries = camera->menu()->actions();
+        if (cameraDevices().empty()) {
+            QCOMPARE(entries.size(), 1);
+            QVERIFY(!entries.first()->isEnabled() && entries.first()->text().contains("No camera"));
+        } else {
+            QCOMPARE(entries.size(), qsizetype(3 * cameraDevices().size()));
+        }
         // Nothing else breaks: the same preview then plays a video.
         preview.setSource(performance());
         runToEnd(preview);

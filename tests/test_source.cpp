@@ -242,6 +242,13 @@ private slots:
         }
         why = errorOf([] { openLiveSource("camera:front"); });
         QVERIFY2(why.contains("camera:N"), qPrintable(why));
+        // A size and a rate are asked of the device; the device itself is checked first.
+        why = errorOf([] { openLiveSource("camera:99@640x480@30"); });
+        QVERIFY2(why.startsWith("no camera: /dev/video99 does not exist"), qPrintable(why));
+        for (const char* bad : {"camera:0@640", "camera:0@640x480@", "camera@x480", "camera:0@640x480@30@1"}) {
+            why = errorOf([bad] { openLiveSource(bad); });
+            QVERIFY2(why.contains("camera:N@WIDTHxHEIGHT@FPS"), qPrintable(why));
+        }
         // Nothing else breaks: a live stream still opens afterwards.
         if (haveGStreamer()) {
             auto source = openLiveSource("gst:videotestsrc num-buffers=2 ! videoconvert ! video/x-raw,format=BGR ! appsink");

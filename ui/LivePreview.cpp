@@ -22,11 +22,13 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPainter>
 #include <QPainterPath>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QUndoStack>
@@ -119,12 +121,28 @@ void LivePreview::buildUi()
     auto* controls = new QGroupBox(tr("Source and analysis"));
     auto* form = new QGridLayout(controls);
     sourceEdit_ = new QLineEdit;
-    sourceEdit_->setPlaceholderText(tr("video file, image folder, camera, camera:N or gst:PIPELINE"));
+    sourceEdit_->setPlaceholderText(tr("video file, image folder, camera:N[@WxH[@FPS]] or gst:PIPELINE"));
     connect(sourceEdit_, &QLineEdit::editingFinished, this, [this] { source_ = sourceEdit_->text(); });
     realTimeBox_ = new QCheckBox(tr("Real time"));
     connect(realTimeBox_, &QCheckBox::toggled, this, [this](bool on) { realTime_ = on; });
+    // The cameras present when the menu opens (one plugged in later shows up), each at the device's own size or
+    // one asked of it; without any, the menu says so and the source stays as it was.
     auto* camera = new QPushButton(tr("Camera"));
-    connect(camera, &QPushButton::clicked, this, [this] { setSource("camera"); });
+    camera->setObjectName("cameraButton");
+    auto* cameras = new QMenu(camera);
+    camera->setMenu(cameras);
+    connect(cameras, &QMenu::aboutToShow, this, [this, cameras] {
+        cameras->clear();
+        const std::vector<std::string> devices = cameraDevices();
+        if (devices.empty())
+            cameras->addAction(tr("No camera found on this machine"))->setEnabled(false);
+        for (const std::string& device : devices) {
+            const QString n = q(device).mid(QString("/dev/video").size());
+            for (const QString& mode : {QString(), QString("@640x480@30"), QString("@1280x720@30")})
+                cameras->addAction(q(device) + (mode.isEmpty() ? tr(" (its own size)") : " " + mode.mid(1)), this,
+                                   [this, n, mode] { setSource("camera:" + n + mode); });
+        }
+    });
     auto* test = new QPushButton(tr("Test stream"));
     connect(test, &QPushButton::clicked, this, [this] {
         setSource("gst:videotestsrc is-live=true ! video/x-raw,width=640,height=480,framerate=30/1 ! videoconvert ! "
@@ -195,6 +213,20 @@ void LivePreview::buildUi()
         else
             start();
     });
+    pauseButton_ = new QPushButton(tr("Pause"));
+    pauseButton_->setObjectName("pauseButton");
+    pauseButton_->setCheckable(true);
+    pauseButton_->setToolTip(tr("Hold the video at the frame shown (a live source keeps coming)"));
+    connect(pauseButton_, &QPushButton::toggled, this, &LivePreview::setPaused);
+    stepButton_ = new QPushButton(tr("Step"));
+    stepButton_->setObjectName("stepButton");
+    stepButton_->setToolTip(tr("While paused: the next frame"));
+    connect(stepButton_, &QPushButton::clicked, this, &LivePreview::step);
+    scrub_ = new QSlider(Qt::Horizontal);
+    scrub_->setObjectName("scrubSlider");
+    scrub_->setToolTip(tr("Scrub the video (the smoothing starts afresh where you let go)"));
+    scrub_->setEnabled(false);
+    connect(scrub_, &QSlider::valueChanged, this, &LivePreview::seek); // only the user's moves: ours are blocked
     auto* reset = new QPushButton(tr("Reset to neutral"));
     connect(reset, &QPushButton::clicked, this, &LivePreview::resetTracking);
     takeEdit_ = new QLineEdit(tr("take-1"));
@@ -223,6 +255,11 @@ void LivePreview::buildUi()
     form->addWidget(oscBox_, 2, 4);
     form->addWidget(oscEdit_, 2, 5, 1, 2);
     form->addWidget(startButton_, 3, 0);
+    auto* transport = new QHBoxLayout;
+    transport->addWidget(pauseButton_);
+    transport->addWidget(stepButton_);
+    transport->addWidget(scrub_, 1);
+    form->addLayout(transport, 4, 0, 1, 7);
     form->addWidget(reset, 3, 1);
     form->addWidget(normalisedBox_, 3, 2);
     form->addWidget(takeEdit_, 3, 3, 1, 2);
@@ -376,10 +413,12 @@ bool LivePreview::start()
         else
             source = openFrameSource(spec);
         sourceFps_ = source->fps();
+        sourceFrames_ = source->isLive() ? 0 : std::max(0, source->frameCount());
         analysed_.clear();
         plot_->clear();
         shownFrame_ = -1;
         pipeline_ = std::move(pipeline);
+        pipeline_->setPaused(paused_);
         pipeline_->start(
             std::move(source), [this](LiveFrame&& f) { onFrame(std::move(f)); },
             [this](const std::string& error) {
@@ -390,6 +429,12 @@ bool LivePreview::start()
         return false;
     }
     startButton_->setText(tr("Stop"));
+    {
+        const QSignalBlocker b(scrub_);
+        scrub_->setRange(0, std::max(0, sourceFrames_ - 1));
+        scrub_->setValue(0);
+    }
+    scrub_->setEnabled(sourceFrames_ > 1 && !isRecording());
     status_ = tr("Previewing %1").arg(source_);
     statusLabel_->setText(status_);
     return true;
@@ -492,6 +537,10 @@ void LivePreview::showFrame(const LiveFrame& f)
     }
     shownLevels_ = f.curves.analysis.levels;
     shownFrame_ = f.curves.frame;
+    if (sourceFrames_ > 0 && !scrub_->isSliderDown()) {
+        const QSignalBlocker b(scrub_);
+        scrub_->setValue(shownFrame_);
+    }
     for (std::size_t m = 0; m < meters_.size() && m < shownLevels_.size(); ++m)
         meters_[m]->setValue(static_cast<int>(std::lround(1000 * shownLevels_[m])));
     // Per muscle, the state of its region when it is the region's winning entry; "neutral" when the region is
@@ -557,6 +606,34 @@ void LivePreview::setRegionSmoothing(int region, const RegionSmoothing& smoothin
     applyFilter();
 }
 
+void LivePreview::setPaused(bool paused)
+{
+    paused_ = paused;
+    if (pipeline_)
+        pipeline_->setPaused(paused);
+    const QSignalBlocker b(pauseButton_);
+    pauseButton_->setChecked(paused);
+}
+
+void LivePreview::step()
+{
+    if (pipeline_ && paused_)
+        pipeline_->step();
+}
+
+void LivePreview::seek(int frame)
+{
+    if (!pipeline_ || sourceFrames_ <= 0)
+        return;
+    if (isRecording()) {
+        reportFailure(tr("Cannot scrub"), tr("stop recording before scrubbing: a take's time only runs forward"));
+        return;
+    }
+    frame = std::clamp(frame, 0, sourceFrames_ - 1);
+    plot_->clear(); // its lines run forward in time
+    pipeline_->seek(frame);
+}
+
 void LivePreview::applyFilter()
 {
     if (pipeline_)
@@ -605,6 +682,7 @@ bool LivePreview::startRecording(const QString& name)
         return false;
     }
     recordButton_->setText(tr("Stop recording"));
+    scrub_->setEnabled(false);
     return true;
 }
 
@@ -617,6 +695,7 @@ long long LivePreview::stopRecording()
     const QString name = q(recorder_->name());
     recorder_.reset();
     recordButton_->setText(tr("Record"));
+    scrub_->setEnabled(isRunning() && sourceFrames_ > 1);
     document_.push(new RecordTakeCommand(document_, id, tr("Record take %1").arg(name)));
     status_ = tr("Take \"%1\": %2 frames recorded").arg(name).arg(frames);
     statusLabel_->setText(status_);

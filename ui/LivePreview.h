@@ -32,6 +32,7 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
+class QSlider;
 class QSpinBox;
 
 namespace coart::db {
@@ -76,6 +77,18 @@ public:
     /// OSC/VMC output to "HOST:PORT" (the sender of `coart analyze --osc`); false, with the reason, on a bad address.
     bool setOsc(bool on, const QString& hostPort = {});
     void resetTracking();
+
+    // ---- transport, for a video or image folder analysed frame by frame (not a live source) -------------------
+    /// Holds before the next frame (also before the first, when set before start()), or plays on.
+    void setPaused(bool paused);
+    bool isPaused() const { return paused_; }
+    /// While paused: one more frame.
+    void step();
+    /// Continues from `frame` (paused: shows that frame). Refused while recording, since a take's time only runs
+    /// forward.
+    void seek(int frame);
+    /// The source's frame count (0 for a live source: no scrubbing).
+    int sourceFrames() const { return sourceFrames_; }
 
     // ---- takes ----------------------------------------------------------------------------------------------------
     /// Starts recording the frames as they are analysed into a new take `name`; false when the name is taken,
@@ -137,6 +150,8 @@ private:
     std::unique_ptr<db::TakeRecorder> recorder_;
     std::optional<double> recordFrom_; // the stream time of the take's first frame
     double sourceFps_ = 0;
+    int sourceFrames_ = 0;
+    bool paused_ = false;
     std::vector<double> shownLevels_;
     int shownFrame_ = -1;
     QImage input_;
@@ -157,6 +172,9 @@ private:
     QLineEdit* oscEdit_ = nullptr;
     QCheckBox* normalisedBox_ = nullptr;
     QPushButton* startButton_ = nullptr;
+    QPushButton* pauseButton_ = nullptr;
+    QPushButton* stepButton_ = nullptr;
+    QSlider* scrub_ = nullptr;
     QPushButton* recordButton_ = nullptr;
     QLineEdit* takeEdit_ = nullptr;
     QLabel* inputView_ = nullptr;

@@ -93,11 +93,12 @@ QImage liveScreenshot(coart::ui::MainWindow& window, const QString& video, const
     if (!preview->start())
         return {};
     loop.exec();
-    preview->stop();
     if (!error.isEmpty())
         return {};
     QApplication::processEvents();
-    return preview->grab().toImage();
+    const QImage picture = preview->grab().toImage(); // running, as the user sees it
+    preview->stop();
+    return picture;
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <opencv2/videoio/registry.hpp>
 
 #include <algorithm>
+#include <regex>
 #include <cmath>
 #include <filesystem>
 
@@ -189,13 +190,16 @@ std::unique_ptr<LiveSource> openCamera(int device, cv::Size size, double fps)
 
 std::unique_ptr<LiveSource> openLiveSource(const std::string& spec)
 {
-    if (spec == "camera")
-        return openCamera(0);
-    if (spec.rfind("camera:", 0) == 0) {
-        const std::string n = spec.substr(7);
-        if (n.empty() || n.size() > 3 || !std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }))
-            throw Error("\"" + spec + "\": a camera is camera:N (N = 0 for /dev/video0)");
-        return openCamera(std::stoi(n));
+    if (spec.rfind("camera", 0) == 0) {
+        // camera, camera:N, camera:N@WxH, camera:N@WxH@FPS (the size and rate are asked of the device)
+        static const std::regex pattern(R"(camera(?::(\d{1,3}))?(?:@(\d{2,5})x(\d{2,5})(?:@(\d{1,3}))?)?)");
+        std::smatch m;
+        if (!std::regex_match(spec, m, pattern))
+            throw Error("\"" + spec + "\": a camera is camera:N, camera:N@WIDTHxHEIGHT or camera:N@WIDTHxHEIGHT@FPS "
+                        "(N = 0 for /dev/video0)");
+        const int device = m[1].matched ? std::stoi(m[1]) : 0;
+        const cv::Size size = m[2].matched ? cv::Size(std::stoi(m[2]), std::stoi(m[3])) : cv::Size();
+        return openCamera(device, size, m[4].matched ? std::stod(m[4]) : 0.0);
     }
     if (spec.rfind("gst:", 0) == 0)
         return openGStreamerSource(spec.substr(4));

@@ -83,7 +83,8 @@ std::vector<std::string> cameraDevices();
 /// device when it is busy or cannot deliver a frame. A camera unplugged while running makes read() throw.
 std::unique_ptr<LiveSource> openCamera(int device = 0, cv::Size size = {}, double fps = 0);
 
-/// What the studio's source field and `--source` options accept: "camera" or "camera:N" (openCamera),
+/// What the studio's source field and `--source` options accept: "camera", "camera:N", "camera:N@WxH" or
+/// "camera:N@WxH@FPS" (openCamera, asking the device for that size and rate),
 /// "gst:PIPELINE" (openGStreamerSource), or a path played in real time (openRealtimeSource).
 std::unique_ptr<LiveSource> openLiveSource(const std::string& spec);
 

@@ -64,6 +64,11 @@ void LivePipeline::start(std::unique_ptr<FrameSource> source, FrameCallback onFr
     analyzer_.reset();
     for (auto& r : renderers_)
         r.setOptions(r.options());
+    {
+        std::lock_guard lock(transportMutex_);
+        steps_ = 0;
+        seekTo_ = -1; // a pause set before start() holds before the first frame
+    }
     stopping_ = false;
     running_ = true;
     worker_ = std::thread([this, onFrame = std::move(onFrame), onEnd = std::move(onEnd)] {
@@ -73,7 +78,11 @@ void LivePipeline::start(std::unique_ptr<FrameSource> source, FrameCallback onFr
 
 void LivePipeline::stop()
 {
-    stopping_ = true;
+    {
+        std::lock_guard lock(transportMutex_);
+        stopping_ = true;
+    }
+    transportChanged_.notify_all(); // a worker held by a pause lets go
     if (auto* live = dynamic_cast<LiveSource*>(source_.get()))
         live->stop(); // a read() waiting for the next frame returns at once
     if (worker_.joinable())
@@ -107,6 +116,57 @@ void LivePipeline::setOsc(std::optional<OscSenderOptions> options)
         options ? std::make_unique<OscSender>(analyzer_.analyzer().model().faceTemplate, std::move(*options)) : nullptr;
     std::lock_guard lock(mutex_);
     pendingOsc_ = std::move(sender);
+}
+
+void LivePipeline::setPaused(bool paused)
+{
+    {
+        std::lock_guard lock(transportMutex_);
+        paused_ = paused;
+        steps_ = 0;
+    }
+    transportChanged_.notify_all();
+}
+
+bool LivePipeline::paused() const
+{
+    std::lock_guard lock(transportMutex_);
+    return paused_;
+}
+
+void LivePipeline::step()
+{
+    {
+        std::lock_guard lock(transportMutex_);
+        ++steps_;
+    }
+    transportChanged_.notify_all();
+}
+
+void LivePipeline::seek(int frame)
+{
+    {
+        std::lock_guard lock(transportMutex_);
+        seekTo_ = frame;
+    }
+    transportChanged_.notify_all();
+}
+
+bool LivePipeline::awaitTransport(FrameSource& source)
+{
+    std::unique_lock lock(transportMutex_);
+    transportChanged_.wait(lock, [this] { return stopping_ || !paused_ || steps_ > 0 || seekTo_ >= 0; });
+    if (stopping_)
+        return false;
+    if (seekTo_ >= 0) {
+        const int to = seekTo_;
+        seekTo_ = -1;
+        source.seek(to);   // throws coart::Error naming the source for a frame it does not have
+        analyzer_.reset(); // the frames before the cut say nothing about the ones after it
+    } else if (paused_) {
+        --steps_;
+    }
+    return true;
 }
 
 void LivePipeline::applyControls()
@@ -155,6 +215,8 @@ void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const 
         long long analysed = 0;
         while (!stopping_) {
             LiveFrame out;
+            if (!source.isLive() && !awaitTransport(source))
+                break;
             const Clock::time_point waitFrom = Clock::now();
             if (!source.read(out.input))
                 break;

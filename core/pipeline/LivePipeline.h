@@ -17,6 +17,7 @@
 #include "core/render/RenderCurves.h"
 
 #include <atomic>
+#include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -97,8 +98,21 @@ public:
     /// Turns OSC output on (a sender for `options`, built here: throws coart::Error on a bad address) or off.
     void setOsc(std::optional<OscSenderOptions> options);
 
+    // Transport for recorded sources (a video, an image folder; a live source ignores it: its frames come anyway).
+    /// Holds the worker before its next frame, or lets it go on.
+    void setPaused(bool paused);
+    bool paused() const;
+    /// While paused: lets exactly one more frame through.
+    void step();
+    /// Continues from frame `frame` (paused or not: a paused pipeline shows that one frame and holds again). The
+    /// tracking and smoothing start afresh, as after a cut. A frame outside the video ends the stream with the
+    /// source's error, naming it.
+    void seek(int frame);
+
 private:
     void run(FrameSource& source, const FrameCallback& onFrame, const EndCallback& onEnd);
+    /// Recorded sources: waits while paused, then applies a pending seek. False when stop() was called.
+    bool awaitTransport(FrameSource& source);
     void applyControls();
 
     LivePipelineOptions options_;
@@ -109,6 +123,12 @@ private:
     std::thread worker_;
     std::unique_ptr<FrameSource> source_;
     std::atomic<bool> running_{false}, stopping_{false};
+
+    mutable std::mutex transportMutex_;
+    std::condition_variable transportChanged_;
+    bool paused_ = false;
+    int steps_ = 0;     // frames still allowed through while paused
+    int seekTo_ = -1;   // the next frame to read, when a seek is pending
 
     mutable std::mutex mutex_; // guards the pending controls and the statistics
     std::optional<TemporalFilterOptions> pendingFilter_;
