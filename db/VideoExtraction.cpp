@@ -86,6 +86,12 @@ FoundClip findClip(const Project& project, long long actor, const std::string& a
 
 } // namespace
 
+std::vector<CanonicalFrame> analyseStoredClip(const Project& project, long long clip, const ActorModel& model,
+                                              const StepProgress& progress)
+{
+    return analyseClip(project, project.clips().get(clip), model, progress);
+}
+
 VideoExtraction extractFromClip(const Project& project, const VideoExtractionRequest& request,
                                 const StepProgress& progress)
 {

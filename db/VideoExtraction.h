@@ -41,6 +41,11 @@ struct VideoExtraction {
     int framesAnalysed = 0;            ///< frames of the clip where the face was found
 };
 
+/// The stored clip `clip` (a row id) analysed frame by frame with `model` (analyseClipFrames): what the studio's
+/// clip frame picker scrubs. Throws coart::Error naming the project and clip; StepCancelled from `progress`.
+std::vector<CanonicalFrame> analyseStoredClip(const Project& project, long long clip, const ActorModel& model,
+                                              const StepProgress& progress = {});
+
 /// Throws coart::Error naming the project, actor, clip or character: no such actor, model or clip, a clip that
 /// records the neutral face (it actuates no muscle), a character whose regions lack the clip's muscles.
 /// `progress` sees the frames analysed (the neutral clip's first when a character is made); StepCancelled when it

@@ -11,7 +11,13 @@
 #include "core/render/Compositor.h"
 #include "db/CharacterTransfer.h"
 #include "tests/support/ScriptedPrompts.h"
+#include "core/render/CharacterEditing.h"
+#include "ui/CharacterEditor.h"
+#include "ui/ClipFramePicker.h"
+#include "ui/DiscretisationEditor.h"
 #include "ui/ImageConvert.h"
+#include "ui/RegionEditor.h"
+#include "ui/RegionView.h"
 #include "ui/LivePlot.h"
 #include "ui/LivePreview.h"
 #include "ui/MainWindow.h"
@@ -307,6 +313,62 @@ private slots:
         preview.stop();
         QVERIFY(document->project().takes().find("scrubbed"));
         document->undoStack()->undo(); // leave the project as the other cases expect it
+    }
+
+    void clipFramePickerSetsOneState()
+    {
+        // The artist's hand-picked video sample: pip's first smile state from a frame of ann's smile clip.
+        ui::MainWindow w;
+        test::ScriptedPrompts prompts;
+        prompts.install(w);
+        QVERIFY(w.openProject(path("p.coart")));
+        const long long pip = w.project()->characters().find("pip")->id;
+        w.editCharacter(pip);
+        w.characterEditor()->regionEditor()->view()->selectRegion("mouth-left");
+        const int smileLeft = w.document()->faceTemplate().muscleIndex("zygomaticus-major-left");
+        ui::ClipFramePicker* picker = w.characterEditor()->discretisationEditor()->pickFromClip(smileLeft, 1);
+        QVERIFY(picker && picker->isVisible());
+        QString smile;
+        for (const QString& label : picker->clipLabels())
+            if (label.startsWith("ann / ") && label.endsWith("(smile)"))
+                smile = label;
+        QVERIFY2(!smile.isEmpty(), qPrintable(picker->clipLabels().join(", ")));
+        QVERIFY(picker->chooseClip(smile));
+        QVERIFY(picker->frameCount() > 10);
+        // It opens on Suggest's frame for state 1 of pip's states: the level nearest 1/n among the analysed frames.
+        const Character before = db::loadProjectCharacter(*w.project(), "pip");
+        const int states = regionNamed(before, "mouth-left").statesOf(smileLeft);
+        const int suggested = picker->currentFrame();
+        QVERIFY(suggested >= 0);
+        // Scrubbing shows other crops; the artist settles on the clip's last analysed frame (the smile's peak).
+        const QImage first = picker->samplePicture();
+        auto* slider = picker->findChild<QSlider*>("frameSlider");
+        QVERIFY(slider);
+        slider->setValue(picker->frameCount() - 1);
+        QCOMPARE(picker->currentFrame(), picker->frameCount() - 1);
+        QVERIFY(!picker->samplePicture().isNull() && picker->samplePicture() != first);
+        const QImage chosen = picker->samplePicture();
+        const int clipFrame = picker->clipFrame();
+        const int undoBefore = w.document()->undoStack()->count();
+        QVERIFY(picker->useFrame());
+        QCOMPARE(w.document()->undoStack()->count(), undoBefore + 1);
+        // Stored: the crop shown, with the clip and frame as provenance; the other states untouched; undo restores.
+        const auto storedSample = [&](int state) {
+            const Character c = db::loadProjectCharacter(
+                db::Project::open(path("p.coart").toStdString(), db::Project::Access::ReadOnly), "pip");
+            for (const StateSample& sample : regionNamed(c, "mouth-left").samples)
+                if (sample.muscle == smileLeft && sample.state == state)
+                    return sample;
+            return StateSample{};
+        };
+        const StateSample after = storedSample(1);
+        QCOMPARE(int(after.provenance.kind), int(SampleProvenance::Kind::Clip));
+        QCOMPARE(after.provenance.frame, clipFrame);
+        QCOMPARE(ui::toQImage(after.image), chosen);
+        QCOMPARE(regionNamed(db::loadProjectCharacter(*w.project(), "pip"), "mouth-left").statesOf(smileLeft), states);
+        w.document()->undoStack()->undo();
+        QCOMPARE(int(storedSample(1).provenance.kind), int(SampleProvenance::Kind::File));
+        QVERIFY(prompts.errors.isEmpty());
     }
 
     void truncatedSourceKeepsTheTakeSoFar()

@@ -28,4 +28,5 @@ target_sources(coart_ui PRIVATE
   commands/TakeCommands.h commands/TakeCommands.cpp
   LivePlot.h LivePlot.cpp
   LivePreview.h LivePreview.cpp
-  TakePlayer.h TakePlayer.cpp)
+  TakePlayer.h TakePlayer.cpp
+  ClipFramePicker.h ClipFramePicker.cpp)

@@ -5,6 +5,7 @@
 #include "core/render/CharacterFolder.h"
 #include "core/render/SampleArt.h"
 #include "db/ProjectEntities.h"
+#include "ui/ClipFramePicker.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StateSlot.h"
@@ -165,6 +166,7 @@ void DiscretisationEditor::rebuild()
             connect(s, &StateSlot::filesDropped, this, [this, m, k](const QStringList& files) { dropFiles(m, k, files); });
             connect(s, &StateSlot::chooseRequested, this, [this, m, k] { chooseFile(m, k); });
             connect(s, &StateSlot::clearRequested, this, [this, m, k] { clearState(m, k); });
+            connect(s, &StateSlot::clipFrameRequested, this, [this, m, k] { pickFromClip(m, k); });
             grid_->addWidget(s, row, 1 + k);
         }
         auto* add = new QToolButton(content_);
@@ -263,6 +265,16 @@ void DiscretisationEditor::clearState(int muscle, int state)
     const CharacterRegion& r = regionNamed(c, region_.toStdString());
     document_.push(new SetSampleCommand(document_, character_, r.name, placeholderSample(c, r, muscle, state),
                                         tr("Clear state %1").arg(state)));
+}
+
+ClipFramePicker* DiscretisationEditor::pickFromClip(int muscle, int state)
+{
+    if (!character_ || document_.isReadOnly())
+        return nullptr;
+    auto* picker = new ClipFramePicker(document_, prompts_, character_, region_, muscle, state, window());
+    picker->setAttribute(Qt::WA_DeleteOnClose);
+    picker->open();
+    return picker;
 }
 
 bool DiscretisationEditor::addState(int muscle)

@@ -3,7 +3,7 @@
 // state slots, state 0 (the neutral face) then states 1..n, each with its sample's thumbnail and source, and
 // buttons to add or remove a state; the number of slots is the discretisation. Samples arrive by drag and drop
 // (one file on a slot; several files on a row fill its slots in name order from where they were dropped, adding
-// states as needed), by choosing a file, or from video. Every change is a command pushed on the document.
+// states as needed), by choosing a file, or from a frame of a training clip (ClipFramePicker). Every change is a command pushed on the document.
 //
 // Art at the canvas size is cropped to the region's placement, art of the placement's size used as it is; any
 // other size asks whether to scale it (no: nothing changes). A file that cannot be read as art is reported,
@@ -17,6 +17,7 @@ class QLabel;
 
 namespace coart::ui {
 
+class ClipFramePicker;
 class ProjectDocument;
 class StateSlot;
 struct StudioPrompts;
@@ -37,6 +38,8 @@ public:
     /// Adds one state to the muscle, or removes its last one.
     bool addState(int muscle);
     bool removeState(int muscle);
+    /// Opens the clip frame picker for (muscle, state), window-modal; it deletes itself when closed.
+    ClipFramePicker* pickFromClip(int muscle, int state);
 
 private:
     void rebuild();

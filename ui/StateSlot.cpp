@@ -99,6 +99,7 @@ void StateSlot::contextMenuEvent(QContextMenuEvent* event)
         return;
     QMenu menu(this);
     menu.addAction(tr("Choose File…"), this, &StateSlot::chooseRequested);
+    menu.addAction(tr("From a Clip Frame…"), this, &StateSlot::clipFrameRequested);
     menu.addAction(tr("Clear (back to neutral)"), this, &StateSlot::clearRequested);
     menu.exec(event->globalPos());
 }

@@ -2,7 +2,7 @@
 // StateSlot — one state of one muscle in the discretisation editor: a thumbnail of its sample, the state's
 // number and where the sample came from (a file's name, a clip and frame, or "neutral" for a placeholder). It
 // accepts PNG and SVG files dropped from a file manager (real file URLs); a click asks for a file; its context
-// menu clears it. State 0 is the neutral face and takes no drops.
+// menu also takes a frame of a training clip (ClipFramePicker) or clears it. State 0 is the neutral face and takes no drops.
 #include <QFrame>
 #include <QStringList>
 
@@ -27,6 +27,7 @@ public:
 signals:
     void filesDropped(const QStringList& files);
     void chooseRequested();
+    void clipFrameRequested();
     void clearRequested();
 
 protected:

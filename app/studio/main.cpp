@@ -3,10 +3,12 @@
 //   coart-studio --screenshot OUT.png PROJECT.coart  save a picture of the window with the project open, and exit
 //       [--character NAME [--region REGION] [--pose MUSCLE=LEVEL,…] [--view window|regions|states|pose]]
 //       with the character open in its editor: the whole window, or one of its three panes
+//       [--character NAME --region R --pick-frame MUSCLE:STATE [--clip LABEL]]   the clip frame picker of a state
 //       [--take NAME [--character NAME] [--frame N]]      the take playing in the centre, at frame N
 //       [--live VIDEO [--character NAME] [--frame N]]     the live preview window, previewing VIDEO up to frame N
 #include "core/Error.h"
 #include "ui/CharacterEditor.h"
+#include "ui/ClipFramePicker.h"
 #include "ui/DiscretisationEditor.h"
 #include "ui/LivePreview.h"
 #include "ui/MainWindow.h"
@@ -117,6 +119,8 @@ int main(int argc, char** argv)
     parser.addOption({"region", "With --character: select REGION in the region editor.", "REGION"});
     parser.addOption({"pose", "With --character: set pose sliders, e.g. zygomaticus-major-left=1,mentalis=0.5.", "LEVELS"});
     parser.addOption({"view", "With --character: window (default), regions, states or pose.", "PANE", "window"});
+    parser.addOption({"pick-frame", "With --character and --region: the clip frame picker of MUSCLE:STATE.", "MUSCLE:STATE"});
+    parser.addOption({"clip", "With --pick-frame: the clip, as the picker lists it (default: the first).", "LABEL"});
     parser.addOption({"take", "With --screenshot: play take NAME in the centre (--character: the character it drives).", "NAME"});
     parser.addOption({"live", "With --screenshot: the live preview of VIDEO (--character: the character it drives).", "VIDEO"});
     parser.addOption({"frame", "With --take or --live: the frame to show (default 0 for a take, 30 live).", "N"});
@@ -186,6 +190,29 @@ int main(int argc, char** argv)
                 return 1;
             }
             QApplication::processEvents();
+            if (parser.isSet("pick-frame")) {
+                const QStringList mk = parser.value("pick-frame").split(':');
+                const int m = mk.size() == 2 ? window.document()->faceTemplate().muscleIndex(mk[0].toStdString()) : -1;
+                const int k = mk.size() == 2 ? mk[1].toInt() : 0;
+                if (m < 0 || k < 1) {
+                    std::fprintf(stderr, "coart-studio: --pick-frame %s: expected MUSCLE:STATE\n", qPrintable(parser.value("pick-frame")));
+                    return 1;
+                }
+                coart::ui::ClipFramePicker* picker = window.characterEditor()->discretisationEditor()->pickFromClip(m, k);
+                const QStringList clips = picker ? picker->clipLabels() : QStringList();
+                const QString clip = parser.isSet("clip") ? parser.value("clip") : clips.value(0);
+                if (!picker || !picker->chooseClip(clip)) {
+                    std::fprintf(stderr, "coart-studio: --clip %s: not among the project's clips (%s)\n", qPrintable(clip),
+                                 qPrintable(clips.join(", ")));
+                    return 1;
+                }
+                QApplication::processEvents();
+                if (!picker->grab().toImage().save(screenshot)) {
+                    std::fprintf(stderr, "coart-studio: %s: cannot write the screenshot\n", qPrintable(screenshot));
+                    return 1;
+                }
+                return 0;
+            }
             const QString view = parser.value("view");
             coart::ui::CharacterEditor* e = window.characterEditor();
             QWidget* pane = view == "regions" ? static_cast<QWidget*>(e->regionEditor())
