@@ -8,6 +8,7 @@
 #include "db/ActorModels.h"
 #include "db/Project.h"
 #include "tests/support/CoartProcess.h"
+#include "tests/support/CsvTable.h"
 #include "core/render/Compositor.h"
 #include "db/CharacterTransfer.h"
 #include "tests/support/ScriptedPrompts.h"
@@ -51,25 +52,6 @@ QByteArray readAll(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-// A CSV with a header: the column index by name, and the rows split on commas.
-struct Table {
-    QMap<QString, int> column;
-    QList<QStringList> rows;
-    double value(int row, const QString& name) const { return rows[row][column.value(name)].toDouble(); }
-};
-
-Table readTable(const QString& path)
-{
-    Table t;
-    const QList<QByteArray> lines = readAll(path).trimmed().split('\n');
-    const QStringList header = QString::fromUtf8(lines.value(0)).split(',');
-    for (int i = 0; i < header.size(); ++i)
-        t.column[header[i].trimmed()] = i;
-    for (int i = 1; i < lines.size(); ++i)
-        t.rows.append(QString::fromUtf8(lines[i]).split(','));
-    return t;
-}
-
 } // namespace
 
 class TestLivePreview : public QObject {
@@ -111,14 +93,8 @@ private slots:
     void initTestCase()
     {
         QVERIFY(dir_.isValid());
-        QCOMPARE(runCli({"synth", "session", "--identity", "5", "--seed", "1", "--markers", "--fps", "15", "--out",
-                         path("session")}).code, 0);
-        QCOMPARE(runCli({"synth", "performance", "--identity", "5", "--seed", "2", "--seconds", "2", "--markers",
-                         "--out", path("perf")}).code, 0);
-        QCOMPARE(runCli({"new", path("p.coart")}).code, 0);
-        const Run train = runCli({"train", path("p.coart"), "--actor", "ann", "--session",
-                                  path("session/manifest.json"), "--folds", "0"});
-        QVERIFY2(train.code == 0, train.err.constData());
+        const QByteArray error = coart::test::makeSmallTrainedActor(dir_.path(), 2);
+        QVERIFY2(error.isEmpty(), error.constData());
         QCOMPARE(runCli({"character", "import", path("p.coart"),
                          qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"}).code, 0);
         const Run analyze = runCli({"analyze", path("p.coart"), performance(), "--actor", "ann", "--out",
@@ -136,8 +112,8 @@ private slots:
         preview.setCharacters({"pip"});
         preview.setSource(performance());
         const std::vector<Shown> shown = runToEnd(preview);
-        const Table csv = readTable(path("curves.csv"));
-        const Table truth = readTable(path("perf/truth.csv"));
+        const test::CsvTable csv = test::readCsvTable(path("curves.csv"));
+        const test::CsvTable truth = test::readCsvTable(path("perf/truth.csv"));
         QCOMPARE(csv.rows.size(), kFrames);
         // Every analysed frame is the CSV's row (its five decimals).
         const std::vector<CurveFrame>& analysed = preview.analysedFrames();

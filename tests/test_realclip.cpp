@@ -12,6 +12,7 @@
 // test asserts the onsets that make this true. The first-third vs last-third comparison runs over the whole clip,
 // and its last third lies entirely in the held-out smile.
 #include "tests/support/CoartProcess.h"
+#include "tests/support/CsvTable.h"
 
 #include <QDir>
 #include <QFile>
@@ -53,28 +54,6 @@ QJsonObject clip(const QString& name, const QString& gesture, const QJsonArray& 
 {
     return {{"name", name}, {"gesture", gesture}, {"muscles", muscles}, {"file", "single_face.mp4"},
             {"frames", kFrames}, {"fps", 30}, {"size", QJsonArray{640, 360}}, {"range", range(first, last)}};
-}
-
-// One parsed curves.csv: the header's column index by name, and the rows.
-struct Curves {
-    QMap<QString, int> column;
-    QList<QStringList> rows;
-    double value(int frame, const QString& name) const { return rows[frame][column.value(name)].toDouble(); }
-};
-
-Curves readCurves(const QString& path)
-{
-    Curves c;
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return c;
-    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
-    const QStringList header = QString::fromUtf8(lines.value(0)).split(',');
-    for (int i = 0; i < header.size(); ++i)
-        c.column[header[i]] = i;
-    for (int i = 1; i < lines.size(); ++i)
-        c.rows.append(QString::fromUtf8(lines[i]).split(','));
-    return c;
 }
 
 } // namespace
@@ -123,7 +102,7 @@ private slots:
 
         const auto analyze = runCoart({"analyze", project, video, "--actor", "man", "--out", dir.filePath("curves.csv")});
         QVERIFY2(analyze.code == 0, analyze.err.constData());
-        const Curves curves = readCurves(dir.filePath("curves.csv"));
+        const coart::test::CsvTable curves = coart::test::readCsvTable(dir.filePath("curves.csv"));
         QCOMPARE(curves.rows.size(), kFrames);
         QVERIFY(curves.column.contains("zygomaticus-major-left") && curves.column.contains("mouth-left.state"));
 

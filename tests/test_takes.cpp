@@ -86,15 +86,8 @@ private slots:
     void initTestCase()
     {
         QVERIFY(dir_.isValid());
-        // A small session (15 fps) keeps synthesis and training quick.
-        QCOMPARE(runCli({"synth", "session", "--identity", "5", "--seed", "1", "--markers", "--fps", "15", "--out",
-                         path("session")}).code, 0);
-        QCOMPARE(runCli({"synth", "performance", "--identity", "5", "--seed", "2", "--seconds", "1", "--markers",
-                         "--out", path("perf")}).code, 0);
-        QCOMPARE(runCli({"new", project()}).code, 0);
-        const Run train = runCli({"train", project(), "--actor", "ann", "--session", path("session/manifest.json"),
-                                  "--folds", "0"});
-        QVERIFY2(train.code == 0, train.err.constData());
+        const QByteArray error = coart::test::makeSmallTrainedActor(dir_.path(), 1);
+        QVERIFY2(error.isEmpty(), error.constData());
         const Run character = runCli({"character", "import", project(),
                                       qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"});
         QVERIFY2(character.code == 0, character.err.constData());

@@ -23,4 +23,25 @@ inline CliRun runCoart(const QStringList& args, int timeoutMs = 600000)
             p.readAllStandardError()};
 }
 
+/// The small trained actor the CLI and studio tests share, made through the CLI in `dir`: a synthetic session
+/// (identity 5, markers, 15 fps so synthesis and training stay quick) trained as actor "ann" into `dir`/p.coart,
+/// and a `seconds`-long unseen performance in `dir`/perf (performance.mkv, truth.csv). Returns the first failing
+/// step's standard error, or an empty string.
+inline QByteArray makeSmallTrainedActor(const QString& dir, int seconds)
+{
+    const QStringList steps[] = {
+        {"synth", "session", "--identity", "5", "--seed", "1", "--markers", "--fps", "15", "--out", dir + "/session"},
+        {"synth", "performance", "--identity", "5", "--seed", "2", "--seconds", QString::number(seconds), "--markers",
+         "--out", dir + "/perf"},
+        {"new", dir + "/p.coart"},
+        {"train", dir + "/p.coart", "--actor", "ann", "--session", dir + "/session/manifest.json", "--folds", "0"},
+    };
+    for (const QStringList& step : steps) {
+        const CliRun run = runCoart(step);
+        if (run.code != 0)
+            return step.join(' ').toUtf8() + ": " + (run.err.isEmpty() ? QByteArray("failed") : run.err);
+    }
+    return {};
+}
+
 } // namespace coart::test
