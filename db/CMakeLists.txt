@@ -21,6 +21,7 @@ target_sources(coart_db PRIVATE
   TakeStore.h TakeStore.cpp
   CharacterEdits.h CharacterEdits.cpp
   ProjectEntities.h ProjectEntities.cpp
-  TakeRecorder.h TakeRecorder.cpp)
+  TakeRecorder.h TakeRecorder.cpp
+  WizardSessions.h WizardSessions.cpp)
 # Samples extracted from an actor's stored clips (`coart character extract`, the studio's Suggest).
 target_sources(coart_db PRIVATE VideoExtraction.h VideoExtraction.cpp)

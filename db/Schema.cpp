@@ -102,14 +102,22 @@ ALTER TABLE take_frames ADD COLUMN found INTEGER CHECK (found IN (0, 1));
 ALTER TABLE take_frames ADD COLUMN regions BLOB;
 )sql";
 
+// Version 4: a session the studio's training wizard is still filling keeps the wizard's state (JSON: the source
+// chosen, the long video being marked, the aligner) so an unfinished session is offered for resume (issue 15).
+// NULL for sessions made by `coart train` and for finished wizard sessions.
+constexpr const char* kVersion4 = R"sql(
+ALTER TABLE sessions ADD COLUMN wizard_state TEXT;
+)sql";
+
 using Migration = void (*)(Connection&);
 
 // Migration N takes a file from version N-1 to N. Append only: a released version is never edited (the
 // fixtures of tests/data/schema/ and test_db's migration tests hold every version to that).
-const std::array<Migration, 3> kMigrations = {
+const std::array<Migration, 4> kMigrations = {
     [](Connection& c) { runSql(c, kVersion1); },
     version2,
     [](Connection& c) { runSql(c, kVersion3); },
+    [](Connection& c) { runSql(c, kVersion4); },
 };
 
 } // namespace

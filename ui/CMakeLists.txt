@@ -2,7 +2,8 @@
 add_library(coart_ui STATIC)
 add_library(coart::ui ALIAS coart_ui)
 set_target_properties(coart_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(coart_ui PUBLIC coart::core coart::art coart::db coart::svg coart::pipeline Qt6::Widgets Qt6::Gui Qt6::Charts)
+# coart::synth: the training wizard's reference pictures are the synthetic actor at each gesture's peak.
+target_link_libraries(coart_ui PUBLIC coart::core coart::art coart::db coart::svg coart::pipeline coart::synth Qt6::Widgets Qt6::Gui Qt6::Charts)
 coart_target_warnings(coart_ui)
 target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
@@ -30,3 +31,20 @@ target_sources(coart_ui PRIVATE
   LivePreview.h LivePreview.cpp
   TakePlayer.h TakePlayer.cpp
   ClipFramePicker.h ClipFramePicker.cpp)
+# The training-session wizard (issue 15).
+target_sources(coart_ui PRIVATE
+  wizard/TrainingWizard.h wizard/TrainingWizard.cpp
+  wizard/WizardSession.h wizard/WizardSession.cpp
+  wizard/VideoScrubber.h wizard/VideoScrubber.cpp
+  wizard/ClipCapture.h wizard/ClipCapture.cpp
+  wizard/RangeTimeline.h wizard/RangeTimeline.cpp
+  wizard/ActuationPlot.h wizard/ActuationPlot.cpp
+  wizard/ActorPage.h wizard/ActorPage.cpp
+  wizard/SourcePage.h wizard/SourcePage.cpp
+  wizard/ClipPage.h wizard/ClipPage.cpp
+  wizard/CoarticulationPage.h wizard/CoarticulationPage.cpp
+  wizard/ReviewPage.h wizard/ReviewPage.cpp
+  wizard/RegionsPage.h wizard/RegionsPage.cpp
+  wizard/TrainPage.h wizard/TrainPage.cpp
+  wizard/ReportPage.h wizard/ReportPage.cpp
+  wizard/WizardScreenshot.h wizard/WizardScreenshot.cpp)

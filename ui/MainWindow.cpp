@@ -8,6 +8,7 @@
 #include "ui/CharacterImports.h"
 #include "ui/FileMenu.h"
 #include "ui/LivePreview.h"
+#include "ui/wizard/TrainingWizard.h"
 #include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
 #include "ui/ProjectTreeModel.h"
@@ -95,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent)
     fileMenu_ = new FileMenu(*this, menuBar()->addMenu(tr("&File")));
     buildEditMenu();
     buildCharacterMenu();
+    buildActorMenu();
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     livePreviewAction_ = viewMenu_->addAction(tr("Live &Preview…"), this, [this] { openLivePreview(); });
     livePreviewAction_->setObjectName("actionLivePreview");
@@ -180,6 +182,41 @@ void MainWindow::buildCharacterMenu()
     QAction* video = menu->addAction(tr("&Extract States from Video…"), this, [this] { extractStatesFromVideo(*this); });
     video->setObjectName("actionExtractFromVideo");
     needWritable_ << layered << video;
+}
+
+void MainWindow::buildActorMenu()
+{
+    QMenu* menu = menuBar()->addMenu(tr("&Actor"));
+    QAction* wizard = menu->addAction(tr("&Training Session…"), this, [this] { openTrainingWizard(); });
+    wizard->setObjectName("actionTrainingSession");
+    needWritable_ << wizard;
+    // On an actor in the project tree it opens for that actor (retrain, extend, resume).
+    projectTree_->setContextActions({renameAction_, deleteAction_, wizard});
+}
+
+TrainingWizard* MainWindow::openTrainingWizard(const QString& actor)
+{
+    if (!document_ || document_->isReadOnly())
+        return nullptr;
+    QString name = actor;
+    if (name.isEmpty())
+        if (const auto e = projectTree_->currentEntity(); e && e->first == db::EntityKind::Actor)
+            name = QString::fromStdString(project()->actors().get(e->second).name);
+    auto* wizard = new TrainingWizard(*document_, prompts_, this, name);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    connect(wizard, &TrainingWizard::openLivePreview, this, &MainWindow::livePreviewRequested);
+    // The Report's "Open live preview": the live preview on the model just trained ("actor/model").
+    connect(wizard, &TrainingWizard::openLivePreview, this, [this](long long modelId) {
+        LivePreview* preview = openLivePreview();
+        if (!preview || !project())
+            return;
+        const db::ModelInfo m = project()->models().get(modelId);
+        preview->setModel(QString::fromStdString(project()->actors().get(m.actor).name + "/" + m.name));
+    });
+    // The project cannot be closed or replaced under the wizard: it is window-modal.
+    wizard->setWindowModality(Qt::WindowModal);
+    wizard->show();
+    return wizard;
 }
 
 void MainWindow::updateActions()

@@ -30,6 +30,7 @@ class TakePlayer;
 class FileMenu;
 class ProjectDocument;
 class ProjectTree;
+class TrainingWizard;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -79,10 +80,15 @@ public:
     /// Opens (or raises) the live preview of the open project; null without one.
     LivePreview* openLivePreview();
     LivePreview* livePreview() const;
+    /// Actor ▸ Training Session…: the training wizard over the window (window-modal, deleted when closed), for
+    /// `actor` or the actor selected in the tree. Null without a writable project.
+    TrainingWizard* openTrainingWizard(const QString& actor = {});
 
 signals:
     /// A project was opened, created, closed or changed.
     void projectChanged();
+    /// The training wizard's "Open live preview": show the live preview with model `modelId`.
+    void livePreviewRequested(long long modelId);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -91,6 +97,7 @@ private:
     void showProject(std::unique_ptr<db::Project> project, bool readOnly);
     void buildEditMenu();
     void buildCharacterMenu();
+    void buildActorMenu();
     void showSelection();
     void updateActions();
     void newCharacter();

@@ -6,6 +6,8 @@
 //       [--character NAME --region R --pick-frame MUSCLE:STATE [--clip LABEL]]   the clip frame picker of a state
 //       [--take NAME [--character NAME] [--frame N]]      the take playing in the centre, at frame N
 //       [--live VIDEO [--character NAME] [--frame N]]     the live preview window, previewing VIDEO up to frame N
+//       [--wizard-page PAGE --wizard-session DIR [--wizard-actor NAME]]
+//       the training wizard driven with the session folder's clips up to PAGE (ui/wizard/WizardScreenshot.h)
 #include "core/Error.h"
 #include "ui/CharacterEditor.h"
 #include "ui/ClipFramePicker.h"
@@ -19,6 +21,7 @@
 #include "ui/RegionView.h"
 #include "ui/StudioScreenshot.h"
 #include "ui/TakePlayer.h"
+#include "ui/wizard/WizardScreenshot.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -125,6 +128,10 @@ int main(int argc, char** argv)
     parser.addOption({"live", "With --screenshot: the live preview of VIDEO (--character: the character it drives).", "VIDEO"});
     parser.addOption({"frame", "With --take or --live: the frame to show (default 0 for a take, 30 live).", "N"});
     parser.addOption({"size", "With --screenshot: the window's size, WxH (default 960x600, 1400x860 with --character).", "WxH"});
+    parser.addOption({"wizard-page", "With --screenshot: the training wizard's page PAGE (actor, source, neutral, a "
+                                     "gesture, coarticulation, review, regions, train, report).", "PAGE"});
+    parser.addOption({"wizard-session", "With --wizard-page: the session folder whose clips the wizard stores.", "DIR"});
+    parser.addOption({"wizard-actor", "With --wizard-page: the actor's name (default ann).", "NAME", "ann"});
     parser.addPositionalArgument("PROJECT", "The project file (*.coart) to open.");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
@@ -159,6 +166,22 @@ int main(int argc, char** argv)
         if (!args.isEmpty() && !window.openProject(args.first()))
             return 1;
         QImage picture;
+        if (parser.isSet("wizard-page")) {
+            QString error;
+            picture = window.project() ? coart::ui::wizardScreenshot(window, parser.value("wizard-page"),
+                                                                     parser.value("wizard-session"),
+                                                                     parser.value("wizard-actor"), error)
+                                       : QImage();
+            if (picture.isNull()) {
+                std::fprintf(stderr, "coart-studio: %s\n", qPrintable(error.isEmpty() ? "--wizard-page needs a PROJECT" : error));
+                return 1;
+            }
+            if (!picture.save(screenshot)) {
+                std::fprintf(stderr, "coart-studio: %s: cannot write the screenshot\n", qPrintable(screenshot));
+                return 1;
+            }
+            return 0;
+        }
         if ((take || live) && !window.project()) {
             std::fprintf(stderr, "coart-studio: --take and --live need a PROJECT\n");
             return 1;

@@ -9,4 +9,5 @@ coart_core_module(face DEPS io model PRIVATE_LIBS dlib::dlib opencv_video SOURCE
   NeutralReference.h NeutralReference.cpp
   Lighting.h Lighting.cpp
   OneEuroFilter.h OneEuroFilter.cpp
-  Transform2D.h Transform2D.cpp)
+  Transform2D.h Transform2D.cpp
+  FramingHints.h FramingHints.cpp)

@@ -120,7 +120,7 @@ std::vector<std::string> sessionGestureMuscles(const FaceTemplate& t, const std:
     return names;
 }
 
-SessionManifest createSession(const fs::path& dir, const std::string& actor, const FaceTemplate& t)
+SessionManifest createSession(const fs::path& dir, const std::string& actor, const FaceTemplate& t, bool markers)
 {
     if (actor.empty())
         throw Error("a session needs the actor's name (--actor NAME)");
@@ -137,6 +137,7 @@ SessionManifest createSession(const fs::path& dir, const std::string& actor, con
     m.source = "recorded";
     m.templateName = t.name;
     m.canonicalSize = t.canonicalSize;
+    m.markers = markers;
     for (const MuscleGroup& g : t.muscles)
         m.muscles.push_back(g.name);
     m.directory = dir;

@@ -33,9 +33,11 @@ struct SessionClipRequest {
 /// template's gestures.
 std::vector<std::string> sessionGestureMuscles(const FaceTemplate& t, const std::string& gesture);
 
-/// Creates `dir` when missing and writes an empty session for `actor` with the template's muscles. Throws
-/// coart::Error naming the folder when it already holds a manifest.json, or the actor name is empty.
-SessionManifest createSession(const std::filesystem::path& dir, const std::string& actor, const FaceTemplate& t);
+/// Creates `dir` when missing and writes an empty session for `actor` with the template's muscles (`markers`: the
+/// actor wears the four-marker head frame, so training aligns with the markers). Throws coart::Error naming the
+/// folder when it already holds a manifest.json, or the actor name is empty.
+SessionManifest createSession(const std::filesystem::path& dir, const std::string& actor, const FaceTemplate& t,
+                              bool markers = false);
 
 /// Adds one clip: the gesture is checked, the video probed (frames, fps, size), the ranges checked against it, the
 /// video linked into `dir` (a hard link, else a copy; a video already inside `dir` or already linked is reused)

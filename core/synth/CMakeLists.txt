@@ -11,4 +11,5 @@ coart_core_module(synth DEPS io model SOURCES
   ContactSheet.h ContactSheet.cpp
   SmoothMotion.h SmoothMotion.cpp
   SessionGenerator.h SessionGenerator.cpp
-  PerformanceGenerator.h PerformanceGenerator.cpp)
+  PerformanceGenerator.h PerformanceGenerator.cpp
+  GesturePicture.h GesturePicture.cpp)

@@ -135,9 +135,11 @@ json crossValidate(const RegionTrainingSet& set, const BasisOptions& basis, int 
     return j;
 }
 
+} // namespace
+
 // §3: difference images of each gesture's peak frames against neutral. The peak frames of a clip are the frame
 // farthest from the neutral mean and its neighbours (whole-frame energy, independent of any region mask).
-RoiProposal proposeFromClips(const FaceTemplate& t, const std::vector<TrainingClip>& clips, const RoiProposalOptions& o)
+RoiProposal proposeRegionsFromClips(const FaceTemplate& t, const std::vector<TrainingClip>& clips, const RoiProposalOptions& o)
 {
     std::vector<cv::Mat> neutral;
     for (const auto& c : clips)
@@ -182,8 +184,6 @@ RoiProposal proposeFromClips(const FaceTemplate& t, const std::vector<TrainingCl
     return proposeRegions(t, neutral, peaks, o);
 }
 
-} // namespace
-
 ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTemplate,
                       const std::vector<TrainingClip>& clips, const ActorTrainingOptions& o,
                       const TrainingProgress& progress)
@@ -219,7 +219,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
     json proposalReport = json::array();
     if (o.proposeRegions || o.useProposedRegions) {
         report(0.0, "proposing regions");
-        const RoiProposal proposal = proposeFromClips(projectTemplate, clips, o.roi);
+        const RoiProposal proposal = proposeRegionsFromClips(projectTemplate, clips, o.roi);
         model.proposedTemplate = applyProposal(projectTemplate, proposal);
         for (std::size_t j = 0; j < projectTemplate.regions.size(); ++j)
             proposalReport.push_back({{"region", projectTemplate.regions[j].name},

@@ -47,6 +47,12 @@ struct ActorTrainingOptions {
 /// "training cancelled" and nothing is produced).
 using TrainingProgress = std::function<bool(double fraction, const std::string& stage)>;
 
+/// The ROI proposal of §3 from a session's clips: the neutral clip's frames against each gesture clip's peak (its
+/// frame farthest from the neutral mean and that frame's neighbours). What training does when proposeRegions is
+/// set, and what the wizard's Regions page shows before training. Throws coart::Error as proposeRegions does.
+RoiProposal proposeRegionsFromClips(const FaceTemplate& t, const std::vector<TrainingClip>& clips,
+                                    const RoiProposalOptions& options = {});
+
 /// A region that no clip of the session actuates is left untrained (RegionModel::trained() false, always
 /// neutral in analysis) and listed in the report's "untrained_regions" with its "missing_muscles".
 /// Throws coart::Error naming the clip or region: no neutral clip, no gesture clip, a clip with no usable frames

@@ -6,4 +6,5 @@ coart_core_module(train DEPS io model face SOURCES
   BoundedGesture.h BoundedGesture.cpp
   ActorTrainer.h ActorTrainer.cpp
   RoiProposal.h RoiProposal.cpp
-  SessionLoader.h SessionLoader.cpp)
+  SessionLoader.h SessionLoader.cpp
+  GestureCheck.h GestureCheck.cpp)

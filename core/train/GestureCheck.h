@@ -1,0 +1,53 @@
+#pragma once
+// GestureCheck — what the training wizard tells an actor right after a gesture was recorded or marked (issue 15):
+// did the face stay found, and did the gesture move the regions its muscles act on more than the others? A clip
+// that fails says so in one specific line ("the smile barely moved — record again?") before training, when
+// recording again costs seconds. Also the bounded range (paper §5: first non-neutral frame → first frame of
+// maximum actuation) detected on the clip, for the wizard's review timeline.
+//
+// Motion is measured per template region as in core/train/BoundedGesture.h: the difference of each frame from
+// the clip's first frames, with the neutral clip's drift projected out, in units of the neutral clip's own
+// spread of that energy (a z-score: 0 at rest, tens for a clear gesture).
+#include "core/model/FaceTemplate.h"
+#include "core/train/ActorTrainer.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace coart {
+
+struct GestureCheckOptions {
+    double minFoundFraction = 0.9; ///< the face must be found in at least this fraction of the frames
+    double minMotion = 8.0;        ///< an expected region must move by at least this many neutral deviations
+    BoundedGestureOptions bounded;
+};
+
+struct GestureCheckResult {
+    int frames = 0, found = 0;
+    std::vector<double> motion;         ///< per template region: the clip's peak motion (z-score, see above)
+    std::vector<int> expectedRegions;   ///< the regions the gesture's muscles act on
+    int mostMoved = -1;                 ///< the region that moved most
+    std::optional<FrameRange> bounded;  ///< detected in the most-moved expected region, frames of the clip
+    std::vector<double> energy;         ///< per clip frame: that region's energy, 0..1 of its range (for plots)
+    bool faceLost = false, weak = false, wrongRegions = false;
+    /// One line for the actor, empty when the clip is good.
+    std::string warning;
+    bool ok() const { return warning.empty(); }
+};
+
+/// `neutral` and `gesture` as loadSession gives them (canonical, lighting-normalised; the neutral clip with at
+/// least 3 frames with a face). `gestureName` names the gesture in the warning, `muscles` are the template
+/// muscles it actuates. Throws coart::Error for frames of the wrong size or type.
+GestureCheckResult checkGesture(const FaceTemplate& t, const TrainingClip& neutral, const TrainingClip& gesture,
+                                const std::string& gestureName, const GestureCheckOptions& options = {});
+
+} // namespace coart
+
+namespace coart {
+
+/// The actuation curve of a training clip under a trained model: per frame, the mean level the model gives the
+/// clip's muscles (0 where the face was not found) — the report's plot of each gesture.
+std::vector<double> actuationCurve(const ActorModel& model, const TrainingClip& clip);
+
+} // namespace coart

@@ -1,0 +1,46 @@
+#pragma once
+// WizardSessions — the training sessions the studio's wizard fills (issue 15). A wizard session is an ordinary
+// session (db/ActorStore.h) whose clips are stored as they are recorded or marked, plus the wizard's state (JSON,
+// schema version 4: `sessions.wizard_state`) while it is unfinished, so the next time the wizard opens for that
+// actor it can offer to resume. Storing the trained model clears the state in the same transaction: a session is
+// either unfinished (state, no model from it yet) or finished, never half-trained.
+#include "core/io/VideoProbe.h"
+#include "core/model/ActorModel.h"
+#include "db/Project.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace coart::db {
+
+struct WizardSession {
+    long long actor = 0;
+    long long session = 0;
+    std::string name;
+    nlohmann::json state;
+};
+
+/// The actor's newest unfinished wizard session, if any.
+std::optional<WizardSession> unfinishedWizardSession(const Project& project, long long actor);
+
+/// In one transaction: the actor (created when there is none of that name) and a new session "wizard-N" with
+/// `state`. Throws coart::Error for an empty actor name.
+WizardSession beginWizardSession(Project& project, const std::string& actor, const nlohmann::json& state);
+
+/// Replaces the session's wizard state (one transaction).
+void setWizardState(Project& project, long long session, const nlohmann::json& state);
+
+/// Stores `file` as the session's clip `name` (recording `gesture`), replacing a clip of that name, in one
+/// transaction: a failure (an unreadable file, a full disk) leaves the session as it was. Returns the clip id.
+long long storeWizardClip(Project& project, long long session, const std::string& name, const std::string& gesture,
+                          const std::filesystem::path& file, const VideoInfo& info);
+
+/// In one transaction: `model` saved as the actor's model `modelName` (replacing one of that name) and the
+/// session's wizard state cleared. Returns the model id.
+long long finishWizardSession(Project& project, long long session, const ActorModel& model,
+                              const std::string& modelName);
+
+} // namespace coart::db

@@ -1,0 +1,440 @@
+// ui: the training-session wizard (issue 15) driven as an actor drives it — Actor ▸ Training Session…, real
+// buttons, the scrubber's slider and marks, real mouse drags on the review timeline — on real project files with
+// the synthetic actor's footage: once with a clip per gesture, once from one long video with marked ranges, each
+// to a stored model that `coart eval` measures on an unseen performance against `coart train` on the same clips.
+// Also: cancel during training leaves the project's bytes unchanged; quit midway and resume; a clip with no
+// motion is flagged on its page and in the report, and redone from there.
+#include "core/io/FrameSource.h"
+#include "core/io/VideoWriter.h"
+
+#include <opencv2/videoio/registry.hpp>
+
+#include "db/Project.h"
+#include "db/WizardSessions.h"
+#include "tests/support/CoartProcess.h"
+#include "tests/support/ScriptedPrompts.h"
+#include "ui/MainWindow.h"
+#include "ui/wizard/ClipCapture.h"
+#include "ui/wizard/ClipPage.h"
+#include "ui/wizard/RangeTimeline.h"
+#include "ui/wizard/ReportPage.h"
+#include "ui/wizard/ReviewPage.h"
+#include "ui/wizard/TrainPage.h"
+#include "ui/wizard/TrainingWizard.h"
+#include "ui/wizard/VideoScrubber.h"
+#include "ui/wizard/WizardSession.h"
+
+#include <QAbstractButton>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QLineEdit>
+#include <QPointer>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <map>
+#include <memory>
+
+using namespace coart;
+using ui::TrainingWizard;
+
+namespace {
+
+QByteArray fileBytes(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// The project file and its write-ahead log: what "the project's bytes" are while it is open.
+QByteArray projectBytes(const QString& path) { return fileBytes(path) + "|" + fileBytes(path + "-wal"); }
+
+void click(QWidget* parent, const char* name)
+{
+    auto* b = parent->findChild<QAbstractButton*>(name);
+    QVERIFY2(b, name);
+    QVERIFY2(b->isEnabled() && b->isVisibleTo(parent), name);
+    b->click();
+}
+
+struct Eval {
+    double active = 0, mae = 0;
+};
+
+} // namespace
+
+class TestWizard : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    test::ScriptedPrompts prompts_;
+    QStringList gestures_;            ///< the session's clips: neutral, then the template's gestures
+    std::map<QString, FrameRange> longRanges_; ///< each clip's frames in long.mkv
+    Eval reference_;                  ///< `coart train` on the same clips (bounded ranges detected, as the wizard does)
+    QString path(const QString& name) const { return dir_.filePath(name); }
+
+    Eval evaluate(const QString& project, const QString& actor)
+    {
+        const test::CliRun r = test::runCoart({"eval", project, path("perf/performance.mkv"), "--actor", actor, "--truth",
+                                               path("perf/truth.csv")});
+        if (r.code != 0)
+            qWarning("%s", r.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+        return {j["active_muscle_accuracy"].toDouble(-1), j["actuation_mae"].toDouble(99)};
+    }
+
+    std::unique_ptr<ui::MainWindow> window(const QString& project)
+    {
+        auto w = std::make_unique<ui::MainWindow>();
+        prompts_.install(*w);
+        w->resize(1200, 800);
+        w->show();
+        prompts_.trigger(*w, QFile::exists(project) ? "actionOpenProject" : "actionNewProject", {project});
+        return w;
+    }
+
+    TrainingWizard* openWizard(ui::MainWindow& w)
+    {
+        prompts_.trigger(w, "actionTrainingSession", {});
+        return w.findChild<TrainingWizard*>();
+    }
+
+    /// Actor page then Source page: `source` is a radio button's name; `answers` what its dialogs answer.
+    void start(TrainingWizard* z, const QString& actor, const char* source, const QStringList& answers = {})
+    {
+        QCOMPARE(z->currentId(), int(TrainingWizard::ActorPageId));
+        z->currentPage()->findChild<QComboBox*>("actorName")->setCurrentText(actor);
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::SourcePageId));
+        click(z->currentPage(), source);
+        z->currentPage()->findChild<QCheckBox*>("markers")->setChecked(true); // the synthetic actor wears them
+        prompts_.answers = answers;
+        if (!answers.isEmpty())
+            click(z->currentPage(), "chooseLongVideo");
+        z->next();
+    }
+
+    /// On a clip page of the "videos" source: choose `video` and store it.
+    ui::ClipCapture* storeVideo(TrainingWizard* z, const QString& video)
+    {
+        auto* page = qobject_cast<ui::ClipPage*>(z->currentPage());
+        if (!page)
+            return nullptr;
+        prompts_.answers = {video};
+        click(page, "chooseClip");
+        click(page, "storeClip");
+        return page->capture();
+    }
+
+    /// On a clip page of the long-video source: scrub to `r`, mark in and out with the buttons, store.
+    ui::ClipCapture* storeMarked(TrainingWizard* z, const FrameRange& r)
+    {
+        auto* page = qobject_cast<ui::ClipPage*>(z->currentPage());
+        if (!page)
+            return nullptr;
+        ui::VideoScrubber* s = page->capture()->scrubber();
+        s->slider()->setValue(r.last);
+        click(page, "markOut");
+        s->slider()->setValue(r.first);
+        click(page, "markIn");
+        if (!(s->range() == r))
+            return nullptr;
+        click(page, "storeClip");
+        return page->capture();
+    }
+
+    /// From the page after the last gesture to the report: co-articulation (none), review, regions, train.
+    void trainToReport(TrainingWizard* z)
+    {
+        QCOMPARE(z->currentId(), int(TrainingWizard::CoarticulationPageId));
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::ReviewPageId));
+        QVERIFY(z->currentPage()->isComplete());
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::RegionsPageId));
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::TrainPageId));
+        auto* train = qobject_cast<ui::TrainPage*>(z->currentPage());
+        train->folds()->setValue(3);
+        click(train, "train");
+        QVERIFY(train->isComplete());
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::ReportPageId));
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        // A small session (15 fps: 10 clips of 18-28 frames) keeps the wizard quick; the markers aligner finds the
+        // synthetic actor in every frame.
+        QCOMPARE(test::runCoart({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--fps", "15", "--out",
+                                 path("session")}).code, 0);
+        QCOMPARE(test::runCoart({"synth", "performance", "--identity", "3", "--seed", "2", "--seconds", "4", "--markers",
+                                 "--out", path("perf")}).code, 0);
+        const SessionManifest m = loadSessionManifest(path("session/manifest.json").toStdString());
+        // The same clips end to end in one long video (FFV1, lossless: the marked frames are the clips' frames).
+        std::unique_ptr<VideoWriter> out;
+        int frame = 0;
+        for (const SessionClip& c : m.clips) {
+            gestures_ << QString::fromStdString(c.gesture);
+            const auto src = openFrameSource(m.clipPath(c).string());
+            cv::Mat f;
+            const int first = frame;
+            while (src->read(f)) {
+                if (!out)
+                    out = std::make_unique<VideoWriter>(path("long.mkv").toStdString(), f.size(), 15, true);
+                out->write(f);
+                ++frame;
+            }
+            longRanges_[gestures_.last()] = {first, frame - 1};
+        }
+        out->close();
+        QCOMPARE(gestures_.first(), QString("neutral"));
+
+        // The reference: `coart session` from the same videos (no ranges given, so training detects them, as the
+        // wizard does unless a range is dragged) and `coart train`.
+        const QString s = path("ref-session");
+        QCOMPARE(test::runCoart({"session", "new", "--actor", "ann", "--out", s}).code, 0);
+        for (const SessionClip& c : m.clips)
+            QCOMPARE(test::runCoart({"session", "add", s, "--gesture", QString::fromStdString(c.gesture), "--video",
+                                     QString::fromStdString(m.clipPath(c).string())}).code, 0);
+        QCOMPARE(test::runCoart({"session", "check", s}).code, 0);
+        QCOMPARE(test::runCoart({"new", path("ref.coart")}).code, 0);
+        const test::CliRun train = test::runCoart({"train", path("ref.coart"), "--actor", "ann", "--session",
+                                                   s + "/manifest.json", "--aligner", "markers", "--folds", "3"});
+        QVERIFY2(train.code == 0, train.err.constData());
+        reference_ = evaluate(path("ref.coart"), "ann");
+        qInfo("coart train: active-muscle accuracy %.3f, actuation MAE %.3f", reference_.active, reference_.mae);
+        QVERIFY(reference_.active > 0.8);
+    }
+
+    void clipPerGestureToModel()
+    {
+        const QString project = path("videos.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        QVERIFY(z);
+        start(z, "ann", "source_videos");
+        for (const QString& g : gestures_) {
+            QCOMPARE(z->currentId(), z->clipPageId(g.toStdString()));
+            ui::ClipCapture* c = storeVideo(z, path("session/" + g + ".mkv"));
+            QVERIFY(c);
+            QVERIFY2(c->lastCheck() && c->lastCheck()->ok(), qPrintable(g + ": " + c->findChild<QLabel*>("checkResult")->text()));
+            z->next();
+        }
+        // Every clip is in the project as it was stored, in an unfinished session that can be resumed.
+        {
+            const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+            const auto actor = p.actors().find("ann");
+            QVERIFY(actor);
+            const auto open = db::unfinishedWizardSession(p, actor->id);
+            QVERIFY(open);
+            QCOMPARE(int(p.clips().list(open->session).size()), gestures_.size());
+            QVERIFY(p.models().list().empty());
+        }
+        QCOMPARE(z->currentId(), int(TrainingWizard::CoarticulationPageId));
+        z->next();
+        z->next();
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::TrainPageId));
+        auto* train = qobject_cast<ui::TrainPage*>(z->currentPage());
+        train->folds()->setValue(3);
+
+        // Cancel during training: the first progress report presses Cancel; nothing is stored.
+        const QByteArray before = projectBytes(project);
+        int reports = 0;
+        auto cancel = connect(train, &ui::TrainPage::trainingProgressed, this, [&](double, QProgressDialog* d) {
+            ++reports;
+            d->cancel();
+        });
+        click(train, "train");
+        disconnect(cancel);
+        QVERIFY(reports >= 1);
+        QVERIFY(!train->isComplete());
+        QCOMPARE(projectBytes(project), before);
+
+        click(train, "train");
+        QVERIFY(train->isComplete());
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::ReportPageId));
+        auto* report = qobject_cast<ui::ReportPage*>(z->currentPage());
+        QVERIFY2(report->weakGestures().isEmpty(), qPrintable(report->weakGestures().join("; ")));
+        QVERIFY(report->table()->rowCount() >= 9);
+        long long previewed = 0;
+        connect(z, &TrainingWizard::openLivePreview, this, [&](long long id) { previewed = id; });
+        click(report, "openLivePreview");
+        QCOMPARE(previewed, z->session().modelId());
+        z->accept();
+        {
+            const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+            const auto actor = p.actors().find("ann");
+            QVERIFY(!db::unfinishedWizardSession(p, actor->id)); // the session is finished with its model
+            QCOMPARE(p.models().find(actor->id, "default")->id, previewed);
+        }
+        const Eval e = evaluate(project, "ann");
+        qInfo("wizard, a clip per gesture: active-muscle accuracy %.3f, actuation MAE %.3f", e.active, e.mae);
+        QVERIFY(e.active >= reference_.active - 0.02);
+        QVERIFY(e.mae <= reference_.mae + 0.01);
+    }
+
+    void longVideoWithMarkedRangesToModel()
+    {
+        const QString project = path("long.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        QVERIFY(z);
+        start(z, "ann", "source_long-video", {path("long.mkv")});
+        // The last gesture is first marked on the neutral part of the video: a clip with no motion.
+        const QString weak = gestures_.last();
+        for (const QString& g : gestures_) {
+            const FrameRange r = g == weak ? longRanges_["neutral"] : longRanges_[g];
+            ui::ClipCapture* c = storeMarked(z, r);
+            QVERIFY2(c, qPrintable(g));
+            QVERIFY(c->lastCheck());
+            const auto& m = c->lastCheck()->motion;
+            const int region = c->lastCheck()->expectedRegions.front();
+            qInfo("%s: expected region moved %.1f neutral deviations", qPrintable(g), m[std::size_t(region)]);
+            if (g == weak) {
+                QVERIFY(c->lastCheck()->weak);
+                QVERIFY2(c->findChild<QLabel*>("checkResult")->text().contains("barely moved"),
+                         qPrintable(c->findChild<QLabel*>("checkResult")->text()));
+            } else {
+                QVERIFY2(c->lastCheck()->ok(), qPrintable(g + ": " + QString::fromStdString(c->lastCheck()->warning)));
+            }
+            z->next();
+        }
+        trainToReport(z);
+        if (QTest::currentTestFailed())
+            return;
+        auto* report = qobject_cast<ui::ReportPage*>(z->currentPage());
+        QCOMPARE(report->weakGestures().size(), 1);
+        QVERIFY(report->weakGestures().first().startsWith(weak + ":"));
+        // Redo it from the report: back to its page, marked right this time, and trained again.
+        click(report, qPrintable("redo_" + weak));
+        QCOMPARE(z->currentId(), z->clipPageId(weak.toStdString()));
+        QVERIFY(storeMarked(z, longRanges_[weak])->lastCheck()->ok());
+        z->next();
+        trainToReport(z);
+        if (QTest::currentTestFailed())
+            return;
+        report = qobject_cast<ui::ReportPage*>(z->currentPage());
+        QVERIFY2(report->weakGestures().isEmpty(), qPrintable(report->weakGestures().join("; ")));
+        z->accept();
+        const Eval e = evaluate(project, "ann");
+        qInfo("wizard, one long video: active-muscle accuracy %.3f, actuation MAE %.3f", e.active, e.mae);
+        QVERIFY(e.active >= reference_.active - 0.02);
+        QVERIFY(e.mae <= reference_.mae + 0.01);
+    }
+
+    void quitMidwayAndResume()
+    {
+        const QString project = path("resume.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        start(z, "cat", "source_videos");
+        QVERIFY(storeVideo(z, path("session/neutral.mkv")));
+        z->next();
+        QVERIFY(storeVideo(z, path("session/" + gestures_[1] + ".mkv")));
+        z->next();
+        const QPointer<TrainingWizard> old = z;
+        z->reject(); // quit in the middle: the two clips stay, nothing else
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        QVERIFY(!old);
+        const QByteArray before = projectBytes(project);
+
+        z = openWizard(*w);
+        QVERIFY(z);
+        z->currentPage()->findChild<QComboBox*>("actorName")->setCurrentText("cat");
+        prompts_.answers = {"yes"}; // resume the unfinished session
+        z->next();
+        QVERIFY(prompts_.answers.isEmpty());
+        QCOMPARE(z->currentId(), z->clipPageId(gestures_[2].toStdString())); // the first page without a clip
+        QCOMPARE(projectBytes(project), before);                             // resuming wrote nothing
+        QCOMPARE(z->session().clips().size(), std::size_t(2));
+        QVERIFY(z->session().markers); // the source's settings came back with the session
+        QVERIFY(z->currentPage()->findChild<QAbstractButton*>("chooseClip")->isVisible());
+        QVERIFY(storeVideo(z, path("session/" + gestures_[2] + ".mkv")));
+        QCOMPARE(z->session().clips().size(), std::size_t(3));
+        {
+            const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+            QCOMPARE(p.actors().sessions(p.actors().find("cat")->id).size(), std::size_t(1)); // the same session
+        }
+
+        // The other gestures are left out; on the review, the peak of the first gesture is dragged 3 frames later
+        // with the mouse, and the project keeps it as the clip's manual range.
+        while (z->currentId() != TrainingWizard::ReviewPageId && z->currentId() != -1)
+            z->next();
+        auto* review = qobject_cast<ui::ReviewPage*>(z->currentPage());
+        QVERIFY(review && review->isComplete());
+        auto* timeline = review->findChild<ui::RangeTimeline*>("timeline_" + gestures_[1]);
+        QVERIFY(timeline);
+        timeline->resize(600, 96);
+        const FrameRange detected = timeline->range();
+        QVERIFY(detected.length() > 3 && detected.last + 3 < timeline->frameCount());
+        const auto at = [&](int f) { return QPoint(int(timeline->xOfFrame(f)), timeline->height() / 2); };
+        QTest::mousePress(timeline, Qt::LeftButton, {}, at(detected.last));
+        QMouseEvent move(QEvent::MouseMove, QPointF(at(detected.last + 3)), timeline->mapToGlobal(QPointF(at(detected.last + 3))),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(timeline, &move);
+        QTest::mouseRelease(timeline, Qt::LeftButton, {}, at(detected.last + 3));
+        const FrameRange dragged{detected.first, detected.last + 3};
+        QVERIFY(timeline->range() == dragged);
+        const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+        const auto clip = p.clips().find(z->session().sessionId(), gestures_[1].toStdString());
+        QVERIFY(clip);
+        const auto stored = p.clips().effectiveRange(clip->id, gestures_[1].toStdString());
+        QVERIFY(stored && stored->kind == db::GestureRange::Kind::Manual);
+        QCOMPARE(stored->firstFrame, dragged.first);
+        QCOMPARE(stored->peakFrame, dragged.last);
+        QVERIFY(z->session().manualRange(1) == dragged);
+    }
+
+    void liveStreamIsRecordedAfterACountdown()
+    {
+        if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER))
+            QSKIP("this OpenCV has no GStreamer backend");
+        const QString project = path("live.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        z->currentPage()->findChild<QComboBox*>("actorName")->setCurrentText("dan");
+        z->next();
+        click(z->currentPage(), "source_stream");
+        // A test pattern at 15 fps: a live source with no face in it.
+        z->currentPage()->findChild<QLineEdit*>("liveSpec")->setText(
+            "gst:videotestsrc is-live=true ! video/x-raw,width=320,height=240,framerate=15/1 ! videoconvert ! "
+            "video/x-raw,format=BGR ! appsink");
+        click(z->currentPage(), "testLive");
+        const QString hints = z->currentPage()->findChild<QLabel*>("liveHints")->text();
+        QVERIFY2(hints.contains("no face found"), qPrintable(hints));
+        z->next();
+        auto* page = qobject_cast<ui::ClipPage*>(z->currentPage());
+        QVERIFY(page && page->gesture() == "neutral");
+        QVERIFY(!page->capture()->scrubber()->isVisible());
+        page->capture()->setRecordSeconds(1);
+        click(page, "storeClip"); // three seconds of countdown, then one second recorded
+        // The recording is in the project at once; its check says no face was found.
+        const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+        const auto clip = p.clips().find(z->session().sessionId(), "neutral");
+        QVERIFY(clip);
+        QCOMPARE(clip->video.frameCount, 15);
+        QCOMPARE(clip->video.size, cv::Size(320, 240));
+        const QString check = page->findChild<QLabel*>("checkResult")->text();
+        QVERIFY2(check.contains("no face was found"), qPrintable(check));
+        QVERIFY(page->isComplete());
+    }
+};
+
+QTEST_MAIN(TestWizard)
+#include "test_wizard.moc"

@@ -1,0 +1,288 @@
+#include "ui/ProjectDocument.h"
+#include "ui/wizard/ClipCapture.h"
+
+#include "core/Error.h"
+#include "core/io/LiveSource.h"
+#include "core/pipeline/ClipWriter.h"
+#include "ui/ImageConvert.h"
+#include "ui/ProgressTask.h"
+#include "ui/StudioPrompts.h"
+#include "ui/wizard/VideoScrubber.h"
+#include "ui/wizard/WizardSession.h"
+
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <chrono>
+#include <mutex>
+
+namespace coart::ui {
+
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+/// A gesture's name as the actor reads it: "smile", "smile + cheek-pinch", "neutral face".
+QString spoken(const std::string& gesture)
+{
+    return gesture == "neutral" ? QObject::tr("neutral face") : q(gesture).replace("+", " + ");
+}
+
+} // namespace
+
+ClipCapture::ClipCapture(WizardSession& session, const StudioPrompts& prompts, const std::string& gesture,
+                         QWidget* parent)
+    : QWidget(parent), session_(session), prompts_(prompts), gesture_(gesture)
+{
+    choose_ = new QPushButton(tr("&Choose…"));
+    choose_->setObjectName("chooseClip");
+    scrubber_ = new VideoScrubber;
+    livePreview_ = new QLabel(tr("The camera's picture shows here while recording"));
+    livePreview_->setObjectName("livePreview");
+    livePreview_->setAlignment(Qt::AlignCenter);
+    livePreview_->setMinimumSize(320, 200);
+    livePreview_->setFrameShape(QFrame::StyledPanel);
+    seconds_ = new QDoubleSpinBox;
+    seconds_->setObjectName("recordSeconds");
+    seconds_->setRange(1, 30);
+    seconds_->setValue(gesture == "neutral" ? 4 : 3);
+    seconds_->setSuffix(tr(" s"));
+    store_ = new QPushButton;
+    store_->setObjectName("storeClip");
+    status_ = new QLabel;
+    status_->setObjectName("clipStatus");
+    status_->setWordWrap(true);
+    check_label_ = new QLabel;
+    check_label_->setObjectName("checkResult");
+    check_label_->setWordWrap(true);
+
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(choose_);
+    buttons->addWidget(seconds_);
+    buttons->addStretch(1);
+    buttons->addWidget(store_);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(scrubber_, 1);
+    layout->addWidget(livePreview_, 1);
+    layout->addLayout(buttons);
+    layout->addWidget(status_);
+    layout->addWidget(check_label_);
+
+    connect(choose_, &QPushButton::clicked, this, &ClipCapture::choose);
+    connect(store_, &QPushButton::clicked, this, [this] { store(); });
+    refresh();
+}
+
+void ClipCapture::setGesture(const std::string& gesture)
+{
+    gesture_ = gesture;
+    check_.reset();
+    check_label_->clear();
+    refresh();
+}
+
+void ClipCapture::setRecordSeconds(double seconds) { seconds_->setValue(seconds); }
+
+bool ClipCapture::live() const
+{
+    return session_.source == WizardSession::Source::Camera || session_.source == WizardSession::Source::Stream;
+}
+
+void ClipCapture::refresh()
+{
+    using S = WizardSession::Source;
+    const bool isLive = live();
+    scrubber_->setVisible(!isLive);
+    livePreview_->setVisible(isLive);
+    seconds_->setVisible(isLive);
+    choose_->setVisible(session_.source == S::Videos || session_.source == S::ImageFolders);
+    choose_->setText(session_.source == S::ImageFolders ? tr("&Choose a folder…") : tr("&Choose a video…"));
+    const bool stored = session_.hasClip(gesture_);
+    store_->setText(isLive ? (stored ? tr("Record &again") : tr("&Record"))
+                           : (stored ? tr("&Replace the stored clip") : tr("&Store this clip")));
+    if (session_.source == S::LongVideo && scrubber_->path() != q(session_.longVideo) && !session_.longVideo.empty()) {
+        try {
+            const FrameRange keep = scrubber_->isOpen() ? scrubber_->range() : FrameRange{};
+            scrubber_->open(q(session_.longVideo));
+            if (keep.length() > 0)
+                scrubber_->setRange(keep);
+        } catch (const Error& e) {
+            showError(q(e.what()));
+        }
+    }
+    store_->setEnabled(isLive || scrubber_->isOpen());
+    status_->setText(status());
+}
+
+QString ClipCapture::status() const
+{
+    const auto clips = session_.clips();
+    const auto it = clips.find(gesture_);
+    if (it == clips.end())
+        return tr("No clip of the %1 is stored yet.").arg(spoken(gesture_));
+    const db::Clip c = session_.document().project().clips().get(it->second);
+    return tr("Stored: %1 frames at %2 fps (%3). Do it again to replace it.")
+        .arg(c.video.frameCount)
+        .arg(c.video.fps, 0, 'f', 0)
+        .arg(q(c.sourceFile));
+}
+
+void ClipCapture::choose()
+{
+    const bool folder = session_.source == WizardSession::Source::ImageFolders;
+    const QString title = tr("The %1").arg(spoken(gesture_));
+    const QString path = folder ? prompts_.chooseFolder(title)
+                                : prompts_.openFile(title, tr("Videos (*.mp4 *.mkv *.avi *.mov *.webm);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    try {
+        scrubber_->open(path);
+    } catch (const Error& e) {
+        showError(q(e.what()));
+        return;
+    }
+    refresh();
+}
+
+bool ClipCapture::succeeded(const ProgressTask::Result& r)
+{
+    if (r.outcome == ProgressTask::Outcome::Failed)
+        showError(r.error);
+    return r.outcome == ProgressTask::Outcome::Done;
+}
+
+void ClipCapture::showError(const QString& text)
+{
+    check_label_->setText(QString("<span style='color:#b00'>%1</span>").arg(text.toHtmlEscaped()));
+    prompts_.showError(tr("The %1").arg(spoken(gesture_)), text);
+}
+
+bool ClipCapture::store()
+{
+    namespace fs = std::filesystem;
+    const fs::path out = session_.workFile(gesture_ + ".mkv");
+    std::error_code ec;
+    fs::remove(out, ec);
+    fs::path file;
+    if (live()) {
+        const std::string spec = session_.liveSpec;
+        const double seconds = seconds_->value();
+        std::mutex mutex;
+        cv::Mat latest;
+        ProgressTask task(this, tr("Get ready for the %1…").arg(spoken(gesture_)));
+        connect(&task, &ProgressTask::progressed, this, [&](qint64 done, qint64 total, QProgressDialog* dialog) {
+            std::lock_guard lock(mutex);
+            if (!latest.empty())
+                livePreview_->setPixmap(QPixmap::fromImage(toQImage(latest).scaledToHeight(livePreview_->height() - 4)));
+            if (total > 0)
+                dialog->setLabelText(tr("Recording the %1: %2 of %3 frames").arg(spoken(gesture_)).arg(done).arg(total));
+        });
+        const ProgressTask::Result r = task.run([&](const StepProgress& progress) {
+            const std::unique_ptr<LiveSource> source = openLiveSource(spec);
+            const double fps = source->fps() > 0 ? source->fps() : 30;
+            const int frames = static_cast<int>(seconds * fps + 0.5);
+            // The countdown: three seconds of the live picture before recording starts.
+            const auto start = std::chrono::steady_clock::now();
+            cv::Mat frame;
+            while (std::chrono::steady_clock::now() - start < std::chrono::seconds(3) && source->read(frame)) {
+                {
+                    std::lock_guard lock(mutex);
+                    latest = frame.clone();
+                }
+                if (!progress(0, 0))
+                    throw StepCancelled("recording");
+            }
+            bool stop = false;
+            writeClip(*source, std::nullopt, out, fps, [&](const cv::Mat& f, int written) {
+                {
+                    std::lock_guard lock(mutex);
+                    latest = f.clone();
+                }
+                stop = !progress(written, frames);
+                return !stop && written < frames;
+            });
+            if (stop)
+                throw StepCancelled("recording");
+        });
+        if (!succeeded(r))
+            return false;
+        file = out;
+    } else {
+        if (!scrubber_->isOpen())
+            return false;
+        const QString path = scrubber_->path();
+        const FrameRange range = scrubber_->range();
+        const bool whole = range.first == 0 && range.last == scrubber_->frameCount() - 1;
+        if (session_.source == WizardSession::Source::Videos && whole && QFileInfo(path).isFile()) {
+            file = path.toStdString(); // the video as it is
+        } else {
+            ProgressTask task(this, tr("Storing the %1…").arg(spoken(gesture_)));
+            const ProgressTask::Result r = task.run([&](const StepProgress& progress) {
+                const std::unique_ptr<FrameSource> source = openFrameSource(path.toStdString());
+                writeClip(*source, range, out, 30, [&](const cv::Mat&, int written) {
+                    reportStep(progress, written, range.length(), "storing the clip");
+                    return true;
+                });
+            });
+            if (!succeeded(r))
+                return false;
+            file = out;
+        }
+    }
+    try {
+        session_.storeClip(gesture_, file);
+    } catch (const std::exception& e) {
+        showError(q(e.what()));
+        return false;
+    }
+    fs::remove(out, ec);
+    refresh();
+    runCheck();
+    emit stored(q(gesture_));
+    return true;
+}
+
+void ClipCapture::runCheck()
+{
+    check_.reset();
+    if (gesture_ != "neutral" && !session_.hasClip("neutral")) {
+        check_label_->setText(tr("Stored. It is checked once the neutral face is recorded."));
+        return;
+    }
+    SessionManifest manifest;
+    try {
+        manifest = gesture_ == "neutral" ? session_.exportSession({"neutral"}) : session_.exportSession({"neutral", gesture_});
+    } catch (const std::exception& e) {
+        showError(q(e.what()));
+        return;
+    }
+    std::optional<GestureCheckResult> result;
+    ProgressTask task(this, tr("Checking the %1…").arg(spoken(gesture_)));
+    const ProgressTask::Result r = task.run([&](const StepProgress& progress) {
+        result = session_.checkClip(manifest, gesture_, [&](double f, const std::string&) {
+            return progress(static_cast<long long>(f * 1000), 1000);
+        });
+    });
+    if (r.outcome != ProgressTask::Outcome::Done || !result) {
+        check_label_->setText(r.outcome == ProgressTask::Outcome::Failed
+                                  ? QString("<span style='color:#b00'>%1</span>").arg(r.error.toHtmlEscaped())
+                                  : tr("Not checked (cancelled)."));
+        return;
+    }
+    check_ = result;
+    if (result->ok())
+        check_label_->setText(QString("<span style='color:#070'>✔ %1</span>")
+                                  .arg(tr("Face found in %1 of %2 frames%3.")
+                                           .arg(result->found)
+                                           .arg(result->frames)
+                                           .arg(gesture_ == "neutral" ? QString() : tr("; the expected regions moved"))));
+    else
+        check_label_->setText(QString("<span style='color:#b60'>⚠ %1</span>").arg(q(result->warning).toHtmlEscaped()));
+}
+
+} // namespace coart::ui
