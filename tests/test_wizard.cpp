@@ -43,6 +43,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -303,9 +304,17 @@ private slots:
             ui::ClipCapture* c = storeMarked(z, r);
             QVERIFY2(c, qPrintable(g));
             QVERIFY(c->lastCheck());
-            const auto& m = c->lastCheck()->motion;
-            const int region = c->lastCheck()->expectedRegions.front();
-            qInfo("%s: expected region moved %.1f neutral deviations", qPrintable(g), m[std::size_t(region)]);
+            for (int region : c->lastCheck()->expectedRegions)
+                qInfo("%s: %s moved %.1f neutral deviations", qPrintable(g),
+                      z->session().faceTemplate().regions[std::size_t(region)].name.c_str(),
+                      c->lastCheck()->motion[std::size_t(region)]);
+            // Measured: the gestures' regions move 28 (chin-crinkle) to 208 (eye-blink) neutral deviations; the
+            // snarl marked on the neutral face, 1.1 (the check's threshold is 8).
+            double moved = 0;
+            for (int region : c->lastCheck()->expectedRegions)
+                moved = std::max(moved, c->lastCheck()->motion[std::size_t(region)]);
+            if (g != "neutral")
+                QVERIFY(g == weak ? moved < 3 : moved > 20);
             if (g == weak) {
                 QVERIFY(c->lastCheck()->weak);
                 QVERIFY2(c->findChild<QLabel*>("checkResult")->text().contains("barely moved"),
