@@ -144,7 +144,7 @@ private slots:
         qInfo("detected - true bounded range (onset, peak) per gesture/region:%s", qPrintable(table));
         qInfo("onset error mean %.2f, worst %d frames; peak error mean %.2f, worst %d frames; %d ranges",
               double(sumFirst) / n, worstFirst, double(sumLast) / n, worstLast, n);
-        QCOMPARE(n, 16); // every muscle's region, the two-region gestures twice
+        QCOMPARE(n, 19); // every muscle's region: the two-region gestures twice, mouth-open three times
         // Regression bounds just above today's figures (onset mean 2.5, worst 7; peak mean 3.2, worst 7). Frames
         // cannot be exact: the synthetic ease-in-out is within 4 % of rest 3 frames after the true onset and within
         // 3 % of the peak 3 frames before it, and a squint's appearance saturates before its level does.
@@ -306,9 +306,9 @@ private slots:
         for (std::size_t c = 1; c < clips.size(); ++c)
             peaks.push_back({clips[c].muscles, {clips[c].frames.begin() + 16, clips[c].frames.begin() + 19}});
         const RoiProposal p = proposeRegions(t, neutral, peaks);
-        const std::vector<double> relaxed(16, 0.0);
+        const std::vector<double> relaxed(t.muscles.size(), 0.0);
         const cv::Mat1f rest = face.render(relaxed, 0.0, rng);
-        for (int m = 0; m < 16; ++m) {
+        for (int m = 0; m < static_cast<int>(t.muscles.size()); ++m) {
             // The true region of influence: where the noiseless face changes at full actuation.
             std::vector<double> levels = relaxed;
             levels[static_cast<std::size_t>(m)] = 1.0;
@@ -337,7 +337,7 @@ private slots:
         std::set<int> covered;
         for (const auto& c : p.components)
             covered.insert(c.muscles.begin(), c.muscles.end());
-        QCOMPARE(covered.size(), std::size_t(16));
+        QCOMPARE(covered.size(), t.muscles.size());
 
         // Training on the proposed regions works end to end.
         ActorTrainingOptions o;
@@ -359,8 +359,8 @@ private slots:
         TemporalFilter filter(t);
         auto frame = [&](int muscle, double level) {
             FrameAnalysis a;
-            a.levels.assign(16, 0.0);
-            a.regions.assign(9, RegionState{});
+            a.levels.assign(t.muscles.size(), 0.0);
+            a.regions.assign(t.regions.size(), RegionState{});
             if (muscle >= 0) {
                 a.levels[static_cast<std::size_t>(muscle)] = level;
                 a.regions[static_cast<std::size_t>(t.regionOfMuscle(muscle))].entry = 0;
@@ -424,7 +424,8 @@ private slots:
     void evaluationMetrics()
     {
         FaceTemplate t = defaultTemplate();
-        std::vector<std::vector<double>> truth(2, std::vector<double>(16, 0.0)), pred = truth;
+        const std::size_t muscles = t.muscles.size();
+        std::vector<std::vector<double>> truth(2, std::vector<double>(muscles, 0.0)), pred = truth;
         truth[0][9] = 0.8;  // mouth-left: zygomaticus active
         pred[0][9] = 0.6;   // right muscle, off by 0.2
         truth[1][4] = 0.5;  // eye-left: squint …
@@ -432,9 +433,10 @@ private slots:
         pred[1][15] = 0.3;  // chin falsely active
         const EvaluationMetrics m = evaluateCurves(t, pred, truth);
         QCOMPARE(m.frames, 2);
-        QVERIFY(std::abs(m.actuationMae - (0.2 + 0.5 + 0.5 + 0.3) / 32.0) < 1e-12);
+        QVERIFY(std::abs(m.actuationMae - (0.2 + 0.5 + 0.5 + 0.3) / (2.0 * double(muscles))) < 1e-12);
         QCOMPARE(m.activeMuscleAccuracy, 0.5);            // 1 of 2 active pairs
-        QVERIFY(std::abs(m.neutralAccuracy - 15.0 / 16.0) < 1e-12); // 16 neutral pairs, chin at frame 1 wrong
+        QVERIFY(std::abs(m.neutralAccuracy - 15.0 / 16.0) < 1e-12); // 16 neutral pairs (9 regions x 2 frames less
+                                                                     // the 2 active), chin at frame 1 wrong
         QVERIFY(std::abs(m.perMuscleMae[9] - 0.1) < 1e-12);
         const auto j = evaluationToJson(t, m);
         QCOMPARE(j["per_region"]["chin"]["neutral_accuracy"].get<double>(), 0.5);
@@ -443,7 +445,7 @@ private slots:
 
         // Co-articulation: zygomaticus and buccinator of mouth-left together (frame 0), found both; then only
         // the zygomaticus found (frame 1); a third frame with a single active muscle does not count.
-        std::vector<std::vector<double>> coTruth(3, std::vector<double>(16, 0.0)), coPred = coTruth;
+        std::vector<std::vector<double>> coTruth(3, std::vector<double>(muscles, 0.0)), coPred = coTruth;
         coTruth[0][9] = 0.8, coTruth[0][11] = 0.4;
         coPred[0][9] = 0.7, coPred[0][11] = 0.4;
         coTruth[1][9] = 0.6, coTruth[1][11] = 0.3;

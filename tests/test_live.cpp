@@ -12,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+
 #include <fstream>
 #include <map>
 
@@ -248,7 +250,8 @@ private slots:
         OscSender sender(template_, optionsTo(receiver, OscScheme::Vmc));
         QCOMPARE(QString::fromStdString(sender.target()), QString("127.0.0.1:%1").arg(receiver.port()));
         const std::vector<std::string> names = sender.blendshapeNames();
-        QCOMPARE(names.size(), std::size_t(24)); // the default mapping's distinct ARKit shapes
+        QCOMPARE(names.size(), std::size_t(27)); // the default mapping's distinct ARKit shapes
+        QVERIFY(std::find(names.begin(), names.end(), "jawOpen") != names.end()); // driven by jaw-drop
         const FrameAnalysis a = analysisWithLevels(template_);
         sender.send(a, 0, 0.0);
         const auto got = receiver.waitFor(names.size() + 1);

@@ -62,10 +62,10 @@ private slots:
         QVERIFY2(run.code == 0, run.err.constData());
         QCOMPARE(framesReported(run.out), kFrames);
         QVERIFY2(run.out.contains("OSC vmc 127.0.0.1:"), run.out.constData());
-        const std::size_t perFrame = 24 + 1; // the default mapping's blendshapes + Apply
+        const std::size_t perFrame = 27 + 1; // the default mapping's blendshapes + Apply
         const auto got = receiver.waitFor(perFrame * kFrames);
         QCOMPARE(countPath(got, "/VMC/Ext/Blend/Apply"), std::size_t(kFrames));
-        QCOMPARE(countPath(got, "/VMC/Ext/Blend/Val"), std::size_t(24 * kFrames));
+        QCOMPARE(countPath(got, "/VMC/Ext/Blend/Val"), std::size_t(27 * kFrames));
         QCOMPARE(receiver.bundles(), kFrames); // one bundle per frame
         for (const OscReceived& m : got)
             if (m.path == "/VMC/Ext/Blend/Val") {
@@ -82,7 +82,7 @@ private slots:
                                         "coart", "--osc-prefix", "/actor/ann", "--realtime", "--out",
                                         path("curves.csv")}));
         QVERIFY2(run.code == 0, run.err.constData());
-        const std::size_t perFrame = 1 + 16 + 1 + 9; // frame, muscles, vector, regions
+        const std::size_t perFrame = 1 + 19 + 1 + 9; // frame, the default template's muscles, vector, regions
         const auto got = receiver.waitFor(perFrame * kFrames);
         QCOMPARE(countPath(got, "/actor/ann/frame"), std::size_t(kFrames));
         QCOMPARE(countPath(got, "/actor/ann/muscle/mentalis"), std::size_t(kFrames));

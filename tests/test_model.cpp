@@ -21,17 +21,22 @@ private slots:
     void defaultTemplateMatchesThePaper()
     {
         const FaceTemplate t = defaultTemplate();
-        QCOMPARE(t.muscles.size(), std::size_t(16));
-        QCOMPARE(t.gestures.size(), std::size_t(9));
+        // The paper's 16 muscles and 9 gestures, then the jaw (beyond the paper): 3 muscles, 1 gesture.
+        QCOMPARE(t.muscles.size(), std::size_t(19));
+        QCOMPARE(t.gestures.size(), std::size_t(10));
         QCOMPARE(t.regions.size(), std::size_t(9));
         validateTemplate(t);
-        // Fig. 3: gesture → muscles.
+        // Fig. 3: gesture → muscles, then mouth-open → the jaw's muscles in both mouth regions and the chin.
         const std::vector<std::vector<int>> fig3 = {{0, 1, 2}, {4, 5}, {6, 7}, {9, 10}, {13, 14},
-                                                    {11, 12}, {3},     {15},   {8}};
+                                                    {11, 12}, {3},     {15},   {8},     {16, 17, 18}};
         for (std::size_t g = 0; g < fig3.size(); ++g)
             QCOMPARE(t.gestures[g].muscles, fig3[g]);
+        QCOMPARE(t.gestures[9].name, std::string("mouth-open"));
+        QCOMPARE(t.regionOfMuscle(t.muscleIndex("lips-apart-left")), t.regionIndex("mouth-left"));
+        QCOMPARE(t.regionOfMuscle(t.muscleIndex("lips-apart-right")), t.regionIndex("mouth-right"));
+        QCOMPARE(t.regionOfMuscle(t.muscleIndex("jaw-drop")), t.regionIndex("chin"));
         // Every muscle is trained by exactly one gesture and belongs to exactly one region.
-        for (int m = 0; m < 16; ++m) {
+        for (int m = 0; m < static_cast<int>(t.muscles.size()); ++m) {
             int gestures = 0;
             for (const auto& g : t.gestures)
                 gestures += std::count(g.muscles.begin(), g.muscles.end(), m);
@@ -40,7 +45,8 @@ private slots:
         }
         QCOMPARE(t.regions[static_cast<std::size_t>(t.regionIndex("brow-centre"))].muscles, (std::vector<int>{1, 3}));
         QCOMPARE(t.regions[static_cast<std::size_t>(t.regionIndex("mouth-right"))].muscles,
-                 (std::vector<int>{10, 12, 14}));
+                 (std::vector<int>{10, 12, 14, 17}));
+        QCOMPARE(t.regions[static_cast<std::size_t>(t.regionIndex("chin"))].muscles, (std::vector<int>{15, 18}));
     }
 
     void defaultMasksSurroundTheirFeatures()

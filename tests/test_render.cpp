@@ -33,6 +33,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The default template's muscle count: every level vector of these tests has one level per muscle.
+std::size_t muscleCount() { return defaultTemplate().muscles.size(); }
+
 // A flat character: `canvas` of one colour, regions given by placement; masks fill the placement.
 Character flatCharacter(cv::Size canvas, cv::Scalar colour, int feather)
 {
@@ -243,7 +246,7 @@ private slots:
         r.name = "mouth-left";
         r.muscles = {9, 11, 13};
         r.states = {3, 2, 5};
-        std::vector<double> levels(16, 0.0);
+        std::vector<double> levels(muscleCount(), 0.0);
         QVERIFY(regionMix(r, levels, BlendMode::Hard).empty());
         levels[9] = 0.2;
         levels[13] = 0.5;
@@ -256,7 +259,7 @@ private slots:
         QCOMPARE(linear[0].state, 2);
         QCOMPARE(linear[1].state, 3);
         QVERIFY(std::abs(linear[0].weight - 0.5) < 1e-9 && std::abs(linear[1].weight - 0.5) < 1e-9);
-        levels = std::vector<double>(16, 0.0);
+        levels = std::vector<double>(muscleCount(), 0.0);
         levels[11] = 0.1; // 0.1·2 = 0.2 of the way from neutral to pinch state 1
         const RegionMix low = regionMix(r, levels, BlendMode::Linear);
         QCOMPARE(low.size(), std::size_t(2));
@@ -458,10 +461,10 @@ private slots:
             return img;
         };
         for (int i = 0; i < 5; ++i)
-            frames.push_back({draw(-1, 0), std::vector<double>(16, 0.0), 100, i});
-        for (int m = 0; m < 16; ++m)
+            frames.push_back({draw(-1, 0), std::vector<double>(muscleCount(), 0.0), 100, i});
+        for (int m = 0; m < static_cast<int>(muscleCount()); ++m)
             for (int i = 0; i <= 10; ++i) {
-                std::vector<double> levels(16, 0.0);
+                std::vector<double> levels(muscleCount(), 0.0);
                 levels[static_cast<std::size_t>(m)] = i / 10.0;
                 frames.push_back({draw(m, i / 10.0), levels, m, i});
             }
@@ -488,7 +491,7 @@ private slots:
             }
         // Composited, full state 3 of the smile reproduces its frame where the feathered mask is 1.
         const Compositor k(c);
-        std::vector<double> levels(16, 0.0);
+        std::vector<double> levels(muscleCount(), 0.0);
         levels[9] = 1.0;
         const cv::Mat frame = k.compose(characterMix(c, levels, BlendMode::Hard));
         const std::size_t ri = static_cast<std::size_t>(t.regionOfMuscle(9));
@@ -538,7 +541,7 @@ private slots:
         std::string csv = header + "\n";
         for (int i = 0; i < 12; ++i) {
             csv += std::to_string(i) + "," + std::to_string(i / 24.0) + ",0.9";
-            for (int m = 0; m < 16; ++m)
+            for (int m = 0; m < static_cast<int>(muscleCount()); ++m)
                 csv += m == 8 ? "," + std::to_string(i / 11.0) : std::string(",0");
             csv += "\n";
         }
@@ -578,7 +581,7 @@ private slots:
 
         // Bad curves name the file, line and column.
         std::string badRow = "0,0,1,0.5,x";
-        for (int m = 2; m < 16; ++m)
+        for (int m = 2; m < static_cast<int>(muscleCount()); ++m)
             badRow += ",0";
         writeText(dir / "bad.csv", header + "\n" + badRow + "\n");
         QVERIFY(errorOf([&] { readCurvesCsv(dir / "bad.csv", t); }).find("bad.csv:2, frontalis-centre: \"x\" is not a number") != std::string::npos);
@@ -603,7 +606,7 @@ private slots:
         csv.write(header + "\n");
         for (int i = 0; i < 6; ++i) {
             QByteArray row = QByteArray::number(i) + "," + QByteArray::number(i / 30.0);
-            for (int m = 0; m < 16; ++m)
+            for (int m = 0; m < static_cast<int>(muscleCount()); ++m)
                 row += m == 9 || m == 10 ? "," + QByteArray::number(i / 5.0) : QByteArray(",0");
             csv.write(row + "\n");
         }

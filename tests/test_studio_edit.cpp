@@ -487,7 +487,8 @@ private slots:
         db::Take take;
         take.name = "t1";
         take.model = model;
-        take.frames = {{0.0, std::vector<double>(16, 0.5)}};
+        take.muscles = static_cast<int>(defaultTemplate().muscles.size());
+        take.frames = {{0.0, std::vector<double>(defaultTemplate().muscles.size(), 0.5)}};
         p.takes().save(take);
         w->refreshProject();
         ui::ProjectTreeModel* tree = w->projectTree()->treeModel();
@@ -595,15 +596,15 @@ private slots:
         ui::PosePreview* preview = w->characterEditor()->posePreview();
         preview->setLevel(kSmileLeft, 1.0);
         const Character c = stored(file, "kit");
-        std::vector<double> levels(16, 0.0);
+        std::vector<double> levels(defaultTemplate().muscles.size(), 0.0);
         levels[kSmileLeft] = 1.0;
         const Compositor compositor(c);
         const cv::Mat expected = compositor.compose(characterMix(c, levels, BlendMode::Hard));
         QVERIFY(samePixels(preview->frame(), expected));
-        QVERIFY(!samePixels(preview->frame(), compositor.compose(characterMix(c, std::vector<double>(16, 0.0), BlendMode::Hard))));
+        QVERIFY(!samePixels(preview->frame(), compositor.compose(characterMix(c, std::vector<double>(defaultTemplate().muscles.size(), 0.0), BlendMode::Hard))));
         // A state picked for the region overrides the sliders: neutral.
         preview->setRegionState("mouth-left", -1, 0);
-        QVERIFY(samePixels(preview->frame(), compositor.compose(characterMix(c, std::vector<double>(16, 0.0), BlendMode::Hard))));
+        QVERIFY(samePixels(preview->frame(), compositor.compose(characterMix(c, std::vector<double>(defaultTemplate().muscles.size(), 0.0), BlendMode::Hard))));
         // A state edit refreshes the preview (its time is measured in the bench, reported in the README).
         preview->setRegionState("mouth-left", kSmileLeft, 1);
         QVERIFY(samePixels(preview->frame(), expected));

@@ -25,6 +25,75 @@ QJsonObject info(const QString& project)
     return QJsonDocument::fromJson(runCli({"info", project, "--json"}).out).object();
 }
 
+// A CSV of numbers with a header row (truth.csv, curves.csv): column by name, value by row.
+struct Table {
+    QList<QByteArray> header;
+    std::vector<std::vector<double>> rows;
+    int column(const char* name) const { return static_cast<int>(header.indexOf(name)); }
+    double at(std::size_t row, const char* name) const { return rows[row][static_cast<std::size_t>(column(name))]; }
+};
+
+Table readTable(const QString& file)
+{
+    QFile f(file);
+    if (!f.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", qPrintable(file));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    Table t{lines[0].split(','), {}};
+    for (qsizetype i = 1; i < lines.size(); ++i) {
+        std::vector<double> row;
+        for (const QByteArray& v : lines[i].split(','))
+            row.push_back(v.toDouble());
+        t.rows.push_back(row);
+    }
+    return t;
+}
+
+// The session's manifest without the clips of the gestures beyond the paper (mouth-open): what a session of the
+// 16-muscle template recorded.
+void writePaperManifest(const QString& from, const QString& to)
+{
+    QFile in(from);
+    if (!in.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", qPrintable(from));
+    QJsonObject m = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonArray clips;
+    for (const auto& c : m["clips"].toArray())
+        if (c.toObject()["gesture"].toString() != "mouth-open")
+            clips.append(c);
+    m["clips"] = clips;
+    QFile out(to);
+    if (!out.open(QIODevice::WriteOnly) || out.write(QJsonDocument(m).toJson()) < 0)
+        qFatal("cannot write %s", qPrintable(to));
+}
+
+const char* const kSmile[] = {"zygomaticus-major-left", "zygomaticus-major-right"};
+const char* const kMouthCorners[] = {"zygomaticus-major-left", "zygomaticus-major-right", "buccinator-left",
+                                     "buccinator-right", "depressor-anguli-oris-left", "depressor-anguli-oris-right"};
+
+// Over the frames where the performer talks and the mouth's corners do nothing else (the jaw's truth at least 0.2,
+// the six corner muscles' under 0.05): the mean over frames of the largest predicted level among `muscles`, and
+// the number of such frames.
+template <std::size_t N>
+std::pair<double, int> whileTalking(const Table& truth, const Table& curves, const char* const (&muscles)[N])
+{
+    double sum = 0;
+    int n = 0;
+    for (std::size_t f = 0; f < truth.rows.size(); ++f) {
+        bool quietCorners = truth.at(f, "jaw-drop") >= 0.2;
+        for (const char* m : kMouthCorners)
+            quietCorners = quietCorners && truth.at(f, m) < 0.05;
+        if (!quietCorners)
+            continue;
+        double largest = 0;
+        for (const char* m : muscles)
+            largest = std::max(largest, curves.at(f, m));
+        sum += largest;
+        ++n;
+    }
+    return {n ? sum / n : 0.0, n};
+}
+
 } // namespace
 
 class TestWorkflow : public QObject {
@@ -96,7 +165,7 @@ private slots:
             QCOMPARE(c.toObject()["found"].toInt(), c.toObject()["frames"].toInt());
         const QJsonObject stored = info(path("p.coart"));
         QCOMPARE(stored["models"].toInt(), 1);
-        QCOMPARE(stored["clips"].toInt(), 10); // the session's media went into the project
+        QCOMPARE(stored["clips"].toInt(), 11); // the session's media went into the project: neutral + 10 gestures
         // The settings analysis repeats, as stored: markers found from the manifest, their transform unfiltered.
         const QJsonObject trained = stored["trained_models"].toArray().at(0).toObject();
         QCOMPARE(trained["actor"].toString(), QString("ann"));
@@ -198,6 +267,102 @@ private slots:
         QCOMPARE(noFrames.code, 1);
         QVERIFY2(noFrames.err.startsWith("coart render: --side-by-side needs --actor"), noFrames.err.constData());
         QVERIFY(!QFile::exists(path("x.mp4")));
+    }
+
+    void talkingIsNotASmile()
+    {
+        // The performer talks (jaw and lips, syllable by syllable) through a performance with the usual expressions.
+        QCOMPARE(runCli({"synth", "performance", "--identity", "3", "--seed", "8", "--seconds", "10", "--markers", "--talk",
+                        "--out", path("talk")}).code, 0);
+        const Run a = runCli({"analyze", path("p.coart"), path("talk/performance.mkv"), "--actor", "ann", "--out",
+                              path("talk.csv")});
+        QVERIFY2(a.code == 0, a.err.constData());
+        const Table truth = readTable(path("talk/truth.csv")), curves = readTable(path("talk.csv"));
+        QCOMPARE(curves.rows.size(), truth.rows.size());
+        QVERIFY(curves.column("jaw-drop") > 0 && curves.column("lips-apart-left") > 0);
+
+        // The same actor trained with the paper's template (no jaw: the 16-muscle template, the session without its
+        // mouth-open clip) reads the speech as something else.
+        const Run created = runCli({"new", path("paper.coart"), "--template",
+                                    qEnvironmentVariable("COART_SOURCE_DIR") + "/tests/data/template-16.json"});
+        QVERIFY2(created.code == 0 && created.out.contains("(16 muscles, 9 gestures, 9 regions)"), created.out.constData());
+        writePaperManifest(path("session/manifest.json"), path("session/manifest-16.json"));
+        const Run t16 = runCli({"train", path("paper.coart"), "--actor", "ann", "--session", path("session/manifest-16.json"),
+                                "--folds", "0"});
+        QVERIFY2(t16.code == 0, t16.err.constData());
+        const Run a16 = runCli({"analyze", path("paper.coart"), path("talk/performance.mkv"), "--actor", "ann", "--out",
+                                path("talk-16.csv")});
+        QVERIFY2(a16.code == 0, a16.err.constData());
+        const Table curves16 = readTable(path("talk-16.csv"));
+        QCOMPARE(curves16.column("jaw-drop"), -1);
+
+        const auto [smile, frames] = whileTalking(truth, curves, kSmile);
+        const double smile16 = whileTalking(truth, curves16, kSmile).first;
+        const double corners = whileTalking(truth, curves, kMouthCorners).first;
+        const double corners16 = whileTalking(truth, curves16, kMouthCorners).first;
+        double jawError = 0, lipsError = 0;
+        for (std::size_t f = 0; f < truth.rows.size(); ++f) {
+            jawError += std::abs(curves.at(f, "jaw-drop") - truth.at(f, "jaw-drop"));
+            lipsError += std::abs(curves.at(f, "lips-apart-left") - truth.at(f, "lips-apart-left"));
+        }
+        jawError /= double(truth.rows.size());
+        lipsError /= double(truth.rows.size());
+        qInfo("talking, mouth corners otherwise still, %d frames: mean smile %.3f with the jaw, %.3f without; any corner "
+              "muscle %.3f with, %.3f without; MAE jaw-drop %.3f, lips-apart-left %.3f", frames, smile, smile16, corners,
+              corners16, jawError, lipsError);
+        QVERIFY(frames >= 40);
+        // Measured: TODO
+        QVERIFY2(smile < 0.05, qPrintable(QString::number(smile)));
+        QVERIFY2(corners < 0.05, qPrintable(QString::number(corners)));
+        QVERIFY2(corners16 > 0.1, qPrintable(QString::number(corners16)));
+        QVERIFY2(jawError < 0.1 && lipsError < 0.1, qPrintable(QString("%1 %2").arg(jawError).arg(lipsError)));
+
+        // The talking performance as a whole: issue 6's targets still hold with speech over the expressions.
+        const Run eval = runCli({"eval", path("p.coart"), path("talk/performance.mkv"), "--actor", "ann", "--truth",
+                                path("talk/truth.csv")});
+        QVERIFY2(eval.code == 0, eval.err.constData());
+        const QJsonObject m = QJsonDocument::fromJson(eval.out).object();
+        qInfo("talking: actuation MAE %.3f, active muscle %.3f, neutral %.3f", m["actuation_mae"].toDouble(),
+              m["active_muscle_accuracy"].toDouble(), m["neutral_accuracy"].toDouble());
+    }
+
+    void paperTemplateProjectKeepsWorking()
+    {
+        // A project made with the 16-muscle template (tests/data/template-16.json is `coart template default` of the
+        // release before the jaw): its template is stored with it, so its actors, curves, characters and packs keep
+        // the 16 muscles while new projects get 19.
+        const QString old = path("paper.coart");
+        if (!QFile::exists(old))
+            QSKIP("needs talkingIsNotASmile's project");
+        const Run e = runCli({"eval", old, path("talk/performance.mkv"), "--actor", "ann", "--truth", path("talk/truth.csv")});
+        QVERIFY2(e.code == 0, e.err.constData());
+        const QJsonObject m = QJsonDocument::fromJson(e.out).object();
+        QCOMPARE(m["per_muscle_mae"].toObject().size(), 16);
+        // The bundled character, drawn for 19 muscles, imports without its open-mouth states.
+        const Run c = runCli({"character", "import", old, qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"});
+        QVERIFY2(c.code == 0, c.err.constData());
+        QVERIFY2(c.out.contains("48 states"), c.out.constData());
+        const Run r = runCli({"render", old, "--character", "pip", "--curves", path("talk-16.csv"), "--size", "100x120",
+                              "--out", path("talk-16.mp4")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        // OpenFace columns: no AU25/AU26 without the jaw.
+        const Run o = runCli({"analyze", old, path("talk/performance.mkv"), "--actor", "ann", "--out", path("talk-16-of.csv"),
+                              "--columns", "openface"});
+        QVERIFY2(o.code == 0, o.err.constData());
+        const Table of = readTable(path("talk-16-of.csv"));
+        QVERIFY(of.header.contains(" AU17_r") && !of.header.contains(" AU25_r") && !of.header.contains(" AU26_r"));
+        // Its actor pack goes into another project of the same template, and is refused by a 19-muscle one with
+        // the reason on one line.
+        QCOMPARE(runCli({"export", old, "--actor", "ann", "--out", path("ann-16.zip")}).code, 0);
+        QCOMPARE(runCli({"new", path("paper2.coart"), "--template",
+                        qEnvironmentVariable("COART_SOURCE_DIR") + "/tests/data/template-16.json"}).code, 0);
+        const Run in16 = runCli({"import", path("ann-16.zip"), path("paper2.coart")});
+        QVERIFY2(in16.code == 0, in16.err.constData());
+        QCOMPARE(runCli({"new", path("jaw.coart")}).code, 0);
+        const Run in19 = runCli({"import", path("ann-16.zip"), path("jaw.coart")});
+        QCOMPARE(in19.code, 1);
+        QVERIFY2(in19.err.contains("16 muscles") && in19.err.contains("against 19"), in19.err.constData());
+        QCOMPARE(in19.err.trimmed().count('\n'), 0);
     }
 
     void badInputLeavesTheProjectAsItWas()

@@ -72,7 +72,7 @@ BENCHMARK(BM_StateEditStore)->Unit(benchmark::kMillisecond);
 void BM_PosePreviewRefresh(benchmark::State& state)
 {
     EditFixture& f = fixture();
-    std::vector<double> levels(f.character.regions.empty() ? 16 : defaultTemplate().muscles.size(), 0.0);
+    std::vector<double> levels(defaultTemplate().muscles.size(), 0.0);
     levels[9] = 0.7;
     for (auto _ : state) {
         const Compositor c(f.character);

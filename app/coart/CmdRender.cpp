@@ -22,7 +22,7 @@ void addRenderCommand(CLI::App& app)
     static bool sideBySide = false;
     source.addOptions(cmd);
     // What drives the character: curves from a file, or a trained actor analysing a video (same MuscleCurves).
-    cmd->add_option("--curves", curvesFile, "Muscle curves CSV: frame,time,<16 muscle names>");
+    cmd->add_option("--curves", curvesFile, "Muscle curves CSV: frame,time,<the template's muscle names>");
     cmd->add_option("--actor", actor, "Analyse INPUT with this trained actor of the project instead of --curves");
     cmd->add_option("INPUT", input, "With --actor: the video, image or image folder to analyse");
     cmd->add_flag("--side-by-side", sideBySide, "With --actor: the input frame beside the character");

@@ -39,7 +39,7 @@ void addSynthCommand(CLI::App& app)
     static int identity = 0;
     static std::uint64_t seed = 0;
     static std::string out, size = "360x240";
-    static bool markers = false, coarticulation = false, grey = false;
+    static bool markers = false, coarticulation = false, grey = false, talk = false;
     static double fps = 30, seconds = 10;
 
     auto common = [&](CLI::App* sub) {
@@ -75,6 +75,7 @@ void addSynthCommand(CLI::App& app)
     auto* performance = cmd->add_subcommand("performance", "Write a performance video (performance.mkv) and truth.csv");
     common(performance);
     performance->add_option("--seconds", seconds, "Length in seconds (default 10)");
+    performance->add_flag("--talk", talk, "The performer talks: jaw and lips open syllable by syllable (truth: lips-apart, jaw-drop)");
     performance->callback([] {
         PerformanceOptions o;
         o.identity = identity;
@@ -83,6 +84,7 @@ void addSynthCommand(CLI::App& app)
         o.size = parseSize(size);
         o.markers = markers;
         o.colour = !grey;
+        o.talk = talk;
         const auto t0 = std::chrono::steady_clock::now();
         const TruthTable truth = generatePerformance(o, out);
         std::cout << out << "/performance.mkv: " << truth.rows.size() << " frames in " << secondsSince(t0) << " s; truth in " << out

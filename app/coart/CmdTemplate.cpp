@@ -13,7 +13,7 @@ void addTemplateCommand(CLI::App& app)
     auto* cmd = app.add_subcommand("template", "Write the default face template as JSON, or check a template file");
     cmd->require_subcommand(1);
 
-    auto* write = cmd->add_subcommand("default", "Print (or write) the default template: 16 muscles, 9 gestures, 9 regions");
+    auto* write = cmd->add_subcommand("default", "Print (or write) the default template: 19 muscles (the paper's 16 and the jaw), 10 gestures, 9 regions");
     static std::string out;
     write->add_option("--out", out, "Output file (default: standard output)");
     write->callback([] {

@@ -18,6 +18,7 @@ OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pip")
 
 SKIN, SKIN_SHADE, INK, LINE = "#f7d3b5", "#efbc9a", "#6b4330", "#b57b5c"
 HAIR, HAIR_DARK, BACKGROUND = "#7b4a2c", "#5e371f", "#e3eff8"
+MOUTH, TEETH, TONGUE = "#6a2631", "#fbf7f2", "#d9727a"
 
 # Regions in compositing order (later on top): centre, radii of the elliptic mask, muscles.
 REGIONS = [
@@ -28,9 +29,11 @@ REGIONS = [
     ("eye-left", (140, 220), (60, 44), ["orbicularis-oculi-left", "eyelid-left"]),
     ("eye-right", (260, 220), (60, 44), ["orbicularis-oculi-right", "eyelid-right"]),
     ("nose", (200, 288), (42, 40), ["levator-labii-superioris"]),
-    ("mouth-left", (146, 368), (66, 50), ["zygomaticus-major-left", "buccinator-left", "depressor-anguli-oris-left"]),
-    ("mouth-right", (254, 368), (66, 50), ["zygomaticus-major-right", "buccinator-right", "depressor-anguli-oris-right"]),
-    ("chin", (200, 420), (56, 28), ["mentalis"]),
+    ("mouth-left", (146, 368), (66, 50), ["zygomaticus-major-left", "buccinator-left", "depressor-anguli-oris-left",
+                                          "lips-apart-left"]),
+    ("mouth-right", (254, 368), (66, 50), ["zygomaticus-major-right", "buccinator-right", "depressor-anguli-oris-right",
+                                           "lips-apart-right"]),
+    ("chin", (200, 420), (56, 28), ["mentalis", "jaw-drop"]),
 ]
 
 
@@ -234,18 +237,51 @@ def nose(lv):
     return "".join(parts)
 
 
+def bezier(pts, n=16):
+    """Points of a cubic Bézier (4 control points), n + 1 of them from the first to the last."""
+    out = []
+    for k in range(n + 1):
+        t = k / n
+        a, b, c, d = (1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3
+        out.append(tuple(a * p0 + b * p1 + c * p2 + d * p3 for p0, p1, p2, p3 in zip(*pts)))
+    return out
+
+
+def polyline(points):
+    return "M" + " L".join("%s %s" % (f(x), f(y)) for x, y in points)
+
+
 def mouth_half(side, lv):
     smile = lv["zygomaticus-major-" + side]
     pinch = lv["buccinator-" + side]
     down = lv["depressor-anguli-oris-" + side]
-    corner = (152 - 8 * smile + 15 * pinch - 2 * down, 360 - 22 * smile + 1 * pinch + 20 * down)
-    centre = (200, 372)
+    # The mouth opens with this side's lips-apart muscle (the mouth region's state) or the jaw (the chin's state,
+    # which shows the upper part of the open mouth too), so the regions of an open mouth agree where they meet.
+    opening = max(lv["lips-apart-" + side], lv["jaw-drop"])
+    corner = (152 - 8 * smile + 15 * pinch - 2 * down + 5 * opening, 360 - 22 * smile + 1 * pinch + 20 * down + 7 * opening)
+    centre = (200, 372 - 3 * opening)
     # Cubic from the centre (horizontal tangent, so the two halves always meet smoothly) to the corner.
-    c1 = (180 - 4 * smile, 372 + 1.5 * smile - 5 * down)
-    c2 = (corner[0] + 12 + 4 * smile, corner[1] + 6 + 16 * smile - 18 * down)
+    c1 = (180 - 4 * smile, 372 + 1.5 * smile - 5 * down - 3 * opening)
+    c2 = (corner[0] + 12 + 4 * smile, corner[1] + 6 + 16 * smile - 18 * down - 6 * opening)
     pts = [centre, c1, c2, corner]
     pts = mirror(pts, side)
-    parts = [stroke("M%s %s C%s %s %s %s %s %s" % tuple(f(v) for p in pts for v in p), INK, 5)]
+    if opening > 0:
+        # The lower lip drops with the jaw: a second cubic from the corner back to the middle, the inside of the
+        # mouth between them (dark, the upper teeth and the tongue showing as it opens).
+        drop = 30 * opening
+        lower = [(200, 372 + drop), (180 - 4 * smile, 372 + drop + 1.5 * smile - 5 * down),
+                 (corner[0] + 12 + 4 * smile, corner[1] + 6 + 10 * drop / 30 + 16 * smile - 18 * down), corner]
+        lower = mirror(lower, side)
+        up, lo = bezier(pts), bezier(lower)
+        parts = ['<path d="%s Z" fill="%s"/>' % (polyline(up + lo[::-1]), MOUTH)]
+        teeth = [(x, y + min(7 * opening, 0.35 * (yl - y))) for (x, y), (_, yl) in zip(up, lo)][:12]
+        parts.append('<path d="%s Z" fill="%s"/>' % (polyline(up[:12] + teeth[::-1]), TEETH))
+        tongue = [(x, yl - min(10 * opening, 0.4 * (yl - y))) for (x, y), (_, yl) in zip(up, lo)][:11]
+        parts.append('<path d="%s Z" fill="%s"/>' % (polyline(tongue + lo[:11][::-1]), TONGUE))
+        parts.append(stroke("M%s %s C%s %s %s %s %s %s" % tuple(f(v) for p in pts for v in p), INK, 5))
+        parts.append(stroke("M%s %s C%s %s %s %s %s %s" % tuple(f(v) for p in lower for v in p), INK, 4.4))
+    else:
+        parts = [stroke("M%s %s C%s %s %s %s %s %s" % tuple(f(v) for p in pts for v in p), INK, 5)]
     cx, cy = pts[3]
     sgn = -1 if side == "left" else 1
     if smile > 0:
@@ -276,6 +312,14 @@ def blush(side, lv):
 
 def chin(lv):
     m = lv["mentalis"]
+    jaw = lv["jaw-drop"]
+    if m <= 0 and jaw > 0:
+        # The jaw drops: the chin's crease moves down with it and flattens, a shadow under the dropped lower lip.
+        y = 424 + 14 * jaw
+        parts = ['<ellipse cx="200" cy="%s" rx="%s" ry="%s" fill="%s" fill-opacity="0.6"/>' % (
+            f(372 + 30 * jaw + 11), f(16 + 6 * jaw), f(3 + 2 * jaw), SKIN_SHADE)]
+        parts.append(stroke(path([(186 - 4 * jaw, y), (200, y + 4 - 2 * jaw), (214 + 4 * jaw, y)]), LINE, 1.6, ' stroke-opacity="0.55"'))
+        return "".join(parts)
     if m <= 0:
         return stroke(path([(188, 424), (200, 428), (212, 424)]), LINE, 1.6, ' stroke-opacity="0.55"')
     parts = []

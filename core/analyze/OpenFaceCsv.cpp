@@ -15,6 +15,7 @@ const std::vector<FacsActionUnit>& facsActionUnits()
     // FACS (Ekman & Friesen) names the muscle behind each AU; the template's groups (DESIGN.md) are those muscles.
     // Two AUs share a template group where FACS splits one muscle that the template keeps whole: orbicularis
     // oculi (AU06 pars orbitalis, AU07 pars palpebralis) and the snarl group (AU09 with the nose wrinkle, AU10).
+    // The jaw group (beyond the paper) is AU25 (lips part) and AU26 (jaw drop); OpenFace has no AU27 column.
     static const std::vector<FacsActionUnit> table = {
         {1, "inner brow raiser", {"frontalis-centre"}},
         {2, "outer brow raiser", {"frontalis-left", "frontalis-right"}},
@@ -27,6 +28,8 @@ const std::vector<FacsActionUnit>& facsActionUnits()
         {14, "dimpler", {"buccinator-left", "buccinator-right"}},
         {15, "lip corner depressor", {"depressor-anguli-oris-left", "depressor-anguli-oris-right"}},
         {17, "chin raiser", {"mentalis"}},
+        {25, "lips part", {"lips-apart-left", "lips-apart-right"}},
+        {26, "jaw drop", {"jaw-drop"}},
         {45, "blink", {"eyelid-left", "eyelid-right"}},
     };
     return table;

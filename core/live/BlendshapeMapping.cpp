@@ -11,8 +11,8 @@ namespace coart {
 BlendshapeMapping defaultBlendshapeMapping()
 {
     // Closest ARKit shape per muscle of defaultTemplate() (FACS action units in brackets). Image-left muscles
-    // are on the actor's right, hence the crossed sides. No template muscle opens the jaw, so jawOpen and the
-    // visemes stay with the rig's own lip sync.
+    // are on the actor's right, hence the crossed sides. The jaw drives jawOpen and the lips' lower-down shapes;
+    // the visemes (mouth shapes of particular sounds) stay with the rig's own lip sync.
     return {{
         {"frontalis-left", {{"browOuterUpRight", 1.0}}},                      // outer brow raiser (AU2)
         {"frontalis-centre", {{"browInnerUp", 1.0}}},                         // inner brow raiser (AU1)
@@ -31,6 +31,9 @@ BlendshapeMapping defaultBlendshapeMapping()
         {"depressor-anguli-oris-left", {{"mouthFrownRight", 1.0}}},           // lip corner depressor (AU15)
         {"depressor-anguli-oris-right", {{"mouthFrownLeft", 1.0}}},
         {"mentalis", {{"mouthShrugLower", 1.0}}},                              // chin raiser (AU17)
+        {"lips-apart-left", {{"mouthLowerDownRight", 1.0}}},                   // lips part (AU25)
+        {"lips-apart-right", {{"mouthLowerDownLeft", 1.0}}},
+        {"jaw-drop", {{"jawOpen", 1.0}}},                                      // jaw drop, mouth stretch (AU26/27)
     }};
 }
 

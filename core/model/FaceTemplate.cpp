@@ -96,8 +96,16 @@ FaceTemplate defaultTemplate()
         {"depressor-anguli-oris-left", "mouth corner down (left)"},
         {"depressor-anguli-oris-right", "mouth corner down (right)"},
         {"mentalis", "chin raised and crinkled"},
+        // Beyond the paper (issue 16): speech. The jaw's drop (FACS AU26/27: masseter and temporalis relax, the
+        // digastric pulls) and the lips parting with it (AU25: depressor labii inferioris, orbicularis oris
+        // relaxing) act on the whole mouth and the chin. A muscle belongs to one co-articulation region, so the
+        // group is split like the frontalis: one muscle per region it reaches, all actuated by one gesture.
+        // In the mouth regions it competes with the smile, so an open mouth is read as an open mouth.
+        {"lips-apart-left", "lips part, lower lip and corner drop with the jaw (left)"},
+        {"lips-apart-right", "lips part, lower lip and corner drop with the jaw (right)"},
+        {"jaw-drop", "jaw drops: chin down, lower lip away from the upper"},
     };
-    // Paper Fig. 3, in its order.
+    // Paper Fig. 3, in its order, then the mouth opening.
     t.gestures = {
         {"forehead-raise", "Raise both eyebrows as high as you can.", {0, 1, 2}},
         {"eye-squint", "Squint both eyes tightly.", {4, 5}},
@@ -108,6 +116,7 @@ FaceTemplate defaultTemplate()
         {"frown-brow", "Knit your brows together and down.", {3}},
         {"chin-crinkle", "Push your chin up and crinkle it.", {15}},
         {"snarl", "Lift your upper lip and wrinkle your nose.", {8}},
+        {"mouth-open", "Let your jaw drop and open your mouth wide, without smiling.", {16, 17, 18}},
     };
     t.regions = {
         {"forehead-left", {0}, ellipse(0.24, 0.15, 0.17, 0.13), {}},
@@ -116,9 +125,9 @@ FaceTemplate defaultTemplate()
         {"eye-left", {4, 6}, ellipse(0.29, 0.37, 0.18, 0.10), {}},
         {"eye-right", {5, 7}, ellipse(0.71, 0.37, 0.18, 0.10), {}},
         {"nose", {8}, ellipse(0.50, 0.52, 0.12, 0.13), {}},
-        {"mouth-left", {9, 11, 13}, ellipse(0.36, 0.75, 0.15, 0.11), {}},
-        {"mouth-right", {10, 12, 14}, ellipse(0.64, 0.75, 0.15, 0.11), {}},
-        {"chin", {15}, ellipse(0.50, 0.91, 0.15, 0.08), {}},
+        {"mouth-left", {9, 11, 13, 16}, ellipse(0.36, 0.75, 0.15, 0.11), {}},
+        {"mouth-right", {10, 12, 14, 17}, ellipse(0.64, 0.75, 0.15, 0.11), {}},
+        {"chin", {15, 18}, ellipse(0.50, 0.91, 0.15, 0.08), {}},
     };
     return t;
 }

@@ -14,6 +14,17 @@ namespace coart {
 
 namespace {
 
+// Art for a muscle that `t` lacks but the default template has, in the same region: the character was drawn for a
+// newer default template than the project's (pip's open mouth, beyond the paper, in a project made with the
+// paper's 16 muscles). Those states are left out, so old projects keep using the bundled characters; any other
+// unknown muscle is a mistake in the manifest and refused.
+bool drawnForNewerTemplate(const FaceTemplate& t, const std::string& muscle, const std::string& region)
+{
+    const FaceTemplate d = defaultTemplate();
+    const int m = d.muscleIndex(muscle);
+    return m >= 0 && d.regionOfMuscle(m) == d.regionIndex(region) && t.regionIndex(region) >= 0;
+}
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -242,6 +253,8 @@ Character loadCharacterFolder(const fs::path& dir, const SvgRasteriser& svg, con
             const std::string muscleName = stringField(mj, "muscle", where + ", a muscle");
             const std::string mwhere = where + ", muscle \"" + muscleName + "\"";
             const int muscle = t.muscleIndex(muscleName);
+            if (muscle < 0 && drawnForNewerTemplate(t, muscleName, r.name))
+                continue; // e.g. pip's open mouth in a project made with the 16-muscle template
             if (muscle < 0)
                 throw Error(mwhere + ": template \"" + t.name + "\" has no such muscle");
             if (t.regionOfMuscle(muscle) != templateRegion)

@@ -19,7 +19,8 @@ cv::Mat3b renderContactSheet(int identity)
     constexpr int kLabel = 16, kBlockGap = 10, kPerRow = 4;
     const cv::Size cell(crop.width, crop.height + kLabel);
     const int blockW = 3 * cell.width + kBlockGap;
-    cv::Mat3b sheet(kPerRow * (cell.height + kLabel) + 4, kPerRow * blockW, cv::Vec3b(40, 40, 40));
+    const int rows = (kSynthMuscles + kPerRow - 1) / kPerRow;
+    cv::Mat3b sheet(rows * (cell.height + kLabel) + 4, kPerRow * blockW, cv::Vec3b(40, 40, 40));
     for (int m = 0; m < kSynthMuscles; ++m) {
         const int bx = (m % kPerRow) * blockW, by = (m / kPerRow) * (cell.height + kLabel);
         cv::putText(sheet, std::to_string(m) + " " + t.muscles[static_cast<std::size_t>(m)].name, {bx + 4, by + 13},

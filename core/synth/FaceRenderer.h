@@ -28,7 +28,7 @@ struct SynthLighting {
 
 /// Everything that varies per frame.
 struct SynthFrame {
-    MuscleLevels levels{};      ///< 16 values in [0,1]
+    MuscleLevels levels{};      ///< one value in [0,1] per default-template muscle
     HeadPose pose;
     SynthLighting light;
     double noise = 0;           ///< sensor noise standard deviation, grey levels (0..255 scale)

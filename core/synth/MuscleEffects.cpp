@@ -37,6 +37,9 @@ MuscleEffects::MuscleEffects(const SynthIdentity& identity, const FaceGeometry& 
     if (k < 1)
         throw Error("muscle effects: raster scale must be at least 1");
     const FaceTemplate t = defaultTemplate();
+    if (t.muscles.size() != kSynthMuscles)
+        throw Error("muscle effects: the default template has " + std::to_string(t.muscles.size()) + " muscles, the synthetic actor " +
+                    std::to_string(kSynthMuscles));
     const cv::Size size = frameSize();
     for (int r = 0; r < kSlots; ++r) {
         const int index = t.regionIndex(kRegionNames[r]);
@@ -151,12 +154,15 @@ void MuscleEffects::regionWork(int region, const MuscleLevels& v, Work& w) const
         // lifts the cheek; the buccinator pulls the corner in and presses the lips thin (a dimple at the corner);
         // the depressor pulls the corner down with a marionette line. Their pulls interact: the buccinator
         // damps the smile's lift, zygomaticus and depressor oppose and partly cancel.
+        // With the jaw (lips-apart), the lower lip slides down away from the upper one (the jaw map in render())
+        // and the corner follows a little down and in; a smile still lifts the corner of an open mouth (a laugh).
         const bool left = region == kMouthLeft;
         const double side = left ? -1 : 1; // direction "out" (towards the cheek)
-        const double z = v[left ? 9 : 10], bu = v[left ? 11 : 12], dp = v[left ? 13 : 14];
+        const double z = v[left ? 9 : 10], bu = v[left ? 11 : 12], dp = v[left ? 13 : 14], j = v[left ? 16 : 17];
         const cv::Point2d corner(g_.mouthCentre.x + side * g_.mouthHalfWidth, g_.mouthCentre.y);
-        const double mx = side * (5.5 * ease(z) * (1 - 0.35 * bu) - 4.2 * pw(bu, 1.1) * (1 - 0.3 * z) + 1.0 * dp);
-        const double my = -5.5 * pw(z, 0.9) * (1 - 0.5 * bu) * (1 - 0.4 * dp) + 5.5 * pw(dp, 0.9) * (1 - 0.5 * z);
+        const double mx = side * (5.5 * ease(z) * (1 - 0.35 * bu) - 4.2 * pw(bu, 1.1) * (1 - 0.3 * z) + 1.0 * dp - 1.2 * j);
+        const double my = -5.5 * pw(z, 0.9) * (1 - 0.5 * bu) * (1 - 0.4 * dp) + 5.5 * pw(dp, 0.9) * (1 - 0.5 * z) + 2.5 * pw(j, 0.9);
+        w.gap = j;
         w.pulls.push_back({corner, 8, 7, {0.6 * mx, 0.6 * my}});
         w.pulls.push_back({{corner.x - side * 3, corner.y}, 12, 9, {0.55 * mx, 0.55 * my}});
         w.pulls.push_back({{corner.x - side * 9, corner.y - 3.5}, 8, 3, {0, 1.3 * bu}});
@@ -174,13 +180,18 @@ void MuscleEffects::regionWork(int region, const MuscleLevels& v, Work& w) const
     }
     case kChin: {
         // Mentalis: the chin boss pushes up, the skin dimples ("peau d'orange") and the fold under the lip deepens.
-        const double m = v[15];
-        w.pulls.push_back({{cx, g_.chin.y - 14}, 14, 8, {0, -5.5 * pw(m, 0.9)}});
+        // The jaw's drop (AU26/27) carries the chin down and stretches the fold flat; against the mentalis the two
+        // partly cancel (a pout while talking).
+        const double m = v[15], j = v[18];
+        // Speech opens the jaw a third of the way or less, so the drop is steep at low levels (a power under 1).
+        w.pulls.push_back({{cx, g_.chin.y - 14}, 14, 8, {0, -5.5 * pw(m, 0.9) + 10.0 * pw(j, 0.8) * (1 - 0.4 * m)}});
         // AU17 is plain to see by mid intensity (FACS level C): the fold and the dimpling grow about linearly
         // from a low onset rather than appearing only near full actuation.
-        w.pulls.push_back({{cx, g_.mouthCentre.y + g_.lowerLip + 8}, 12, 4, {0, -2.5 * m}});
+        w.pulls.push_back({{cx, g_.mouthCentre.y + g_.lowerLip + 8}, 12, 4, {0, -2.5 * m + 6.0 * pw(j, 0.8)}});
         w.creases.push_back({{cx - 12, g_.mouthCentre.y + g_.lowerLip + 13}, {cx + 12, g_.mouthCentre.y + g_.lowerLip + 13}, -2.0, 1.2,
-                             0.7 * wd * ramp(m, 0.05)});
+                             0.7 * wd * ramp(m, 0.05) * (1 - 0.6 * j)});
+        // The dropped jaw's shadow under the chin boss and the lit, stretched skin above it.
+        w.creases.push_back({{cx - 16, g_.chin.y - 5}, {cx + 16, g_.chin.y - 5}, 2.5, 2.2, 0.5 * wd * pw(j, 0.9)});
         w.chinTexture = 0.2 * wd * pw(m, 1.2);
         break;
     }
@@ -267,6 +278,38 @@ void MuscleEffects::render(int region, const Work& w, cv::Mat2f& disp, cv::Mat1f
                     src = yc + (cy - yc) * (yt - yc) / (ue - yc);
                 else if (cy >= le && cy <= yk && le < yb)
                     src = yk - (yk - cy) * (yk - yb) / (yk - le);
+                d(y, x)[1] += static_cast<float>((cy - src) * k);
+            }
+        }
+    }
+    if (w.gap > 0) {
+        // The jaw map (like the lid map, a slide rather than a pull): below the line between the lips the content
+        // moves down by the opening D(x), widest at the middle of the mouth and nothing at its corners; the gap
+        // that opens shows the mouth's dark inside (the line's own shadow, darkened), and the skin below the
+        // lower lip is compressed back to rest within kJawReach.
+        constexpr double kOpening = 9.0, kJawReach = 24.0;
+        const double cxm = g_.mouthCentre.x, half = g_.mouthHalfWidth;
+        const cv::Rect r = clip(cxm - half, g_.mouthCentre.y - 2, cxm + half, g_.mouthCentre.y + kOpening + kJawReach + 2);
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            const double t = ((x + box.x) / k - cxm) / half;
+            if (std::abs(t) >= 1)
+                continue;
+            const double line = g_.mouthCentre.y + 0.6 * (1 - t * t); // as NeutralFace draws it
+            const double open = kOpening * pw(w.gap, 0.9) * std::pow(1 - t * t, 0.7);
+            const double lipEnd = line + open + g_.lowerLip + 2, end = line + open + kJawReach;
+            for (int y = r.y; y < r.y + r.height; ++y) {
+                const double cy = (y + box.y) / k;
+                if (cy < line)
+                    continue;
+                double src = cy;
+                if (cy <= line + open) {
+                    src = line;
+                    const double inside = std::clamp(cy - line, 0.0, 1.0) * std::clamp(line + open - cy + 0.5, 0.0, 1.0);
+                    s(y, x) += static_cast<float>(-0.7 * inside * std::min(1.0, open / 2.0));
+                } else if (cy < end) {
+                    const double u = std::clamp((cy - lipEnd) / (end - lipEnd), 0.0, 1.0);
+                    src = cy - open * (1 - u * u * (3 - 2 * u));
+                }
                 d(y, x)[1] += static_cast<float>((cy - src) * k);
             }
         }

@@ -1,5 +1,5 @@
 #pragma once
-// MuscleEffects — how the 16 muscle groups (DESIGN.md numbering) change the face, as displacement fields and
+// MuscleEffects — how the 19 muscle groups of the default template (DESIGN.md numbering; 16–18 the jaw) change the face, as displacement fields and
 // shading on the canonical frame, in the spirit of Waters' muscle model: skin in a muscle's zone of influence
 // is pulled along its line of action with a smooth fall-off, sphincters squeeze (the lids slide over the eye),
 // and creases deepen nonlinearly with contraction. Every effect of a muscle is multiplied by a soft window
@@ -17,7 +17,8 @@
 
 namespace coart {
 
-inline constexpr int kSynthMuscles = 16;
+/// The default template's muscles: the paper's 16 and the jaw's three (lips-apart-left/-right, jaw-drop).
+inline constexpr int kSynthMuscles = 19;
 using MuscleLevels = std::array<double, kSynthMuscles>;
 
 class MuscleEffects {
@@ -48,6 +49,7 @@ private:
         double chinTexture = 0;   // weight of the chin's dimpling
         int eye = -1;             // eye index whose lid map applies
         double squint = 0, blink = 0;
+        double gap = 0;           // how far the lips are apart in this mouth region (0..1: the jaw map)
     };
 
     void regionWork(int region, const MuscleLevels& v, Work& w) const;

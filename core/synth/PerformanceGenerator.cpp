@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace coart {
 
@@ -119,6 +120,30 @@ std::vector<SynthFrame> planPerformance(const PerformanceOptions& o)
         blinks.push_back(b);
     }
 
+    // Speech: utterances separated by pauses; in each, syllables at 4–6 Hz, the jaw opening to 0.2–0.7 on each one
+    // (a raised-cosine bump) and nearly closing between them; the lips stay a little apart through an utterance
+    // and follow the jaw, each side a few percent off the other.
+    struct Syllable {
+        double start, length, peak;
+    };
+    std::vector<Syllable> syllables;
+    std::vector<std::pair<double, double>> utterances; // [start, end)
+    double lipsLeft = 1, lipsRight = 1;
+    if (o.talk) {
+        std::mt19937_64 talkRng(synthrandom::mix(o.seed, 0x7A1C));
+        lipsLeft = uniform(talkRng, 0.95, 1.05);
+        lipsRight = uniform(talkRng, 0.95, 1.05);
+        for (double t = uniform(talkRng, 0.3, 1.5); t < duration; t += uniform(talkRng, 1.0, 3.0)) {
+            const double end = std::min(duration, t + uniform(talkRng, 1.5, 4.0));
+            utterances.emplace_back(t, end);
+            while (t < end) {
+                const double length = 1.0 / uniform(talkRng, 4.0, 6.0);
+                syllables.push_back({t, length, uniform(talkRng, 0.2, 0.7)});
+                t += length;
+            }
+        }
+    }
+
     MotionAmplitude amplitude;
     amplitude.dx = 12;
     amplitude.dy = 6;
@@ -155,6 +180,19 @@ std::vector<SynthFrame> planPerformance(const PerformanceOptions& o)
             for (int lid : {6, 7})
                 if (b.side < 0 || b.side == lid)
                     s.levels[static_cast<std::size_t>(lid)] = std::max(s.levels[static_cast<std::size_t>(lid)], closed);
+        }
+        if (o.talk) {
+            double jaw = 0, apart = 0;
+            for (const Syllable& y : syllables)
+                if (t >= y.start && t < y.start + y.length)
+                    jaw = std::max(jaw, y.peak * 0.5 * (1 - std::cos(2 * std::numbers::pi * (t - y.start) / y.length)));
+            for (const auto& [from, to] : utterances)
+                if (t >= from && t < to)
+                    apart = 0.05;
+            jaw = std::max(jaw, apart * 0.5);
+            s.levels[16] = std::max(s.levels[16], std::min(1.0, lipsLeft * (jaw + apart)));
+            s.levels[17] = std::max(s.levels[17], std::min(1.0, lipsRight * (jaw + apart)));
+            s.levels[18] = std::max(s.levels[18], jaw);
         }
         for (double& v : s.levels)
             v = std::clamp(v, 0.0, 1.0);

@@ -16,6 +16,8 @@ namespace {
 
 using synthrandom::uniform;
 
+constexpr std::size_t kPaperGestures = 9; // Fig. 3
+
 // Ease-in-out (smootherstep): starts and ends with zero velocity, as a real contraction does.
 double easeCurve(double t)
 {
@@ -132,9 +134,22 @@ std::vector<PlannedClip> planSession(const SessionOptions& o)
     validateSynthOutput(o.size, o.fps, o.noise);
     std::vector<PlannedClip> clips;
     clips.push_back(planGesture({"neutral", {}}, 0, o));
-    int index = 1;
-    for (const auto& g : sessionGestures(o.coarticulation))
-        clips.push_back(planGesture(g, index++, o));
+    // A clip's random stream is seeded by its number. The paper's nine gestures and the co-articulation ones keep
+    // the numbers they had before the template grew (1–9, then 10…), so a session of the same seed replays them
+    // exactly; the gestures added beyond the paper (mouth-open) draw from numbers of their own (100…).
+    const std::vector<SessionGesture> gestures = sessionGestures(o.coarticulation);
+    const std::size_t templateGestures = defaultTemplate().gestures.size();
+    int extra = 0;
+    for (std::size_t i = 0; i < gestures.size(); ++i) {
+        int number;
+        if (i < kPaperGestures)
+            number = static_cast<int>(i) + 1;
+        else if (i < templateGestures)
+            number = 100 + static_cast<int>(i - kPaperGestures);
+        else
+            number = static_cast<int>(kPaperGestures) + 1 + extra++;
+        clips.push_back(planGesture(gestures[i], number, o));
+    }
     return clips;
 }
 

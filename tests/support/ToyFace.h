@@ -17,7 +17,7 @@ class ToyFace {
 public:
     ToyFace(const FaceTemplate& t, std::uint64_t seed);
 
-    /// A canonical CV_32FC1 frame for 16 (template) muscle levels.
+    /// A canonical CV_32FC1 frame for the template's muscle levels (one per muscle).
     cv::Mat1f render(const std::vector<double>& levels, double noise, std::mt19937_64& rng) const;
 
     /// A gesture clip: `lead` neutral frames, `rise` frames easing to the peak (smoothstep), `hold` frames at the
