@@ -152,8 +152,9 @@ private slots:
         const QList<QByteArray> of = csvLines(path("curves-a-openface.csv"));
         QCOMPARE(of.size(), coart.size());
         QCOMPARE(of[0], QByteArray("frame, face_id, timestamp, confidence, success, AU01_r, AU02_r, AU04_r, AU06_r, "
-                                   "AU07_r, AU09_r, AU10_r, AU12_r, AU14_r, AU15_r, AU17_r, AU45_r, AU01_c, AU02_c, "
-                                   "AU04_c, AU06_c, AU07_c, AU09_c, AU10_c, AU12_c, AU14_c, AU15_c, AU17_c, AU45_c"));
+                                   "AU07_r, AU09_r, AU10_r, AU12_r, AU14_r, AU15_r, AU17_r, AU25_r, AU26_r, AU45_r, "
+                                   "AU01_c, AU02_c, AU04_c, AU06_c, AU07_c, AU09_c, AU10_c, AU12_c, AU14_c, AU15_c, "
+                                   "AU17_c, AU25_c, AU26_c, AU45_c"));
         const QList<QByteArray> names = coart[0].split(',');
         const int zl = int(names.indexOf("zygomaticus-major-left")), zr = int(names.indexOf("zygomaticus-major-right"));
         const int ment = int(names.indexOf("mentalis"));
@@ -161,13 +162,13 @@ private slots:
         int smiling = 0;
         for (qsizetype i = 1; i < of.size(); ++i) {
             const QList<QByteArray> c = coart[i].split(','), o = of[i].split(',');
-            QCOMPARE(o.size(), 29);
+            QCOMPARE(o.size(), 5 + 2 * 14); // 14 AUs with a muscle in the default template
             QCOMPARE(o[0].trimmed().toInt(), c[0].toInt() + 1);
             QCOMPARE(o[4].trimmed().toInt(), c[2].toInt());
             const double smile = std::max(c[zl].toDouble(), c[zr].toDouble());
             QVERIFY(std::abs(o[5 + 7].trimmed().toDouble() - 5 * smile) <= 0.0051);         // AU12_r
             if (std::abs(smile - 0.2) > 1e-4) // the CoArt CSV's 5 decimals cannot decide closer to the threshold
-                QCOMPARE(o[17 + 7].trimmed().toDouble(), smile >= 0.2 ? 1.0 : 0.0); // AU12_c
+                QCOMPARE(o[5 + 14 + 7].trimmed().toDouble(), smile >= 0.2 ? 1.0 : 0.0); // AU12_c
             QVERIFY(std::abs(o[5 + 10].trimmed().toDouble() - 5 * c[ment].toDouble()) <= 0.0051); // AU17_r
             smiling += smile >= 0.2;
         }
@@ -187,6 +188,9 @@ private slots:
         f.analysis.levels[static_cast<std::size_t>(t.muscleIndex("zygomaticus-major-left"))] = 0.4;
         f.analysis.levels[static_cast<std::size_t>(t.muscleIndex("zygomaticus-major-right"))] = 0.7;
         f.analysis.levels[static_cast<std::size_t>(t.muscleIndex("frontalis-centre"))] = 0.1;
+        f.analysis.levels[static_cast<std::size_t>(t.muscleIndex("lips-apart-right"))] = 0.6; // AU25 = the larger side
+        f.analysis.levels[static_cast<std::size_t>(t.muscleIndex("lips-apart-left"))] = 0.2;
+        f.analysis.levels[static_cast<std::size_t>(t.muscleIndex("jaw-drop"))] = 0.3;         // AU26
         f.analysis.regions.resize(t.regions.size());
         for (auto& r : f.analysis.regions)
             r.confidence = 0.5;
@@ -197,12 +201,13 @@ private slots:
         coart::OpenFaceCsvOptions o;
         o.presenceThreshold = 0.5;
         const QList<QByteArray> lines = QByteArray::fromStdString(coart::curvesToOpenFaceCsv(t, {f, lost}, o)).split('\n');
+        // AU01 … AU45 intensities (AU12 3.50, AU25 3.00, AU26 1.50), then presence at 0.5 (AU12, AU25).
         QCOMPARE(lines[1], QByteArray("10, 0, 0.300, 0.55, 1, 0.50, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 3.50, 0.00, "
-                                      "0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 1.00, 0.00, 0.00, "
-                                      "0.00, 0.00"));
+                                      "0.00, 0.00, 3.00, 1.50, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 1.00, "
+                                      "0.00, 0.00, 0.00, 1.00, 0.00, 0.00"));
         QVERIFY(lines[2].startsWith("11, 0, 0.300, 0.00, 0, 0.50,"));
         o.presence = false;
-        QCOMPARE(QByteArray::fromStdString(coart::curvesToOpenFaceCsv(t, {f}, o)).split('\n')[0].count(','), 5 + 12 - 1);
+        QCOMPARE(QByteArray::fromStdString(coart::curvesToOpenFaceCsv(t, {f}, o)).split('\n')[0].count(','), 5 + 14 - 1);
         // A template without FACS muscles has no AU columns to write.
         coart::FaceTemplate other = t;
         for (auto& m : other.muscles)

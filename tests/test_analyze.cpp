@@ -184,16 +184,16 @@ private slots:
             CurveFrame c;
             c.frame = f;
             c.time = f / 30.0;
-            c.analysis.levels.assign(16, 0.0);
+            c.analysis.levels.assign(t.muscles.size(), 0.0);
             c.analysis.levels[9] = 0.25 * (f + 1);
-            c.analysis.regions.assign(9, RegionState{});
+            c.analysis.regions.assign(t.regions.size(), RegionState{});
             c.analysis.regions[6].entry = 0;
             c.analysis.regions[6].state = f;
             c.analysis.regions[6].confidence = 0.5;
             c.analysis.found = f != 1;
             frames.push_back(c);
         }
-        const std::vector<std::vector<std::string>> entries(9, std::vector<std::string>{"first"});
+        const std::vector<std::vector<std::string>> entries(t.regions.size(), std::vector<std::string>{"first"});
         QTemporaryDir dir;
         const std::string csv = dir.filePath("c.csv").toStdString();
         writeCurvesFile(csv, t, entries, frames);

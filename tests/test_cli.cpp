@@ -40,7 +40,7 @@ private slots:
         QCOMPARE(runCli({"template", "default", "--out", file}).code, 0);
         const Run check = runCli({"template", "check", file});
         QCOMPARE(check.code, 0);
-        QVERIFY(check.out.contains("16 muscles, 9 gestures, 9 regions"));
+        QVERIFY(check.out.contains("19 muscles, 10 gestures, 9 regions"));
         const Run dump = runCli({"template", "default"});
         const QJsonObject j = QJsonDocument::fromJson(dump.out).object();
         QCOMPARE(j["format"].toString(), QString("coart-template"));

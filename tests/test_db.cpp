@@ -412,7 +412,7 @@ private slots:
         QCOMPARE(back.regions[6].samples[1].provenance.clip, clip);
         QCOMPARE(back.regions[6].samples[1].provenance.frame, 4);
         QCOMPARE(back.regions[0].samples[0].provenance.file, fox.regions[0].samples[0].provenance.file);
-        QCOMPARE(p.characters().find("fox")->samples, 32);
+        QCOMPARE(p.characters().find("fox")->samples, 38); // 19 muscles, 2 states each
         // Deleting the clip keeps the sample and drops the reference.
         p.clips().remove(clip);
         QCOMPARE(p.characters().load(id).regions[6].samples[1].provenance.clip, 0LL);

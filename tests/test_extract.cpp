@@ -107,7 +107,7 @@ private slots:
                 }
             }
         }
-        QCOMPARE(checked, 16 * 7); // every muscle of the 9 gestures, 3 + 4 states
+        QCOMPARE(checked, 19 * 7); // every muscle of the 10 gestures, 3 + 4 states
         qInfo("Suggest over %d states: worst |true level - k/n| %.3f for the lowest state, %.3f for the others",
               checked, worstLowest, worstOthers);
     }
@@ -202,7 +202,7 @@ private slots:
                 QVERIFY(s.provenance.frame < clip.video.frameCount);
                 ++samples;
             }
-        QCOMPARE(samples, 16 * 3);
+        QCOMPARE(samples, 19 * 3);
     }
 };
 

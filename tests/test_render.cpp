@@ -524,9 +524,9 @@ private slots:
         }
 
         // A muscle that was never actuated cannot give its states.
-        std::vector<CanonicalFrame> partial(frames.begin(), frames.begin() + 5 + 15 * 11);
+        std::vector<CanonicalFrame> partial(frames.begin(), frames.begin() + 5 + 18 * 11); // all but jaw-drop
         const std::string e = errorOf([&] { extractVideoCharacter("actor-video", t, partial, o); });
-        QVERIFY2(e.find("region \"chin\", muscle \"mentalis\" state 1: no frame near level") != std::string::npos, e.c_str());
+        QVERIFY2(e.find("region \"chin\", muscle \"jaw-drop\" state 1: no frame near level") != std::string::npos, e.c_str());
         QVERIFY(errorOf([&] { extractVideoCharacter("x", t, {}, o); }).find("no frames") != std::string::npos);
     }
 

@@ -305,8 +305,8 @@ private slots:
         o.coarticulation = true;
         const SessionManifest written = generateSession(o, dir.path().toStdString());
         const SessionManifest m = loadSessionManifest(dir.filePath("manifest.json").toStdString());
-        QCOMPARE(m.clips.size(), std::size_t(1 + 9 + 4));
-        QCOMPARE(m.muscles.size(), std::size_t(16));
+        QCOMPARE(m.clips.size(), std::size_t(1 + 10 + 4)); // neutral, the template's gestures, co-articulation
+        QCOMPARE(m.muscles.size(), std::size_t(19));
         QCOMPARE(m.identity, 4);
         QVERIFY(m.markers);
         QCOMPARE(m.clips[0].gesture, std::string("neutral"));
@@ -484,11 +484,11 @@ private slots:
         QCOMPARE(loadTruthCsv(dir.filePath("p/truth.csv").toStdString()).rows.size(), std::size_t(30));
         const Run sheet = runCoart({"synth", "sheet", "--identity", "6", "--out", dir.filePath("sheet.png")});
         QCOMPARE(sheet.code, 0);
-        // The file is the sheet itself, pixel for pixel: 16 muscles at 0, 0.5 and 1 (2248x1092 measured), and not blank.
+        // The file is the sheet itself, pixel for pixel: 19 muscles at 0, 0.5 and 1 (2248x1364 measured), and not blank.
         const cv::Mat written = cv::imread(dir.filePath("sheet.png").toStdString(), cv::IMREAD_COLOR);
         const cv::Mat3b expected = renderContactSheet(6);
         QCOMPARE(written.cols, 2248);
-        QCOMPARE(written.rows, 1092);
+        QCOMPARE(written.rows, 1364); // five rows of four muscles
         QCOMPARE(cv::norm(written, expected, cv::NORM_INF), 0.0);
         cv::Scalar mean, stddev;
         cv::meanStdDev(written, mean, stddev);
