@@ -124,7 +124,7 @@ private slots:
         QCOMPARE(first["model"].toString(), QString("ann/default"));
         const QJsonObject show = jsonOf(runCli({"take", "show", project(), "first", "--json"}));
         QCOMPARE(show["frames"].toInt(), kFrames);
-        QCOMPARE(show["muscle_levels"].toArray().size(), 16);
+        QCOMPARE(show["muscle_levels"].toArray().size(), 19); // the default template's muscles
         double peak = 0;
         for (const auto& m : show["muscle_levels"].toArray())
             peak = std::max(peak, m.toObject()["peak"].toDouble());
