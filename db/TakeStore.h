@@ -1,5 +1,5 @@
 #pragma once
-// TakeStore — recorded performances: per-frame muscle vectors (one level in [0,1] per template muscle) with
+// TakeStore — recorded performances: per-frame muscle vectors (16 levels in [0,1] for the default template) with
 // timestamps, as analysis produces them, optionally tied to the model that analysed them and the character they
 // drove. A take can be saved whole or recorded live by appending frames (each append one transaction). Frames
 // recorded from analysis also keep whether the face was found and each region's state, so a take exports the very
@@ -26,7 +26,7 @@ struct Take {
     std::string name;
     long long model = 0;     ///< the model that produced it (0: none)
     long long character = 0; ///< the character it drove (0: none)
-    int muscles = 0;         ///< levels per frame: the template's muscle count (19 for the default template)
+    int muscles = 16;
     double fps = 30;
     std::vector<TakeFrame> frames;
 };

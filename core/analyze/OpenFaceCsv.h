@@ -25,7 +25,7 @@ struct FacsActionUnit {
     std::vector<std::string> muscles; ///< template muscle names; the AU is the maximum of their levels
 };
 
-/// The muscle → AU table for the default template's muscle names (DESIGN.md's 16 groups and the jaw's three), in AU order.
+/// The muscle → AU table for the default template's muscle names (DESIGN.md's 16 groups), in AU order.
 const std::vector<FacsActionUnit>& facsActionUnits();
 
 /// One AU column of a template: the AU and the indices of the template muscles behind it (non-empty).

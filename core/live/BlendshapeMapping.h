@@ -24,7 +24,7 @@ struct BlendshapeMapping {
     std::vector<MuscleBlendshapes> muscles; ///< in the file's order; muscles not listed drive nothing
 };
 
-/// The default mapping of defaultTemplate()'s 19 muscles (jaw-drop → jawOpen) to ARKit blendshape names (the names VRM "perfect
+/// The default mapping of defaultTemplate()'s 16 muscles to ARKit blendshape names (the names VRM "perfect
 /// sync" avatars and VMC receivers such as VSeeFace use). ARKit's Left/Right are the actor's own sides, and
 /// the template's image-left is the actor's right (CanonicalFace.h), so "-left" muscles drive "…Right" shapes.
 BlendshapeMapping defaultBlendshapeMapping();

@@ -74,6 +74,10 @@ int FaceTemplate::regionOfMuscle(int muscle) const
     return -1;
 }
 
+// The paper's 16 muscle groups and the 9 gestures of its Fig. 3, then (beyond the paper) the jaw: lips-apart-left /
+// -right and jaw-drop (FACS AU25/26/27) in the mouth and chin regions and the mouth-open gesture — 19 muscles, 10
+// gestures, 9 regions. Projects and actor packs store the template they were made with, so those made with the
+// 16-muscle template keep it.
 FaceTemplate defaultTemplate()
 {
     FaceTemplate t;

@@ -45,10 +45,7 @@ struct FaceTemplate {
     int regionOfMuscle(int muscle) const;
 };
 
-/// The default template of DESIGN.md: the paper's 16 muscle groups and the 9 gestures of its Fig. 3, then (beyond
-/// the paper) the jaw: lips-apart-left / -right and jaw-drop (FACS AU25/26/27) in the mouth and chin regions and
-/// the `mouth-open` gesture — 19 muscles, 10 gestures, 9 regions. Projects and actor packs store the template they
-/// were made with, so those made with the 16-muscle template keep it.
+/// The default template of DESIGN.md: 16 muscle groups, the 9 gestures of the paper's Fig. 3, 9 regions.
 FaceTemplate defaultTemplate();
 
 /// Throws coart::Error naming the first problem: no muscles, duplicate names, an unknown muscle index in a

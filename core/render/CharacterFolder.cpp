@@ -17,7 +17,7 @@ namespace {
 // Art for a muscle that `t` lacks but the default template has, in the same region: the character was drawn for a
 // newer default template than the project's (pip's open mouth, beyond the paper, in a project made with the
 // paper's 16 muscles). Those states are left out, so old projects keep using the bundled characters; any other
-// unknown muscle is a mistake in the manifest and refused.
+// unknown muscle is a mistake in the manifest and refused. (loadCharacterFolder leaves such states out.)
 bool drawnForNewerTemplate(const FaceTemplate& t, const std::string& muscle, const std::string& region)
 {
     const FaceTemplate d = defaultTemplate();

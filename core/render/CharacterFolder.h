@@ -34,9 +34,7 @@ cv::Mat loadArt(const std::filesystem::path& file, cv::Size svgSize, const SvgRa
 
 /// Loads and validates `dir/manifest.json` against the template (muscle and region names): the neutral image at
 /// the canvas size, each region's placement and mask (polygon in canvas pixels, or a placement-sized PNG), and
-/// one sample per state. Errors name the character, region, muscle and state (and the file). The states of a
-/// default-template muscle that `faceTemplate` lacks, in its default region, are left out (art drawn for a newer
-/// default template, e.g. pip's open mouth in a project made with the 16-muscle template).
+/// one sample per state. Errors name the character, region, muscle and state (and the file).
 Character loadCharacterFolder(const std::filesystem::path& dir, const SvgRasteriser& svg,
                               const FaceTemplate& faceTemplate);
 /// The same against defaultTemplate().

@@ -2,7 +2,7 @@
 // From an actor's muscle levels to a character's region states (paper §6 and §8).
 //
 // The artist discretises each muscle into n states (state 0 = neutral, state k ≙ level k/n), so the same
-// trained actor drives any character and one character can be driven by any actor: the muscle levels are the
+// trained actor drives any character and one character can be driven by any actor: the 16 muscle levels are the
 // only interface between them. A region shows the state of its most active muscle (the analysis forces a single
 // active muscle per region anyway, §5.1.1). Beyond the paper (its §8 asks for it), the two nearest states can be
 // blended by the fractional level instead of switching hard.
