@@ -249,10 +249,10 @@ private slots:
         install(w);
         QVERIFY(w.openProject(path("actor.coart")));
         QCOMPARE(childNames(w, actorsIndex(w)), QStringList{"ann"});
-        // The actor's model and its session with the 10 clips training imported.
+        // The actor's model and its session with the 11 clips training imported (neutral and 10 gestures).
         const QModelIndex ann = treeOf(w).index(0, 0, actorsIndex(w));
         QCOMPARE(childNames(w, ann), (QStringList{"model default", "session session"}));
-        QCOMPARE(treeOf(w).rowCount(treeOf(w).index(1, 0, ann)), 10);
+        QCOMPARE(treeOf(w).rowCount(treeOf(w).index(1, 0, ann)), 11);
         QVERIFY(childNames(w, treeOf(w).index(1, 0, ann)).contains("neutral"));
         qint64 total = 0;
         connect(w.fileMenu(), &coart::ui::FileMenu::taskProgress, this,

@@ -15,7 +15,7 @@ private slots:
         const QTreeWidget* view = w.templateView();
         QCOMPARE(view->topLevelItemCount(), 9);
         QCOMPARE(view->topLevelItem(6)->text(0), QString("mouth-left"));
-        QCOMPARE(view->topLevelItem(6)->childCount(), 3);
+        QCOMPARE(view->topLevelItem(6)->childCount(), 4); // zygomaticus, buccinator, depressor, lips-apart
         const QImage shot = w.grab().toImage();
         QVERIFY(!shot.isNull());
         QCOMPARE(shot.size(), w.size() * w.devicePixelRatio());
