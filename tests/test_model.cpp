@@ -1,5 +1,6 @@
 // core/model: the default template, its JSON form and validation, region masks and sampling.
 #include "core/Error.h"
+#include "core/io/Csv.h"
 #include "core/model/CanonicalFace.h"
 #include "core/model/FaceTemplate.h"
 #include "core/model/RegionMask.h"
@@ -118,6 +119,12 @@ private slots:
         QTest::newRow("muscle in two regions") << R"({"regions":{"1":{"muscles":[0]}}})" << "is in two regions";
         QTest::newRow("wrong format") << R"({"format":"something-else"})" << "not a CoArt template";
         QTest::newRow("newer version") << R"({"version":99})" << "version 99 is not supported";
+        QTest::newRow("comma in a muscle name") << R"({"muscles":{"3":{"name":"corrugator,supercilii"}}})"
+                                                << "muscle name \"corrugator,supercilii\" has characters outside";
+        QTest::newRow("space in a region name") << R"({"regions":{"4":{"name":"eye left"}}})"
+                                                << "region name \"eye left\" has characters outside";
+        QTest::newRow("control byte in a gesture name") << "{\"gestures\":{\"2\":{\"name\":\"blink\\u0007\"}}}"
+                                                        << "gesture name \"blink\\x07\"";
         QTest::newRow("tiny polygon") << R"({"regions":{"2":{"polygon":[[0.1,0.1]]}}})" << "polygon of at least 3";
     }
     void invalidTemplates()
@@ -141,6 +148,25 @@ private slots:
             const QString what = e.what();
             QVERIFY2(what.startsWith("bad.json: "), qPrintable(what));
             QVERIFY2(what.contains(message), qPrintable(what));
+        }
+    }
+
+    void csvCellsRoundTrip()
+    {
+        // What needs quoting is quoted and read back exactly; plain cells are left as they are.
+        const std::vector<std::string> cells = {"frame", "a,b", "say \"hi\"", " edge ", "", "0.5", "x\ry"};
+        const std::string line = csvLine(cells);
+        QCOMPARE(QString::fromStdString(line), QString("frame,\"a,b\",\"say \"\"hi\"\"\",\" edge \",,0.5,\"x\ry\""));
+        QVERIFY(splitCsvLine(line) == cells);
+        QVERIFY(splitCsvLine("1,2,\r") == (std::vector<std::string>{"1", "2", ""}));
+        QVERIFY(splitCsvLine("") == std::vector<std::string>{""});
+        for (const char* bad : {"1,\"open", "\"a\"b,2"}) {
+            try {
+                splitCsvLine(bad);
+                QFAIL(bad);
+            } catch (const Error& e) {
+                QVERIFY2(QString(e.what()).contains("quote"), e.what());
+            }
         }
     }
 

@@ -1,6 +1,7 @@
 #include "core/analyze/Curves.h"
 
 #include "core/Error.h"
+#include "core/io/Csv.h"
 #include "core/io/TextFile.h"
 
 #include <cmath>
@@ -39,9 +40,10 @@ std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std
     std::ostringstream out;
     out << "frame,time,found";
     for (const auto& m : t.muscles)
-        out << ',' << m.name;
+        out << ',' << csvCell(m.name);
     for (const auto& r : t.regions)
-        out << ',' << r.name << ".entry," << r.name << ".state," << r.name << ".confidence";
+        out << ',' << csvCell(r.name + ".entry") << ',' << csvCell(r.name + ".state") << ','
+            << csvCell(r.name + ".confidence");
     out << '\n' << std::fixed;
     for (const auto& f : frames) {
         out << f.frame << ',' << std::setprecision(4) << f.time << ',' << (f.analysis.found ? 1 : 0);
@@ -50,7 +52,7 @@ std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std
             out << ',' << v;
         for (std::size_t j = 0; j < f.analysis.regions.size(); ++j) {
             const RegionState& s = f.analysis.regions[j];
-            out << ',' << entryName(entries, j, s.entry) << ',' << s.state << ',' << s.confidence;
+            out << ',' << csvCell(entryName(entries, j, s.entry)) << ',' << s.state << ',' << s.confidence;
         }
         out << '\n';
     }

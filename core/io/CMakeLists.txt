@@ -9,6 +9,7 @@ coart_core_module(io
   ../StepProgress.h
   VideoWriter.h VideoWriter.cpp
   TextFile.h TextFile.cpp
+  Csv.h Csv.cpp
   FrameSource.h FrameSource.cpp
   LiveSource.h LiveSource.cpp
   VideoProbe.h VideoProbe.cpp

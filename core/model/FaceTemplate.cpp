@@ -1,6 +1,7 @@
 #include "core/model/FaceTemplate.h"
 
 #include "core/Error.h"
+#include "core/io/PrintableText.h"
 #include "core/model/CanonicalFace.h"
 
 #include <cmath>
@@ -33,6 +34,19 @@ std::vector<cv::Point2d> ellipse(double cx, double cy, double rx, double ry)
     return polygon;
 }
 
+// Names become CSV column headers, OSC addresses, file names in packs and layer names in layered art: letters,
+// digits and - _ . + only (a co-articulation gesture is "smile+cheek-pinch"), starting with a letter or digit.
+bool safeName(const std::string& name)
+{
+    const auto alnum = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'); };
+    if (name.empty() || name.size() > 64 || !alnum(name.front()))
+        return false;
+    for (char c : name)
+        if (!alnum(c) && c != '-' && c != '_' && c != '.' && c != '+')
+            return false;
+    return true;
+}
+
 template <typename T>
 void requireUniqueNames(const std::vector<T>& items, const char* kind)
 {
@@ -40,6 +54,9 @@ void requireUniqueNames(const std::vector<T>& items, const char* kind)
     for (const auto& item : items) {
         if (item.name.empty())
             throw Error(std::string("template: a ") + kind + " has an empty name");
+        if (!safeName(item.name))
+            throw Error(std::string("template: ") + kind + " name \"" + printableText(item.name) +
+                        "\" has characters outside letters, digits and - _ . + (or is over 64 long)");
         if (!seen.insert(item.name).second)
             throw Error(std::string("template: duplicate ") + kind + " name \"" + item.name + "\"");
     }

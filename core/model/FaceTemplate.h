@@ -48,7 +48,8 @@ struct FaceTemplate {
 /// The default template of DESIGN.md: 16 muscle groups, the 9 gestures of the paper's Fig. 3, 9 regions.
 FaceTemplate defaultTemplate();
 
-/// Throws coart::Error naming the first problem: no muscles, duplicate names, an unknown muscle index in a
+/// Throws coart::Error naming the first problem: no muscles, duplicate names, a name outside letters, digits and
+/// - _ . + (names become CSV headers and OSC addresses), an unknown muscle index in a
 /// gesture or region, an empty region, a muscle in two regions, a polygon with fewer than 3 points or outside
 /// the frame, a mask of the wrong size or an empty mask.
 void validateTemplate(const FaceTemplate& t);

@@ -1,6 +1,7 @@
 #include "core/model/TruthCsv.h"
 
 #include "core/Error.h"
+#include "core/io/Csv.h"
 #include "core/io/TextFile.h"
 
 #include <charconv>
@@ -13,16 +14,13 @@ namespace {
 
 const char* const kPoseColumns[6] = {"dx", "dy", "roll", "scale", "yaw", "pitch"};
 
-std::vector<std::string> splitLine(const std::string& line)
+std::vector<std::string> splitLine(const std::string& line, const std::string& where)
 {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream ss(line);
-    while (std::getline(ss, cell, ','))
-        cells.push_back(cell);
-    if (!line.empty() && line.back() == ',')
-        cells.emplace_back();
-    return cells;
+    try {
+        return splitCsvLine(line);
+    } catch (const Error& e) {
+        throw Error(where + ": " + e.what());
+    }
 }
 
 double number(const std::string& s, const std::string& where)
@@ -55,7 +53,7 @@ TruthTable readTruthCsv(const std::string& text, const std::string& source)
         throw Error(source + ": empty truth file (expected a header line)");
     if (!line.empty() && line.back() == '\r')
         line.pop_back();
-    const auto header = splitLine(line);
+    const auto header = splitLine(line, source + ": line 1");
     if (header.size() < 9 || header[0] != "frame" || header[1] != "time")
         throw Error(source + ": line 1: header must be frame,time,<muscles...>,dx,dy,roll,scale,yaw,pitch");
     for (int i = 0; i < 6; ++i)
@@ -74,8 +72,8 @@ TruthTable readTruthCsv(const std::string& text, const std::string& source)
             line.pop_back();
         if (line.empty())
             continue;
-        const auto cells = splitLine(line);
         const std::string where = source + ": line " + std::to_string(lineNo);
+        const auto cells = splitLine(line, where);
         if (cells.size() != header.size())
             throw Error(where + ": " + std::to_string(cells.size()) + " columns, the header has " + std::to_string(header.size()));
         TruthRow row;
@@ -109,7 +107,7 @@ std::string writeTruthCsv(const TruthTable& t)
 {
     std::string out = "frame,time";
     for (const auto& m : t.muscles)
-        out += "," + m;
+        out += "," + csvCell(m);
     for (const char* c : kPoseColumns)
         out += std::string(",") + c;
     out += "\n";

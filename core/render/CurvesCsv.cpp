@@ -1,29 +1,15 @@
 #include "core/render/CurvesCsv.h"
 
 #include "core/Error.h"
+#include "core/io/Csv.h"
 
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace coart {
 
 namespace {
-
-std::vector<std::string> splitCsv(std::string line)
-{
-    if (!line.empty() && line.back() == '\r')
-        line.pop_back();
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ','))
-        cells.push_back(cell);
-    if (!line.empty() && line.back() == ',')
-        cells.emplace_back();
-    return cells;
-}
 
 double number(const std::string& cell, const std::string& where)
 {
@@ -52,7 +38,12 @@ MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate
     std::string line;
     if (!std::getline(f, line))
         throw Error(file.string() + ": empty, expected a header frame,time,<muscle names>");
-    const std::vector<std::string> header = splitCsv(line);
+    std::vector<std::string> header;
+    try {
+        header = splitCsvLine(line);
+    } catch (const Error& e) {
+        throw Error(file.string() + ":1: " + e.what());
+    }
     auto column = [&](const std::string& name) {
         for (std::size_t i = 0; i < header.size(); ++i)
             if (header[i] == name)
@@ -68,8 +59,13 @@ MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate
     for (int lineNo = 2; std::getline(f, line); ++lineNo) {
         if (line.empty() || line == "\r")
             continue;
-        const std::vector<std::string> cells = splitCsv(line);
         const std::string where = file.string() + ":" + std::to_string(lineNo);
+        std::vector<std::string> cells;
+        try {
+            cells = splitCsvLine(line);
+        } catch (const Error& e) {
+            throw Error(where + ": " + e.what());
+        }
         if (cells.size() < header.size())
             throw Error(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
                         std::to_string(header.size()));
