@@ -27,6 +27,7 @@
 
 #include <opencv2/videoio/registry.hpp>
 
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QMenu>
@@ -181,6 +182,23 @@ private slots:
         const std::string csv =
             curvesToCsv(model.faceTemplate, entryNames(model), db::takeCurves(p.takes().load(info->id)));
         QCOMPARE(QByteArray::fromStdString(csv), readAll(path("curves.csv")));
+    }
+
+    void listsFollowTheProject()
+    {
+        // A model stored while the preview is open (the wizard's Report ▸ Open live preview) is listed and chosen.
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(!preview.modelLabels().contains("bob/default"));
+        const ActorModel ann = db::loadActorModel(document->project(), "ann");
+        const long long bob = document->project().actors().add("bob");
+        document->project().models().save(bob, "default", ann);
+        QVERIFY(preview.setModel("bob/default"));
+        auto* box = preview.findChild<QComboBox*>("modelBox");
+        QVERIFY(box);
+        QCOMPARE(box->currentText(), QString("bob/default"));
+        QVERIFY(box->findText("ann/default") >= 0);
+        document->project().actors().remove(bob);
     }
 
     void recordedTakePlaysRendersAndExports()

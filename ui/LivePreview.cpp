@@ -100,6 +100,10 @@ LivePreview::LivePreview(ProjectDocument& document, QWidget* parent) : QWidget(p
 {
     setWindowTitle(tr("Live Preview — %1").arg(document.path()));
     buildUi();
+    // A model trained (the wizard) or a character added or renamed while the preview is open joins the lists.
+    connect(&document_, &ProjectDocument::added, this, &LivePreview::refreshLists);
+    connect(&document_, &ProjectDocument::renamed, this, &LivePreview::refreshLists);
+    connect(&document_, &ProjectDocument::reset, this, &LivePreview::refreshLists);
     const QStringList models = modelLabels();
     if (!models.isEmpty())
         setModel(models.first());
@@ -149,6 +153,7 @@ void LivePreview::buildUi()
                   "video/x-raw,format=BGR ! appsink");
     });
     modelBox_ = new QComboBox;
+    modelBox_->setObjectName("modelBox");
     modelBox_->addItems(modelLabels());
     connect(modelBox_, &QComboBox::currentTextChanged, this, [this](const QString& m) { setModel(m); });
     for (int i = 0; i < 2; ++i) {
@@ -344,6 +349,27 @@ QStringList LivePreview::characterNames() const
     return names;
 }
 
+void LivePreview::refreshLists()
+{
+    {
+        const QSignalBlocker b(modelBox_);
+        const QString keep = modelBox_->currentText();
+        modelBox_->clear();
+        modelBox_->addItems(modelLabels());
+        modelBox_->setCurrentIndex(std::max(0, modelBox_->findText(keep)));
+    }
+    for (QComboBox* box : characterBox_) {
+        const QSignalBlocker b(box);
+        const QString keep = box->currentData().toString();
+        const QString none = box->itemText(0);
+        box->clear();
+        box->addItem(none, QString());
+        for (const QString& c : characterNames())
+            box->addItem(c, c);
+        box->setCurrentIndex(std::max(0, box->findData(keep)));
+    }
+}
+
 void LivePreview::setSource(const QString& spec)
 {
     source_ = spec;
@@ -364,6 +390,8 @@ bool LivePreview::setModel(const QString& label)
     for (const auto& m : p.models().list())
         if (q(p.actors().get(m.actor).name + "/" + m.name) == label) {
             model_ = m.id;
+            if (modelBox_->findText(label) < 0)
+                refreshLists(); // stored since the list was filled
             const QSignalBlocker b(modelBox_);
             modelBox_->setCurrentText(label);
             return true;

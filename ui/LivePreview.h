@@ -120,6 +120,8 @@ signals:
 
 private:
     void buildUi();
+    /// Fills the model and character lists from the project again, keeping what is chosen.
+    void refreshLists();
     void reportFailure(const QString& title, const QString& text);
     void onFrame(LiveFrame&& frame);   // worker thread
     void drain();                      // GUI thread: the pending frames into plot, recording and views
