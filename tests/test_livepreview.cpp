@@ -24,6 +24,7 @@
 #include "ui/MainWindow.h"
 #include "ui/ProjectDocument.h"
 #include "ui/TakePlayer.h"
+#include "ui/commands/EntityCommands.h"
 
 #include <opencv2/videoio/registry.hpp>
 
@@ -199,6 +200,22 @@ private slots:
         QCOMPARE(box->currentText(), QString("bob/default"));
         QVERIFY(box->findText("ann/default") >= 0);
         document->project().actors().remove(bob);
+
+        // The chosen character renamed in the studio stays chosen under its new name; removed, the box is empty.
+        auto* character = preview.findChild<QComboBox*>("characterBox0");
+        QVERIFY(character);
+        QCOMPARE(character->currentText(), QString("pip"));
+        const long long pip = document->project().characters().find("pip")->id;
+        QVERIFY(document->push(new ui::RenameEntityCommand(*document, db::EntityKind::Character, pip, "pip-2")));
+        QCOMPARE(character->currentText(), QString("pip-2"));
+        QCOMPARE(character->findText("pip"), -1);
+        document->undoStack()->undo();
+        QCOMPARE(character->currentText(), QString("pip"));
+        QVERIFY(document->push(new ui::RemoveEntityCommand(*document, db::EntityKind::Character, pip)));
+        QCOMPARE(character->currentIndex(), 0);
+        QCOMPARE(character->findText("pip"), -1);
+        document->undoStack()->undo();
+        QVERIFY(character->findText("pip") > 0);
     }
 
     void recordedTakePlaysRendersAndExports()

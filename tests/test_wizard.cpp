@@ -3,10 +3,14 @@
 // the synthetic actor's footage: once with a clip per gesture, once from one long video with marked ranges, each
 // to a stored model that `coart eval` measures on an unseen performance against `coart train` on the same clips.
 // Also: cancel during training leaves the project's bytes unchanged; quit midway and resume; a clip with no
-// motion is flagged on its page and in the report, and redone from there.
+// motion is flagged on its page and in the report, and redone from there; the live picture with its face-found
+// indicator on the Source page and the gesture pages; image folders, a co-articulation gesture and the regions
+// page's proposal and merge, trained into the model.
 #include "core/io/FrameSource.h"
 #include "core/io/VideoWriter.h"
+#include "core/model/RegionMask.h"
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio/registry.hpp>
 
 #include "db/Project.h"
@@ -16,23 +20,28 @@
 #include "ui/MainWindow.h"
 #include "ui/wizard/ClipCapture.h"
 #include "ui/wizard/ClipPage.h"
+#include "ui/wizard/FramingView.h"
 #include "ui/wizard/RangeTimeline.h"
+#include "ui/wizard/RegionsPage.h"
 #include "ui/wizard/ReportPage.h"
 #include "ui/wizard/ReviewPage.h"
 #include "ui/wizard/TrainPage.h"
 #include "ui/wizard/TrainingWizard.h"
 #include "ui/wizard/VideoScrubber.h"
+#include "ui/wizard/SourcePage.h"
 #include "ui/wizard/WizardSession.h"
 
 #include <QAbstractButton>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QPointer>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -56,6 +65,29 @@ QByteArray fileBytes(const QString& path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// Every frame of `video` as a numbered PNG in `folder` (an image-folder clip); the number of frames.
+int toImageFolder(const QString& video, const QString& folder)
+{
+    QDir().mkpath(folder);
+    const auto src = openFrameSource(video.toStdString());
+    cv::Mat f;
+    int n = 0;
+    while (src->read(f))
+        cv::imwrite(QString("%1/%2.png").arg(folder).arg(n++, 4, 10, QChar('0')).toStdString(), f);
+    return n;
+}
+
+/// Whether two templates' regions cover the same canonical pixels.
+bool sameMasks(const FaceTemplate& a, const FaceTemplate& b)
+{
+    if (a.regions.size() != b.regions.size())
+        return false;
+    for (std::size_t j = 0; j < a.regions.size(); ++j)
+        if (cv::countNonZero(regionMask(a.regions[j], a.canonicalSize) != regionMask(b.regions[j], b.canonicalSize)))
+            return false;
+    return true;
 }
 
 /// The project file and its write-ahead log: what "the project's bytes" are while it is open.
@@ -425,12 +457,18 @@ private slots:
             "gst:videotestsrc is-live=true ! video/x-raw,width=320,height=240,framerate=15/1 ! videoconvert ! "
             "video/x-raw,format=BGR ! appsink");
         click(z->currentPage(), "testLive");
-        const QString hints = z->currentPage()->findChild<QLabel*>("liveHints")->text();
+        ui::FramingView* picture = qobject_cast<ui::SourcePage*>(z->currentPage())->framing();
+        QTRY_VERIFY_WITH_TIMEOUT(picture->framesShown() >= 3, 20000);
+        QVERIFY(!picture->faceFound());
+        const QString hints = picture->findChild<QLabel*>("liveHints")->text();
         QVERIFY2(hints.contains("no face found"), qPrintable(hints));
         z->next();
+        QVERIFY(!picture->running()); // the Source page let go of the stream
         auto* page = qobject_cast<ui::ClipPage*>(z->currentPage());
         QVERIFY(page && page->gesture() == "neutral");
         QVERIFY(!page->capture()->scrubber()->isVisible());
+        // The gesture page shows the live picture too, until the recording takes the stream.
+        QTRY_VERIFY_WITH_TIMEOUT(page->capture()->framing()->framesShown() >= 3, 20000);
         page->capture()->setRecordSeconds(1);
         click(page, "storeClip"); // three seconds of countdown, then one second recorded
         // The recording is in the project at once; its check says no face was found.
@@ -442,6 +480,129 @@ private slots:
         const QString check = page->findChild<QLabel*>("checkResult")->text();
         QVERIFY2(check.contains("no face was found"), qPrintable(check));
         QVERIFY(page->isComplete());
+    }
+
+    void liveStreamShowsTheFaceContinuously()
+    {
+        // A video of the synthetic actor played in real time stands in for a camera pointed at a face (there is no
+        // camera here): the Source page shows it continuously, face found, without a click.
+        const QString project = path("picture.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        z->currentPage()->findChild<QComboBox*>("actorName")->setCurrentText("fay");
+        z->next();
+        auto* source = qobject_cast<ui::SourcePage*>(z->currentPage());
+        QVERIFY(source);
+        source->findChild<QCheckBox*>("markers")->setChecked(true);
+        source->findChild<QLineEdit*>("liveSpec")->setText(path("perf/performance.mkv"));
+        click(source, "source_stream");
+        ui::FramingView* picture = source->framing();
+        QVERIFY(picture->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(picture->framesShown() >= 10, 20000);
+        QVERIFY2(picture->faceFound(), qPrintable(picture->statusText()));
+        QVERIFY2(picture->statusText().contains("Face found"), qPrintable(picture->statusText()));
+        const QPixmap shown = picture->findChild<QLabel*>("framingPicture")->pixmap();
+        QVERIFY(!shown.isNull() && shown.width() > 100);
+        // The picture goes on by itself: more frames come without anything pressed.
+        const long long seen = picture->framesShown();
+        QTRY_VERIFY_WITH_TIMEOUT(picture->framesShown() >= seen + 5, 20000);
+        // Footage instead of a live source: the picture stops and hides; back to the stream, it starts again.
+        click(source, "source_videos");
+        QVERIFY(!picture->running());
+        QVERIFY(!picture->isVisible());
+        click(source, "source_stream");
+        QVERIFY(picture->running());
+        // A source that cannot be opened says so in the status line (no dialog, nothing stored).
+        source->findChild<QLineEdit*>("liveSpec")->setText(path("no-such-video.mkv"));
+        click(source, "testLive");
+        QTRY_VERIFY_WITH_TIMEOUT(picture->statusText().contains("No picture"), 20000);
+        QVERIFY2(picture->statusText().contains("no-such-video.mkv"), qPrintable(picture->statusText()));
+        QVERIFY(prompts_.unexpected.isEmpty());
+    }
+
+    void imageFoldersCoarticulationAndMergedRegions()
+    {
+        // The same actor's session with the co-articulation gestures; every clip as a folder of PNGs.
+        QCOMPARE(test::runCoart({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--fps", "15",
+                                 "--coarticulation", "--out", path("co-session")}).code, 0);
+        const QStringList clips = QStringList(gestures_) << "smile-pinch";
+        for (const QString& g : clips)
+            QVERIFY(toImageFolder(path("co-session/" + g + ".mkv"), path("folders/" + g)) > 10);
+
+        const QString project = path("folders.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        start(z, "gil", "source_image-folders");
+        for (const QString& g : gestures_) {
+            ui::ClipCapture* c = storeVideo(z, path("folders/" + g)); // the folder chooser answers the folder
+            QVERIFY2(c && c->lastCheck() && c->lastCheck()->ok(), qPrintable(g));
+            z->next();
+        }
+        // Co-articulation: a smile with a cheek pinch (paper §5.1.1: the mouth corners learn it as one
+        // pseudo-muscle), from the session's "smile-pinch" clip.
+        QCOMPARE(z->currentId(), int(TrainingWizard::CoarticulationPageId));
+        QWidget* co = z->currentPage();
+        co->findChild<QComboBox*>("coarticulationFirst")->setCurrentText("smile");
+        co->findChild<QComboBox*>("coarticulationSecond")->setCurrentText("cheek-pinch");
+        prompts_.answers = {path("folders/smile-pinch")};
+        click(co, "chooseClip");
+        click(co, "storeClip");
+        QVERIFY(z->session().hasClip("smile+cheek-pinch"));
+        auto* list = co->findChild<QListWidget*>("coarticulationList");
+        QCOMPARE(list->count(), 1);
+        QCOMPARE(list->item(0)->text(), QString("smile+cheek-pinch"));
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::ReviewPageId));
+        z->next();
+
+        // Regions: the proposal differs from the template; choosing it trains on it, merging on the unions.
+        auto* regions = qobject_cast<ui::RegionsPage*>(z->currentPage());
+        QVERIFY(regions && regions->hasProposal());
+        const FaceTemplate& t = z->session().faceTemplate();
+        QVERIFY(!sameMasks(regions->proposal(), t));
+        click(regions, "regionsProposal");
+        z->next();
+        QVERIFY(sameMasks(z->session().trainingTemplate, regions->proposal()));
+        z->back();
+        click(regions, "regionsMerge");
+        z->next();
+        const FaceTemplate merged = ui::RegionsPage::merged(t, regions->proposal());
+        QVERIFY(sameMasks(z->session().trainingTemplate, merged));
+        for (std::size_t j = 0; j < t.regions.size(); ++j) { // each merged region holds both
+            const cv::Mat1b m = regionMask(merged.regions[j], t.canonicalSize);
+            QCOMPARE(cv::countNonZero(regionMask(t.regions[j], t.canonicalSize) & ~m), 0);
+            QCOMPARE(cv::countNonZero(regionMask(regions->proposal().regions[j], t.canonicalSize) & ~m), 0);
+        }
+        QVERIFY(!sameMasks(merged, t));
+
+        QCOMPARE(z->currentId(), int(TrainingWizard::TrainPageId));
+        auto* train = qobject_cast<ui::TrainPage*>(z->currentPage());
+        train->folds()->setValue(3);
+        click(train, "train");
+        QVERIFY(train->isComplete());
+        z->next();
+        z->accept();
+
+        // The stored model: trained on the merged regions, and with the pseudo-muscle in both mouth corners.
+        const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+        const auto actor = p.actors().find("gil");
+        QVERIFY(actor);
+        const ActorModel model = p.models().load(p.models().find(actor->id, "default")->id);
+        QVERIFY(sameMasks(model.faceTemplate, merged));
+        for (const char* corner : {"mouth-left", "mouth-right"}) {
+            const auto r = std::find_if(model.regions.begin(), model.regions.end(),
+                                        [&](const RegionModel& m) { return m.region == corner; });
+            QVERIFY2(r != model.regions.end(), corner);
+            QVERIFY2(std::any_of(r->entries.begin(), r->entries.end(),
+                                 [](const SignatureEntry& e) { return e.name == "smile+cheek-pinch"; }),
+                     corner);
+        }
+        const Eval e = evaluate(project, "gil");
+        qInfo("wizard, image folders + smile+cheek-pinch, merged regions: active-muscle accuracy %.3f, MAE %.3f",
+              e.active, e.mae);
+        // Measured: 0.945 / 0.021, as `coart train` on the template's regions without the co-articulation clip.
+        QVERIFY(e.active >= reference_.active - 0.02);
+        QVERIFY(e.mae <= reference_.mae + 0.01);
     }
 };
 

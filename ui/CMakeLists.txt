@@ -36,6 +36,7 @@ target_sources(coart_ui PRIVATE
   wizard/TrainingWizard.h wizard/TrainingWizard.cpp
   wizard/WizardSession.h wizard/WizardSession.cpp
   wizard/VideoScrubber.h wizard/VideoScrubber.cpp
+  wizard/FramingView.h wizard/FramingView.cpp
   wizard/ClipCapture.h wizard/ClipCapture.cpp
   wizard/RangeTimeline.h wizard/RangeTimeline.cpp
   wizard/ActuationPlot.h wizard/ActuationPlot.cpp

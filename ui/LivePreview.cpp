@@ -40,6 +40,9 @@ namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
+/// The character boxes' items: the name as the data (what setCharacters finds), the id under this role.
+constexpr int kCharacterIdRole = Qt::UserRole + 1;
+
 QPointF mapBack(const cv::Matx23d& toImage, double x, double y)
 {
     return {toImage(0, 0) * x + toImage(0, 1) * y + toImage(0, 2), toImage(1, 0) * x + toImage(1, 1) * y + toImage(1, 2)};
@@ -103,6 +106,7 @@ LivePreview::LivePreview(ProjectDocument& document, QWidget* parent) : QWidget(p
     // A model trained (the wizard) or a character added or renamed while the preview is open joins the lists.
     connect(&document_, &ProjectDocument::added, this, &LivePreview::refreshLists);
     connect(&document_, &ProjectDocument::renamed, this, &LivePreview::refreshLists);
+    connect(&document_, &ProjectDocument::removed, this, &LivePreview::refreshLists);
     connect(&document_, &ProjectDocument::reset, this, &LivePreview::refreshLists);
     const QStringList models = modelLabels();
     if (!models.isEmpty())
@@ -158,9 +162,9 @@ void LivePreview::buildUi()
     connect(modelBox_, &QComboBox::currentTextChanged, this, [this](const QString& m) { setModel(m); });
     for (int i = 0; i < 2; ++i) {
         characterBox_[i] = new QComboBox;
+        characterBox_[i]->setObjectName(QString("characterBox%1").arg(i));
         characterBox_[i]->addItem(i == 0 ? tr("(no character)") : tr("(no second character)"), QString());
-        for (const QString& c : characterNames())
-            characterBox_[i]->addItem(c, c);
+        fillCharacters(characterBox_[i]);
         connect(characterBox_[i], &QComboBox::currentIndexChanged, this, [this] {
             setCharacters({characterBox_[0]->currentData().toString(), characterBox_[1]->currentData().toString()});
         });
@@ -358,15 +362,27 @@ void LivePreview::refreshLists()
         modelBox_->addItems(modelLabels());
         modelBox_->setCurrentIndex(std::max(0, modelBox_->findText(keep)));
     }
+    // The chosen characters are kept by id, so a renamed one stays chosen under its new name and a removed one
+    // leaves its box at "(no character)"; the preview then drives the characters the boxes show.
+    QStringList chosen;
     for (QComboBox* box : characterBox_) {
         const QSignalBlocker b(box);
-        const QString keep = box->currentData().toString();
+        const QVariant keep = box->currentData(kCharacterIdRole);
         const QString none = box->itemText(0);
         box->clear();
         box->addItem(none, QString());
-        for (const QString& c : characterNames())
-            box->addItem(c, c);
-        box->setCurrentIndex(std::max(0, box->findData(keep)));
+        fillCharacters(box);
+        box->setCurrentIndex(keep.isValid() ? std::max(0, box->findData(keep, kCharacterIdRole)) : 0);
+        chosen << box->currentData().toString();
+    }
+    setCharacters(chosen);
+}
+
+void LivePreview::fillCharacters(QComboBox* box) const
+{
+    for (const auto& c : document_.project().characters().list()) {
+        box->addItem(q(c.name), q(c.name));
+        box->setItemData(box->count() - 1, QVariant::fromValue(c.id), kCharacterIdRole);
     }
 }
 

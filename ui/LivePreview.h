@@ -122,6 +122,8 @@ private:
     void buildUi();
     /// Fills the model and character lists from the project again, keeping what is chosen.
     void refreshLists();
+    /// Adds the project's characters to `box`, each with its name as data and its id (see refreshLists).
+    void fillCharacters(QComboBox* box) const;
     void reportFailure(const QString& title, const QString& text);
     void onFrame(LiveFrame&& frame);   // worker thread
     void drain();                      // GUI thread: the pending frames into plot, recording and views

@@ -6,4 +6,5 @@ coart_core_module(pipeline DEPS io model face analyze render live SOURCES
   CharacterVideo.h CharacterVideo.cpp
   ClipFrames.h ClipFrames.cpp
   LivePipeline.h LivePipeline.cpp
-  ClipWriter.h ClipWriter.cpp)
+  ClipWriter.h ClipWriter.cpp
+  FramingMonitor.h FramingMonitor.cpp)

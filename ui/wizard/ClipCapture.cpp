@@ -4,9 +4,9 @@
 #include "core/Error.h"
 #include "core/io/LiveSource.h"
 #include "core/pipeline/ClipWriter.h"
-#include "ui/ImageConvert.h"
 #include "ui/ProgressTask.h"
 #include "ui/StudioPrompts.h"
+#include "ui/wizard/FramingView.h"
 #include "ui/wizard/VideoScrubber.h"
 #include "ui/wizard/WizardSession.h"
 
@@ -41,11 +41,9 @@ ClipCapture::ClipCapture(WizardSession& session, const StudioPrompts& prompts, c
     choose_ = new QPushButton(tr("&Choose…"));
     choose_->setObjectName("chooseClip");
     scrubber_ = new VideoScrubber;
-    livePreview_ = new QLabel(tr("The camera's picture shows here while recording"));
-    livePreview_->setObjectName("livePreview");
-    livePreview_->setAlignment(Qt::AlignCenter);
-    livePreview_->setMinimumSize(320, 200);
-    livePreview_->setFrameShape(QFrame::StyledPanel);
+    framing_ = new FramingView;
+    framing_->setObjectName("livePreview");
+    framing_->setMinimumSize(320, 220);
     seconds_ = new QDoubleSpinBox;
     seconds_->setObjectName("recordSeconds");
     seconds_->setRange(1, 30);
@@ -68,7 +66,7 @@ ClipCapture::ClipCapture(WizardSession& session, const StudioPrompts& prompts, c
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(scrubber_, 1);
-    layout->addWidget(livePreview_, 1);
+    layout->addWidget(framing_, 1);
     layout->addLayout(buttons);
     layout->addWidget(status_);
     layout->addWidget(check_label_);
@@ -98,7 +96,7 @@ void ClipCapture::refresh()
     using S = WizardSession::Source;
     const bool isLive = live();
     scrubber_->setVisible(!isLive);
-    livePreview_->setVisible(isLive);
+    framing_->setVisible(isLive);
     seconds_->setVisible(isLive);
     choose_->setVisible(session_.source == S::Videos || session_.source == S::ImageFolders);
     choose_->setText(session_.source == S::ImageFolders ? tr("&Choose a folder…") : tr("&Choose a video…"));
@@ -117,6 +115,27 @@ void ClipCapture::refresh()
     }
     store_->setEnabled(isLive || scrubber_->isOpen());
     status_->setText(status());
+    updatePicture();
+}
+
+void ClipCapture::updatePicture()
+{
+    if (live() && isVisible() && !recording_)
+        framing_->start(session_.liveSpec, session_.markers ? "markers" : "landmarks");
+    else
+        framing_->stop();
+}
+
+void ClipCapture::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    updatePicture();
+}
+
+void ClipCapture::hideEvent(QHideEvent* event)
+{
+    framing_->stop(); // the next page's picture, or the Source page's, takes the camera
+    QWidget::hideEvent(event);
 }
 
 QString ClipCapture::status() const
@@ -174,11 +193,13 @@ bool ClipCapture::store()
         const double seconds = seconds_->value();
         std::mutex mutex;
         cv::Mat latest;
+        // The camera is one device: the live picture lets go of it, and the recording's frames show instead.
+        recording_ = true;
+        updatePicture();
         ProgressTask task(this, tr("Get ready for the %1…").arg(spoken(gesture_)));
         connect(&task, &ProgressTask::progressed, this, [&](qint64 done, qint64 total, QProgressDialog* dialog) {
             std::lock_guard lock(mutex);
-            if (!latest.empty())
-                livePreview_->setPixmap(QPixmap::fromImage(toQImage(latest).scaledToHeight(livePreview_->height() - 4)));
+            framing_->showFrame(latest);
             if (total > 0)
                 dialog->setLabelText(tr("Recording the %1: %2 of %3 frames").arg(spoken(gesture_)).arg(done).arg(total));
         });
@@ -209,8 +230,11 @@ bool ClipCapture::store()
             if (stop)
                 throw StepCancelled("recording");
         });
-        if (!succeeded(r))
+        recording_ = false;
+        if (!succeeded(r)) {
+            updatePicture();
             return false;
+        }
         file = out;
     } else {
         if (!scrubber_->isOpen())
@@ -238,6 +262,7 @@ bool ClipCapture::store()
         session_.storeClip(gesture_, file);
     } catch (const std::exception& e) {
         showError(q(e.what()));
+        updatePicture();
         return false;
     }
     fs::remove(out, ec);

@@ -3,7 +3,8 @@
 // way to get one clip of one gesture into the project, and the check of it.
 //   - a video per gesture / an image folder per gesture: choose it, trim it with the scrubber if needed;
 //   - one long video: scrub to the gesture, mark in and out (the marks are saved with the clip);
-//   - camera / live stream: a countdown, then a few seconds recorded.
+//   - camera / live stream: the live picture with its face-found indicator (FramingView) while the page is shown,
+//     then a countdown and a few seconds recorded.
 // "Store" puts the clip into the project at once (a crash loses at most the clip being recorded) and then
 // checks it: face found, the expected regions moved (core/train/GestureCheck.h), with a specific warning.
 // Doing it again replaces the clip (redo).
@@ -21,6 +22,7 @@ class QDoubleSpinBox;
 
 namespace coart::ui {
 
+class FramingView;
 class VideoScrubber;
 class WizardSession;
 struct StudioPrompts;
@@ -45,6 +47,7 @@ public:
     void setRecordSeconds(double seconds);
 
     VideoScrubber* scrubber() const { return scrubber_; }
+    FramingView* framing() const { return framing_; }
     /// The last check of this gesture's clip (unset before one ran).
     const std::optional<GestureCheckResult>& lastCheck() const { return check_; }
     QString status() const;
@@ -53,8 +56,14 @@ signals:
     /// A clip of the gesture was stored (and checked).
     void stored(const QString& gesture);
 
+protected:
+    void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
+
 private:
     bool live() const;
+    /// Camera / stream, while shown and not recording: the live picture runs.
+    void updatePicture();
     void runCheck();
     void showError(const QString& text);
     /// Whether the step ran to its end; a failure is shown (a cancel is not an error).
@@ -66,7 +75,8 @@ private:
     std::optional<GestureCheckResult> check_;
     QPushButton* choose_;
     VideoScrubber* scrubber_;
-    QLabel* livePreview_;
+    FramingView* framing_;
+    bool recording_ = false;
     QDoubleSpinBox* seconds_;
     QPushButton* store_;
     QLabel* status_;

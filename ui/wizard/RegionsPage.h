@@ -22,6 +22,9 @@ public:
     void initializePage() override;
     bool validatePage() override;
     void setChoice(Choice c);
+    /// The ROI proposal of §3 from this session's clips (when hasProposal()).
+    const FaceTemplate& proposal() const { return proposal_; }
+    bool hasProposal() const { return haveProposal_; }
 
     /// Each region's mask the union of the template's and the proposal's.
     static FaceTemplate merged(const FaceTemplate& t, const FaceTemplate& proposal);

@@ -2,11 +2,8 @@
 #include "ui/wizard/SourcePage.h"
 
 #include "core/Error.h"
-#include "core/face/FramingHints.h"
-#include "core/io/LiveSource.h"
-#include "ui/ImageConvert.h"
-#include "ui/ProgressTask.h"
 #include "ui/StudioPrompts.h"
+#include "ui/wizard/FramingView.h"
 #include "ui/wizard/TrainingWizard.h"
 #include "ui/wizard/WizardSession.h"
 
@@ -14,13 +11,12 @@
 #include <QCheckBox>
 #include <QFileInfo>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QVBoxLayout>
-
-#include <chrono>
 
 namespace coart::ui {
 
@@ -37,12 +33,22 @@ SourcePage::SourcePage(TrainingWizard& wizard) : wizard_(wizard)
     setTitle(tr("Where do the clips come from?"));
     setSubTitle(tr("Record each gesture with a camera or a live stream, or use footage you already have."));
     kind_ = new QButtonGroup(this);
-    auto* layout = new QVBoxLayout(this);
+    auto* page = new QHBoxLayout(this);
+    auto* layout = new QVBoxLayout;
+    page->addLayout(layout, 3);
+    framing_ = new FramingView;
+    framing_->setObjectName("sourcePicture");
+    framing_->setMinimumWidth(360);
+    framing_->setMaximumHeight(360);
+    auto* right = new QVBoxLayout;
+    right->addWidget(framing_);
+    right->addStretch(1);
+    page->addLayout(right, 2);
     const std::pair<Source, QString> kinds[] = {
-        {Source::Camera, tr("A &camera (recorded on each page, with a countdown)")},
-        {Source::Stream, tr("A &live stream (a GStreamer pipeline, recorded on each page)")},
+        {Source::Camera, tr("A &camera (each gesture recorded after a countdown)")},
+        {Source::Stream, tr("A &live stream (GStreamer, or a video played in real time)")},
         {Source::Videos, tr("A &video per gesture")},
-        {Source::LongVideo, tr("&One long video, with the in and out of each gesture marked in it")},
+        {Source::LongVideo, tr("&One long video, each gesture's in and out marked in it")},
         {Source::ImageFolders, tr("A folder of &images per gesture")},
     };
     for (const auto& [kind, text] : kinds) {
@@ -53,21 +59,13 @@ SourcePage::SourcePage(TrainingWizard& wizard) : wizard_(wizard)
         if (kind == Source::Stream) {
             live_ = new QLineEdit;
             live_->setObjectName("liveSpec");
-            live_->setPlaceholderText("gst:videotestsrc is-live=true ! videoconvert ! video/x-raw,format=BGR ! appsink");
-            testLive_ = new QPushButton(tr("&Test the picture"));
+            live_->setPlaceholderText("gst:videotestsrc is-live=true ! videoconvert ! video/x-raw,format=BGR ! appsink, or a video file");
+            testLive_ = new QPushButton(tr("&Show the picture"));
             testLive_->setObjectName("testLive");
             auto* row = new QGridLayout;
             row->setContentsMargins(24, 0, 0, 0);
             row->addWidget(live_, 0, 0);
             row->addWidget(testLive_, 0, 1);
-            liveView_ = new QLabel;
-            liveView_->setObjectName("liveTestFrame");
-            liveView_->setFixedHeight(0);
-            liveHint_ = new QLabel;
-            liveHint_->setObjectName("liveHints");
-            liveHint_->setWordWrap(true);
-            row->addWidget(liveView_, 1, 0, 1, 2);
-            row->addWidget(liveHint_, 2, 0, 1, 2);
             layout->addLayout(row);
         }
         if (kind == Source::LongVideo) {
@@ -83,11 +81,14 @@ SourcePage::SourcePage(TrainingWizard& wizard) : wizard_(wizard)
             layout->addLayout(row);
         }
     }
-    markers_ = new QCheckBox(tr("The actor wears the &head-frame markers (paper §4); otherwise dlib's 68 landmarks "
-                                "find the face"));
+    markers_ = new QCheckBox(tr("The actor wears the &head-frame markers (paper §4)"));
+    auto* landmarks = new QLabel(tr("Without them, dlib's 68 landmarks find the face."));
+    landmarks->setContentsMargins(24, 0, 0, 0);
+    landmarks->setStyleSheet("color: #666");
     markers_->setObjectName("markers");
     layout->addSpacing(12);
     layout->addWidget(markers_);
+    layout->addWidget(landmarks);
     layout->addStretch(1);
     kind_->button(static_cast<int>(Source::Videos))->setChecked(true);
 
@@ -103,7 +104,10 @@ SourcePage::SourcePage(TrainingWizard& wizard) : wizard_(wizard)
         if (!f.isEmpty())
             longVideo_->setText(f);
     });
-    connect(testLive_, &QPushButton::clicked, this, &SourcePage::testLiveSource);
+    connect(testLive_, &QPushButton::clicked, this, &SourcePage::showLivePicture);
+    // The picture follows the choices: another pipeline, or the other aligner.
+    connect(live_, &QLineEdit::editingFinished, this, &SourcePage::updateControls);
+    connect(markers_, &QCheckBox::toggled, this, &SourcePage::updateControls);
 }
 
 void SourcePage::initializePage()
@@ -126,7 +130,46 @@ void SourcePage::updateControls()
     testLive_->setEnabled(isLive);
     if (kind == Source::Camera && live_->text().isEmpty())
         live_->setPlaceholderText("camera");
+    framing_->setVisible(isLive);
+    updatePicture();
     emit completeChanged();
+}
+
+void SourcePage::updatePicture()
+{
+    const auto kind = static_cast<Source>(kind_->checkedId());
+    if ((kind == Source::Camera || kind == Source::Stream) && isVisible())
+        showLivePicture();
+    else
+        framing_->stop();
+}
+
+std::string SourcePage::liveSpec() const
+{
+    const auto kind = static_cast<Source>(kind_->checkedId());
+    if (kind == Source::Camera)
+        return live_->text().trimmed().isEmpty() ? std::string("camera") : live_->text().trimmed().toStdString();
+    return kind == Source::Stream ? live_->text().trimmed().toStdString() : std::string();
+}
+
+void SourcePage::showLivePicture()
+{
+    const std::string spec = liveSpec();
+    if (spec.empty())
+        return;
+    framing_->start(spec, markers_->isChecked() ? "markers" : "landmarks");
+}
+
+void SourcePage::showEvent(QShowEvent* event)
+{
+    QWizardPage::showEvent(event);
+    updatePicture(); // a camera or stream chosen earlier shows its picture again
+}
+
+void SourcePage::hideEvent(QHideEvent* event)
+{
+    framing_->stop(); // the camera is free for the gesture pages' recordings
+    QWizardPage::hideEvent(event);
 }
 
 bool SourcePage::isComplete() const
@@ -149,9 +192,7 @@ bool SourcePage::validatePage()
     }
     s.source = kind;
     s.longVideo = kind == Source::LongVideo ? longVideo_->text().trimmed().toStdString() : std::string();
-    s.liveSpec = kind == Source::Camera ? (live_->text().trimmed().isEmpty() ? "camera" : live_->text().trimmed().toStdString())
-                 : kind == Source::Stream ? live_->text().trimmed().toStdString()
-                                          : std::string();
+    s.liveSpec = liveSpec();
     s.markers = markers_->isChecked();
     try {
         s.saveState();
@@ -160,43 +201,6 @@ bool SourcePage::validatePage()
         return false;
     }
     return true;
-}
-
-void SourcePage::testLiveSource()
-{
-    const auto kind = static_cast<Source>(kind_->checkedId());
-    const std::string spec = kind == Source::Camera && live_->text().trimmed().isEmpty()
-                                 ? std::string("camera")
-                                 : live_->text().trimmed().toStdString();
-    const std::string aligner = markers_->isChecked() ? "markers" : "landmarks";
-    cv::Mat frame;
-    std::vector<std::string> hints;
-    ProgressTask task(this, tr("Looking at the picture…"));
-    const ProgressTask::Result r = task.run([&](const StepProgress& progress) {
-        const std::unique_ptr<LiveSource> source = openLiveSource(spec);
-        const std::unique_ptr<FaceAligner> align = createAligner(aligner);
-        // A second of frames: the aligner tracks from one to the next, as it will while recording.
-        const auto start = std::chrono::steady_clock::now();
-        AlignedFace face;
-        while (std::chrono::steady_clock::now() - start < std::chrono::seconds(1) && source->read(frame)) {
-            face = align->align(frame);
-            reportStep(progress, 0, 0, "the live picture");
-        }
-        hints = framingHints(frame, face);
-    });
-    if (r.outcome == ProgressTask::Outcome::Cancelled)
-        return;
-    if (r.outcome == ProgressTask::Outcome::Failed) {
-        liveHint_->setText(QString("<span style='color:#b00'>%1</span>").arg(r.error.toHtmlEscaped()));
-        return;
-    }
-    liveView_->setFixedHeight(160);
-    liveView_->setPixmap(QPixmap::fromImage(toQImage(frame).scaledToHeight(156)));
-    QStringList lines;
-    for (const auto& h : hints)
-        lines << q(h);
-    liveHint_->setText(lines.isEmpty() ? QString("<span style='color:#070'>✔ %1</span>").arg(tr("Face found: ready to record."))
-                                       : QString("<span style='color:#b60'>⚠ %1</span>").arg(lines.join("; ").toHtmlEscaped()));
 }
 
 } // namespace coart::ui

@@ -5,6 +5,8 @@
 #include "ui/ProjectDocument.h"
 #include "ui/wizard/ClipCapture.h"
 #include "ui/wizard/ClipPage.h"
+#include "ui/wizard/FramingView.h"
+#include "ui/wizard/SourcePage.h"
 #include "ui/wizard/TrainPage.h"
 #include "ui/wizard/TrainingWizard.h"
 #include "ui/wizard/VideoScrubber.h"
@@ -14,13 +16,16 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QThread>
 #include <QGroupBox>
 
 namespace coart::ui {
 
 QStringList wizardScreenshotPages()
 {
-    return {"actor", "source", "neutral", "GESTURE", "coarticulation", "review", "regions", "train", "report"};
+    return {"actor", "source", "source-live", "neutral", "GESTURE", "coarticulation", "review", "regions", "train", "report"};
 }
 
 QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& sessionDir, const QString& actor,
@@ -57,6 +62,26 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
     z->currentPage()->findChild<QCheckBox*>("markers")->setChecked(session.markers);
     if (page == "source")
         return grab();
+    if (page == "source-live") {
+        // A live stream: the session's neutral clip played in real time stands in for a camera (there may be none),
+        // shown continuously with its face-found indicator; grabbed once a second of it has been looked at.
+        auto* source = qobject_cast<SourcePage*>(z->currentPage());
+        const auto neutral = std::find_if(session.clips.begin(), session.clips.end(),
+                                          [](const SessionClip& k) { return k.gesture == "neutral"; });
+        if (!source || neutral == session.clips.end()) {
+            error = "--wizard-page source-live: the session has no neutral clip";
+            return {};
+        }
+        source->findChild<QLineEdit*>("liveSpec")->setText(QString::fromStdString(session.clipPath(*neutral).string()));
+        source->findChild<QAbstractButton*>("source_stream")->click();
+        QElapsedTimer clock;
+        clock.start();
+        while (source->framing()->framesShown() < 12 && clock.elapsed() < 20000) {
+            QApplication::processEvents();
+            QThread::msleep(10);
+        }
+        return grab();
+    }
     z->next();
     // Each clip page in turn: the session's clip of that gesture chosen and stored (a gesture it lacks is skipped).
     while (auto* clipPage = qobject_cast<ClipPage*>(z->currentPage())) {

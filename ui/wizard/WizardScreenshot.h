@@ -11,7 +11,8 @@ namespace coart::ui {
 
 class MainWindow;
 
-/// The pages a screenshot can show: actor, source, neutral, GESTURE (a template gesture's page), coarticulation,
+/// The pages a screenshot can show: actor, source, source-live (a live stream's picture: the session's neutral
+/// clip played in real time), neutral, GESTURE (a template gesture's page), coarticulation,
 /// review, regions, train, report.
 QStringList wizardScreenshotPages();
 
