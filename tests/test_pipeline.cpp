@@ -1,11 +1,13 @@
 // The live pipeline (issue 14, core/pipeline): capture → analysis on a worker thread → callback. On a recorded
 // source it must give exactly what `coart analyze` computes (analyzeSource) and what `coart render` composes
 // (renderCurves), frame for frame; on a live source slowed by its consumer, frames are dropped, counted, and the
-// newest frame wins; a source that fails mid-stream reaches the end callback with its message.
+// newest frame wins; a source that fails mid-stream reaches the end callback with its message. Also the training
+// wizard's FramingMonitor (no model yet): every frame of a face looked at, a missing source named, stop() final.
 #include "core/Error.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/io/FrameSource.h"
 #include "core/io/LiveSource.h"
+#include "core/pipeline/FramingMonitor.h"
 #include "core/pipeline/LivePipeline.h"
 #include "core/render/RenderCurves.h"
 #include "core/synth/PerformanceGenerator.h"
@@ -13,6 +15,8 @@
 #include "core/toy/ToyFixtures.h"
 #include "core/train/ActorTrainer.h"
 #include "core/train/SessionLoader.h"
+
+#include <opencv2/videoio/registry.hpp>
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -208,6 +212,74 @@ private:
             return e.what();
         }
         return {};
+    }
+
+    void framingMonitorLooksAtEveryFrameOfAFace()
+    {
+        // A recorded source: every frame in order, the synthetic actor's markers found in each, no hint (the
+        // marker aligner has 4 points, so only the picture's brightness and the face's presence are judged).
+        FramingMonitor monitor("markers");
+        std::vector<FramingFrame> got;
+        std::promise<std::string> ended;
+        monitor.start(openFrameSource(performance_), [&](FramingFrame&& f) { got.push_back(std::move(f)); },
+                      [&](const std::string& e) { ended.set_value(e); });
+        QCOMPARE(ended.get_future().get(), std::string());
+        monitor.stop();
+        QCOMPARE(int(got.size()), openFrameSource(performance_)->frameCount());
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            QCOMPARE(got[i].frames, static_cast<long long>(i + 1));
+            QVERIFY2(got[i].face.found && got[i].face.points.size() == 4, std::to_string(i).c_str());
+            QVERIFY2(got[i].hints.empty(), got[i].hints.empty() ? "" : got[i].hints.front().c_str());
+            QVERIFY(got[i].face.canonical.empty()); // only points and verdicts are handed over
+        }
+    }
+
+    void framingMonitorSaysWhyThereIsNoFace()
+    {
+        if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER))
+            QSKIP("this OpenCV has no GStreamer backend (needed for a black live test stream)");
+        FramingMonitor blank("markers");
+        std::promise<std::vector<std::string>> hints;
+        std::atomic<bool> once{false};
+        blank.start("gst:videotestsrc is-live=true pattern=black ! video/x-raw,width=160,height=120,framerate=15/1 ! "
+                    "videoconvert ! video/x-raw,format=BGR ! appsink",
+                    [&](FramingFrame&& f) {
+                        if (!once.exchange(true))
+                            hints.set_value(f.hints);
+                    },
+                    [&](const std::string& e) {
+                        if (!once.exchange(true))
+                            hints.set_value({"ended: " + e});
+                    });
+        const std::vector<std::string> h = hints.get_future().get();
+        blank.stop();
+        QVERIFY2(h.size() == 2 && h[0].find("too dark") == 0 && h[1].find("no face found") == 0,
+                 h.empty() ? "" : h.front().c_str());
+    }
+
+    void framingMonitorNamesAMissingSourceAndStops()
+    {
+        const std::string missing = dir_.filePath("no-such.mkv").toStdString();
+        FramingMonitor monitor("markers");
+        std::promise<std::string> ended;
+        monitor.start(missing, [](FramingFrame&&) {}, [&](const std::string& e) { ended.set_value(e); });
+        const std::string error = ended.get_future().get();
+        QVERIFY2(error.find(missing) != std::string::npos, error.c_str());
+        monitor.stop();
+        QVERIFY(!monitor.running());
+
+        // stop() on a live source ends its wait at once; no callback after it returns.
+        std::atomic<int> frames{0};
+        std::atomic<bool> endCalled{false};
+        monitor.start(openRealtimeSource(performance_), [&](FramingFrame&&) { ++frames; },
+                      [&](const std::string&) { endCalled = true; });
+        QTRY_VERIFY_WITH_TIMEOUT(frames >= 3, 20000);
+        monitor.stop();
+        const int n = frames;
+        std::this_thread::sleep_for(std::chrono::milliseconds(150));
+        QCOMPARE(int(frames), n);
+        QVERIFY(!endCalled);
+        QVERIFY(!monitor.running());
     }
 };
 
