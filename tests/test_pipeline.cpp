@@ -214,6 +214,7 @@ private:
         return {};
     }
 
+private slots:
     void framingMonitorLooksAtEveryFrameOfAFace()
     {
         // A recorded source: every frame in order, the synthetic actor's markers found in each, no hint (the
