@@ -3,7 +3,7 @@
 #include "core/Error.h"
 #include "core/io/JsonFields.h"
 #include "core/io/ZipArchive.h"
-#include "core/model/TemplateJson.h"
+#include "db/ActorModelCodec.h"
 #include "db/MatrixBlob.h"
 #include "db/Sqlite.h"
 
@@ -25,12 +25,10 @@ using nlohmann::json;
 
 constexpr const char* kFormat = "coart-actor-pack";
 constexpr const char* kManifest = "manifest.json";
+// Version 2: the neutral reference face is an entry of its own (normalisation.neutral_reference names it), no
+// longer base64 inside the manifest; version 1 packs are read as they are.
+constexpr int kPackVersion = 2;
 constexpr const char* kMatrixEncoding = "camx-1"; // db/MatrixBlob.h, version 1
-
-// Plausibility caps on the manifest's numbers, checked before any matrix is decoded (as ModelStore::load does).
-constexpr long long kMaxDimension = 4096LL * 4096LL;
-constexpr long long kMaxComponents = 4096;
-constexpr long long kMaxStates = 1 << 20;
 
 std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
 
@@ -92,67 +90,19 @@ std::string mediaEntryName(std::size_t session, std::size_t clip, const std::str
     return "clips/" + std::to_string(session) + "/" + std::to_string(clip) + (plain ? ext : ".bin");
 }
 
+// The model as the one model codec writes it (db/ActorModelCodec.h), its blobs as entries under models/M/.
 json modelJson(ZipWriter& zip, std::size_t index, const std::string& name, const ActorModel& m)
 {
-    const std::string base = "models/" + std::to_string(index) + "/";
-    json regions = json::array();
-    for (std::size_t r = 0; r < m.regions.size(); ++r) {
-        const RegionModel& rm = m.regions[r];
-        const std::string rbase = base + "regions/" + std::to_string(r) + "/";
-        json matrices;
-        const auto put = [&](const char* key, std::vector<std::uint8_t> blob) {
-            const std::string entry = rbase + key + ".camx";
-            zip.add(entry, std::move(blob), true);
-            matrices[key] = entry;
-        };
-        put("neutral_mean", encodeVector(rm.neutralMean));
-        put("B", encodeMatrix(rm.B));
-        put("M", encodeMatrix(rm.M));
-        put("gram", encodeMatrix(rm.gram));
-        json entries = json::array();
-        for (std::size_t e = 0; e < rm.entries.size(); ++e) {
-            const SignatureEntry& se = rm.entries[e];
-            const std::string ebase = rbase + "entries/" + std::to_string(e) + "/";
-            json muscles = json::array();
-            for (int mi : se.muscles) {
-                if (mi < 0 || static_cast<std::size_t>(mi) >= m.faceTemplate.muscles.size())
-                    throw Error(zip.file() + ": model " + inQuotes(name) + ", region " + inQuotes(rm.region) +
-                                ", entry " + inQuotes(se.name) + ": muscle index " + std::to_string(mi) +
-                                " is not in its template");
-                muscles.push_back(m.faceTemplate.muscles[static_cast<std::size_t>(mi)].name);
-            }
-            json ej = {{"name", se.name}, {"muscles", muscles}, {"states", se.phi.cols()}};
-            zip.add(ebase + "phi.camx", encodeMatrix(se.phi), true);
-            zip.add(ebase + "levels.camx", encodeVector(se.levels), true);
-            ej["phi"] = ebase + "phi.camx";
-            ej["levels"] = ebase + "levels.camx";
-            if (se.norms.size()) {
-                zip.add(ebase + "norms.camx", encodeVector(se.norms), true);
-                ej["norms"] = ebase + "norms.camx";
-            } else {
-                ej["norms"] = nullptr;
-            }
-            entries.push_back(std::move(ej));
-        }
-        regions.push_back({{"name", rm.region},
-                           {"basis", basisKindName(rm.basis)},
-                           {"dimension", rm.dimension()},
-                           {"components", rm.components()},
-                           {"gate",
-                            {{"threshold", rm.gate.threshold},
-                             {"neutral_mean", rm.gate.neutralMean},
-                             {"neutral_std", rm.gate.neutralStd}}},
-                           {"matrices", matrices},
-                           {"entries", entries}});
+    EncodedModel encoded;
+    try {
+        encoded = encodeActorModel(m, "models/" + std::to_string(index) + "/");
+    } catch (const Error& e) {
+        throw Error(zip.file() + ": model " + inQuotes(name) + ", " + e.what());
     }
-    return {{"name", name},
-            {"basis", basisKindName(m.basis)},
-            {"template", templateToJson(m.faceTemplate)},
-            {"proposed_template", m.proposedTemplate.regions.empty() ? json() : templateToJson(m.proposedTemplate)},
-            {"normalisation", normalisationToJson(m.normalisation)},
-            {"training", m.trainingParameters.is_null() ? json::object() : m.trainingParameters},
-            {"report", m.report.is_null() ? json::object() : m.report},
-            {"regions", regions}};
+    for (NamedBlob& b : encoded.blobs)
+        zip.add(b.name, std::move(b.bytes), b.name.ends_with(".camx")); // PNGs are deflated already
+    encoded.document["name"] = name;
+    return std::move(encoded.document);
 }
 
 json sessionsJson(ZipWriter& zip, const Project& project, long long actorId, StageProgress& progress)
@@ -219,105 +169,14 @@ json readManifest(const ZipReader& zip)
     }
 }
 
-// One matrix entry, decoded against the shape the manifest gives: the error names the pack, the entry and what
-// the matrix is.
-Eigen::MatrixXd readMatrix(const ZipReader& zip, const json& matrices, const char* key, MatrixShape shape,
-                           const std::string& what)
-{
-    const std::string entry = jsonField<std::string>(matrices, key, what);
-    const std::string where = zip.file() + ": entry " + inQuotes(entry) + " (" + what + " " + key + ")";
-    return decodeMatrix(zip.read(entry, what + " " + key), where, shape);
-}
-
-Eigen::VectorXd readVector(const ZipReader& zip, const std::string& entry, long long size, const std::string& what)
-{
-    const std::string where = zip.file() + ": entry " + inQuotes(entry) + " (" + what + ")";
-    return decodeVector(zip.read(entry, what), where, size);
-}
-
 ActorModel readModel(const ZipReader& zip, const json& mj, const std::string& actor, const std::string& who)
 {
-    ActorModel m;
-    m.actor = actor;
-    try {
-        m.basis = basisKindFromName(jsonField<std::string>(mj, "basis", who));
-    } catch (const Error& e) {
-        throw Error(who + ": " + e.what());
-    }
-    m.faceTemplate = templateFromJson(mj.contains("template") ? mj.at("template") : json(), who + " template");
-    if (mj.contains("proposed_template") && !mj.at("proposed_template").is_null())
-        m.proposedTemplate = templateFromJson(mj.at("proposed_template"), who + " proposed template");
-    try {
-        m.normalisation = normalisationFromJson(mj.value("normalisation", json()));
-    } catch (const json::exception& e) {
-        throw Error(who + ": bad normalisation settings (" + e.what() + ")");
-    } catch (const Error& e) {
-        throw Error(who + ": bad normalisation settings (" + e.what() + ")");
-    }
-    m.trainingParameters = mj.value("training", json::object());
-    m.report = mj.value("report", json::object());
-    const json& regions = jsonArray(mj, "regions", who, true);
-    if (regions.size() != m.faceTemplate.regions.size())
-        throw Error(who + ": " + std::to_string(regions.size()) + " region models for " +
-                    std::to_string(m.faceTemplate.regions.size()) + " template regions");
-    for (std::size_t r = 0; r < regions.size(); ++r) {
-        const json& rj = regions[r];
-        RegionModel rm;
-        rm.region = jsonField<std::string>(rj, "name", who + ", region " + std::to_string(r));
-        const std::string rwho = who + ", region " + inQuotes(rm.region);
-        if (rm.region != m.faceTemplate.regions[r].name)
-            throw Error(rwho + ": the template's region " + std::to_string(r) + " is " +
-                        inQuotes(m.faceTemplate.regions[r].name));
-        try {
-            rm.basis = basisKindFromName(jsonField<std::string>(rj, "basis", rwho));
-        } catch (const Error& e) {
-            throw Error(rwho + ": " + e.what());
-        }
-        const long long d = jsonField<long long>(rj, "dimension", rwho), k = jsonField<long long>(rj, "components", rwho);
-        // k = 0: an untrained region (no clip of the session actuated it; RegionModel::trained()).
-        if (d <= 0 || d > kMaxDimension || k < 0 || k > kMaxComponents)
-            throw Error(rwho + ": implausible size (dimension " + std::to_string(d) + ", components " +
-                        std::to_string(k) + ")");
-        const json gate = rj.value("gate", json());
-        rm.gate = {jsonField<double>(gate, "threshold", rwho + " gate"), jsonField<double>(gate, "neutral_mean", rwho + " gate"),
-                   jsonField<double>(gate, "neutral_std", rwho + " gate")};
-        const json matrices = rj.value("matrices", json());
-        const std::string what = "region " + inQuotes(rm.region);
-        rm.neutralMean = readVector(zip, jsonField<std::string>(matrices, "neutral_mean", rwho + " matrices"), d,
-                                    what + " neutral_mean");
-        rm.B = readMatrix(zip, matrices, "B", {d, k}, what);
-        rm.M = readMatrix(zip, matrices, "M", {k, d}, what);
-        rm.gram = readMatrix(zip, matrices, "gram", {k, k}, what);
-        for (const json& ej : jsonArray(rj, "entries", rwho, k > 0)) {
-            SignatureEntry e;
-            e.name = jsonField<std::string>(ej, "name", rwho + ", an entry");
-            const std::string ewho = rwho + ", entry " + inQuotes(e.name);
-            for (const std::string& muscle : jsonField<std::vector<std::string>>(ej, "muscles", ewho)) {
-                const int mi = m.faceTemplate.muscleIndex(muscle);
-                if (mi < 0)
-                    throw Error(ewho + ": muscle " + inQuotes(muscle) + " is not in the model's template");
-                e.muscles.push_back(mi);
-            }
-            const long long states = jsonField<long long>(ej, "states", ewho);
-            if (states <= 0 || states > kMaxStates)
-                throw Error(ewho + ": implausible number of states " + std::to_string(states));
-            const std::string ewhat = what + ", entry " + inQuotes(e.name);
-            const std::string phi = jsonField<std::string>(ej, "phi", ewho);
-            e.phi = decodeMatrix(zip.read(phi, ewhat + " Φ"),
-                                 zip.file() + ": entry " + inQuotes(phi) + " (" + ewhat + " Φ)", {k, states});
-            e.levels = readVector(zip, jsonField<std::string>(ej, "levels", ewho), states, ewhat + " levels");
-            if (ej.contains("norms") && !ej.at("norms").is_null())
-                e.norms = readVector(zip, jsonField<std::string>(ej, "norms", ewho), states, ewhat + " norms");
-            rm.entries.push_back(std::move(e));
-        }
-        try {
-            validateRegionModel(rm);
-        } catch (const Error& e) {
-            throw Error(who + ": " + e.what());
-        }
-        m.regions.push_back(std::move(rm));
-    }
-    return m;
+    BlobSource blobs;
+    blobs.read = [&](const std::string& entry, const std::string& what) { return zip.read(entry, what); };
+    blobs.where = [&](const std::string& entry, const std::string& what) {
+        return zip.file() + ": entry " + inQuotes(entry) + " (" + what + ")";
+    };
+    return decodeActorModel(mj, blobs, actor, who);
 }
 
 std::vector<PackSession> readSessions(const ZipReader& zip, const json& manifest, const std::string& where,
@@ -390,8 +249,9 @@ PackContents readPack(const fs::path& file, const ActorPackLimits& limits, const
     const std::string where = zip.file() + ": manifest.json";
     if (!m.is_object() || m.value("format", "") != kFormat)
         throw Error(where + ": not an actor pack manifest (\"format\" must be \"" + kFormat + "\")");
-    if (jsonField<int>(m, "version", where) != 1)
-        throw Error(where + ": unsupported version " + m["version"].dump() + " (this build reads version 1)");
+    const int version = jsonField<int>(m, "version", where);
+    if (version != 1 && version != kPackVersion)
+        throw Error(where + ": unsupported version " + m["version"].dump() + " (this build reads versions 1 and 2)");
     if (m.value("matrix_encoding", "") != kMatrixEncoding)
         throw Error(where + ": unsupported matrix encoding " + m.value("matrix_encoding", json()).dump() +
                     " (this build reads \"" + kMatrixEncoding + "\")");
@@ -524,7 +384,7 @@ void exportActorPack(const Project& project, const std::string& actor, const fs:
         progress.step();
     }
     json manifest = {{"format", kFormat},
-                     {"version", 1},
+                     {"version", kPackVersion},
                      {"matrix_encoding", kMatrixEncoding},
                      {"actor", a->name},
                      {"notes", a->notes},

@@ -7,11 +7,12 @@ coart_target_warnings(coart_db)
 target_sources(coart_db PRIVATE
   SqliteVersion.h SqliteVersion.cpp
   ActorModels.h ActorModels.cpp
+  ActorModelCodec.h ActorModelCodec.cpp
+  BlobTable.h BlobTable.cpp
   ActorPack.h ActorPack.cpp
   Sqlite.h Sqlite.cpp
   Schema.h Schema.cpp
   MatrixBlob.h MatrixBlob.cpp
-  ImageBlob.h ImageBlob.cpp
   Project.h Project.cpp
   ActorStore.h ActorStore.cpp
   ClipStore.h ClipStore.cpp

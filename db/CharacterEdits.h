@@ -2,8 +2,8 @@
 // CharacterEdits — the fine-grained changes of a stored character that the studio's undo commands and
 // `coart character …` make (core/render/CharacterEditing.h has the changes themselves). Each call is one
 // transaction: it loads the stored character, applies the change, validates the whole character
-// (validateCharacter) and writes only the rows that changed — one region's row and its samples, one sample, or
-// the character's own row. An edit that would make the character invalid throws coart::Error naming the project,
+// (validateCharacter) and writes its document with only the images that changed encoded anew — one region's
+// mask and samples, one sample, or none (CharacterStore::save). An edit that would make the character invalid throws coart::Error naming the project,
 // the character and the problem, and writes nothing. Each returns the character as now stored, so a caller that
 // keeps it in memory (the studio's document) need not read it back.
 #include "core/render/Character.h"

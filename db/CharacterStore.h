@@ -1,10 +1,14 @@
 #pragma once
-// CharacterStore — 2D characters (core/render/Character.h, paper §6) with their art inside the project: the
-// neutral face, each region's placement, mask and discretisation (states per muscle), and one PNG per state
-// sample with its provenance (a hand-drawn file, or the clip and frame it was extracted from).
-// Saving validates the character; loading checks every image's stored size against its record before decoding.
+// CharacterStore — 2D characters (core/render/Character.h, paper §6) with their art inside the project, written
+// and read by the one character codec (core/render/CharacterCodec.h) the character pack uses too:
+// `characters.document` holds its JSON document (canvas, feather, per region the placement and discretisation,
+// per state sample its provenance: a hand-drawn file, or the clip and frame it was extracted from) and
+// `character_blobs` the PNGs it names (the neutral face, each region's mask, one per state sample). Muscles are
+// named as in the project's face template. Saving validates the character; loading checks every image's stored
+// size against the document before decoding.
 #include "core/render/Character.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +32,9 @@ public:
     explicit CharacterStore(Connection& c) : c_(c) {}
 
     /// Saves a character under its name; one of that name is replaced atomically (same id). Returns the id.
-    long long save(const Character& character);
+    /// `rewrite` (optional, for a character already stored: CharacterEdits) selects the images to encode and
+    /// write by their blob name; the others stay as stored.
+    long long save(const Character& character, const std::function<bool(const std::string& blob)>& rewrite = {});
     Character load(long long id) const;
     std::vector<CharacterInfo> list() const;
     std::optional<CharacterInfo> find(const std::string& name) const;

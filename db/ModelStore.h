@@ -1,9 +1,12 @@
 #pragma once
-// ModelStore — trained actor models (core/model/ActorModel.h) in the project. The template, normalisation
-// settings, training parameters and report are JSON; every matrix (neutral mean, B_j, M_j, BᵀB, each Φ_i and its
-// levels; paper §5.1, eq. 5) is a MatrixBlob with a shape header and checksum. Loading checks every stored shape
-// against the region's recorded dimension and component count before decoding, then validateRegionModel.
+// ModelStore — trained actor models (core/model/ActorModel.h) in the project, written and read by the one model
+// codec (db/ActorModelCodec.h) the actor pack uses too: `models.document` holds its JSON document (template,
+// normalisation settings, training parameters, report, regions, entries) and `model_blobs` the blobs it names
+// (every matrix of paper §5.1, eq. 5, as a MatrixBlob with a shape header and checksum, and the neutral reference
+// face as a PNG). Loading checks every stored shape against the document's dimension and component count before
+// decoding, then validateRegionModel.
 #include "core/model/ActorModel.h"
+#include "db/ActorModelCodec.h"
 
 #include <optional>
 #include <string>
@@ -26,13 +29,6 @@ struct ModelInfo {
     NormalisationSettings normalisation;
     bool hasReference = false;
 };
-
-/// The normalisation settings as stored (`{"aligner", "lighting", "marker_transform", "transform_smoothing",
-/// "canonical_size": [w, h]}`, docs/project-format.md), shared with the actor pack (db/ActorPack.h). Reading throws
-/// nlohmann::json::exception on a wrong type and coart::Error on an unknown value or a canonical size outside
-/// 1..4096; a setting missing from an older model reads as what that model was trained with.
-nlohmann::json normalisationToJson(const NormalisationSettings& n);
-NormalisationSettings normalisationFromJson(const nlohmann::json& j);
 
 class ModelStore {
 public:

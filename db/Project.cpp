@@ -78,9 +78,39 @@ std::string firstRow(Connection& c, const std::string& pragma)
     return s.step() ? s.getText(0) : std::string();
 }
 
+// Copies every page of `from` into `to` with the SQLite backup API (consistent while `from` changes). `progress`
+// (optional) sees the pages copied out of the total, naming `what`; when it returns false the copy stops.
+void copyPages(const Connection& from, Connection& to, const StepProgress& progress, const std::string& what)
+{
+    sqlite3_backup* b = sqlite3_backup_init(to.handle(), "main", from.handle(), "main");
+    if (!b)
+        to.fail(sqlite3_errcode(to.handle()), "starting the copy of " + from.name());
+    // Without a progress callback, one step copies everything; with one, a step per chunk of pages so the
+    // caller sees it move and can stop it.
+    const int chunk = progress ? 64 : -1;
+    int rc = SQLITE_OK;
+    try {
+        do {
+            rc = sqlite3_backup_step(b, chunk);
+            const long long total = sqlite3_backup_pagecount(b);
+            if (rc == SQLITE_OK || rc == SQLITE_DONE)
+                reportStep(progress, total - sqlite3_backup_remaining(b), total, what);
+        } while (rc == SQLITE_OK);
+    } catch (...) {
+        sqlite3_backup_finish(b);
+        throw;
+    }
+    sqlite3_backup_finish(b);
+    if (rc != SQLITE_DONE)
+        to.fail(rc, "copying " + from.name());
+}
+
 } // namespace
 
-Project::Project(std::unique_ptr<Connection> c) : conn_(std::move(c)) {}
+Project::Project(std::unique_ptr<Connection> c, int olderFileVersion)
+    : conn_(std::move(c)), olderFileVersion_(olderFileVersion)
+{
+}
 Project::Project(Project&&) noexcept = default;
 Project& Project::operator=(Project&&) noexcept = default;
 Project::~Project() = default;
@@ -159,15 +189,30 @@ Project Project::open(const fs::path& path, Access access)
             t.commit();
         }
     } else if (version < currentSchemaVersion()) {
-        throw Error(name + ": project schema version " + std::to_string(version) +
-                    " is older than this build's; open it read-write once to upgrade it");
+        // The user's file is never written by a read-only look (coart info, analyze, export …): its pages are
+        // copied into memory and the copy is migrated, so every reader sees the current schema. It costs memory
+        // the size of the file (clips included), until the file is opened read-write once and upgraded.
+        auto copy = std::make_unique<Connection>(path, Connection::Mode::Memory);
+        copyPages(*c, *copy, {}, name);
+        c.reset();
+        copy->exec("PRAGMA foreign_keys = ON");
+        {
+            Transaction t(*copy);
+            migrate(*copy, version);
+            t.commit();
+        }
+        copy->exec("PRAGMA query_only = ON");
+        return Project(std::move(copy), version);
     }
     return Project(std::move(c));
 }
 
 const fs::path& Project::path() const { return conn_->path(); }
 
-int Project::schemaVersion() const { return static_cast<int>(conn_->scalar("PRAGMA user_version")); }
+int Project::schemaVersion() const
+{
+    return olderFileVersion_ >= 0 ? olderFileVersion_ : static_cast<int>(conn_->scalar("PRAGMA user_version"));
+}
 
 FaceTemplate Project::faceTemplate() const
 {
@@ -234,27 +279,7 @@ void Project::saveCopy(const fs::path& dest, const StepProgress& progress) const
         throw Error(dest.string() + ": already exists (a copy is never written over a file)");
     try {
         Connection out(dest, Connection::Mode::ReadWriteCreate);
-        sqlite3_backup* b = sqlite3_backup_init(out.handle(), "main", conn_->handle(), "main");
-        if (!b)
-            out.fail(sqlite3_errcode(out.handle()), "starting the copy of " + conn_->name());
-        // Without a progress callback, one step copies everything; with one, a step per chunk of pages so the
-        // caller sees it move and can stop it (the partial copy is removed below).
-        const int chunk = progress ? 64 : -1;
-        int rc = SQLITE_OK;
-        try {
-            do {
-                rc = sqlite3_backup_step(b, chunk);
-                const long long total = sqlite3_backup_pagecount(b);
-                if (rc == SQLITE_OK || rc == SQLITE_DONE)
-                    reportStep(progress, total - sqlite3_backup_remaining(b), total, dest.string());
-            } while (rc == SQLITE_OK);
-        } catch (...) {
-            sqlite3_backup_finish(b);
-            throw;
-        }
-        sqlite3_backup_finish(b);
-        if (rc != SQLITE_DONE)
-            out.fail(rc, "copying " + conn_->name());
+        copyPages(*conn_, out, progress, dest.string());
         // The copy is a project in its own right: same header (application id, version), WAL like the original.
         firstRow(out, "PRAGMA journal_mode = WAL");
     } catch (...) {
@@ -300,12 +325,8 @@ ProjectInfo Project::info(bool checkIntegrity) const
     i.takes = c.scalar("SELECT count(*) FROM takes");
     i.takeFrames = c.scalar("SELECT count(*) FROM take_frames");
     i.mediaBytes = c.scalar("SELECT coalesce(sum(media_bytes), 0) FROM clips");
-    i.modelBytes = c.scalar("SELECT coalesce(sum(length(neutral_mean) + length(basis_b) + length(back_m) + "
-                            "length(gram)), 0) FROM model_regions") +
-                   c.scalar("SELECT coalesce(sum(length(phi) + length(levels)), 0) FROM model_entries");
-    i.imageBytes = c.scalar("SELECT coalesce(sum(length(neutral)), 0) FROM characters") +
-                   c.scalar("SELECT coalesce(sum(length(mask)), 0) FROM character_regions") +
-                   c.scalar("SELECT coalesce(sum(length(image)), 0) FROM state_samples");
+    i.modelBytes = c.scalar("SELECT coalesce(sum(length(data)), 0) FROM model_blobs WHERE name LIKE '%.camx'");
+    i.imageBytes = c.scalar("SELECT coalesce(sum(length(data)), 0) FROM character_blobs");
     i.pageSize = c.scalar("PRAGMA page_size");
     i.pageCount = c.scalar("PRAGMA page_count");
     i.freePages = c.scalar("PRAGMA freelist_count");

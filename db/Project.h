@@ -46,7 +46,8 @@ public:
 
     /// Creates a new project file with `faceTemplate` (validated); refuses to overwrite an existing file.
     static Project create(const std::filesystem::path& path, const FaceTemplate& faceTemplate = defaultTemplate());
-    /// Opens and checks a project; an older schema is migrated forward (ReadWrite only).
+    /// Opens and checks a project. An older schema is migrated forward: in the file (ReadWrite), or in an in-memory
+    /// copy of it (ReadOnly: the file is never written; the copy costs memory the size of the file).
     static Project open(const std::filesystem::path& path, Access access = Access::ReadWrite);
 
     Project(Project&&) noexcept;
@@ -54,6 +55,8 @@ public:
     ~Project();
 
     const std::filesystem::path& path() const;
+    /// The schema version of the file (a read-only look at an older file reads a migrated copy in memory; the
+    /// file keeps its version until it is opened read-write).
     int schemaVersion() const;
 
     /// The project's face template (validated on read: the JSON in the file is untrusted).
@@ -88,8 +91,10 @@ public:
     Connection& connection() const { return *conn_; }
 
 private:
-    explicit Project(std::unique_ptr<Connection> c);
+    explicit Project(std::unique_ptr<Connection> c, int olderFileVersion = -1);
     std::unique_ptr<Connection> conn_;
+    int olderFileVersion_ = -1; ///< >= 0: the file's version, older than the in-memory copy conn_ reads
+
 };
 
 } // namespace coart::db

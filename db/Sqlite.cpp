@@ -66,8 +66,9 @@ Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(pat
     case Mode::ReadWrite: flags |= SQLITE_OPEN_READWRITE; break;
     case Mode::ReadWriteCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
     case Mode::ReadOnly: flags |= SQLITE_OPEN_READONLY; break;
+    case Mode::Memory: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_MEMORY; break;
     }
-    std::string target = path.string();
+    std::string target = mode == Mode::Memory ? std::string(":memory:") : path.string();
     if (mode == Mode::ReadOnly && readOnlyWithoutSharedMemory(path)) {
         // A WAL database opened read-only needs its -shm file, which SQLite cannot create in a folder it may not
         // write (a read-only mount, another user's folder): "unable to open database file". With no -wal beside

@@ -20,7 +20,9 @@ namespace coart::db {
 /// loading (the SQLite docs' "Defense against dark arts" list).
 class Connection {
 public:
-    enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly };
+    /// Memory: a new, empty in-memory database that names itself `path` in messages (a read-only look at an
+    /// older project migrates a copy of it there: db/Project.h).
+    enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly, Memory };
     Connection(const std::filesystem::path& path, Mode mode);
     ~Connection();
     Connection(const Connection&) = delete;

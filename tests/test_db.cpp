@@ -4,10 +4,14 @@
 #include "tests/support/CoartProcess.h"
 
 #include "core/Error.h"
+#include "core/io/Base64.h"
 #include "core/io/VideoProbe.h"
+#include "core/io/ZipArchive.h"
 #include "core/model/RegionMask.h"
 #include "core/model/TemplateJson.h"
+#include "core/render/CharacterCodec.h"
 #include "db/ActorPack.h"
+#include "db/CharacterTransfer.h"
 #include "db/MatrixBlob.h"
 #include "db/ModelStore.h"
 #include "db/Project.h"
@@ -15,6 +19,7 @@
 #include "db/Sqlite.h"
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <QProcess>
@@ -52,6 +57,12 @@ void writeBytes(const fs::path& file, const std::vector<char>& bytes)
 {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::string fileBytes(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::vector<char> randomBytes(std::size_t n, std::uint64_t seed)
@@ -285,22 +296,163 @@ private slots:
         bad["marker_transform"] = "projective";
         bad["transform_smoothing"] = "none";
         QVERIFY2(expectError([&] { normalisationFromJson(bad); }, {"marker transform", "projective"}).isEmpty(), "");
-        // The landmarks' neutral reference travels as a PNG, bit for bit; a damaged or wrong-sized one is refused.
-        QVERIFY(!j.contains("neutral_reference_png"));
+        // The landmarks' neutral reference is a PNG blob of its own beside the settings (schema version 5); one
+        // inlined as base64, as project files before version 5 and version-1 actor packs hold it, is still read,
+        // bit for bit, and a damaged or wrong-sized one is refused.
+        QVERIFY(!j.contains("neutral_reference_png") && !hasNeutralReference(j));
         NormalisationSettings r = n;
         r.aligner = "landmarks";
         r.reference = cv::Mat(200, 160, CV_8UC1);
         cv::randu(r.reference, 0, 256);
-        const nlohmann::json rj = normalisationToJson(r);
-        QVERIFY(rj.contains("neutral_reference_png"));
+        std::vector<unsigned char> png;
+        QVERIFY(cv::imencode(".png", r.reference, png));
+        nlohmann::json rj = normalisationToJson(r);
+        QVERIFY(!hasNeutralReference(rj));
+        rj["neutral_reference_png"] = encodeBase64(png);
+        QVERIFY(hasNeutralReference(rj));
         QCOMPARE(cv::norm(normalisationFromJson(rj).reference, r.reference, cv::NORM_INF), 0.0);
         nlohmann::json damaged = rj;
         damaged["neutral_reference_png"] = "not*base64";
         QVERIFY2(expectError([&] { normalisationFromJson(damaged); }, {"base64"}).isEmpty(), "");
-        NormalisationSettings small = r;
-        small.reference = cv::Mat(10, 10, CV_8UC1, cv::Scalar(7));
-        nlohmann::json wrongSize = normalisationToJson(small);
+        std::vector<unsigned char> smallPng;
+        QVERIFY(cv::imencode(".png", cv::Mat(10, 10, CV_8UC1, cv::Scalar(7)), smallPng));
+        nlohmann::json wrongSize = rj;
+        wrongSize["neutral_reference_png"] = encodeBase64(smallPng);
         QVERIFY2(expectError([&] { normalisationFromJson(wrongSize); }, {"canonical size"}).isEmpty(), "");
+        // Through the store, the reference is a blob and comes back bit for bit.
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        ActorModel m = testing::toyActorModel("ann");
+        m.normalisation = r;
+        const long long id = p.models().save(p.actors().add("ann"), "default", m);
+        QVERIFY(p.models().get(id).hasReference);
+        QCOMPARE(cv::norm(p.models().load(id).normalisation.reference, r.reference, cv::NORM_INF), 0.0);
+        QCOMPARE(p.connection().scalar("SELECT count(*) FROM model_blobs WHERE name = 'neutral_reference.png'"), 1LL);
+        Statement(p.connection(), "UPDATE model_blobs SET data = ?1 WHERE name = 'neutral_reference.png'")
+            .bindBlob(1, std::vector<std::uint8_t>(smallPng.begin(), smallPng.end()))
+            .run();
+        QVERIFY2(expectError([&] { p.models().load(id); }, {"a.coart", "neutral reference", "canonical size"}).isEmpty(), "");
+    }
+
+    // One codec per model (db/ActorModelCodec.h): the store's document and blobs and the actor pack's manifest entry
+    // and zip entries are the same bytes, and a model comes back identical through either, field for field.
+    void modelCodecIsShared()
+    {
+        QTemporaryDir dir;
+        ActorModel m = testing::toyActorModel("ann", 12, 4);
+        m.proposedTemplate = m.faceTemplate;
+        m.proposedTemplate.name = "proposed";
+        m.normalisation.aligner = "landmarks";
+        m.normalisation.reference = cv::Mat(200, 160, CV_8UC1);
+        cv::randu(m.normalisation.reference, 0, 256);
+        m.report = {{"accuracy", 0.5}, {"weak", {"smile"}}};
+        const EncodedModel original = encodeActorModel(m);
+        const auto same = [](const EncodedModel& a, const EncodedModel& b, const std::string& prefix) {
+            if (a.document.dump() != b.document.dump())
+                return QString::fromStdString("documents differ:\n" + a.document.dump().substr(0, 300) + "\n" +
+                                              b.document.dump().substr(0, 300));
+            if (a.blobs.size() != b.blobs.size())
+                return QString("blob counts differ");
+            for (std::size_t i = 0; i < a.blobs.size(); ++i)
+                if (prefix + a.blobs[i].name != b.blobs[i].name || a.blobs[i].bytes != b.blobs[i].bytes)
+                    return QString::fromStdString("blob " + a.blobs[i].name + " differs");
+            return QString();
+        };
+        Project p = Project::create(in(dir, "a.coart"));
+        const long long id = p.models().save(p.actors().add("ann"), "default", m);
+        QString why = same(original, encodeActorModel(p.models().load(id)), "");
+        QVERIFY2(why.isEmpty(), qPrintable("store: " + why));
+        // The store holds exactly the codec's document and blobs.
+        EncodedModel stored;
+        {
+            Statement s(p.connection(), "SELECT document FROM models WHERE id = ?1");
+            s.bind(1, id).step();
+            stored.document = nlohmann::json::parse(s.getText(0));
+            Statement b(p.connection(), "SELECT name, data FROM model_blobs WHERE model_id = ?1");
+            b.bind(1, id);
+            while (b.step())
+                for (const NamedBlob& o : original.blobs)
+                    if (o.name == b.getText(0))
+                        QVERIFY2(o.bytes == b.getBlob(1), qPrintable(QString::fromStdString(o.name)));
+            QCOMPARE(p.connection().scalar("SELECT count(*) FROM model_blobs WHERE model_id = " + std::to_string(id)),
+                     static_cast<long long>(original.blobs.size()));
+        }
+        QCOMPARE(stored.document.dump(), original.document.dump());
+        // The pack: its manifest entry is the same document (plus the model's name, blobs under models/0/) and its
+        // entries the same blobs.
+        exportActorPack(p, "ann", in(dir, "ann.zip"));
+        {
+            ZipReadLimits limits;
+            limits.maxEntryBytes = [](const std::string&) { return std::int64_t(1) << 30; };
+            const ZipReader zip(in(dir, "ann.zip"), limits);
+            const auto text = zip.read("manifest.json", "the manifest");
+            nlohmann::json packed = nlohmann::json::parse(text.begin(), text.end())["models"][0];
+            QCOMPARE(packed["name"].get<std::string>(), std::string("default"));
+            packed.erase("name");
+            EncodedModel fromPack = encodeActorModel(m, "models/0/");
+            QCOMPARE(packed.dump(), fromPack.document.dump());
+            for (const NamedBlob& b : fromPack.blobs)
+                QVERIFY2(zip.read(b.name, b.name) == b.bytes, qPrintable(QString::fromStdString(b.name)));
+        }
+        Project other = Project::create(in(dir, "b.coart"));
+        importActorPack(other, in(dir, "ann.zip"));
+        why = same(original, encodeActorModel(other.models().load(other.models().list().at(0).id)), "");
+        QVERIFY2(why.isEmpty(), qPrintable("through the pack: " + why));
+    }
+
+    // One codec per character (core/render/CharacterCodec.h): the store's document and images and the character
+    // pack's manifest and entries are the same bytes, and the character comes back identical through either (the
+    // pack drops the clip id, which means nothing in another project).
+    void characterCodecIsShared()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "a.coart"));
+        Character fox = testing::toyCharacter("fox", 3);
+        fox.featherPixels = 4;
+        fox.regions[2].samples[0].provenance = {SampleProvenance::Kind::Generated, "", 0, 0};
+        const FaceTemplate t = p.faceTemplate();
+        const EncodedCharacter original = encodeCharacter(fox, t);
+        const long long id = p.characters().save(fox);
+        {
+            Statement s(p.connection(), "SELECT document FROM characters WHERE id = ?1");
+            s.bind(1, id).step();
+            QCOMPARE(nlohmann::json::parse(s.getText(0)).dump(), original.document.dump());
+            Statement b(p.connection(), "SELECT data FROM character_blobs WHERE character_id = ?1 AND name = ?2");
+            for (const NamedBlob& o : original.blobs) {
+                b.reset();
+                QVERIFY2(b.bind(1, id).bind(2, o.name).step() && b.getBlob(0) == o.bytes, qPrintable(QString::fromStdString(o.name)));
+            }
+            QCOMPARE(p.connection().scalar("SELECT count(*) FROM character_blobs WHERE character_id = " + std::to_string(id)),
+                     static_cast<long long>(original.blobs.size()));
+        }
+        const auto sameAs = [&](const Character& back) {
+            const EncodedCharacter e = encodeCharacter(back, t);
+            if (e.document.dump() != original.document.dump())
+                return QString::fromStdString("documents differ:\n" + e.document.dump().substr(0, 300));
+            for (std::size_t i = 0; i < e.blobs.size(); ++i)
+                if (e.blobs[i].name != original.blobs[i].name || e.blobs[i].bytes != original.blobs[i].bytes)
+                    return QString::fromStdString("image " + e.blobs[i].name + " differs");
+            return QString();
+        };
+        QString why = sameAs(p.characters().load(id));
+        QVERIFY2(why.isEmpty(), qPrintable("store: " + why));
+        exportCharacterPack(p, "fox", in(dir, "fox.zip"));
+        {
+            ZipReadLimits limits;
+            limits.maxEntryBytes = [](const std::string&) { return std::int64_t(1) << 30; };
+            const ZipReader zip(in(dir, "fox.zip"), limits);
+            const auto text = zip.read("manifest.json", "the manifest");
+            nlohmann::json manifest = nlohmann::json::parse(text.begin(), text.end());
+            for (const char* k : {"format", "version", "template"})
+                manifest.erase(k);
+            QCOMPARE(manifest.dump(), original.document.dump());
+            for (const NamedBlob& b : original.blobs)
+                QVERIFY2(zip.read(b.name, b.name) == b.bytes, qPrintable(QString::fromStdString(b.name)));
+        }
+        Project other = Project::create(in(dir, "b.coart"));
+        const StoredCharacter stored = importCharacterPack(other, in(dir, "fox.zip"));
+        why = sameAs(other.characters().load(stored.id));
+        QVERIFY2(why.isEmpty(), qPrintable("through the pack: " + why));
     }
 
     void untrainedRegionsRoundTrip()
@@ -340,14 +492,14 @@ private slots:
         Project p = Project::create(in(dir, "a.coart"));
         const long long id = p.models().save(p.actors().add("ann"), "default", testing::toyActorModel("ann"));
         Connection& c = p.connection();
-        const long long region = c.scalar("SELECT id FROM model_regions WHERE idx = 3");
+        const std::string b = "regions/3/B.camx"; // region 3: eye-left
         const auto original = [&] {
-            Statement s(c, "SELECT basis_b FROM model_regions WHERE id = ?1");
-            s.bind(1, region).step();
+            Statement s(c, "SELECT data FROM model_blobs WHERE model_id = ?1 AND name = ?2");
+            s.bind(1, id).bind(2, b).step();
             return s.getBlob(0);
         }();
         const auto store = [&](const std::vector<std::uint8_t>& blob) {
-            Statement(c, "UPDATE model_regions SET basis_b = ?1 WHERE id = ?2").bindBlob(1, blob).bind(2, region).run();
+            Statement(c, "UPDATE model_blobs SET data = ?1 WHERE model_id = ?2 AND name = ?3").bindBlob(1, blob).bind(2, id).bind(3, b).run();
         };
         auto flipped = original;
         flipped[flipped.size() / 2] ^= 0x40;
@@ -361,8 +513,16 @@ private slots:
         why = expectError([&] { p.models().load(id); }, {"basis B", "should be"});
         QVERIFY2(why.isEmpty(), qPrintable(why));
         store(original);
-        Statement(c, "UPDATE model_regions SET dimension = 1000000000 WHERE id = ?1").bind(1, region).run();
-        why = expectError([&] { p.models().load(id); }, {"implausible size"});
+        Statement(c, "DELETE FROM model_blobs WHERE model_id = ?1 AND name = ?2").bind(1, id).bind(2, b).run();
+        why = expectError([&] { p.models().load(id); }, {"a.coart", "eye-left", "basis B", "missing"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        Statement(c, "UPDATE models SET document = json_set(document, '$.regions[3].dimension', 1000000000) WHERE id = ?1")
+            .bind(1, id)
+            .run();
+        why = expectError([&] { p.models().load(id); }, {"eye-left", "implausible size"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        Statement(c, "UPDATE models SET document = '{not json' WHERE id = ?1").bind(1, id).run();
+        why = expectError([&] { p.models().load(id); }, {"a.coart", "JSON"});
         QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
@@ -420,11 +580,18 @@ private slots:
         Character bad = fox;
         bad.regions[0].samples[0].image = cv::Mat(5, 5, CV_8UC4, cv::Scalar::all(0));
         QVERIFY2(expectError([&] { p.characters().save(bad); }, {"fox", "placement's size"}).isEmpty(), "");
-        Statement(p.connection(), "UPDATE character_regions SET w = 41 WHERE idx = 0").run();
-        QString why = expectError([&] { p.characters().load(id); }, {"fox", "stored image is 40x30, expected 41x30"});
+        Statement(p.connection(), "UPDATE characters SET document = json_set(document, '$.regions[0].placement[2]', 41)").run();
+        QString why = expectError([&] { p.characters().load(id); }, {"a.coart", "fox", "mask", "the PNG is 40x30, expected 41x30"});
         QVERIFY2(why.isEmpty(), qPrintable(why));
-        Statement(p.connection(), "UPDATE characters SET neutral = ?1").bindBlob(1, std::vector<std::uint8_t>(50, 7)).run();
-        why = expectError([&] { p.characters().load(id); }, {"neutral image", "not a PNG"});
+        Statement(p.connection(), "UPDATE characters SET document = json_set(document, '$.regions[0].placement[2]', 40)").run();
+        QCOMPARE(p.characters().load(id).regions[0].placement.width, 40);
+        Statement(p.connection(), "UPDATE character_blobs SET data = ?1 WHERE name = 'neutral.png'")
+            .bindBlob(1, std::vector<std::uint8_t>(50, 7))
+            .run();
+        why = expectError([&] { p.characters().load(id); }, {"a.coart", "fox", "neutral face", "not a PNG"});
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        Statement(p.connection(), "DELETE FROM character_blobs WHERE name = 'neutral.png'").run();
+        why = expectError([&] { p.characters().load(id); }, {"a.coart", "fox", "neutral face", "missing"});
         QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
@@ -495,8 +662,15 @@ private slots:
                 migrate(c, 0, from);
                 t.commit();
             }
-            QString why = expectError([&] { Project::open(file, Project::Access::ReadOnly); }, {"older", "read-write"});
-            QVERIFY2(why.isEmpty(), qPrintable(why));
+            // A read-only look reads it as the current schema without writing the file (a migrated copy in memory).
+            const std::string before = fileBytes(file);
+            {
+                const Project r = Project::open(file, Project::Access::ReadOnly);
+                QCOMPARE(r.schemaVersion(), from);
+                QCOMPARE(r.info().actors, 0LL);
+                QVERIFY(r.models().list().empty());
+            }
+            QVERIFY(fileBytes(file) == before);
             Project p = Project::open(file);
             QCOMPARE(p.schemaVersion(), currentSchemaVersion());
             QCOMPARE(p.integrityCheck(), std::string("ok"));

@@ -1,9 +1,13 @@
 // Benchmarks of the project file (issue 5): open a project with 10 clips and 3 characters (including the quick
-// check every open runs), save a trained model (replacing it, as retraining does), write a 30 s take.
+// check every open runs), save a trained model (replacing it, as retraining does) and load it, move it through an
+// actor pack into another project (both through the one model codec, db/ActorModelCodec.h), write a 30 s take.
 #include "core/toy/ToyFixtures.h" // the same toy model and character the db tests use
+#include "db/ActorPack.h"
 #include "db/Project.h"
 
 #include <benchmark/benchmark.h>
+
+#include <opencv2/imgproc.hpp>
 
 #include <fstream>
 #include <random>
@@ -81,6 +85,54 @@ void BM_SaveModel(benchmark::State& state)
     state.SetLabel("9 regions x 1600 px, replaced in place");
 }
 BENCHMARK(BM_SaveModel)->Unit(benchmark::kMillisecond);
+
+// The default template's nine regions at 40x40 px, landmarks-registered: with a 160x200 neutral reference face.
+ActorModel referenceModel()
+{
+    ActorModel model = testing::toyActorModel("ann", 40);
+    model.normalisation.aligner = "landmarks";
+    model.normalisation.reference = cv::Mat(200, 160, CV_8UC1);
+    cv::randu(model.normalisation.reference, 60, 200);
+    cv::GaussianBlur(model.normalisation.reference, model.normalisation.reference, {0, 0}, 3);
+    return model;
+}
+
+void BM_LoadModel(benchmark::State& state)
+{
+    const fs::path file = benchDir() / "load.coart";
+    fs::remove(file);
+    long long id = 0;
+    {
+        db::Project created = db::Project::create(file);
+        id = created.models().save(created.actors().add("ann"), "default", referenceModel());
+    }
+    // What the model costs on disk: the closed (checkpointed) file, with nothing else in it but an actor.
+    state.counters["file_KiB"] = static_cast<double>(fs::file_size(file)) / 1024.0;
+    db::Project p = db::Project::open(file);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(p.models().load(id).regions.size());
+    state.SetLabel("9 regions x 1600 px + reference face, decoded and validated");
+}
+BENCHMARK(BM_LoadModel)->Unit(benchmark::kMillisecond);
+
+void BM_ActorPackRoundTrip(benchmark::State& state)
+{
+    const fs::path file = benchDir() / "pack-source.coart", pack = benchDir() / "ann.zip",
+                   target = benchDir() / "pack-target.coart";
+    fs::remove(file);
+    db::Project p = db::Project::create(file);
+    p.models().save(p.actors().add("ann"), "default", referenceModel());
+    for (auto _ : state) {
+        db::exportActorPack(p, "ann", pack);
+        std::error_code ec;
+        for (const char* suffix : {"", "-wal", "-shm"})
+            fs::remove(target.string() + suffix, ec);
+        db::Project other = db::Project::create(target);
+        benchmark::DoNotOptimize(db::importActorPack(other, pack));
+    }
+    state.SetLabel("export one model (9 regions x 1600 px + reference), import into a new project");
+}
+BENCHMARK(BM_ActorPackRoundTrip)->Unit(benchmark::kMillisecond);
 
 void BM_WriteTake(benchmark::State& state)
 {

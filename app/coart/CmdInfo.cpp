@@ -3,6 +3,7 @@
 #include "app/coart/Commands.h"
 #include "core/Error.h"
 #include "db/Project.h"
+#include "db/Schema.h"
 
 #include <nlohmann/json.hpp>
 
@@ -45,7 +46,11 @@ void addInfoCommand(CLI::App& app)
                 {"integrity", i.integrity}, {"trained_models", models}};
             std::cout << j.dump(2) << "\n";
         } else {
-            std::cout << i.path << ": CoArt project, schema version " << i.schemaVersion << ", template \""
+            std::cout << i.path << ": CoArt project, schema version " << i.schemaVersion;
+            if (i.schemaVersion < db::currentSchemaVersion())
+                std::cout << " (older than this build's " << db::currentSchemaVersion()
+                          << ": read through an upgraded copy in memory; opening it read-write upgrades the file)";
+            std::cout << ", template \""
                       << i.templateName << "\", created " << i.createdAt << "\n"
                       << "  " << i.actors << " actors, " << i.sessions << " sessions, " << i.clips << " clips, "
                       << i.models << " models, " << i.characters << " characters, " << i.takes << " takes\n"

@@ -16,6 +16,7 @@ coart_core_module(io
   ZipArchive.h ZipArchive.cpp
   JsonFields.h
   PngHeader.h
+  NamedBlobs.h
   Base64.h Base64.cpp
   PrintableText.h PrintableText.cpp
   EnumNames.h)

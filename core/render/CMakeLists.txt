@@ -7,6 +7,7 @@ coart_core_module(render DEPS io model SOURCES
   StateCrossFade.h StateCrossFade.cpp
   Compositor.h Compositor.cpp
   CharacterFolder.h CharacterFolder.cpp
+  CharacterCodec.h CharacterCodec.cpp
   CharacterPack.h CharacterPack.cpp
   VideoCharacter.h VideoCharacter.cpp
   VideoSamples.h VideoSamples.cpp

@@ -1,6 +1,7 @@
 #include "core/render/CharacterFolder.h"
 
 #include "core/Error.h"
+#include "core/render/CharacterCodec.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -288,42 +289,35 @@ Character loadCharacterFolder(const fs::path& dir, const SvgRasteriser& svg, con
 
 void saveCharacterFolder(const Character& c, const FaceTemplate& t, const fs::path& dir)
 {
-    validateCharacter(c);
-    auto write = [&](const std::string& rel, const cv::Mat& image) {
-        const fs::path file = dir / rel;
+    // The images and their names are the character codec's (core/render/CharacterCodec.h); the folder's manifest
+    // is the authoring format, which lists each state's file instead of the samples' provenance.
+    const EncodedCharacter encoded = encodeCharacter(c, t);
+    for (const NamedBlob& b : encoded.blobs) {
+        const fs::path file = dir / b.name;
         std::error_code ec;
         fs::create_directories(file.parent_path(), ec);
-        if (!cv::imwrite(file.string(), image))
+        std::ofstream out(file, std::ios::binary);
+        if (!out.write(reinterpret_cast<const char*>(b.bytes.data()), static_cast<std::streamsize>(b.bytes.size())))
             throw Error("character \"" + c.name + "\": cannot write " + file.string());
-    };
+    }
+    const json& doc = encoded.document;
     json regions = json::array();
-    for (const auto& r : c.regions) {
-        const std::string mask = "masks/" + r.name + ".png";
-        write(mask, r.mask);
+    for (const json& r : doc.at("regions")) {
         json muscles = json::array();
-        for (std::size_t i = 0; i < r.muscles.size(); ++i) {
-            const int m = r.muscles[i];
-            if (m < 0 || static_cast<std::size_t>(m) >= t.muscles.size())
-                throw Error("character \"" + c.name + "\", region \"" + r.name + "\": muscle " + std::to_string(m) +
-                            " is not in template \"" + t.name + "\"");
-            const std::string muscle = t.muscles[static_cast<std::size_t>(m)].name;
+        for (const json& m : r.at("muscles")) {
             json states = json::array();
-            for (int k = 1; k <= r.states[i]; ++k) {
-                const std::string rel = "states/" + r.name + "/" + muscle + "-" + std::to_string(k) + ".png";
-                write(rel, r.sample(m, k)->image);
-                states.push_back(rel);
-            }
-            muscles.push_back({{"muscle", muscle}, {"states", states}});
+            for (const json& s : m.at("samples"))
+                states.push_back(s.at("image"));
+            muscles.push_back({{"muscle", m.at("muscle")}, {"states", states}});
         }
-        regions.push_back({{"name", r.name},
-                           {"placement", {r.placement.x, r.placement.y, r.placement.width, r.placement.height}},
-                           {"mask", {{"png", mask}}},
+        regions.push_back({{"name", r.at("name")},
+                           {"placement", r.at("placement")},
+                           {"mask", {{"png", r.at("mask")}}},
                            {"muscles", muscles}});
     }
-    write("neutral.png", c.neutral);
-    const json manifest = {{"format", "coart-character"}, {"version", 1},     {"name", c.name},
-                           {"canvas", {c.neutral.cols, c.neutral.rows}},   {"neutral", "neutral.png"},
-                           {"feather", c.featherPixels},                   {"regions", regions}};
+    const json manifest = {{"format", "coart-character"}, {"version", 1},         {"name", c.name},
+                           {"canvas", doc.at("canvas")},   {"neutral", doc.at("neutral")}, {"feather", c.featherPixels},
+                           {"regions", regions}};
     std::ofstream f(dir / "manifest.json", std::ios::binary);
     if (!(f << manifest.dump(1) << "\n"))
         throw Error("character \"" + c.name + "\": cannot write " + (dir / "manifest.json").string());

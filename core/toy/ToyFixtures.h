@@ -17,12 +17,12 @@
 
 namespace coart::testing {
 
-/// Trains every region of the default template on a `side` x `side` toy region (PCA: fast and deterministic).
-inline ActorModel toyActorModel(const std::string& actor, int side = 16, std::uint64_t seed = 1)
+/// Trains every region of template `t` on a `side` x `side` toy region (PCA: fast and deterministic).
+inline ActorModel toyActorModel(const FaceTemplate& t, const std::string& actor, int side, std::uint64_t seed)
 {
     ActorModel m;
     m.actor = actor;
-    m.faceTemplate = defaultTemplate();
+    m.faceTemplate = t;
     m.basis = BasisKind::Pca;
     m.trainingParameters = {{"basis", "pca"}, {"seed", seed}};
     m.report = {{"note", "toy"}};
@@ -43,6 +43,12 @@ inline ActorModel toyActorModel(const std::string& actor, int side = 16, std::ui
         m.regions.push_back(trainRegion(set, o));
     }
     return m;
+}
+
+/// Trains every region of the default template on a `side` x `side` toy region.
+inline ActorModel toyActorModel(const std::string& actor, int side = 16, std::uint64_t seed = 1)
+{
+    return toyActorModel(defaultTemplate(), actor, side, seed);
 }
 
 /// A character over the default template: a 160x200 neutral face, one element per region, 2 states per muscle.
