@@ -50,6 +50,16 @@ target_link_libraries(db_crash_child PRIVATE coart::db coart::toy)
 # It never touches video: without the FFmpeg libraries it starts in milliseconds, so the 200 kills stay quick.
 target_link_options(db_crash_child PRIVATE -Wl,--as-needed)
 coart_target_warnings(db_crash_child)
+# The project file of every released schema version (tests/data/schema/, README there), the program that writes
+# one, and the test that opens, migrates and round-trips each.
+add_library(coart_schemafixtures STATIC support/SchemaFixtures.h support/SchemaFixtures.cpp)
+target_link_libraries(coart_schemafixtures PUBLIC coart::db coart::toy opencv_videoio opencv_imgcodecs)
+coart_target_warnings(coart_schemafixtures)
+add_executable(make_schema_fixture make_schema_fixture.cpp)
+set_target_properties(make_schema_fixture PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+target_link_libraries(make_schema_fixture PRIVATE coart_schemafixtures)
+coart_target_warnings(make_schema_fixture)
+coart_add_test(test_schema LABEL db SOURCES test_schema.cpp LIBS coart_schemafixtures)
 coart_add_test(test_db_crash LABEL db SOURCES test_db_crash.cpp LIBS coart::db coart::toy opencv_videoio)
 add_dependencies(test_db_crash db_crash_child)
 coart_add_test(test_workflow LABEL app SOURCES test_workflow.cpp LIBS coart::core Qt6::Gui)
