@@ -25,6 +25,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(CoartDependencies)
 include(CoartWarnings)
+include(CoartSanitizers)
 
 enable_testing()
 
@@ -32,6 +33,8 @@ add_subdirectory(core)
 add_subdirectory(db)
 add_subdirectory(ui)
 add_subdirectory(app)
+# The readers of untrusted input as fuzz targets (COART_FUZZ) and for the regression test of what they found.
+add_subdirectory(fuzz)
 if(COART_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

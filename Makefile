@@ -4,6 +4,8 @@
 #   make test    deps + build + ctest
 #   make demo    deps + build + the main job (coart demo)
 #   make bench   build + coart-bench, writing build/bench.json
+#   make sanitize  the whole suite with AddressSanitizer + UBSan in build-sanitize/ (README "Hardening")
+#   make fuzz    libFuzzer targets for every reader of untrusted input, FUZZ_SECONDS each, in build-fuzz/
 
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
@@ -23,23 +25,43 @@ DEB_PACKAGES := \
   libsqlite3-dev zlib1g-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
   liblo-dev libexpat1-dev libmagick++-6.q16-dev \
   xvfb xauth
+# What `make fuzz` adds: clang 14 and its runtime libraries (libFuzzer, the sanitizers' clang runtime).
+# `make sanitize` needs nothing more: GCC's libasan and libubsan come with g++.
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
-.PHONY: all build deps test demo bench clean
+SANITIZE_DIR ?= build-sanitize
+FUZZ_DIR     ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?=
+# Sanitizer builds: optimised enough that the suite runs in reasonable time, with the debug info that makes
+# reports point at lines; NDEBUG as in Release, so what is checked is what ships.
+SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  -DCOART_BUILD_BENCH=OFF
+
+.PHONY: all build deps fuzz-deps test demo bench sanitize fuzz clean
+
+# $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
+define install-missing
+	@missing=""; \
+	for p in $(1); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make: installing$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	else \
+	  echo "make: all $(words $(1)) Debian packages present"; \
+	fi
+endef
 
 all: build
 
 deps:
-	@missing=""; \
-	for p in $(DEB_PACKAGES); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	  echo "make deps: installing$$missing"; \
-	  $(SUDO) apt-get update -qq && \
-	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
-	else \
-	  echo "make deps: all $(words $(DEB_PACKAGES)) Debian packages present"; \
-	fi
+	$(call install-missing,$(DEB_PACKAGES))
+
+fuzz-deps:
+	$(call install-missing,$(FUZZ_PACKAGES))
 
 build:
 	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCOART_WERROR=$(WERROR) > $(BUILD_DIR).configure.log 2>&1 \
@@ -61,5 +83,32 @@ demo: deps
 bench: build
 	$(BUILD_DIR)/bin/coart-bench --benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json
 
+# Every test under ASan + UBSan (GCC's). A report ends its process with exit code 86 and is written to
+# $(SANITIZE_DIR)/sanitizer-logs (children's stderr is often captured by the tests), printed here; any report
+# fails the target even when the test that caught it passed. The folder is world-writable because a test runs
+# children as an unprivileged user.
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_DIR) -G Ninja $(SANITIZE_FLAGS) -DCOART_SANITIZE=ON -DCOART_WERROR=OFF \
+	  > $(SANITIZE_DIR).configure.log 2>&1 || { cat $(SANITIZE_DIR).configure.log; exit 1; }
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	@rm -rf $(SANITIZE_DIR)/sanitizer-logs; mkdir -p -m 1777 $(SANITIZE_DIR)/sanitizer-logs
+	@cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS); rc=$$?; \
+	  reports=$$(ls sanitizer-logs); \
+	  for f in $$reports; do echo "=== $(SANITIZE_DIR)/sanitizer-logs/$$f"; cat sanitizer-logs/$$f; done; \
+	  if [ -n "$$reports" ]; then echo "make sanitize: $$(echo $$reports | wc -w) sanitizer reports"; exit 1; fi; \
+	  exit $$rc
+
+# libFuzzer (clang) targets, only the libraries they need; seeds made by the normal build's coart.
+fuzz: deps fuzz-deps
+	@$(MAKE) --no-print-directory build
+	@cmake -S . -B $(FUZZ_DIR) -G Ninja $(SANITIZE_FLAGS) -DCMAKE_CXX_COMPILER=clang++-14 -DCOART_FUZZ=ON \
+	  -DCOART_BUILD_TESTS=OFF -DCOART_WERROR=OFF > $(FUZZ_DIR).configure.log 2>&1 \
+	  || { cat $(FUZZ_DIR).configure.log; exit 1; }
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target coart_fuzzers
+	@rm -rf $(FUZZ_DIR)/fuzz-seeds
+	fuzz/make-seeds.sh $(BUILD_DIR)/bin/coart $(FUZZ_DIR)/fuzz/coart-fuzz-layered-seeds $(FUZZ_DIR)/fuzz-seeds
+	fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(SANITIZE_DIR) $(SANITIZE_DIR).configure.log \
+	  $(FUZZ_DIR) $(FUZZ_DIR).configure.log

@@ -14,8 +14,20 @@ function(coart_add_test name)
   # QtTest counts initTestCase/cleanupTestCase as passed, so the test is skipped when a slot skipped and none
   # failed. A failure still fails the test.
   set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped")
-  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;COART_SOURCE_DIR=${PROJECT_SOURCE_DIR};COART_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+  set(env "QT_QPA_PLATFORM=offscreen;COART_SOURCE_DIR=${PROJECT_SOURCE_DIR};COART_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+  if(COART_SANITIZE)
+    # `make sanitize`: a report ends the process (the test's or a `coart` it runs, which inherits this) with exit
+    # code 86 and goes to sanitizer-logs/, which the Makefile prints: a child's stderr is often captured by the
+    # test, and an expected failure exit would hide a report in it. Third-party leaks: tests/sanitizers/lsan.supp.
+    # The suite runs 2-3x slower under the sanitizers, hence the longer timeout.
+    set(logs "${PROJECT_BINARY_DIR}/sanitizer-logs")
+    list(APPEND env
+      "ASAN_OPTIONS=halt_on_error=1:exitcode=86:detect_leaks=1:log_path=${logs}/asan"
+      "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=${logs}/ubsan"
+      "LSAN_OPTIONS=exitcode=86:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}")
 endfunction()
 
 coart_add_test(test_model LABEL core SOURCES test_model.cpp LIBS coart::core)
@@ -100,3 +112,6 @@ add_dependencies(test_livepreview coart)
 # `coart train` + `coart eval` on the same clips.
 coart_add_test(test_wizard LABEL ui SOURCES test_wizard.cpp support/ScriptedPrompts.h support/CoartProcess.h LIBS coart::ui)
 add_dependencies(test_wizard coart)
+# What the fuzzers found (make fuzz): each input of tests/data/fuzz/TARGET/ through that target's reader, refused
+# with a coart::Error.
+coart_add_test(test_fuzz_regressions LABEL core SOURCES test_fuzz_regressions.cpp LIBS coart_fuzzreaders Qt6::Core)
