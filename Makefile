@@ -34,9 +34,12 @@ FUZZ_DIR     ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?=
 # Sanitizer builds: optimised enough that the suite runs in reasonable time, with the debug info that makes
-# reports point at lines; NDEBUG as in Release, so what is checked is what ships.
-SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+# reports point at lines (line tables only for the big suite: they compile and link faster); NDEBUG as in
+# Release, so what is checked is what ships.
+SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCOART_BUILD_BENCH=OFF
+FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  -DCOART_BUILD_BENCH=OFF -DCOART_BUILD_TESTS=OFF -DCMAKE_CXX_COMPILER=clang++-14
 
 .PHONY: all build deps fuzz-deps test demo bench sanitize fuzz clean
 
@@ -101,8 +104,8 @@ sanitize: deps
 # libFuzzer (clang) targets, only the libraries they need; seeds made by the normal build's coart.
 fuzz: deps fuzz-deps
 	@$(MAKE) --no-print-directory build
-	@cmake -S . -B $(FUZZ_DIR) -G Ninja $(SANITIZE_FLAGS) -DCMAKE_CXX_COMPILER=clang++-14 -DCOART_FUZZ=ON \
-	  -DCOART_BUILD_TESTS=OFF -DCOART_WERROR=OFF > $(FUZZ_DIR).configure.log 2>&1 \
+	@cmake -S . -B $(FUZZ_DIR) -G Ninja $(FUZZ_FLAGS) -DCOART_FUZZ=ON -DCOART_WERROR=OFF \
+	  > $(FUZZ_DIR).configure.log 2>&1 \
 	  || { cat $(FUZZ_DIR).configure.log; exit 1; }
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target coart_fuzzers
 	@rm -rf $(FUZZ_DIR)/fuzz-seeds

@@ -12,8 +12,10 @@
 #include "core/render/CharacterFolder.h"
 #include "core/render/CharacterPack.h"
 #include "core/render/CurvesCsv.h"
+#ifndef COART_FUZZ_NO_DB
 #include "db/ActorPack.h"
 #include "db/Project.h"
+#endif
 
 #include <cstdlib>
 #include <fstream>
@@ -56,12 +58,6 @@ void writeBytes(const fs::path& file, const std::uint8_t* data, std::size_t size
         throw std::runtime_error("fuzz: cannot write the input to " + file.string());
 }
 
-std::vector<std::uint8_t> readBytes(const fs::path& file)
-{
-    std::ifstream f(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
 const FaceTemplate& faceTemplate()
 {
     static const FaceTemplate t = defaultTemplate();
@@ -86,6 +82,13 @@ cv::Mat blankSvg(const std::string&, cv::Size size)
     if (size.width <= 0 || size.height <= 0 || size.width > 2048 || size.height > 2048)
         throw std::runtime_error("the fuzz rasteriser draws at most 2048x2048");
     return cv::Mat(size, CV_8UC4, cv::Scalar(255, 255, 255, 255));
+}
+
+#ifndef COART_FUZZ_NO_DB
+std::vector<std::uint8_t> readBytes(const fs::path& file)
+{
+    std::ifstream f(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
 // The bytes of an empty project made by this build: each project-based input starts from the same file.
@@ -126,6 +129,8 @@ void loadEverything(const db::Project& p)
         (void)p.takes().load(t.id);
 }
 
+#endif
+
 struct Target {
     const char* file; // the name of the input file in the scratch folder
     bool zip;
@@ -141,13 +146,6 @@ const std::map<std::string, Target>& targets()
              (void)loadCharacterFolder(characterFolder(), blankSvg, faceTemplate());
          }}},
         {"character-pack", {"pack.zip", true, [](const fs::path& f) { (void)readCharacterPack(f, faceTemplate()); }}},
-        {"actor-pack", {"actor.zip", true, [](const fs::path& f) {
-             const fs::path project = scratch() / "import.coart";
-             const std::vector<std::uint8_t>& empty = emptyProject();
-             placeProject(project, empty.data(), empty.size());
-             db::Project p = db::Project::open(project);
-             (void)db::importActorPack(p, f);
-         }}},
         {"curves-csv", {"curves.csv", false, [](const fs::path& f) { (void)readCurvesCsv(f, faceTemplate()); }}},
         {"truth-csv", {"truth.csv", false, [](const fs::path& f) { (void)loadTruthCsv(f); }}},
         {"osc-mapping", {"mapping.json", false, [](const fs::path& f) {
@@ -155,13 +153,22 @@ const std::map<std::string, Target>& targets()
              const BlendshapeEvaluator e(m, faceTemplate(), f.string());
              (void)e.evaluate(std::vector<double>(faceTemplate().muscles.size(), 0.5));
          }}},
-        {"project-file", {"project.coart", false, [](const fs::path& f) {
-             loadEverything(db::Project::open(f, db::Project::Access::ReadOnly));
-         }}},
         {"layered-art", {"drawing.ora", true, [](const fs::path& f) {
              const LayeredImage art = readLayeredFile(f);
              (void)importLayeredAsNew(art, "drawn", faceTemplate());
          }}},
+#ifndef COART_FUZZ_NO_DB
+        {"actor-pack", {"actor.zip", true, [](const fs::path& f) {
+             const fs::path project = scratch() / "import.coart";
+             const std::vector<std::uint8_t>& empty = emptyProject();
+             placeProject(project, empty.data(), empty.size());
+             db::Project p = db::Project::open(project);
+             (void)db::importActorPack(p, f);
+         }}},
+        {"project-file", {"project.coart", false, [](const fs::path& f) {
+             loadEverything(db::Project::open(f, db::Project::Access::ReadOnly));
+         }}},
+#endif
     };
     return all;
 }
@@ -199,10 +206,13 @@ void readInput(const std::string& name, const std::uint8_t* data, std::size_t si
 {
     const Target& t = target(name);
     const fs::path file = inputPath(name);
-    if (name == "project-file")
+#ifndef COART_FUZZ_NO_DB
+    if (name == "project-file") {
         placeProject(file, data, size);
-    else
-        writeBytes(file, data, size);
+        return t.read(file);
+    }
+#endif
+    writeBytes(file, data, size);
     t.read(file);
 }
 

@@ -4,6 +4,9 @@
 // (tests/test_fuzz_regressions.cpp over tests/data/fuzz/TARGET/*), so a crash input replays through exactly the
 // code the fuzzer ran.
 //
+// The fuzz build also compiles it with COART_FUZZ_NO_DB, for the targets that need no project (so they link, and
+// can run, before db and the modules only it needs are built); then actor-pack and project-file are absent.
+//
 // The contract under test: a reader either accepts the input or throws coart::Error; anything else (a crash, a
 // sanitizer report, another exception type) is a bug.
 #include <cstddef>
