@@ -21,8 +21,12 @@ for t in $targets; do
   mkdir -p "$corpus" "$artifacts"
   log="$build/fuzz-logs/$t.log"
   mkdir -p "$build/fuzz-logs"
-  "$build/fuzz/fuzz-$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2560 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$corpus" "$build/fuzz-seeds/$t" > "$log" 2>&1
+  # libFuzzer's default -max_len (1 MiB for big seeds) would cut an actor pack or a project short: the largest
+  # seed and a quarter more.
+  largest=$(find "$build/fuzz-seeds/$t" -type f -printf '%s\n' | sort -n | tail -1)
+  maxlen=$(( ${largest:-4096} + ${largest:-4096} / 4 + 4096 ))
+  "$build/fuzz/fuzz-$t" -max_total_time="$seconds" -max_len=$maxlen -timeout=30 -rss_limit_mb=2560 -print_final_stats=1 \
+    -dict="$src/fuzz/numbers.dict" -artifact_prefix="$artifacts/" "$corpus" "$build/fuzz-seeds/$t" > "$log" 2>&1
   rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)

@@ -46,7 +46,8 @@ BlendshapeMapping readBlendshapeMappingJson(const std::string& text, const FaceT
     Json j;
     try {
         j = Json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // Not only parse_error: a number beyond double ("1e3005") is an out_of_range thrown while parsing.
         throw Error(source + ": not valid JSON (" + e.what() + ")");
     }
     if (!j.is_object())

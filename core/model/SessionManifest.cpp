@@ -210,7 +210,8 @@ SessionManifest readSessionManifest(const std::string& text, const std::string& 
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // Not only parse_error: a number beyond double ("1e3005") is an out_of_range thrown while parsing.
         throw Error(source + ": not valid JSON (" + e.what() + ")");
     }
     SessionManifest m;

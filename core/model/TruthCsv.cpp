@@ -5,6 +5,8 @@
 #include "core/io/TextFile.h"
 
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <sstream>
 
@@ -78,7 +80,8 @@ TruthTable readTruthCsv(const std::string& text, const std::string& source)
             throw Error(where + ": " + std::to_string(cells.size()) + " columns, the header has " + std::to_string(header.size()));
         TruthRow row;
         const double frame = number(cells[0], where + ", column frame");
-        if (frame != static_cast<int>(frame) || frame < 0)
+        // The range first: casting a double beyond int's range is undefined (the fuzzer's 1e21, tests/data/fuzz).
+        if (!(frame >= 0 && frame <= std::numeric_limits<int>::max()) || frame != std::floor(frame))
             throw Error(where + ": frame \"" + cells[0] + "\" is not a frame index");
         row.frame = static_cast<int>(frame);
         if (!t.rows.empty() && row.frame <= t.rows.back().frame)

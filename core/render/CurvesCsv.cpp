@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 namespace coart {
 
@@ -69,7 +70,12 @@ MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate
         if (cells.size() < header.size())
             throw Error(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
                         std::to_string(header.size()));
-        c.frames.push_back(static_cast<int>(number(cells[static_cast<std::size_t>(frameColumn)], where + ", frame")));
+        // A frame index: a whole number within int's range (casting a double beyond it is undefined behaviour).
+        const std::string& frameCell = cells[static_cast<std::size_t>(frameColumn)];
+        const double frame = number(frameCell, where + ", frame");
+        if (!(frame >= 0 && frame <= std::numeric_limits<int>::max()) || frame != std::floor(frame))
+            throw Error(where + ", frame: \"" + frameCell + "\" is not a frame index");
+        c.frames.push_back(static_cast<int>(frame));
         c.times.push_back(number(cells[static_cast<std::size_t>(timeColumn)], where + ", time"));
         std::vector<double> levels;
         for (std::size_t m = 0; m < muscleColumns.size(); ++m) {

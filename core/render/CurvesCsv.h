@@ -17,8 +17,8 @@ struct MuscleCurves {
     double framesPerSecond(double fallback = 30.0) const;
 };
 
-/// Throws coart::Error naming the file and line: a missing frame, time or muscle column, a non-numeric cell, a
-/// level outside [0,1], a short row; no rows at all is an error too.
+/// Throws coart::Error naming the file and line: a missing frame, time or muscle column, a non-numeric cell, a frame
+/// that is not a whole number in 0..2^31-1, a level outside [0,1], a short row; no rows at all is an error too.
 MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate& faceTemplate);
 
 } // namespace coart
