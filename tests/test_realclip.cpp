@@ -11,6 +11,7 @@
 // inside the smile clip but before its gesture) and kSmileLast+1 .. 71 (the held smile) are never trained on; the
 // test asserts the onsets that make this true. The first-third vs last-third comparison runs over the whole clip,
 // and its last third lies entirely in the held-out smile.
+#include "core/model/FrameRange.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/CsvTable.h"
 
@@ -23,6 +24,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <map>
 
 namespace {
 
@@ -156,6 +158,74 @@ private slots:
         QVERIFY(heldOutNeutral < 0.05);
         QVERIFY(neutralMouth >= kLastNeutral); // all 17 measured; one may flicker
         QCOMPARE(untrainedActive, 0);
+    }
+
+    void aBlinkTheGateHoldsIsReported()
+    {
+        // The Pexels clip (a performance, not a training session: eyes shut, hands over the face, laughter), trained
+        // as a user would from ranges of it marked with `coart session`: neutral 229-240 (the hand just gone, the
+        // eyes looking up), the smile 240-262, the laugh's open mouth 262-282, a blink inside the laugh 282-293
+        // (frames seen in `coart align --out` pictures). Measured: the blink's strongest frame reaches 0.97 of the
+        // eye regions' neutral gate, so analysis never reports an eyelid, not even on the blink it was trained on;
+        // the smile clears its gate. Training must say so, and what it says must be what analysis then does.
+        const QString video = sharedDir() + "/data/real/WolfgangLanger_Pexels.mp4";
+        if (!QFile::exists(video))
+            QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        using coart::test::runCoart;
+        const QString s = dir.filePath("session");
+        QCOMPARE(runCoart({"session", "new", "--actor", "wolf", "--out", s}).code, 0);
+        const std::pair<const char*, const char*> ranges[] = {
+            {"neutral", "229:240"}, {"smile", "240:262"}, {"mouth-open", "262:282"}, {"eye-blink", "282:293"}};
+        for (const auto& [gesture, r] : ranges)
+            QCOMPARE(runCoart({"session", "add", s, "--gesture", gesture, "--video", video, "--range", r}).code, 0);
+        QCOMPARE(runCoart({"session", "check", s}).code, 0);
+        const QString project = dir.filePath("p.coart");
+        QCOMPARE(runCoart({"new", project}).code, 0);
+        const auto train = runCoart({"train", project, "--actor", "wolf", "--session", s + "/manifest.json",
+                                     "--aligner", "landmarks", "--json", "--folds", "0"});
+        QVERIFY2(train.code == 0, train.err.constData());
+        const QJsonObject report = QJsonDocument::fromJson(train.out).object();
+        std::map<QString, double> peak;        // entry → its strongest training frame over the gate
+        std::map<QString, coart::FrameRange> trained; // entry → the video frames it was trained on
+        const std::map<QString, int> first = {{"smile", 240}, {"mouth-open", 262}, {"eye-blink", 282}};
+        for (const auto& r : report["regions"].toArray())
+            for (const auto& e : r.toObject()["entries"].toArray()) {
+                const QJsonObject o = e.toObject();
+                peak[o["entry"].toString()] = o["peak_over_gate"].toDouble(-1);
+                const int base = first.at(o["clip"].toString());
+                trained[o["entry"].toString()] = {base + o["range"].toArray()[0].toInt(), base + o["range"].toArray()[1].toInt()};
+            }
+        for (const auto& [entry, p] : peak)
+            qInfo("%s: strongest training frame %.2f of the neutral gate", qPrintable(entry), p);
+        QVERIFY(peak.count("eyelid-left") && peak.count("eyelid-right") && peak.count("jaw-drop") &&
+                peak.count("zygomaticus-major-left"));
+        // Measured: eyelids 0.97 / 0.96, and the jaw (from the laugh) 0.50; smiles 1.12 / 1.15, lips apart 1.15 / 1.38.
+        for (const auto& [muscle, clip] : {std::pair{"eyelid-left", "eye-blink"}, {"eyelid-right", "eye-blink"},
+                                           {"jaw-drop", "mouth-open"}}) {
+            QVERIFY2(peak[muscle] > 0 && peak[muscle] <= 1.0, muscle);
+            QVERIFY2(train.err.contains(QByteArray(muscle) + " from clip \"" + clip + "\" stays below the region's neutral gate"),
+                     train.err.constData());
+        }
+        QVERIFY(peak["zygomaticus-major-left"] > 1.0 && peak["zygomaticus-major-right"] > 1.0);
+        QVERIFY2(!train.err.contains("zygomaticus") && !train.err.contains("lips-apart"), train.err.constData());
+
+        // Analysis agrees: raw (unsmoothed) levels on the frames each entry was trained on.
+        const auto analyze = runCoart({"analyze", project, video, "--actor", "wolf", "--raw", "--out", dir.filePath("c.csv")});
+        QVERIFY2(analyze.code == 0, analyze.err.constData());
+        const coart::test::CsvTable curves = coart::test::readCsvTable(dir.filePath("c.csv"));
+        const auto maxOver = [&](const QString& muscle, const coart::FrameRange& r) {
+            double m = 0;
+            for (int f = r.first; f <= r.last; ++f)
+                m = std::max(m, curves.value(f, muscle));
+            return m;
+        };
+        QCOMPARE(maxOver("eyelid-left", trained["eyelid-left"]), 0.0);
+        QCOMPARE(maxOver("eyelid-right", trained["eyelid-right"]), 0.0);
+        QCOMPARE(maxOver("jaw-drop", trained["jaw-drop"]), 0.0);
+        QVERIFY(maxOver("zygomaticus-major-left", trained["zygomaticus-major-left"]) > 0.5);
+        QVERIFY(maxOver("zygomaticus-major-right", trained["zygomaticus-major-right"]) > 0.5);
     }
 };
 

@@ -54,6 +54,19 @@ void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>
     std::cout << "trained in " << seconds << " s\n";
 }
 
+/// On stderr, with or without --json: each muscle the neutral gate holds even on its own training frames.
+void warnBelowGate(const nlohmann::json& report)
+{
+    for (const auto& r : report["regions"])
+        for (const auto& e : r.value("entries", nlohmann::json::array()))
+            if (e.contains("peak_over_gate") && e["peak_over_gate"].get<double>() <= 1.0)
+                std::cerr << "warning: " << r["region"].get<std::string>() << ": " << e["entry"].get<std::string>()
+                          << " from clip \"" << e["clip"].get<std::string>() << "\" stays below the region's neutral gate "
+                          << "(its strongest frame reaches " << e["peak_over_gate"].get<double>()
+                          << " of it): analysis will never report it; record a stiller neutral clip or a fuller "
+                          << "gesture\n";
+}
+
 } // namespace
 
 void addTrainCommand(CLI::App& app)
@@ -140,6 +153,7 @@ void addTrainCommand(CLI::App& app)
             std::cout << model.report.dump(2) << "\n";
         else
             printReport(model.report, clipReport, seconds);
+        warnBelowGate(model.report);
     });
 }
 

@@ -343,6 +343,18 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
 
         RegionTrainingReport rep;
         model.regions.push_back(trainRegion(set, o.basis, &rep));
+        // How far each entry's strongest training frame reaches past the neutral gate (the gate statistic over
+        // the threshold). At or below 1 the gate holds even the frames it was trained on, so analysis can never
+        // report that muscle: on real footage, a blink beside a neutral clip in which the actor moves (the eyes
+        // looking around) does this. The report says so instead of leaving a muscle silently dead.
+        const RegionModel& trained = model.regions.back();
+        for (std::size_t e = 0; e < set.entries.size(); ++e) {
+            const Eigen::MatrixXd c = trained.M * (set.entries[e].samples.colwise() - trained.neutralMean);
+            double peak = 0;
+            for (Eigen::Index t = 0; t < c.cols(); ++t)
+                peak = std::max(peak, gateStatistic(trained, c.col(t)));
+            entriesReport[e]["peak_over_gate"] = trained.gate.threshold > 0 ? peak / trained.gate.threshold : 1e9;
+        }
         json r = {{"region", region.name},
                   {"basis", basisKindName(rep.basis)},
                   {"samples", rep.samples},

@@ -69,10 +69,14 @@ void ReportPage::initializePage()
     const nlohmann::json& report = s.model()->report;
     // Entry → the clip (gesture) it was trained from, and the worst held-out accuracy of each gesture.
     std::map<std::string, double> worst;
+    std::map<std::string, std::string> gated; // clip → the region whose neutral gate holds one of its muscles
     for (const auto& r : report["regions"]) {
         std::map<std::string, std::string> clipOf;
-        for (const auto& e : r.value("entries", nlohmann::json::array()))
+        for (const auto& e : r.value("entries", nlohmann::json::array())) {
             clipOf[e["entry"].get<std::string>()] = e["clip"].get<std::string>();
+            if (e.value("peak_over_gate", 2.0) <= 1.0)
+                gated.emplace(e["clip"].get<std::string>(), r["region"].get<std::string>());
+        }
         if (!r.contains("cross_validation"))
             continue;
         for (const auto& [entry, cv] : r["cross_validation"]["per_entry"].items()) {
@@ -101,6 +105,10 @@ void ReportPage::initializePage()
         QString why;
         if (!s.checks()[i].ok())
             why = q(s.checks()[i].warning);
+        else if (gated.count(c.name))
+            why = tr("its strongest frame stays below the %1's neutral gate: the live preview would never show it "
+                     "(record it fuller, or the neutral face stiller)")
+                      .arg(q(gated[c.name]));
         else if (worst.count(c.name) && worst[c.name] < kWeakAccuracy)
             why = tr("held-out accuracy only %1").arg(worst[c.name], 0, 'f', 2);
         ActuationPlot::Lane lane{q(c.gesture), actuationCurve(*s.model(), c), c.range ? c.range : s.checks()[i].bounded,
