@@ -351,16 +351,38 @@ void version5(Connection& c)
     runSql(c, kVersion5Drop);
 }
 
+// Version 6: the blob tables of version 5 become ordinary rowid tables with UNIQUE (owner, name) (issue 17). A
+// WITHOUT ROWID table is one b-tree keyed by its primary key whose cells, interior ones included, carry the whole
+// row, so a blob of a few KB is mostly overflow pages that lookups, listings and page splits go through; SQLite
+// advises WITHOUT ROWID only for rows under about 1/20 of a page (https://sqlite.org/withoutrowid.html, "When To
+// Use WITHOUT ROWID"). The rows move unchanged. The measured effect is in docs/project-format.md.
+constexpr const char* kVersion6 = R"sql(
+CREATE TABLE model_blobs_v6 (
+  model_id INTEGER NOT NULL REFERENCES models(id) ON DELETE CASCADE, name TEXT NOT NULL, data BLOB NOT NULL,
+  UNIQUE (model_id, name));
+INSERT INTO model_blobs_v6 (model_id, name, data) SELECT model_id, name, data FROM model_blobs ORDER BY model_id, name;
+DROP TABLE model_blobs;
+ALTER TABLE model_blobs_v6 RENAME TO model_blobs;
+CREATE TABLE character_blobs_v6 (
+  character_id INTEGER NOT NULL REFERENCES characters(id) ON DELETE CASCADE, name TEXT NOT NULL,
+  data BLOB NOT NULL, UNIQUE (character_id, name));
+INSERT INTO character_blobs_v6 (character_id, name, data)
+  SELECT character_id, name, data FROM character_blobs ORDER BY character_id, name;
+DROP TABLE character_blobs;
+ALTER TABLE character_blobs_v6 RENAME TO character_blobs;
+)sql";
+
 using Migration = void (*)(Connection&);
 
 // Migration N takes a file from version N-1 to N. Append only: a released version is never edited (the
 // fixtures of tests/data/schema/ and test_db's migration tests hold every version to that).
-const std::array<Migration, 5> kMigrations = {
+const std::array<Migration, 6> kMigrations = {
     [](Connection& c) { runSql(c, kVersion1); },
     version2,
     [](Connection& c) { runSql(c, kVersion3); },
     [](Connection& c) { runSql(c, kVersion4); },
     version5,
+    [](Connection& c) { runSql(c, kVersion6); },
 };
 
 } // namespace

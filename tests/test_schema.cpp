@@ -138,7 +138,9 @@ QString difference(const std::vector<std::string>& a, const std::vector<std::str
     return {};
 }
 
-// Every table with its columns (name, type, not null, default, primary key) and every index, as text.
+// Every table (with or without rowid) with its columns (name, type, not null, default, primary key) and its
+// indexes (the implicit ones of UNIQUE and PRIMARY KEY too: uniqueness, origin and columns), and every explicit
+// index, as text.
 std::vector<std::string> schemaOf(Connection& c)
 {
     std::vector<std::string> out;
@@ -147,12 +149,31 @@ std::vector<std::string> schemaOf(Connection& c)
         out.push_back(tables.getText(0) + " " + tables.getText(1) + " on " + tables.getText(2));
         if (tables.getText(0) != "table")
             continue;
+        Statement wr(c, "SELECT wr FROM pragma_table_list(?1) WHERE schema = 'main'");
+        if (wr.bind(1, tables.getText(1)).step() && wr.getInt(0))
+            out.push_back(" without rowid");
         Statement cols(c, "SELECT name, type, \"notnull\", coalesce(dflt_value, ''), pk FROM pragma_table_info(?1) ORDER BY cid");
         cols.bind(1, tables.getText(1));
         while (cols.step())
             out.push_back(" " + cols.getText(0) + " " + cols.getText(1) + (cols.getInt(2) ? " not null" : "") +
                           " default '" + cols.getText(3) + "' pk " + std::to_string(cols.getInt(4)));
+        Statement indexes(c, "SELECT l.name, l.\"unique\", l.origin, (SELECT group_concat(i.name, ',') FROM "
+                             "pragma_index_info(l.name) i) FROM pragma_index_list(?1) l ORDER BY l.name");
+        indexes.bind(1, tables.getText(1));
+        while (indexes.step())
+            out.push_back(" index " + indexes.getText(0) + (indexes.getInt(1) ? " unique" : "") + " (" +
+                          indexes.getText(2) + ") on " + indexes.getText(3));
     }
+    return out;
+}
+
+// Each blob of a blob table as "owner name digest", in order.
+std::vector<std::string> blobRows(Connection& c, const std::string& table, const std::string& owner)
+{
+    std::vector<std::string> out;
+    Statement s(c, "SELECT " + owner + ", name, data FROM " + table + " ORDER BY " + owner + ", name");
+    while (s.step())
+        out.push_back(std::to_string(s.getInt(0)) + " " + s.getText(1) + " " + digest(s.getBlob(2)));
     return out;
 }
 
@@ -294,6 +315,49 @@ private slots:
         }
         const QString why = difference(snapshot(Project::open(file)), migrated);
         QVERIFY2(why.isEmpty(), qPrintable("reopened: " + why));
+    }
+
+    // Version 6 rebuilds the blob tables of version 5 as rowid tables with UNIQUE (owner, name): every blob moves
+    // byte for byte, a name stays unique per owner, and the version-5 file itself is untouched by a read-only open.
+    void version6RebuildsTheBlobTables()
+    {
+        QTemporaryDir dir;
+        const fs::path file = fs::path(dir.path().toStdString()) / "v5.coart";
+        fs::copy_file(fixture(5), file);
+        std::vector<std::string> models, characters;
+        {
+            Connection c(file, Connection::Mode::ReadOnly);
+            QCOMPARE(c.scalar("PRAGMA user_version"), 5LL);
+            QCOMPARE(c.scalar("SELECT wr FROM pragma_table_list('character_blobs')"), 1LL);
+            models = blobRows(c, "model_blobs", "model_id");
+            characters = blobRows(c, "character_blobs", "character_id");
+        }
+        QVERIFY(models.size() > 10 && characters.size() == 11); // neutral, 2 masks, 8 samples
+        {
+            const Project readOnly = Project::open(file, Project::Access::ReadOnly);
+            QCOMPARE(blobRows(readOnly.connection(), "model_blobs", "model_id"), models);
+            QCOMPARE(blobRows(readOnly.connection(), "character_blobs", "character_id"), characters);
+        }
+        Project p = Project::open(file);
+        QCOMPARE(p.schemaVersion(), 6);
+        Connection& c = p.connection();
+        for (const auto& [table, owner] : {std::pair<std::string, std::string>{"model_blobs", "model_id"},
+                                           {"character_blobs", "character_id"}}) {
+            QCOMPARE(c.scalar("SELECT wr FROM pragma_table_list('" + table + "')"), 0LL);
+            QCOMPARE(c.scalar("SELECT count(*) FROM pragma_index_list('" + table + "') l WHERE l.\"unique\" AND "
+                              "(SELECT group_concat(name, ',') FROM pragma_index_info(l.name)) = '" + owner + ",name'"),
+                     1LL);
+        }
+        QCOMPARE(blobRows(c, "model_blobs", "model_id"), models);
+        QCOMPARE(blobRows(c, "character_blobs", "character_id"), characters);
+        QString why;
+        try {
+            c.exec("INSERT INTO character_blobs (character_id, name, data) SELECT character_id, name, data FROM "
+                   "character_blobs LIMIT 1");
+        } catch (const Error& e) {
+            why = e.what();
+        }
+        QVERIFY2(why.contains("UNIQUE"), qPrintable(why));
     }
 };
 
