@@ -29,7 +29,11 @@ BlobSource BlobTable::source(long long id, const std::string& who)
 
 void BlobTable::write(long long id, const std::vector<NamedBlob>& blobs)
 {
-    Statement ins(c_, "INSERT OR REPLACE INTO " + table_ + " (" + owner_ + ", name, data) VALUES (?1, ?2, ?3)");
+    // An upsert, not INSERT OR REPLACE: with foreign keys on, OR REPLACE makes every statement keep a statement
+    // journal of the pages it changes, which for blobs over 64 KiB spills to a temporary file (measured: ~1.9 MB
+    // written to /var/tmp per BM_SaveModel; the version-4 store used plain INSERTs).
+    Statement ins(c_, "INSERT INTO " + table_ + " (" + owner_ + ", name, data) VALUES (?1, ?2, ?3) ON CONFLICT (" +
+                          owner_ + ", name) DO UPDATE SET data = excluded.data");
     for (const NamedBlob& b : blobs) {
         ins.reset();
         ins.bind(1, id).bind(2, b.name).bindBlob(3, b.bytes).run();

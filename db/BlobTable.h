@@ -22,7 +22,7 @@ public:
     /// The blobs of `id` for a decoder; a missing one is an error beginning with `who`, each blob is named in
     /// errors as `who what (name)`. The source reads through this table object, which must outlive it.
     BlobSource source(long long id, const std::string& who);
-    /// Inserts or replaces the blobs of `id`.
+    /// Inserts the blobs of `id`, replacing those of the same name.
     void write(long long id, const std::vector<NamedBlob>& blobs);
     /// Removes every blob of `id` whose name is not in `names`.
     void keepOnly(long long id, const std::set<std::string>& names);

@@ -15,21 +15,30 @@ using Change = std::function<void(Character&)>;
 using Rewrite = std::function<bool(const std::string& blob)>;
 
 /// Loads, changes and validates the character, then stores it with only the images `rewrite` selects encoded
-/// and written anew (CharacterStore::save), all in one transaction.
-Character edit(Project& project, long long character, const Change& change, const Rewrite& rewrite)
+/// and written anew (CharacterStore::save), all in one transaction. The project's template is read once for the
+/// load, `rewrite` (which may name a muscle) and the save.
+Character edit(Project& project, long long character, const Change& change,
+               const std::function<Rewrite(const FaceTemplate&)>& rewriteFor)
 {
     Connection& c = project.connection();
     Transaction t(c);
-    Character ch = project.characters().load(character);
+    CharacterStore store = project.characters();
+    const FaceTemplate faceTemplate = store.projectTemplate();
+    Character ch = store.load(character, faceTemplate);
     try {
         change(ch);
         validateCharacter(ch);
     } catch (const Error& e) {
         throw Error(c.name() + ": " + e.what());
     }
-    project.characters().save(ch, rewrite);
+    store.save(ch, faceTemplate, rewriteFor(faceTemplate));
     t.commit();
     return ch;
+}
+
+Character edit(Project& project, long long character, const Change& change, const Rewrite& rewrite)
+{
+    return edit(project, character, change, [&](const FaceTemplate&) { return rewrite; });
 }
 
 const Rewrite kNoImage = [](const std::string&) { return false; };
@@ -42,6 +51,19 @@ Character editRegion(Project& project, long long character, const std::string& r
     return edit(
         project, character, [&](Character& ch) { change(ch, regionNamed(ch, region)); },
         [&](const std::string& blob) { return blob == mask || blob.starts_with(states); });
+}
+
+/// A change of one state rewrites that state's image only. An unknown muscle is refused by the change; the
+/// rewrite then selects every image, as for a new character.
+Character editState(Project& project, long long character, const std::string& region, int muscle, int state,
+                    const Change& change)
+{
+    return edit(project, character, change, [&](const FaceTemplate& t) -> Rewrite {
+        if (muscle < 0 || static_cast<std::size_t>(muscle) >= t.muscles.size())
+            return [](const std::string&) { return true; };
+        return [image = characterSampleBlob(region, t.muscles[static_cast<std::size_t>(muscle)].name, state)](
+                   const std::string& blob) { return blob == image; };
+    });
 }
 
 } // namespace
@@ -92,20 +114,16 @@ Character setMuscleSamples(Project& project, long long character, const std::str
 
 Character setStateSample(Project& project, long long character, const std::string& region, const StateSample& sample)
 {
-    // Only that state's image is encoded and written.
-    const FaceTemplate t = project.faceTemplate();
-    const bool known = sample.muscle >= 0 && static_cast<std::size_t>(sample.muscle) < t.muscles.size();
-    const std::string image =
-        known ? characterSampleBlob(region, t.muscles[static_cast<std::size_t>(sample.muscle)].name, sample.state) : "";
-    return edit(
-        project, character, [&](Character& ch) { coart::setStateSample(regionNamed(ch, region), sample); },
-        [&](const std::string& blob) { return !known || blob == image; });
+    return editState(project, character, region, sample.muscle, sample.state,
+                     [&](Character& ch) { coart::setStateSample(regionNamed(ch, region), sample); });
 }
 
 Character clearStateSample(Project& project, long long character, const std::string& region, int muscle, int state)
 {
-    const Character ch = project.characters().load(character);
-    return setStateSample(project, character, region, placeholderSample(ch, regionNamed(ch, region), muscle, state));
+    return editState(project, character, region, muscle, state, [&](Character& ch) {
+        CharacterRegion& r = regionNamed(ch, region);
+        coart::setStateSample(r, placeholderSample(ch, r, muscle, state));
+    });
 }
 
 } // namespace coart::db

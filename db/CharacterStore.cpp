@@ -36,15 +36,6 @@ CharacterInfo infoRow(const Statement& s)
     return i;
 }
 
-// The project's template names the muscles in a character's document.
-FaceTemplate projectTemplate(Connection& c)
-{
-    Statement s(c, "SELECT json FROM templates WHERE id = 1");
-    if (!s.step())
-        throw Error(c.name() + ": the project has no face template");
-    return readTemplateJson(s.getText(0), c.name() + " (face template)");
-}
-
 // Every blob name a document refers to.
 std::set<std::string> blobNames(const json& doc)
 {
@@ -60,58 +51,79 @@ std::set<std::string> blobNames(const json& doc)
 
 } // namespace
 
+FaceTemplate CharacterStore::projectTemplate() const
+{
+    Statement s(c_, "SELECT json FROM templates WHERE id = 1");
+    if (!s.step())
+        throw Error(c_.name() + ": the project has no face template");
+    return readTemplateJson(s.getText(0), c_.name() + " (face template)");
+}
+
 long long CharacterStore::save(const Character& ch, const std::function<bool(const std::string& blob)>& rewrite)
 {
-    Transaction t(c_);
-    const auto old = find(ch.name);
+    return save(ch, projectTemplate(), rewrite);
+}
+
+long long CharacterStore::save(const Character& ch, const FaceTemplate& t,
+                               const std::function<bool(const std::string& blob)>& rewrite)
+{
+    Transaction tx(c_);
+    // Only the id: the listing's query (find) sums the blobs' sizes, which a save does not need.
+    std::optional<long long> old;
+    {
+        Statement s(c_, "SELECT id FROM characters WHERE name = ?1");
+        if (s.bind(1, ch.name).step())
+            old = s.getInt(0);
+    }
     EncodedCharacter encoded;
     try {
-        encoded = encodeCharacter(ch, projectTemplate(c_), old ? rewrite : std::function<bool(const std::string&)>());
+        encoded = encodeCharacter(ch, t, old ? rewrite : std::function<bool(const std::string&)>());
     } catch (const Error& e) {
         throw Error(c_.name() + ": " + e.what());
     }
     long long id = 0;
+    BlobTable blobs(c_, "character_blobs", "character_id");
     if (old) {
-        id = old->id;
+        id = *old;
         Statement(c_, "UPDATE characters SET document = ?1 WHERE id = ?2").bind(1, encoded.document.dump()).bind(2, id).run();
         // Images no longer named (fewer states) go; the ones encoded replace theirs.
-        BlobTable(c_, "character_blobs", "character_id").keepOnly(id, blobNames(encoded.document));
+        blobs.keepOnly(id, blobNames(encoded.document));
     } else {
         Statement ins(c_, "INSERT INTO characters (name, document, created_at) VALUES "
                           "(?1, ?2, strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))");
         ins.bind(1, ch.name).bind(2, encoded.document.dump()).run();
         id = c_.lastInsertId();
     }
-    BlobTable(c_, "character_blobs", "character_id").write(id, encoded.blobs);
-    t.commit();
+    blobs.write(id, encoded.blobs);
+    tx.commit();
     return id;
 }
 
-Character CharacterStore::load(long long id) const
+Character CharacterStore::load(long long id) const { return load(id, projectTemplate()); }
+
+Character CharacterStore::load(long long id, const FaceTemplate& t) const
 {
-    const CharacterInfo info = get(id);
-    const std::string who = c_.name() + ": character \"" + info.name + "\"";
+    Statement s(c_, "SELECT name, document FROM characters WHERE id = ?1");
+    if (!s.bind(1, id).step())
+        throw Error(c_.name() + ": no character #" + std::to_string(id));
+    const std::string who = c_.name() + ": character \"" + s.getText(0) + "\"";
     json document;
-    {
-        Statement s(c_, "SELECT document FROM characters WHERE id = ?1");
-        s.bind(1, id).step();
-        try {
-            document = json::parse(s.getText(0));
-        } catch (const json::exception& e) {
-            throw Error(who + ": not valid JSON (" + e.what() + ")");
-        }
+    try {
+        document = json::parse(s.getText(1));
+    } catch (const json::exception& e) {
+        throw Error(who + ": not valid JSON (" + e.what() + ")");
     }
     BlobTable table(c_, "character_blobs", "character_id");
     const BlobSource blobs = table.source(id, who);
-    Character ch = decodeCharacter(document, blobs, projectTemplate(c_), c_.name(), true);
+    Character ch = decodeCharacter(document, blobs, t, c_.name(), true);
     // A sample outlives the clip it was extracted from: the reference is provenance only.
     Statement clip(c_, "SELECT 1 FROM clips WHERE id = ?1");
     for (CharacterRegion& r : ch.regions)
-        for (StateSample& s : r.samples)
-            if (s.provenance.clip > 0) {
+        for (StateSample& sample : r.samples)
+            if (sample.provenance.clip > 0) {
                 clip.reset();
-                if (!clip.bind(1, s.provenance.clip).step())
-                    s.provenance.clip = 0;
+                if (!clip.bind(1, sample.provenance.clip).step())
+                    sample.provenance.clip = 0;
             }
     return ch;
 }

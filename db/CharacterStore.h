@@ -6,6 +6,7 @@
 // `character_blobs` the PNGs it names (the neutral face, each region's mask, one per state sample). Muscles are
 // named as in the project's face template. Saving validates the character; loading checks every image's stored
 // size against the document before decoding.
+#include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
 
 #include <functional>
@@ -36,6 +37,13 @@ public:
     /// write by their blob name; the others stay as stored.
     long long save(const Character& character, const std::function<bool(const std::string& blob)>& rewrite = {});
     Character load(long long id) const;
+    /// The same with the project's face template (projectTemplate()) already read: an edit (CharacterEdits)
+    /// loads and saves with one parse of it.
+    long long save(const Character& character, const FaceTemplate& projectTemplate,
+                   const std::function<bool(const std::string& blob)>& rewrite);
+    Character load(long long id, const FaceTemplate& projectTemplate) const;
+    /// The template that names the muscles in the stored documents (the project's, templates row 1).
+    FaceTemplate projectTemplate() const;
     std::vector<CharacterInfo> list() const;
     std::optional<CharacterInfo> find(const std::string& name) const;
     CharacterInfo get(long long id) const;

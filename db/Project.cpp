@@ -214,13 +214,7 @@ int Project::schemaVersion() const
     return olderFileVersion_ >= 0 ? olderFileVersion_ : static_cast<int>(conn_->scalar("PRAGMA user_version"));
 }
 
-FaceTemplate Project::faceTemplate() const
-{
-    Statement s(*conn_, "SELECT json FROM templates WHERE id = 1");
-    if (!s.step())
-        throw Error(conn_->name() + ": the project has no face template");
-    return readTemplateJson(s.getText(0), conn_->name() + " (face template)");
-}
+FaceTemplate Project::faceTemplate() const { return characters().projectTemplate(); }
 
 void Project::setFaceTemplate(const FaceTemplate& t)
 {
