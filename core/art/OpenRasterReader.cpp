@@ -109,7 +109,7 @@ void onStart(void* data, const XML_Char* element, const XML_Char** attrs)
     if (!s.sawImage)
         return s.fail("the root element is <" + name + ">, not <image>");
     double opacity = 1.0;
-    if (const char* o = attribute(attrs, "opacity"); o && (!parseNumber(o, opacity) || opacity < 0 || opacity > 1))
+    if (const char* o = attribute(attrs, "opacity"); o && (!parseNumber(o, opacity) || !(opacity >= 0 && opacity <= 1))) // NaN too
         return s.fail("<" + name + "> opacity " + inQuotes(o) + " is not a number in [0, 1]");
     const char* n = attribute(attrs, "name");
     if (name == "stack") {

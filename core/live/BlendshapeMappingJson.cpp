@@ -54,7 +54,7 @@ BlendshapeMapping readBlendshapeMappingJson(const std::string& text, const FaceT
         throw Error(source + ": not a JSON object");
     if (j.value("format", std::string()) != kFormat)
         throw Error(source + ": not a blendshape mapping (\"format\" must be \"" + kFormat + "\")");
-    if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != kVersion)
+    if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<std::int64_t>() != kVersion)
         throw Error(source + ": unsupported blendshape mapping version (this build reads version " +
                     std::to_string(kVersion) + ")");
     if (!j.contains("muscles") || !j["muscles"].is_object())

@@ -1,6 +1,7 @@
 #include "core/model/SessionManifest.h"
 
 #include "core/Error.h"
+#include "core/io/JsonFields.h"
 #include "core/io/TextFile.h"
 
 #include <nlohmann/json.hpp>
@@ -30,18 +31,19 @@ std::string needString(const json& obj, const char* key, const std::string& owne
     return v.get<std::string>();
 }
 
+// Each integer is read in int's range (jsonInt): get<int>() would wrap 4294967312 to 16.
 cv::Size readSize(const json& v, const std::string& owner, const char* key)
 {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
         throw Error(owner + ": \"" + key + "\" must be [width, height]");
-    return {v[0].get<int>(), v[1].get<int>()};
+    return {jsonInt(v[0], owner, key + std::string("[0]")), jsonInt(v[1], owner, key + std::string("[1]"))};
 }
 
 FrameRange readRange(const json& v, const std::string& owner, const char* key)
 {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
         throw Error(owner + ": \"" + key + "\" must be [first, last] frame indices");
-    return {v[0].get<int>(), v[1].get<int>()};
+    return {jsonInt(v[0], owner, key + std::string("[0]")), jsonInt(v[1], owner, key + std::string("[1]"))};
 }
 
 std::vector<double> readNumbers(const json& v, std::size_t count, const std::string& owner)
@@ -87,7 +89,7 @@ SessionClip readClip(const json& c, const SessionManifest& m, std::size_t index)
     const json& frames = need(c, "frames", owner);
     if (!frames.is_number_integer())
         throw Error(owner + ": \"frames\" must be an integer");
-    clip.frames = frames.get<int>();
+    clip.frames = jsonInt(frames, owner, "frames");
     const json& fps = need(c, "fps", owner);
     if (!fps.is_number())
         throw Error(owner + ": \"fps\" must be a number");
@@ -221,12 +223,13 @@ SessionManifest readSessionManifest(const std::string& text, const std::string& 
         if (j.value("format", std::string()) != kFormat)
             throw Error(std::string("not a CoArt session manifest (\"format\" must be \"") + kFormat + "\")");
         const json& version = need(j, "version", "manifest");
-        if (!version.is_number_integer() || version.get<int>() < 1 || version.get<int>() > kVersion)
+        if (!version.is_number_integer() || version.get<std::int64_t>() < 1 || version.get<std::int64_t>() > kVersion)
             throw Error("manifest version " + version.dump() + " is not supported (this build reads 1.." + std::to_string(kVersion) + ")");
         m.actor = needString(j, "actor", "manifest");
         if (j.contains("source"))
             m.source = needString(j, "source", "manifest");
-        m.identity = j.value("identity", -1);
+        if (j.contains("identity"))
+            m.identity = jsonInt(j["identity"], "manifest", "identity");
         m.seed = j.value("seed", 0ull);
         if (j.contains("template"))
             m.templateName = needString(j, "template", "manifest");

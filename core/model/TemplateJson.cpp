@@ -1,6 +1,7 @@
 #include "core/model/TemplateJson.h"
 
 #include "core/Error.h"
+#include "core/io/JsonFields.h"
 #include "core/model/RegionMask.h"
 
 #include <nlohmann/json.hpp>
@@ -25,7 +26,7 @@ std::vector<int> readMuscleList(const json& list, const FaceTemplate& t, const s
     std::vector<int> out;
     for (const auto& m : list) {
         if (m.is_number_integer()) {
-            out.push_back(m.get<int>());
+            out.push_back(jsonInt(m, owner, "muscles")); // an index beyond int is refused, not wrapped
         } else if (m.is_string()) {
             const int i = t.muscleIndex(m.get<std::string>());
             if (i < 0)
@@ -68,7 +69,8 @@ FaceTemplate templateFromJson(const json& j, const std::string& source)
         const auto& size = j.at("canonical_size");
         if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() || !size[1].is_number_integer())
             throw Error("\"canonical_size\" must be [width, height]");
-        t.canonicalSize = {size[0].get<int>(), size[1].get<int>()};
+        t.canonicalSize = {jsonInt(size[0], 1, 4096, "template", "canonical_size[0]"),
+                           jsonInt(size[1], 1, 4096, "template", "canonical_size[1]")};
         if (t.canonicalSize.width <= 0 || t.canonicalSize.height <= 0 || t.canonicalSize.width > 4096 ||
             t.canonicalSize.height > 4096)
             throw Error("\"canonical_size\" is outside 1..4096");

@@ -35,6 +35,10 @@ double number(const std::string& s, const std::string& where)
     const auto [p, ec] = std::from_chars(b, e, v);
     if (ec != std::errc() || p != e)
         throw Error(where + ": \"" + s + "\" is not a number");
+    // from_chars reads "nan" and "inf", which would pass every range check below (NaN compares false) and
+    // reach the evaluation as a time or a pose.
+    if (!std::isfinite(v))
+        throw Error(where + ": \"" + s + "\" is not a finite number");
     return v;
 }
 

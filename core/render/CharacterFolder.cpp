@@ -1,6 +1,7 @@
 #include "core/render/CharacterFolder.h"
 
 #include "core/Error.h"
+#include "core/io/JsonFields.h"
 #include "core/render/CharacterCodec.h"
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 namespace coart {
@@ -86,11 +88,8 @@ std::vector<int> intArray(const json& j, const char* key, std::size_t n, const s
     if (!v.is_array() || v.size() != n)
         throw Error(where + ": \"" + key + "\" must be an array of " + std::to_string(n) + " integers");
     std::vector<int> out;
-    for (const auto& e : v) {
-        if (!e.is_number_integer())
-            throw Error(where + ": \"" + key + "\" must be an array of " + std::to_string(n) + " integers");
-        out.push_back(e.get<int>());
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        out.push_back(jsonInt(v[i], where, std::string(key) + "[" + std::to_string(i) + "]"));
     return out;
 }
 
@@ -208,15 +207,14 @@ Character loadCharacterFolder(const fs::path& dir, const SvgRasteriser& svg, con
 
     Character c;
     c.name = stringField(m, "name", file);
-    const std::string who = "character \"" + c.name + "\"";
+    // Errors name the manifest file and the character.
+    const std::string who = file + ": character \"" + c.name + "\"";
     const std::vector<int> canvasWh = intArray(m, "canvas", 2, who);
     const cv::Size canvas(canvasWh[0], canvasWh[1]);
     if (canvas.width < 16 || canvas.height < 16 || canvas.width > 8192 || canvas.height > 8192)
         throw Error(who + ": canvas " + sizeText(canvas) + " is outside 16..8192");
     if (m.contains("feather")) {
-        if (!m["feather"].is_number_integer() || m["feather"].get<int>() < 0)
-            throw Error(who + ": \"feather\" must be a non-negative integer (pixels)");
-        c.featherPixels = m["feather"].get<int>();
+        c.featherPixels = jsonInt(m["feather"], 0, std::numeric_limits<int>::max(), who, "feather");
     }
     c.neutral = loadArtImage(dir / stringField(m, "neutral", who), canvas, svg, who + ", neutral image");
 
