@@ -68,12 +68,11 @@ private slots:
             coart::fuzz::readInput(t, bytes.data(), bytes.size());
             QFAIL(qPrintable(file + " was accepted; it should be refused"));
         } catch (const coart::Error& e) {
-            // The message names what was read: the file (or, for a character folder, the character's manifest).
+            // The message names what was read: the file (for a character folder, its manifest).
             const std::string what = e.what();
             const std::string input = coart::fuzz::inputPath(t).string();
-            const std::string named = t == "character-folder" ? "character" : input;
-            QVERIFY2(what.find(named) != std::string::npos,
-                     qPrintable(QString::fromStdString("message \"" + what + "\" does not name " + named)));
+            QVERIFY2(what.find(input) != std::string::npos,
+                     qPrintable(QString::fromStdString("message \"" + what + "\" does not name " + input)));
         }
     }
 };
