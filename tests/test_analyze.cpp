@@ -1,6 +1,7 @@
 // core/analyze: the region classifier (eqs 2–4), the neutral gate and pseudo-muscles, on generated regions.
 #include "core/Error.h"
 #include "core/analyze/Curves.h"
+#include "core/analyze/FrameAnalyzer.h"
 #include "core/model/RegionClassifier.h"
 #include "core/render/CurvesCsv.h"
 #include "core/synth/ToyRegion.h"
@@ -174,6 +175,72 @@ private slots:
         broken = model;
         broken.entries[0].phi *= 2;
         QVERIFY_THROWS_EXCEPTION(Error, validateRegionModel(broken));
+    }
+
+    void gesturePartnersLowerTheGate()
+    {
+        // Two toy regions side by side, one muscle each: the two lids of a "blink" gesture. The right region's
+        // sample is its own full actuation scaled towards neutral so that its gate statistic is a chosen fraction
+        // of its gate τ (the statistic is linear in x − μ). Alone it is neutral; with the left lid active it is
+        // read at kPartnerGate τ (FrameAnalyzer.h) — only when the two muscles share a gesture, and only above it.
+        const cv::Size half(20, 20), size(40, 20);
+        const ToyRegion left(half, 1, 21), right(half, 1, 22);
+        std::mt19937_64 rng(7);
+        const auto analyzer = [&](std::vector<Gesture> gestures) {
+            ActorModel m;
+            m.actor = "toy";
+            FaceTemplate& t = m.faceTemplate;
+            t.canonicalSize = size;
+            t.muscles = {{"lid-left", "blink"}, {"lid-right", "blink"}};
+            t.gestures = std::move(gestures);
+            for (int side = 0; side < 2; ++side) {
+                Region r{side ? "eye-right" : "eye-left", {side}, {}, cv::Mat1b(size, uchar(0))};
+                r.mask(cv::Rect(side * half.width, 0, half.width, half.height)).setTo(255);
+                t.regions.push_back(r);
+                std::mt19937_64 trainRng(11 + side);
+                RegionTrainingSet set = makeToyTrainingSet(side ? right : left, 30, 12, 0.01, trainRng, 1);
+                set.region = r.name;
+                set.entries[0].name = t.muscles[static_cast<std::size_t>(side)].name;
+                set.entries[0].muscles = {side};
+                m.regions.push_back(trainRegion(set));
+            }
+            return FrameAnalyzer(m);
+        };
+        const FrameAnalyzer together = analyzer({{"blink", "", {0, 1}}});
+        const FrameAnalyzer apart = analyzer({{"wink-left", "", {0}}, {"wink-right", "", {1}}});
+        const RegionModel& rightModel = together.model().regions[1];
+        const double tau = rightModel.gate.threshold;
+        QVERIFY(tau > 0);
+        const Eigen::VectorXd closed = right.sample({1.0}, 0.0, rng);
+        const double full = classifyRegion(rightModel, closed).energy;
+        QVERIFY(full > 2 * tau);
+        const auto rightAt = [&](double fraction) -> Eigen::VectorXd {
+            return rightModel.neutralMean + fraction * tau / full * (closed - rightModel.neutralMean);
+        };
+        const auto frame = [&](const Eigen::VectorXd& l, const Eigen::VectorXd& r) {
+            cv::Mat1f f(size, 0.0f);
+            for (int y = 0; y < half.height; ++y)
+                for (int x = 0; x < half.width; ++x) {
+                    f(y, x) = static_cast<float>(l[y * half.width + x]);
+                    f(y, half.width + x) = static_cast<float>(r[y * half.width + x]);
+                }
+            return f;
+        };
+        const Eigen::VectorXd leftClosed = left.sample({1.0}, 0.0, rng), leftOpen = left.sample({0.0}, 0.0, rng);
+        const double between = 0.5 * (kPartnerGate + 1.0); // 0.9 τ
+        QVERIFY(classifyRegion(rightModel, rightAt(between)).neutral()); // below its own gate
+
+        const FrameAnalysis both = together.analyze(frame(leftClosed, rightAt(between)));
+        QVERIFY(!both.regions[0].neutral());
+        QVERIFY2(!both.regions[1].neutral(), "the partner of an active lid is read at the lowered gate");
+        QVERIFY(both.levels[1] > 0);
+        QVERIFY(std::abs(both.regions[1].energy - between * tau) < 1e-3 * tau); // the frame is float
+        // No active partner, a partner in another gesture, or a statistic under the lowered gate: neutral.
+        QVERIFY(together.analyze(frame(leftOpen, rightAt(between))).regions[1].neutral());
+        QVERIFY(apart.analyze(frame(leftClosed, rightAt(between))).regions[1].neutral());
+        const FrameAnalysis under = together.analyze(frame(leftClosed, rightAt(0.5 * (kPartnerGate + 0.5))));
+        QVERIFY(under.regions[1].neutral());
+        QCOMPARE(under.levels[1], 0.0);
     }
 
     void curvesRoundTrip()

@@ -11,6 +11,11 @@
 // inside the smile clip but before its gesture) and kSmileLast+1 .. 71 (the held smile) are never trained on; the
 // test asserts the onsets that make this true. The first-third vs last-third comparison runs over the whole clip,
 // and its last third lies entirely in the held-out smile.
+//
+// The Pexels clip (../shared/data/real/WolfgangLanger_Pexels.mp4, 640x360, 23.976 fps, 472 frames: an actress with
+// her eyes shut and a frown, hands over her face, then a laugh with a quick blink, her eyes closing at the end) is
+// trained from ranges marked in it with `coart session`, as a user would: what the eyes do on frames no range
+// covers is the test.
 #include "core/model/FrameRange.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/CsvTable.h"
@@ -56,6 +61,60 @@ QJsonObject clip(const QString& name, const QString& gesture, const QJsonArray& 
 {
     return {{"name", name}, {"gesture", gesture}, {"muscles", muscles}, {"file", "single_face.mp4"},
             {"frames", kFrames}, {"fps", 30}, {"size", QJsonArray{640, 360}}, {"range", range(first, last)}};
+}
+
+QString pexelsClip() { return sharedDir() + "/data/real/WolfgangLanger_Pexels.mp4"; }
+
+/// A session of the Pexels clip marked as a user would (`coart session new/add/check`: neutral 229-240, the smile
+/// 240-262, the laugh's open mouth 262-282, the eyes from `eyeRange`), trained with the landmarks aligner into a
+/// new project in `dir`; per entry its strongest training frame over the gate and the video frames it was
+/// trained on (the bounded gesture detected in its clip).
+struct PexelsTraining {
+    int code = -1;
+    QByteArray err;
+    QString project;
+    std::map<QString, double> peak;
+    std::map<QString, coart::FrameRange> trained;
+};
+
+PexelsTraining trainPexels(const QTemporaryDir& dir, const char* eyeRange)
+{
+    using coart::test::runCoart;
+    PexelsTraining t;
+    const QString video = pexelsClip(), s = dir.filePath("session");
+    // A failed step leaves code -1 and says which step in err.
+    const auto step = [&t](const QStringList& args) {
+        const auto r = runCoart(args);
+        if (r.code != 0)
+            t.err = "coart " + args.join(' ').toUtf8() + " failed: " + r.err;
+        return r.code == 0;
+    };
+    if (!step({"session", "new", "--actor", "wolf", "--out", s}))
+        return t;
+    const std::pair<const char*, const char*> ranges[] = {
+        {"neutral", "229:240"}, {"smile", "240:262"}, {"mouth-open", "262:282"}, {"eye-blink", eyeRange}};
+    std::map<QString, int> first;
+    for (const auto& [gesture, r] : ranges) {
+        if (!step({"session", "add", s, "--gesture", gesture, "--video", video, "--range", r}))
+            return t;
+        first[gesture] = QString(r).section(':', 0, 0).toInt();
+    }
+    t.project = dir.filePath("p.coart");
+    if (!step({"session", "check", s}) || !step({"new", t.project}))
+        return t;
+    const auto train = runCoart({"train", t.project, "--actor", "wolf", "--session", s + "/manifest.json",
+                                 "--aligner", "landmarks", "--json", "--folds", "0"});
+    t.code = train.code;
+    t.err = train.err;
+    for (const auto& r : QJsonDocument::fromJson(train.out).object()["regions"].toArray())
+        for (const auto& e : r.toObject()["entries"].toArray()) {
+            const QJsonObject o = e.toObject();
+            const QString entry = o["entry"].toString();
+            t.peak[entry] = o["peak_over_gate"].toDouble(-1);
+            const int base = first.at(o["clip"].toString());
+            t.trained[entry] = {base + o["range"].toArray()[0].toInt(), base + o["range"].toArray()[1].toInt()};
+        }
+    return t;
 }
 
 } // namespace
@@ -165,54 +224,39 @@ private slots:
         // The Pexels clip (a performance, not a training session: eyes shut, hands over the face, laughter), trained
         // as a user would from ranges of it marked with `coart session`: neutral 229-240 (the hand just gone, the
         // eyes looking up), the smile 240-262, the laugh's open mouth 262-282, a blink inside the laugh 282-293
-        // (frames seen in `coart align --out` pictures). Measured: the blink's strongest frame reaches 0.97 of the
-        // eye regions' neutral gate, so analysis never reports an eyelid, not even on the blink it was trained on;
-        // the smile clears its gate. Training must say so, and what it says must be what analysis then does.
-        const QString video = sharedDir() + "/data/real/WolfgangLanger_Pexels.mp4";
+        // (frames seen in `coart align --out` pictures: both lids nearly shut on frame 288 alone). Measured: the
+        // blink's strongest frame reaches 0.97 of the eye regions' neutral gate, so analysis never reports an
+        // eyelid, not even on the blink it was trained on; the smile clears its gate. Training must say so, and what
+        // it says must be what analysis then does.
+        const QString video = pexelsClip();
         if (!QFile::exists(video))
             QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        using coart::test::runCoart;
-        const QString s = dir.filePath("session");
-        QCOMPARE(runCoart({"session", "new", "--actor", "wolf", "--out", s}).code, 0);
-        const std::pair<const char*, const char*> ranges[] = {
-            {"neutral", "229:240"}, {"smile", "240:262"}, {"mouth-open", "262:282"}, {"eye-blink", "282:293"}};
-        for (const auto& [gesture, r] : ranges)
-            QCOMPARE(runCoart({"session", "add", s, "--gesture", gesture, "--video", video, "--range", r}).code, 0);
-        QCOMPARE(runCoart({"session", "check", s}).code, 0);
-        const QString project = dir.filePath("p.coart");
-        QCOMPARE(runCoart({"new", project}).code, 0);
-        const auto train = runCoart({"train", project, "--actor", "wolf", "--session", s + "/manifest.json",
-                                     "--aligner", "landmarks", "--json", "--folds", "0"});
-        QVERIFY2(train.code == 0, train.err.constData());
-        const QJsonObject report = QJsonDocument::fromJson(train.out).object();
-        std::map<QString, double> peak;        // entry → its strongest training frame over the gate
-        std::map<QString, coart::FrameRange> trained; // entry → the video frames it was trained on
-        const std::map<QString, int> first = {{"smile", 240}, {"mouth-open", 262}, {"eye-blink", 282}};
-        for (const auto& r : report["regions"].toArray())
-            for (const auto& e : r.toObject()["entries"].toArray()) {
-                const QJsonObject o = e.toObject();
-                peak[o["entry"].toString()] = o["peak_over_gate"].toDouble(-1);
-                const int base = first.at(o["clip"].toString());
-                trained[o["entry"].toString()] = {base + o["range"].toArray()[0].toInt(), base + o["range"].toArray()[1].toInt()};
-            }
-        for (const auto& [entry, p] : peak)
-            qInfo("%s: strongest training frame %.2f of the neutral gate", qPrintable(entry), p);
-        QVERIFY(peak.count("eyelid-left") && peak.count("eyelid-right") && peak.count("jaw-drop") &&
-                peak.count("zygomaticus-major-left"));
+        const PexelsTraining t = trainPexels(dir, "282:293");
+        QVERIFY2(t.code == 0, t.err.constData());
+        for (const auto& [entry, p] : t.peak)
+            qInfo("%s: strongest training frame %.2f of the neutral gate, trained on %d-%d", qPrintable(entry), p,
+                  t.trained.at(entry).first, t.trained.at(entry).last);
+        QVERIFY(t.peak.count("eyelid-left") && t.peak.count("eyelid-right") && t.peak.count("jaw-drop") &&
+                t.peak.count("zygomaticus-major-left"));
+        // The blink's bounded gesture ends on its one most-closed frame, 288 (measured 282-288 on both eyes): a
+        // one-frame peak survives the detector's 3-frame median (core/train/BoundedGesture).
+        QCOMPARE(t.trained.at("eyelid-left").last, 288);
+        QCOMPARE(t.trained.at("eyelid-right").last, 288);
         // Measured: eyelids 0.97 / 0.96, and the jaw (from the laugh) 0.50; smiles 1.12 / 1.15, lips apart 1.15 / 1.38.
         for (const auto& [muscle, clip] : {std::pair{"eyelid-left", "eye-blink"}, {"eyelid-right", "eye-blink"},
                                            {"jaw-drop", "mouth-open"}}) {
-            QVERIFY2(peak[muscle] > 0 && peak[muscle] <= 1.0, muscle);
-            QVERIFY2(train.err.contains(QByteArray(muscle) + " from clip \"" + clip + "\" stays below the region's neutral gate"),
-                     train.err.constData());
+            QVERIFY2(t.peak.at(muscle) > 0 && t.peak.at(muscle) <= 1.0, muscle);
+            QVERIFY2(t.err.contains(QByteArray(muscle) + " from clip \"" + clip + "\" stays below the region's neutral gate"),
+                     t.err.constData());
         }
-        QVERIFY(peak["zygomaticus-major-left"] > 1.0 && peak["zygomaticus-major-right"] > 1.0);
-        QVERIFY2(!train.err.contains("zygomaticus") && !train.err.contains("lips-apart"), train.err.constData());
+        QVERIFY(t.peak.at("zygomaticus-major-left") > 1.0 && t.peak.at("zygomaticus-major-right") > 1.0);
+        QVERIFY2(!t.err.contains("zygomaticus") && !t.err.contains("lips-apart"), t.err.constData());
 
         // Analysis agrees: raw (unsmoothed) levels on the frames each entry was trained on.
-        const auto analyze = runCoart({"analyze", project, video, "--actor", "wolf", "--raw", "--out", dir.filePath("c.csv")});
+        using coart::test::runCoart;
+        const auto analyze = runCoart({"analyze", t.project, video, "--actor", "wolf", "--raw", "--out", dir.filePath("c.csv")});
         QVERIFY2(analyze.code == 0, analyze.err.constData());
         const coart::test::CsvTable curves = coart::test::readCsvTable(dir.filePath("c.csv"));
         const auto maxOver = [&](const QString& muscle, const coart::FrameRange& r) {
@@ -221,11 +265,76 @@ private slots:
                 m = std::max(m, curves.value(f, muscle));
             return m;
         };
-        QCOMPARE(maxOver("eyelid-left", trained["eyelid-left"]), 0.0);
-        QCOMPARE(maxOver("eyelid-right", trained["eyelid-right"]), 0.0);
-        QCOMPARE(maxOver("jaw-drop", trained["jaw-drop"]), 0.0);
-        QVERIFY(maxOver("zygomaticus-major-left", trained["zygomaticus-major-left"]) > 0.5);
-        QVERIFY(maxOver("zygomaticus-major-right", trained["zygomaticus-major-right"]) > 0.5);
+        QCOMPARE(maxOver("eyelid-left", t.trained.at("eyelid-left")), 0.0);
+        QCOMPARE(maxOver("eyelid-right", t.trained.at("eyelid-right")), 0.0);
+        QCOMPARE(maxOver("jaw-drop", t.trained.at("jaw-drop")), 0.0);
+        QVERIFY(maxOver("zygomaticus-major-left", t.trained.at("zygomaticus-major-left")) > 0.5);
+        QVERIFY(maxOver("zygomaticus-major-right", t.trained.at("zygomaticus-major-right")) > 0.5);
+    }
+
+    void eyesShutReachBothEyesOfTheCharacter()
+    {
+        // The same clip, the eyes trained instead from where the actress closes them slowly while smiling, at the
+        // end (415-471): the closure is full, so it clears the gate. Then the frames no range covers are the test:
+        // 0-60 her eyes are shut with a frown (another expression, another head pose), 141-228 they are open and
+        // looking around with a hand over the mouth, 288 is the quick blink of the laugh (both lids nearly shut).
+        const QString video = pexelsClip();
+        if (!QFile::exists(video))
+            QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const PexelsTraining t = trainPexels(dir, "415:471");
+        QVERIFY2(t.code == 0, t.err.constData());
+        // Measured: 2.02 / 1.88, detected 418-449 and 417-449; no warning names an eyelid.
+        QVERIFY(t.peak.at("eyelid-left") > 1.5 && t.peak.at("eyelid-right") > 1.5);
+        QVERIFY2(!t.err.contains("eyelid"), t.err.constData());
+        for (const char* eye : {"eyelid-left", "eyelid-right"})
+            qInfo("%s: strongest training frame %.2f of the neutral gate, trained on %d-%d", eye, t.peak.at(eye),
+                  t.trained.at(eye).first, t.trained.at(eye).last);
+        for (const char* eye : {"eyelid-left", "eyelid-right"})
+            QVERIFY(t.trained.at(eye).first > 240); // nothing below is trained on but the neutral and mouth ranges
+
+        // Smoothed levels, as the character is driven.
+        using coart::test::runCoart;
+        const auto analyze = runCoart({"analyze", t.project, video, "--actor", "wolf", "--out", dir.filePath("c.csv")});
+        QVERIFY2(analyze.code == 0, analyze.err.constData());
+        const coart::test::CsvTable curves = coart::test::readCsvTable(dir.filePath("c.csv"));
+        QCOMPARE(curves.rows.size(), 472);
+        struct Count { int both = 0, either = 0, frames = 0; double left = 0, right = 0; };
+        const auto count = [&](int first, int last) {
+            Count c;
+            for (int f = first; f <= last; ++f) {
+                const double l = curves.value(f, "eyelid-left"), r = curves.value(f, "eyelid-right");
+                c.both += l > 0 && r > 0;
+                c.either += l > 0 || r > 0;
+                c.left += l / (last - first + 1);
+                c.right += r / (last - first + 1);
+                ++c.frames;
+            }
+            return c;
+        };
+        const Count shut = count(0, 60), open = count(141, 228);
+        qInfo("eyes shut 0-60: both eyelids on %d/%d frames, one or both on %d, mean levels %.2f / %.2f", shut.both,
+              shut.frames, shut.either, shut.left, shut.right);
+        qInfo("eyes open 141-228: both eyelids on %d/%d frames, one or both on %d, mean levels %.2f / %.2f", open.both,
+              open.frames, open.either, open.left, open.right);
+        qInfo("the laugh's blink, 286-290 (left/right):%s", qPrintable([&] {
+                  QString s;
+                  for (int f = 286; f <= 290; ++f)
+                      s += QString(" %1:%2/%3").arg(f).arg(curves.value(f, "eyelid-left"), 0, 'f', 2)
+                               .arg(curves.value(f, "eyelid-right"), 0, 'f', 2);
+                  return s;
+              }()));
+        // Measured: shut — both on 59/61, one or both on 59, means 0.58 / 0.90; open — both on 1/88, one or both on
+        // 4 (fingers at an eye's corner on 144-145, a half-shut eye on 153 and 202), means 0.00 / 0.04; the blink
+        // 0.31 / 0.82 on frame 288. Without the gesture partners' gate (FrameAnalyzer.h) both eyes were on only
+        // 54 of the shut frames and the blink was one eye's (0.00 / 0.82).
+        QVERIFY(shut.both >= 0.9 * shut.frames);
+        QVERIFY(shut.left > 0.45 && shut.right > 0.45);
+        QVERIFY2(curves.value(288, "eyelid-left") > 0 && curves.value(288, "eyelid-right") > 0,
+                 "the laugh's blink reaches one eye of the character only");
+        QVERIFY(open.both <= 0.05 * open.frames);
+        QVERIFY(open.either <= 0.1 * open.frames);
     }
 };
 

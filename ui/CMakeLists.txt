@@ -16,6 +16,7 @@ target_sources(coart_ui PRIVATE
   ProjectDocument.h ProjectDocument.cpp
   ProjectTreeModel.h ProjectTreeModel.cpp
   ImageConvert.h ImageConvert.cpp
+  AlignedPoints.h
   StateSlot.h StateSlot.cpp
   DiscretisationEditor.h DiscretisationEditor.cpp
   PosePreview.h PosePreview.cpp

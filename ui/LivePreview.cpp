@@ -6,6 +6,7 @@
 #include "core/live/OscEndpoint.h"
 #include "db/Project.h"
 #include "db/TakeRecorder.h"
+#include "ui/AlignedPoints.h"
 #include "ui/ImageConvert.h"
 #include "ui/LivePlot.h"
 #include "ui/ProjectDocument.h"
@@ -54,12 +55,8 @@ QImage overlay(const LiveFrame& f, const FaceTemplate& t)
 {
     QImage image = toQImage(f.input);
     QPainter p(&image);
-    p.setRenderHint(QPainter::Antialiasing);
-    const QColor colour = f.aligned.found ? QColor(40, 220, 90) : QColor(230, 160, 30);
-    p.setPen(Qt::NoPen);
-    p.setBrush(colour);
-    for (const cv::Point2f& pt : f.aligned.points)
-        p.drawEllipse(QPointF(pt.x, pt.y), 2.0, 2.0);
+    drawAlignedPoints(p, f.aligned.points, f.aligned.found, 2.0);
+    const QColor colour = alignmentColour(f.aligned.found);
     if (!f.aligned.lost) {
         cv::Matx23d toImage;
         cv::invertAffineTransform(f.aligned.transform, toImage);

@@ -35,6 +35,13 @@ FrameAnalyzer::FrameAnalyzer(ActorModel model, SeparationMode mode, LevelRule le
                     throw Error("region \"" + rm.region + "\": entry \"" + e.name + "\" names unknown muscle " +
                                 std::to_string(m));
     }
+    partners_.assign(t.muscles.size(), std::vector<bool>(t.muscles.size(), false));
+    for (const Gesture& g : t.gestures)
+        for (int m : g.muscles)
+            for (int n : g.muscles)
+                if (m != n && m >= 0 && n >= 0 && static_cast<std::size_t>(m) < t.muscles.size() &&
+                    static_cast<std::size_t>(n) < t.muscles.size())
+                    partners_[static_cast<std::size_t>(m)][static_cast<std::size_t>(n)] = true;
 }
 
 FrameAnalysis FrameAnalyzer::neutral() const
@@ -50,8 +57,9 @@ FrameAnalysis FrameAnalyzer::neutral() const
 FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
 {
     FrameAnalysis a = neutral();
-    Eigen::VectorXd x;
+    std::vector<Eigen::VectorXd> samples(samplers_.size());
     for (std::size_t j = 0; j < samplers_.size(); ++j) {
+        Eigen::VectorXd& x = samples[j];
         x.resize(samplers_[j].dimension());
         samplers_[j].sample(normalised, x);
         const RegionModel& rm = model_.regions[j];
@@ -64,7 +72,38 @@ FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
             applySeparatedState(rm, s, a.levels);
         }
     }
+    readPartners(samples, a);
     return a;
+}
+
+void FrameAnalyzer::readPartners(const std::vector<Eigen::VectorXd>& samples, FrameAnalysis& a) const
+{
+    // Only what passed its own full gate in the first pass makes a partner, so a lowered reading never lowers
+    // another: the partner pass does not chain.
+    std::vector<std::size_t> active; // muscles of the regions' winning entries
+    for (std::size_t j = 0; j < a.regions.size(); ++j)
+        if (!a.regions[j].neutral())
+            for (int m : model_.regions[j].entries[static_cast<std::size_t>(a.regions[j].entry)].muscles)
+                active.push_back(static_cast<std::size_t>(m));
+    if (active.empty())
+        return;
+    for (std::size_t j = 0; j < a.regions.size(); ++j) {
+        const RegionModel& rm = model_.regions[j];
+        const RegionState& first = a.regions[j];
+        if (!first.neutral() || !rm.trained() || first.energy <= kPartnerGate * rm.gate.threshold)
+            continue;
+        const RegionState s = classifyRegion(rm, samples[j], level_, kPartnerGate);
+        if (s.neutral())
+            continue;
+        bool partnered = false;
+        for (int m : rm.entries[static_cast<std::size_t>(s.entry)].muscles)
+            for (std::size_t n : active)
+                partnered = partnered || partners_[static_cast<std::size_t>(m)][n];
+        if (!partnered)
+            continue;
+        a.regions[j] = s;
+        applyRegionState(rm, s, a.levels);
+    }
 }
 
 } // namespace coart

@@ -27,6 +27,14 @@ struct FrameAnalysis {
     bool found = true;                ///< the aligner found the face (false: a held or empty result)
 };
 
+/// Beyond the paper: the gate a region is read with when a gesture partner is active (a fraction of its τ).
+/// A training gesture's muscles act together — a blink closes both lids — yet each region's neutral gate is its
+/// own, so a bilateral action whose one side barely misses its gate reads one-sided: the laugh's quick blink in
+/// the Pexels clip (issue 16) passed one eye's gate and reached 0.88 of the other's. A neutral region whose best
+/// entry shares a template gesture with a muscle another region reports active is read again with this gate.
+/// 0.8: that actress's eyes at rest sit at 0.45–0.7 τ, and rest frames of the synthetic actor lower still.
+constexpr double kPartnerGate = 0.8;
+
 class FrameAnalyzer {
 public:
     /// Validates every region model against its mask; throws coart::Error naming the region when they disagree.
@@ -43,8 +51,13 @@ public:
     LevelRule levelRule() const { return level_; }
 
 private:
+    /// The partner pass (kPartnerGate): regions still neutral whose entry, read at the lowered gate, has a
+    /// muscle that shares a gesture with a muscle another region reports active.
+    void readPartners(const std::vector<Eigen::VectorXd>& samples, FrameAnalysis& a) const;
+
     ActorModel model_;
     std::vector<RegionSampler> samplers_;
+    std::vector<std::vector<bool>> partners_; ///< [m][n]: muscles m and n share a training gesture (m ≠ n)
     SeparationMode mode_;
     LevelRule level_;
 };

@@ -39,7 +39,8 @@ int nearestState(const RegionModel& model, const SignatureEntry& e, const Eigen:
 
 } // namespace
 
-RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eigen::VectorXd>& x, LevelRule rule)
+RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eigen::VectorXd>& x, LevelRule rule,
+                           double gateScale)
 {
     if (x.size() != model.dimension())
         throw Error("region \"" + model.region + "\": sample has " + std::to_string(x.size()) +
@@ -75,7 +76,7 @@ RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eige
     }
     // The gate statistic ‖ĉ‖ α: how far ĉ reaches along the best-matching signature (gateStatistic()).
     s.energy = std::max(0.0, norm * best);
-    const double tau = model.gate.threshold;
+    const double tau = model.gate.threshold * gateScale;
     if (s.energy <= tau) {
         s.confidence = tau > 0 ? 1.0 - s.energy / tau : 1.0;
         return s;

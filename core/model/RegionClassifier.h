@@ -40,8 +40,9 @@ struct RegionState {
 /// ‖ĉ‖ α_c is at or below the neutral gate, when the region is neutral. Its state, and so its level
 /// v_c = levels_c[state], is ω_c (LevelRule::Cosine) or the nearest training state (LevelRule::Nearest); score
 /// stays α_c. Confidence: the winner's score, scaled down near the gate and when the runner-up scores nearly as well.
+/// gateScale multiplies the region's gate τ (FrameAnalyzer lowers it for a gesture partner of an active muscle).
 RegionState classifyRegion(const RegionModel& model, const Eigen::Ref<const Eigen::VectorXd>& x,
-                           LevelRule rule = LevelRule::Nearest);
+                           LevelRule rule = LevelRule::Nearest, double gateScale = 1.0);
 
 /// Writes a region's state into a muscle vector: every muscle of the winning entry gets its level; the region's
 /// other muscles are set to 0.

@@ -1,5 +1,6 @@
 #include "ui/wizard/FramingView.h"
 
+#include "ui/AlignedPoints.h"
 #include "ui/ImageConvert.h"
 
 #include <QHBoxLayout>
@@ -15,21 +16,16 @@ namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-// The frame with the aligner's points (green when the face is measured, amber when tracked or lost) and the
-// box around them.
+// The frame with the aligner's points and the box around them.
 QImage annotated(const FramingFrame& f)
 {
     QImage image = toQImage(f.input).convertToFormat(QImage::Format_RGB32);
     if (f.face.points.empty())
         return image;
     QPainter p(&image);
-    p.setRenderHint(QPainter::Antialiasing);
-    const QColor colour = f.face.found ? QColor(40, 220, 90) : QColor(230, 160, 30);
     const double dot = std::max(1.5, image.height() / 240.0);
-    p.setPen(Qt::NoPen);
-    p.setBrush(colour);
-    for (const cv::Point2f& pt : f.face.points)
-        p.drawEllipse(QPointF(pt.x, pt.y), dot, dot);
+    drawAlignedPoints(p, f.face.points, f.face.found, dot);
+    const QColor colour = alignmentColour(f.face.found);
     const cv::Rect box = cv::boundingRect(f.face.points);
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(colour, dot * 0.8));
