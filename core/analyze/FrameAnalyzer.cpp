@@ -57,9 +57,9 @@ FrameAnalysis FrameAnalyzer::neutral() const
 FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
 {
     FrameAnalysis a = neutral();
-    std::vector<Eigen::VectorXd> samples(samplers_.size());
+    Eigen::VectorXd x;
+    std::vector<std::pair<std::size_t, Eigen::VectorXd>> nearGate; // neutral regions a partner may lower
     for (std::size_t j = 0; j < samplers_.size(); ++j) {
-        Eigen::VectorXd& x = samples[j];
         x.resize(samplers_[j].dimension());
         samplers_[j].sample(normalised, x);
         const RegionModel& rm = model_.regions[j];
@@ -71,12 +71,16 @@ FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
             a.regions[j] = s.primary;
             applySeparatedState(rm, s, a.levels);
         }
+        if (a.regions[j].neutral() && rm.trained() && a.regions[j].energy > kPartnerGate * rm.gate.threshold)
+            nearGate.emplace_back(j, x);
     }
-    readPartners(samples, a);
+    if (!nearGate.empty())
+        readPartners(nearGate, a);
     return a;
 }
 
-void FrameAnalyzer::readPartners(const std::vector<Eigen::VectorXd>& samples, FrameAnalysis& a) const
+void FrameAnalyzer::readPartners(const std::vector<std::pair<std::size_t, Eigen::VectorXd>>& nearGate,
+                                 FrameAnalysis& a) const
 {
     // Only what passed its own full gate in the first pass makes a partner, so a lowered reading never lowers
     // another: the partner pass does not chain.
@@ -87,12 +91,9 @@ void FrameAnalyzer::readPartners(const std::vector<Eigen::VectorXd>& samples, Fr
                 active.push_back(static_cast<std::size_t>(m));
     if (active.empty())
         return;
-    for (std::size_t j = 0; j < a.regions.size(); ++j) {
+    for (const auto& [j, x] : nearGate) {
         const RegionModel& rm = model_.regions[j];
-        const RegionState& first = a.regions[j];
-        if (!first.neutral() || !rm.trained() || first.energy <= kPartnerGate * rm.gate.threshold)
-            continue;
-        const RegionState s = classifyRegion(rm, samples[j], level_, kPartnerGate);
+        const RegionState s = classifyRegion(rm, x, level_, kPartnerGate);
         if (s.neutral())
             continue;
         bool partnered = false;

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace coart {
@@ -51,9 +52,10 @@ public:
     LevelRule levelRule() const { return level_; }
 
 private:
-    /// The partner pass (kPartnerGate): regions still neutral whose entry, read at the lowered gate, has a
-    /// muscle that shares a gesture with a muscle another region reports active.
-    void readPartners(const std::vector<Eigen::VectorXd>& samples, FrameAnalysis& a) const;
+    /// The partner pass (kPartnerGate) over the regions left neutral above the lowered gate (their samples):
+    /// each whose entry, read at that gate, has a muscle that shares a gesture with a muscle another region
+    /// reports active.
+    void readPartners(const std::vector<std::pair<std::size_t, Eigen::VectorXd>>& nearGate, FrameAnalysis& a) const;
 
     ActorModel model_;
     std::vector<RegionSampler> samplers_;
