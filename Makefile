@@ -95,10 +95,13 @@ sanitize: deps
 	  > $(SANITIZE_DIR).configure.log 2>&1 || { cat $(SANITIZE_DIR).configure.log; exit 1; }
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	@rm -rf $(SANITIZE_DIR)/sanitizer-logs; mkdir -p -m 1777 $(SANITIZE_DIR)/sanitizer-logs
-	@cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS); rc=$$?; \
+	@cd $(SANITIZE_DIR) && { ctest --output-on-failure -j $(JOBS); echo $$? > ctest.rc; } 2>&1 | tee ctest.log; \
+	  rc=$$(cat ctest.rc); \
 	  reports=$$(ls sanitizer-logs); \
 	  for f in $$reports; do echo "=== $(SANITIZE_DIR)/sanitizer-logs/$$f"; cat sanitizer-logs/$$f; done; \
-	  if [ -n "$$reports" ]; then echo "make sanitize: $$(echo $$reports | wc -w) sanitizer reports"; exit 1; fi; \
+	  ub=$$(grep -c 'runtime error:' ctest.log); \
+	  if [ -n "$$reports" ] || [ "$$ub" -gt 0 ]; then \
+	    echo "make sanitize: $$(echo $$reports | wc -w) sanitizer logs, $$ub UBSan reports in $(SANITIZE_DIR)/ctest.log"; exit 1; fi; \
 	  exit $$rc
 
 # libFuzzer (clang) targets, only the libraries they need; seeds made by the normal build's coart.

@@ -17,8 +17,10 @@ function(coart_add_test name)
   set(env "QT_QPA_PLATFORM=offscreen;COART_SOURCE_DIR=${PROJECT_SOURCE_DIR};COART_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
   if(COART_SANITIZE)
     # `make sanitize`: a report ends the process (the test's or a `coart` it runs, which inherits this) with exit
-    # code 86 and goes to sanitizer-logs/, which the Makefile prints: a child's stderr is often captured by the
-    # test, and an expected failure exit would hide a report in it. Third-party leaks: tests/sanitizers/lsan.supp.
+    # code 86. ASan's and LSan's go to sanitizer-logs/, which the Makefile prints: a child's stderr is often
+    # captured by the test, and an expected failure exit would hide a report in it. GCC 12's combined runtime
+    # writes UBSan's to stderr whatever log_path says (measured), so the Makefile also counts "runtime error:" in
+    # the CTest output. Third-party leaks: tests/sanitizers/lsan.supp.
     # The suite runs 2-3x slower under the sanitizers, hence the longer timeout.
     set(logs "${PROJECT_BINARY_DIR}/sanitizer-logs")
     list(APPEND env

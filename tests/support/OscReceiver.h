@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <cstring>
 #include <mutex>
 #include <string>
 #include <variant>
@@ -88,11 +90,17 @@ private:
         OscReceived m;
         m.path = path;
         m.types = types ? types : "";
+        // An argument lies in the message at a 4-byte boundary while lo_arg, a union with 8-byte members, needs 8:
+        // `argv[i]->f` is a misaligned member access (UBSan under make sanitize), so the bytes are copied instead.
+        const auto value = [&](int i, auto v) {
+            std::memcpy(&v, argv[i], sizeof v);
+            return v;
+        };
         for (int i = 0; i < argc; ++i) {
             switch (m.types[static_cast<std::size_t>(i)]) {
-            case LO_INT32: m.args.emplace_back(argv[i]->i); break;
-            case LO_FLOAT: m.args.emplace_back(argv[i]->f); break;
-            case LO_STRING: m.args.emplace_back(std::string(&argv[i]->s)); break;
+            case LO_INT32: m.args.emplace_back(value(i, std::int32_t{})); break;
+            case LO_FLOAT: m.args.emplace_back(value(i, float{})); break;
+            case LO_STRING: m.args.emplace_back(std::string(reinterpret_cast<const char*>(argv[i]))); break;
             default: m.args.emplace_back(std::string("<other>")); break;
             }
         }
