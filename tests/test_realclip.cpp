@@ -113,6 +113,8 @@ PexelsTraining trainPexels(const QTemporaryDir& dir, const char* eyeRange)
             t.peak[entry] = o["peak_over_gate"].toDouble(-1);
             const int base = first.at(o["clip"].toString());
             t.trained[entry] = {base + o["range"].toArray()[0].toInt(), base + o["range"].toArray()[1].toInt()};
+            qInfo("%s: strongest training frame %.2f of the neutral gate, trained on %d-%d", qPrintable(entry),
+                  t.peak[entry], t.trained[entry].first, t.trained[entry].last);
         }
     return t;
 }
@@ -235,9 +237,6 @@ private slots:
         QVERIFY(dir.isValid());
         const PexelsTraining t = trainPexels(dir, "282:293");
         QVERIFY2(t.code == 0, t.err.constData());
-        for (const auto& [entry, p] : t.peak)
-            qInfo("%s: strongest training frame %.2f of the neutral gate, trained on %d-%d", qPrintable(entry), p,
-                  t.trained.at(entry).first, t.trained.at(entry).last);
         QVERIFY(t.peak.count("eyelid-left") && t.peak.count("eyelid-right") && t.peak.count("jaw-drop") &&
                 t.peak.count("zygomaticus-major-left"));
         // The blink's bounded gesture ends on its one most-closed frame, 288 (measured 282-288 on both eyes): a
@@ -288,9 +287,6 @@ private slots:
         // Measured: 2.02 / 1.88, detected 418-449 and 417-449; no warning names an eyelid.
         QVERIFY(t.peak.at("eyelid-left") > 1.5 && t.peak.at("eyelid-right") > 1.5);
         QVERIFY2(!t.err.contains("eyelid"), t.err.constData());
-        for (const char* eye : {"eyelid-left", "eyelid-right"})
-            qInfo("%s: strongest training frame %.2f of the neutral gate, trained on %d-%d", eye, t.peak.at(eye),
-                  t.trained.at(eye).first, t.trained.at(eye).last);
         for (const char* eye : {"eyelid-left", "eyelid-right"})
             QVERIFY(t.trained.at(eye).first > 240); // nothing below is trained on but the neutral and mouth ranges
 
