@@ -129,7 +129,7 @@ int main(int argc, char** argv)
     parser.addOption({"frame", "With --take or --live: the frame to show (default 0 for a take, 30 live).", "N"});
     parser.addOption({"size", "With --screenshot: the window's size, WxH (default 960x600, 1400x860 with --character).", "WxH"});
     parser.addOption({"wizard-page", "With --screenshot: the training wizard's page PAGE (actor, source, source-live, neutral, a "
-                                     "gesture, coarticulation, review, regions, train, report).", "PAGE"});
+                                     "gesture, GESTURE-live, coarticulation, review, regions, train, report).", "PAGE"});
     parser.addOption({"wizard-session", "With --wizard-page: the session folder whose clips the wizard stores.", "DIR"});
     parser.addOption({"wizard-actor", "With --wizard-page: the actor's name (default ann).", "NAME", "ann"});
     parser.addPositionalArgument("PROJECT", "The project file (*.coart) to open.");

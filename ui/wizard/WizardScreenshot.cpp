@@ -25,8 +25,94 @@ namespace coart::ui {
 
 QStringList wizardScreenshotPages()
 {
-    return {"actor", "source", "source-live", "neutral", "GESTURE", "coarticulation", "review", "regions", "train", "report"};
+    return {"actor",  "source",         "source-live", "neutral", "GESTURE", "GESTURE-live",
+            "coarticulation", "review", "regions", "train",   "report"};
 }
+
+namespace {
+
+QImage grab(TrainingWizard& z)
+{
+    QApplication::processEvents();
+    return z.grab().toImage();
+}
+
+const SessionClip* clipOf(const SessionManifest& session, const std::string& gesture)
+{
+    const auto it = std::find_if(session.clips.begin(), session.clips.end(),
+                                 [&](const SessionClip& k) { return k.gesture == gesture; });
+    return it != session.clips.end() ? &*it : nullptr;
+}
+
+/// Runs the event loop until `view` has shown its first frame and then `seconds` more have gone (a video played in
+/// real time is then at that moment of the clip), or 20 s in all.
+void watch(const FramingView& view, double seconds)
+{
+    QElapsedTimer clock, shown;
+    clock.start();
+    while (clock.elapsed() < 20000 && (view.framesShown() == 0 || shown.elapsed() < seconds * 1000)) {
+        if (view.framesShown() > 0 && !shown.isValid())
+            shown.start();
+        QApplication::processEvents();
+        QThread::msleep(10);
+    }
+}
+
+/// The live picture of a camera or stream (there may be no camera): the session's clip of the gesture on the page,
+/// played in real time, stands in for the actor in front of it. `page` is "source" (the neutral clip, a second
+/// in) or a gesture: the neutral face is first stored from its video (a session may mix sources), then the Source
+/// page is switched to the stream, and the gesture's page is grabbed before its recording, with the stream at the
+/// gesture's peak. The wizard is on the Source page when called.
+QImage liveScreenshot(TrainingWizard& z, const QString& page, const SessionManifest& session, QString& error)
+{
+    const std::string gesture = page == "source" ? "neutral" : page.toStdString();
+    const SessionClip* neutral = clipOf(session, "neutral");
+    const SessionClip* shown = clipOf(session, gesture);
+    if (!neutral || !shown) {
+        error = "--wizard-page " + page + "-live: the session has no " +
+                QString::fromStdString(neutral ? gesture : "neutral") + " clip";
+        return {};
+    }
+    const auto source = [&] { return qobject_cast<SourcePage*>(z.currentPage()); };
+    const auto stream = [&] {
+        source()->findChild<QLineEdit*>("liveSpec")->setText(QString::fromStdString(session.clipPath(*shown).string()));
+        source()->findChild<QAbstractButton*>("source_stream")->click();
+    };
+    if (page == "source") {
+        stream();
+        watch(*source()->framing(), 1);
+        return grab(z);
+    }
+    source()->findChild<QAbstractButton*>("source_videos")->click();
+    z.next();
+    auto* clipPage = qobject_cast<ClipPage*>(z.currentPage());
+    try {
+        clipPage->capture()->scrubber()->open(QString::fromStdString(session.clipPath(*neutral).string()));
+    } catch (const std::exception& e) {
+        error = QString::fromStdString(neutral->name) + ": " + e.what();
+        return {};
+    }
+    if (!clipPage->capture()->store()) {
+        error = "the neutral clip was not stored";
+        return {};
+    }
+    z.back();
+    stream();
+    z.next();
+    while (clipPage && clipPage->gesture() != gesture) {
+        z.next();
+        clipPage = qobject_cast<ClipPage*>(z.currentPage());
+    }
+    if (!clipPage) {
+        error = "--wizard-page " + page + "-live: the wizard has no page for " + page;
+        return {};
+    }
+    const int peak = shown->bounded ? shown->bounded->last : shown->frames * 3 / 4;
+    watch(*clipPage->capture()->framing(), peak / std::max(shown->fps, 1.0));
+    return grab(z);
+}
+
+} // namespace
 
 QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& sessionDir, const QString& actor,
                         QString& error)
@@ -38,19 +124,17 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
     }
     z->setAttribute(Qt::WA_DontShowOnScreen);
     z->resize(900, 680);
-    const auto grab = [&] {
-        QApplication::processEvents();
-        return z->grab().toImage();
-    };
     const auto at = [&](int id) { return z->currentId() == id; };
     const std::vector<std::string>& gestures = z->clipGestures();
-    const bool gesturePage = std::find(gestures.begin(), gestures.end(), page.toStdString()) != gestures.end();
+    const std::string base = (page.endsWith("-live") ? page.chopped(5) : page).toStdString();
+    const bool gesturePage = std::find(gestures.begin(), gestures.end(), base) != gestures.end();
     if (!gesturePage && !wizardScreenshotPages().contains(page)) {
-        error = "--wizard-page " + page + ": expected " + wizardScreenshotPages().join(", ") + " (GESTURE: a gesture of the template)";
+        error = "--wizard-page " + page + ": expected " + wizardScreenshotPages().join(", ") +
+                " (GESTURE: a gesture of the template)";
         return {};
     }
     if (page == "actor")
-        return grab();
+        return grab(*z);
     SessionManifest session;
     try {
         session = loadSessionManifest((sessionDir + "/manifest.json").toStdString());
@@ -61,27 +145,9 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
     z->next();
     z->currentPage()->findChild<QCheckBox*>("markers")->setChecked(session.markers);
     if (page == "source")
-        return grab();
-    if (page == "source-live") {
-        // A live stream: the session's neutral clip played in real time stands in for a camera (there may be none),
-        // shown continuously with its face-found indicator; grabbed once a second of it has been looked at.
-        auto* source = qobject_cast<SourcePage*>(z->currentPage());
-        const auto neutral = std::find_if(session.clips.begin(), session.clips.end(),
-                                          [](const SessionClip& k) { return k.gesture == "neutral"; });
-        if (!source || neutral == session.clips.end()) {
-            error = "--wizard-page source-live: the session has no neutral clip";
-            return {};
-        }
-        source->findChild<QLineEdit*>("liveSpec")->setText(QString::fromStdString(session.clipPath(*neutral).string()));
-        source->findChild<QAbstractButton*>("source_stream")->click();
-        QElapsedTimer clock;
-        clock.start();
-        while (source->framing()->framesShown() < 12 && clock.elapsed() < 20000) {
-            QApplication::processEvents();
-            QThread::msleep(10);
-        }
-        return grab();
-    }
+        return grab(*z);
+    if (page.endsWith("-live"))
+        return liveScreenshot(*z, page.chopped(5), session, error);
     z->next();
     // Each clip page in turn: the session's clip of that gesture chosen and stored (a gesture it lacks is skipped).
     while (auto* clipPage = qobject_cast<ClipPage*>(z->currentPage())) {
@@ -109,14 +175,14 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
             // The gesture at its peak, as the check found it.
             const auto& check = capture->lastCheck();
             capture->scrubber()->showFrame(check && check->bounded ? check->bounded->last : capture->scrubber()->frameCount() / 2);
-            return grab();
+            return grab(*z);
         }
         z->next();
     }
     while (!at(TrainingWizard::CoarticulationPageId) && z->currentId() != -1)
         z->next();
     if (page == "coarticulation")
-        return grab();
+        return grab(*z);
     for (const auto& [name, id] : {std::pair{"review", int(TrainingWizard::ReviewPageId)},
                                    {"regions", int(TrainingWizard::RegionsPageId)},
                                    {"train", int(TrainingWizard::TrainPageId)}}) {
@@ -128,7 +194,7 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
         if (page == name) {
             if (id == TrainingWizard::TrainPageId)
                 z->currentPage()->findChild<QGroupBox*>("advanced")->setChecked(true);
-            return grab();
+            return grab(*z);
         }
     }
     auto* train = qobject_cast<TrainPage*>(z->currentPage());
@@ -137,7 +203,7 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
         return {};
     }
     z->next();
-    return grab();
+    return grab(*z);
 }
 
 } // namespace coart::ui

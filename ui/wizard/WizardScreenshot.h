@@ -12,8 +12,9 @@ namespace coart::ui {
 class MainWindow;
 
 /// The pages a screenshot can show: actor, source, source-live (a live stream's picture: the session's neutral
-/// clip played in real time), neutral, GESTURE (a template gesture's page), coarticulation,
-/// review, regions, train, report.
+/// clip played in real time), neutral, GESTURE (a template gesture's page), GESTURE-live (its page with a live
+/// stream before the recording: the session's clip of the gesture played in real time), coarticulation, review,
+/// regions, train, report.
 QStringList wizardScreenshotPages();
 
 /// Drives the wizard of `window` (a writable project open) as above and grabs `page`. `actor`: the actor trained.
