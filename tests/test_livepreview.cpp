@@ -28,6 +28,7 @@
 
 #include <opencv2/videoio/registry.hpp>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -152,6 +153,44 @@ private slots:
         QVERIFY(restFrames > 0 && active > 0);
         QVERIFY(activeDiffering >= active * 8 / 10);
         QVERIFY2(preview.readout().contains("fps") && preview.readout().contains("dropped 0"), qPrintable(preview.readout()));
+    }
+
+    void everyPlotLineLooksItsOwnAndTheMetersAreItsKey()
+    {
+        // Qt's chart theme repeats five colours: with 19 muscles, a line could not be told from four others.
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        const FaceTemplate& t = document->faceTemplate();
+        QVERIFY(t.muscles.size() >= 16);
+        const auto name = [&](std::size_t m) { return QString::fromStdString(t.muscles[m].name); };
+        for (std::size_t a = 0; a < t.muscles.size(); ++a) {
+            const QPen pa = preview.plot()->pen(int(a));
+            for (std::size_t b = a + 1; b < t.muscles.size(); ++b) {
+                const QPen pb = preview.plot()->pen(int(b));
+                QVERIFY2(pa.color() != pb.color() || pa.style() != pb.style(),
+                         qPrintable(name(a) + " and " + name(b) + " have the same line"));
+                // The two sides of a muscle share its colour's hue; the right one is dashed.
+                if (name(a).endsWith("-left") && name(b) == name(a).chopped(5) + "-right") {
+                    QCOMPARE(pa.color().hue(), pb.color().hue());
+                    QCOMPARE(pa.style(), Qt::SolidLine);
+                    QCOMPARE(pb.style(), Qt::DashLine);
+                }
+            }
+        }
+        // Each meter's check box is the key of its line: unticking hides the line, and hiding the line from the plot
+        // unticks it.
+        const int smile = t.muscleIndex("zygomaticus-major-left");
+        QVERIFY(smile >= 0);
+        auto* box = preview.findChild<QCheckBox*>("plotLine:zygomaticus-major-left");
+        QVERIFY(box && box->isChecked());
+        QVERIFY(!box->icon().isNull());
+        QVERIFY(preview.plot()->isMuscleVisible(smile));
+        box->click();
+        QVERIFY(!preview.plot()->isMuscleVisible(smile));
+        box->click();
+        QVERIFY(preview.plot()->isMuscleVisible(smile));
+        preview.plot()->setMuscleVisible(smile, false);
+        QVERIFY(!box->isChecked());
     }
 
     void recordedTakeIsTheAnalysisAfterReopening()

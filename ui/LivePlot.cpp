@@ -4,15 +4,63 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QPainter>
 #include <QPen>
 #include <QValueAxis>
 
+#include <algorithm>
+#include <cmath>
+
 namespace coart::ui {
+
+namespace {
+
+/// The muscle group of a name: "zygomaticus-major-left" and "-right" are one group, the rest their own.
+std::string groupOf(const std::string& name)
+{
+    for (const std::string side : {"-left", "-right"})
+        if (name.ends_with(side))
+            return name.substr(0, name.size() - side.size());
+    return name;
+}
+
+/// One pen per muscle: a colour per group from Kelly's colours of maximum contrast (those that show on white, in
+/// his order, which keeps neighbours apart), then hues stepping round the circle by the golden ratio.
+std::vector<QPen> musclePens(const std::vector<std::string>& names)
+{
+    static const char* const kelly[] = {"#00538A", "#C10020", "#007D34", "#FF6800", "#803E75", "#93AA00",
+                                        "#F6768E", "#53377A", "#FFB300", "#7F180D", "#817066", "#CEA262"};
+    constexpr std::size_t kKelly = std::size(kelly);
+    std::vector<std::string> groups;
+    std::vector<QPen> pens;
+    for (const std::string& name : names) {
+        const std::string g = groupOf(name);
+        auto it = std::find(groups.begin(), groups.end(), g);
+        if (it == groups.end())
+            it = groups.insert(groups.end(), g);
+        const auto index = static_cast<std::size_t>(it - groups.begin());
+        QColor colour = index < kKelly
+                            ? QColor(kelly[index])
+                            : QColor::fromHslF(static_cast<float>(std::fmod(0.618034 * double(index - kKelly), 1.0)),
+                                               0.8f, 0.42f);
+        const bool right = name.ends_with("-right");
+        QPen pen(right ? colour.darker(140) : colour, 1.6);
+        if (right)
+            pen.setStyle(Qt::DashLine);
+        pens.push_back(pen);
+    }
+    return pens;
+}
+
+} // namespace
 
 LivePlot::LivePlot(QWidget* parent) : QChartView(parent)
 {
     auto* chart = new QChart;
     chart->legend()->setAlignment(Qt::AlignRight);
+    QFont small = chart->legend()->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85); // 19 muscles' entries fit beside a take's plot
+    chart->legend()->setFont(small);
     chart->setMargins({2, 2, 2, 2});
     x_ = new QValueAxis;
     x_->setTitleText(tr("seconds"));
@@ -31,10 +79,12 @@ void LivePlot::setMuscles(const std::vector<std::string>& names)
     chart()->removeAllSeries();
     series_.clear();
     marker_ = nullptr;
-    for (const std::string& name : names) {
+    const std::vector<QPen> pens = musclePens(names);
+    for (std::size_t m = 0; m < names.size(); ++m) {
         auto* s = new QLineSeries;
-        s->setName(QString::fromStdString(name));
+        s->setName(QString::fromStdString(names[m]));
         chart()->addSeries(s);
+        s->setPen(pens[m]); // after addSeries, which gives it the theme's colour
         s->attachAxis(x_);
         s->attachAxis(y_);
         series_.push_back(s);
@@ -63,7 +113,7 @@ void LivePlot::setMarker(double seconds)
 {
     if (!marker_) {
         marker_ = new QLineSeries;
-        marker_->setPen(QPen(QColor(200, 40, 40), 1.5));
+        marker_->setPen(QPen(QColor(30, 30, 30), 1.2)); // black: no muscle's colour
         chart()->addSeries(marker_);
         marker_->attachAxis(x_);
         marker_->attachAxis(y_);
@@ -109,7 +159,30 @@ void LivePlot::setMuscleVisible(int muscle, bool visible)
         f.setStrikeOut(!visible);
         marker->setFont(f);
     }
+    emit muscleVisibilityChanged(muscle, visible);
 }
+
+QPen LivePlot::pen(int muscle) const
+{
+    if (muscle < 0 || muscle >= static_cast<int>(series_.size()))
+        return {};
+    return series_[static_cast<std::size_t>(muscle)]->pen();
+}
+
+QPixmap LivePlot::key(int muscle) const
+{
+    QPixmap picture(22, 10);
+    picture.fill(Qt::transparent);
+    QPainter painter(&picture);
+    painter.setRenderHint(QPainter::Antialiasing);
+    QPen p = pen(muscle);
+    p.setWidthF(2.2);
+    painter.setPen(p);
+    painter.drawLine(QPointF(1, 5), QPointF(21, 5));
+    return picture;
+}
+
+void LivePlot::setLegendVisible(bool visible) { chart()->legend()->setVisible(visible); }
 
 bool LivePlot::isMuscleVisible(int muscle) const
 {

@@ -2,9 +2,14 @@
 // LivePlot — the live preview's scrolling plot (Qt Charts, after its `dynamicspline` example): one line per muscle
 // over the last seconds, levels 0..1; clicking a muscle in the legend hides or shows its line. The take player
 // shows a whole take in it at once, with a marker at the frame shown.
+// Every muscle has a line of its own look (Qt's theme repeats five colours, so 19 muscles were unreadable): a
+// colour per muscle group, the two sides of a "-left"/"-right" pair in that colour, the right side darker and
+// dashed.
 #include "core/analyze/Curves.h"
 
 #include <QChartView>
+#include <QPen>
+#include <QPixmap>
 
 #include <string>
 #include <vector>
@@ -31,8 +36,18 @@ public:
     void setWindow(double seconds) { window_ = seconds; }
     void setMuscleVisible(int muscle, bool visible);
     bool isMuscleVisible(int muscle) const;
+    /// The pen of a muscle's line (its colour and dash), for a key drawn elsewhere (the preview's meters).
+    QPen pen(int muscle) const;
+    /// A small picture of that pen, for a check box or a list: the key of a line.
+    QPixmap key(int muscle) const;
+    /// The chart's own legend (the preview's meters are its key instead).
+    void setLegendVisible(bool visible);
     /// The points of a muscle's line (within the window).
     QList<QPointF> points(int muscle) const;
+
+signals:
+    /// A line was hidden or shown (from its legend entry or setMuscleVisible).
+    void muscleVisibilityChanged(int muscle, bool visible);
 
 private:
     std::vector<QLineSeries*> series_;

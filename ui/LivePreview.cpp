@@ -284,19 +284,38 @@ void LivePreview::buildUi()
     pictures->addWidget(characterView_[0]);
     pictures->addWidget(characterView_[1]);
 
+    const FaceTemplate& t = document_.faceTemplate();
+    plot_ = new LivePlot;
+    std::vector<std::string> names;
+    for (const MuscleGroup& m : t.muscles)
+        names.push_back(m.name);
+    plot_->setMuscles(names);
+    plot_->setLegendVisible(false); // the meters are its key: 19 entries do not fit beside a plot this high
     auto* meters = new QWidget;
     auto* grid = new QGridLayout(meters);
     grid->setVerticalSpacing(1);
-    const FaceTemplate& t = document_.faceTemplate();
     for (std::size_t m = 0; m < t.muscles.size(); ++m) {
+        const int row = static_cast<int>(m);
+        // The muscle's name with its line's key; unticking it hides the line (as the take player's legend does).
+        auto* line = new QCheckBox(q(t.muscles[m].name));
+        line->setObjectName("plotLine:" + q(t.muscles[m].name));
+        line->setIcon(plot_->key(row));
+        line->setIconSize(QSize(22, 10));
+        line->setChecked(true);
+        line->setToolTip(tr("Show this muscle's line in the plot"));
+        connect(line, &QCheckBox::toggled, plot_, [this, row](bool on) { plot_->setMuscleVisible(row, on); });
+        connect(plot_, &LivePlot::muscleVisibilityChanged, line, [line, row](int muscle, bool on) {
+            if (muscle == row)
+                line->setChecked(on);
+        });
         auto* bar = new QProgressBar;
         bar->setRange(0, 1000);
         bar->setTextVisible(false);
         bar->setMaximumHeight(12);
         auto* info = new QLabel(tr("neutral"));
-        grid->addWidget(new QLabel(q(t.muscles[m].name)), static_cast<int>(m), 0);
-        grid->addWidget(bar, static_cast<int>(m), 1);
-        grid->addWidget(info, static_cast<int>(m), 2);
+        grid->addWidget(line, row, 0);
+        grid->addWidget(bar, row, 1);
+        grid->addWidget(info, row, 2);
         meters_.push_back(bar);
         meterInfo_.push_back(info);
     }
@@ -306,11 +325,6 @@ void LivePreview::buildUi()
     meterScroll->setWidgetResizable(true);
     meterScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     meterScroll->setMinimumWidth(meters->sizeHint().width() + 140); // the info column's "neutral · conf 0.93"
-    plot_ = new LivePlot;
-    std::vector<std::string> names;
-    for (const MuscleGroup& m : t.muscles)
-        names.push_back(m.name);
-    plot_->setMuscles(names);
     auto* numbers = new QSplitter(Qt::Horizontal);
     numbers->addWidget(meterScroll);
     numbers->addWidget(plot_);

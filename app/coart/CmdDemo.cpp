@@ -25,7 +25,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace coart::cli {
 
@@ -85,7 +87,10 @@ void addDemoCommand(CLI::App& app)
         fs::create_directories(dir, ec);
         if (ec)
             throw Error(out + ": cannot create output folder (" + ec.message() + ")");
-        const Character pip = loadCharacterFromFolder(characterDir); // fail early on a missing character
+        if (!fs::exists(fs::path(characterDir) / "manifest.json"))
+            throw Error("character folder " + characterDir + ": no manifest.json there (the demo's pip is " +
+                        "characters/pip of the source tree: run it there, or pass --character DIR)");
+        const Character pip = loadCharacterFromFolder(characterDir); // fail early on a broken character
 
         step(1, "synthesising the training session of actor " + std::to_string(identity));
         SessionOptions so;
@@ -110,7 +115,9 @@ void addDemoCommand(CLI::App& app)
         const double trainSeconds = since(trainStart);
         db::storeTrainedActor(project, model.actor, manifest, model);
 
-        step(3, "synthesising a " + std::to_string(seconds) + " s performance");
+        std::ostringstream length;
+        length << seconds;
+        step(3, "synthesising a " + length.str() + " s performance");
         PerformanceOptions po;
         po.identity = identity;
         po.seed = 2;
@@ -172,9 +179,10 @@ void addDemoCommand(CLI::App& app)
         report["cross_validation"] = model.report["summary"];
         report["total_seconds"] = since(start);
         std::ofstream(dir / "demo-report.json") << report.dump(2) << "\n";
-        std::cout << "accuracy on " << metrics.frames << " unseen frames: actuation MAE " << metrics.actuationMae
+        std::cout << std::fixed << std::setprecision(3) << "accuracy on " << metrics.frames
+                  << " unseen frames: actuation MAE " << metrics.actuationMae
                   << ", active muscle " << metrics.activeMuscleAccuracy << ", neutral " << metrics.neutralAccuracy
-                  << "\nanalysis " << analyseFps << " fps (align + normalise + 9 regions + smoothing), training "
+                  << std::setprecision(1) << "\nanalysis " << analyseFps << " fps (align + normalise + 9 regions + smoothing), training "
                   << trainSeconds << " s\nwrote " << out << "/demo.mp4, curves.csv, curves.png, demo-frame.png, "
                   << "demo-report.json, demo.coart (" << since(start) << " s)\n";
     });
