@@ -16,6 +16,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QMenu>
 #include <QProcess>
 #include <QProgressDialog>
@@ -118,8 +119,12 @@ private slots:
         install(w);
         w.show();
         QVERIFY(!w.findChild<QAction*>("actionSaveCopy")->isEnabled()); // nothing open yet
+        // The centre says how to start: a project first, then what to do in it.
+        const auto welcome = [&] { return w.findChild<QLabel*>("welcome")->text(); };
+        QVERIFY2(welcome().contains("Open a project") && !welcome().contains("Select a character"), qPrintable(welcome()));
         trigger(w, "actionNewProject", {path("a")});                      // the suffix is added
         QVERIFY(w.project());
+        QVERIFY2(welcome().contains("Select a character") && !welcome().contains("Open a project"), qPrintable(welcome()));
         QCOMPARE(QString::fromStdString(w.project()->path().string()), path("a.coart"));
         QVERIFY(w.windowTitle().contains(path("a.coart")));
         QCOMPARE(characters(w), QStringList());
@@ -301,6 +306,7 @@ private slots:
                  qPrintable(errors_[0]));
         errors_.clear();
         w.closeProject();
+        QVERIFY(w.findChild<QLabel*>("welcome")->text().contains("Open a project")); // nothing open again
         QVERIFY(w.openProject(path("other.coart")));
         QCOMPARE(childNames(w, actorsIndex(w)), QStringList{"ann"});
         QCOMPARE(childNames(w, treeOf(w).index(0, 0, actorsIndex(w))), QStringList{"model default"});

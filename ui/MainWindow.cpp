@@ -50,6 +50,18 @@ QDockWidget* dock(QMainWindow* w, const char* name, const QString& title, QWidge
     return d;
 }
 
+/// What the centre says when no editor or player is in it: how to start, with or without a project open.
+QString welcomeText(bool projectOpen)
+{
+    if (!projectOpen)
+        return QObject::tr("<h2>CoArt Studio</h2><p>Open a project (File ▸ Open Project) or start one (File ▸ New "
+                           "Project).</p>");
+    return QObject::tr("<h2>CoArt Studio</h2><p>Select a character in the project tree to edit it, or make one with "
+                       "Character ▸ New Character; select a take to play it.</p><p>Actor ▸ Training Session… trains "
+                       "an actor from a camera or footage; View ▸ Live Preview… shows a character driven by a face."
+                       "</p>");
+}
+
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -60,12 +72,11 @@ MainWindow::MainWindow(QWidget* parent)
     setDockNestingEnabled(true);
 
     central_ = new QStackedWidget(this);
-    auto* welcome = new QLabel(tr("<h2>CoArt Studio</h2><p>Open a project (File ▸ Open), then select a character in "
-                                  "the project tree to edit it, or make one with Character ▸ New Character.</p>"),
-                               central_);
+    auto* welcome = new QLabel(welcomeText(false), central_);
     welcome->setObjectName("welcome");
     welcome->setAlignment(Qt::AlignCenter);
     welcome->setWordWrap(true);
+    welcome->setContentsMargins(48, 0, 48, 0);
     central_->addWidget(welcome);
     setCentralWidget(central_);
 
@@ -287,6 +298,7 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
     RecentProjects().add(path);
     setWindowTitle(tr("%1%2 — CoArt Studio").arg(path, readOnly ? tr(" [read-only]") : QString()));
     setTemplate(document_->faceTemplate());
+    central_->findChild<QLabel*>("welcome")->setText(welcomeText(true));
     log(tr("opened %1%2").arg(path, readOnly ? tr(" read-only") : QString()));
     updateStatus();
     updateActions();
@@ -305,6 +317,7 @@ void MainWindow::closeProject()
     }
     setWindowTitle(tr("CoArt Studio"));
     setTemplate(defaultTemplate());
+    central_->findChild<QLabel*>("welcome")->setText(welcomeText(false));
     updateActions();
     emit projectChanged();
 }
