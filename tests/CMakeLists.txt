@@ -21,12 +21,14 @@ function(coart_add_test name)
     # captured by the test, and an expected failure exit would hide a report in it. GCC 12's combined runtime
     # writes UBSan's to stderr whatever log_path says (measured), so the Makefile also counts "runtime error:" in
     # the CTest output. Third-party leaks: tests/sanitizers/lsan.supp.
-    # The suite runs 2-3x slower under the sanitizers, hence the longer timeout.
+    # The suite runs 2-3x slower under the sanitizers, hence the longer timeouts: CTest's, and QtTest's watchdog
+    # (300 s per slot by default), which ended test_face's dlib fits on real faces at 300 s under a load of 2.
     set(logs "${PROJECT_BINARY_DIR}/sanitizer-logs")
     list(APPEND env
       "ASAN_OPTIONS=halt_on_error=1:exitcode=86:detect_leaks=1:log_path=${logs}/asan"
       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=${logs}/ubsan"
-      "LSAN_OPTIONS=exitcode=86:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+      "LSAN_OPTIONS=exitcode=86:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
+      "QTEST_FUNCTION_TIMEOUT=1800000")
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}")

@@ -54,9 +54,11 @@ std::vector<QPen> musclePens(const std::vector<std::string>& names)
 
 } // namespace
 
-LivePlot::LivePlot(QWidget* parent) : QChartView(parent)
+// The chart is given to the constructor: setChart() on a view made without one releases the view's default chart
+// without deleting it (Qt's documentation), which leaked a chart, its legend and items per plot (LeakSanitizer).
+LivePlot::LivePlot(QWidget* parent) : QChartView(new QChart, parent)
 {
-    auto* chart = new QChart;
+    QChart* chart = this->chart();
     chart->legend()->setAlignment(Qt::AlignRight);
     QFont small = chart->legend()->font();
     small.setPointSizeF(small.pointSizeF() * 0.85); // 19 muscles' entries fit beside a take's plot
@@ -69,7 +71,6 @@ LivePlot::LivePlot(QWidget* parent) : QChartView(parent)
     y_->setTickCount(3);
     chart->addAxis(x_, Qt::AlignBottom);
     chart->addAxis(y_, Qt::AlignLeft);
-    setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumHeight(160);
 }

@@ -119,6 +119,10 @@ LivePreview::~LivePreview()
         pipeline_->stop();
     if (recorder_)
         stopRecording();
+    // ~QWidget closes the window after this: the source field losing focus then emitted editingFinished into a
+    // lambda of this preview, already destroyed (UBSan). No child's signal reaches it from here on.
+    for (QObject* child : findChildren<QObject*>())
+        QObject::disconnect(child, nullptr, this, nullptr);
 }
 
 void LivePreview::buildUi()

@@ -132,8 +132,14 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow()
 {
-    // The views refer to the document: they go first.
+    // The views refer to the document: they go first. Then the document, while the window is whole: ~QWidget
+    // closes the window afterwards, and the tree view laying itself out as it hides asked the model about a
+    // document already destroyed with the members (AddressSanitizer, heap-use-after-free).
     closeViews();
+    projectTree_->setDocument(nullptr);
+    if (document_)
+        undoGroup_->removeStack(document_->undoStack());
+    document_.reset();
 }
 
 void MainWindow::closeViews()
