@@ -247,19 +247,19 @@ PackContents readPack(const fs::path& file, const ActorPackLimits& limits, const
     const ZipReader zip(file, zipLimits(limits));
     const json m = readManifest(zip);
     const std::string where = zip.file() + ": manifest.json";
-    if (!m.is_object() || m.value("format", "") != kFormat)
+    if (!jsonTagIs(m, "format", kFormat))
         throw Error(where + ": not an actor pack manifest (\"format\" must be \"" + kFormat + "\")");
     const int version = jsonField<int>(m, "version", where);
     if (version != 1 && version != kPackVersion)
         throw Error(where + ": unsupported version " + m["version"].dump() + " (this build reads versions 1 and 2)");
-    if (m.value("matrix_encoding", "") != kMatrixEncoding)
+    if (!jsonTagIs(m, "matrix_encoding", kMatrixEncoding))
         throw Error(where + ": unsupported matrix encoding " + m.value("matrix_encoding", json()).dump() +
                     " (this build reads \"" + kMatrixEncoding + "\")");
     PackContents p;
     p.actor = jsonField<std::string>(m, "actor", where);
     if (p.actor.empty())
         throw Error(where + ": \"actor\" is empty");
-    p.notes = m.value("notes", "");
+    p.notes = jsonOptional<std::string>(m, "notes", "", where);
     const std::string who = where + ": actor " + inQuotes(p.actor);
     const json& models = jsonArray(m, "models", who, true);
     StageProgress progress(report, 0, 0.5, models.size() + clipCount(m));
@@ -453,7 +453,7 @@ bool isActorPack(const fs::path& file)
     try {
         const ZipReader zip(file, zipLimits(ActorPackLimits()));
         const json m = readManifest(zip);
-        return m.is_object() && m.value("format", "") == kFormat;
+        return jsonTagIs(m, "format", kFormat);
     } catch (const Error&) {
         return false;
     }

@@ -40,6 +40,15 @@ inline int jsonInt(const nlohmann::json& v, const std::string& where, const std:
     return jsonInt(v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), where, field);
 }
 
+/// Whether `j` is an object whose `key` is the string `expected` (a file's "format" tag). nlohmann's
+/// `value(key, "")` threw its type_error for a tag of another type (`"format": 0`) instead of answering no, and
+/// that escaped the readers' errors (found by `make fuzz`). Any nlohmann JSON type (the OSC mapping's is ordered).
+template <class Json> bool jsonTagIs(const Json& j, const char* key, const std::string& expected)
+{
+    return j.is_object() && j.contains(key) && j.at(key).is_string() &&
+           j.at(key).template get_ref<const typename Json::string_t&>() == expected;
+}
+
 template <class T> T jsonField(const nlohmann::json& j, const char* key, const std::string& where)
 {
     if (!j.is_object() || !j.contains(key))
@@ -81,6 +90,13 @@ inline const nlohmann::json& jsonArray(const nlohmann::json& j, const char* key,
     if (!j.is_object() || !j.contains(key) || !j.at(key).is_array() || (nonEmpty && j.at(key).empty()))
         throw Error(where + ": \"" + key + "\" must be " + (nonEmpty ? "a non-empty array" : "an array"));
     return j.at(key);
+}
+
+/// An optional field: `fallback` when `key` is absent, else jsonField<T> (a value of the wrong type is refused with
+/// where and the key, where nlohmann's `value(key, fallback)` threw its own type_error).
+template <class T> T jsonOptional(const nlohmann::json& j, const char* key, const T& fallback, const std::string& where)
+{
+    return j.is_object() && j.contains(key) ? jsonField<T>(j, key, where) : fallback;
 }
 
 } // namespace coart

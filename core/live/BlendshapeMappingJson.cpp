@@ -1,6 +1,7 @@
 #include "core/live/BlendshapeMappingJson.h"
 
 #include "core/Error.h"
+#include "core/io/JsonFields.h"
 #include "core/io/TextFile.h"
 
 #include <nlohmann/json.hpp>
@@ -52,7 +53,7 @@ BlendshapeMapping readBlendshapeMappingJson(const std::string& text, const FaceT
     }
     if (!j.is_object())
         throw Error(source + ": not a JSON object");
-    if (j.value("format", std::string()) != kFormat)
+    if (!jsonTagIs(j, "format", kFormat))
         throw Error(source + ": not a blendshape mapping (\"format\" must be \"" + kFormat + "\")");
     if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<std::int64_t>() != kVersion)
         throw Error(source + ": unsupported blendshape mapping version (this build reads version " +

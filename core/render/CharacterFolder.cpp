@@ -199,7 +199,7 @@ Character loadCharacterFolder(const fs::path& dir, const SvgRasteriser& svg, con
         throw Error(manifestFile.string() + ": not valid JSON (" + e.what() + ")");
     }
     const std::string file = manifestFile.string();
-    if (!m.is_object() || m.value("format", "") != "coart-character")
+    if (!jsonTagIs(m, "format", "coart-character"))
         throw Error(file + ": not a coart-character manifest (\"format\" must be \"coart-character\")");
     if (!m.contains("version") || m["version"] != 1)
         throw Error(file + ": unsupported version " + (m.contains("version") ? m["version"].dump() : "(none)") +

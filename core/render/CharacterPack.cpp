@@ -73,7 +73,7 @@ Character readCharacterPack(const fs::path& file, const FaceTemplate& t, const P
     } catch (const json::exception& e) {
         throw Error(where + ": not valid JSON (" + e.what() + ")");
     }
-    if (!m.is_object() || m.value("format", "") != kFormat)
+    if (!jsonTagIs(m, "format", kFormat))
         throw Error(where + ": not a character pack manifest (\"format\" must be \"" + kFormat + "\")");
     if (jsonField<int>(m, "version", where) != 1)
         throw Error(where + ": unsupported version " + m["version"].dump() + " (this build reads version 1)");
