@@ -135,11 +135,18 @@ MainWindow::~MainWindow()
     // The views refer to the document: they go first. Then the document, while the window is whole: ~QWidget
     // closes the window afterwards, and the tree view laying itself out as it hides asked the model about a
     // document already destroyed with the members (AddressSanitizer, heap-use-after-free).
+    releaseDocument();
+}
+
+void MainWindow::releaseDocument()
+{
     closeViews();
     projectTree_->setDocument(nullptr);
-    if (document_)
+    if (document_) {
         undoGroup_->removeStack(document_->undoStack());
-    document_.reset();
+        log(tr("closed %1").arg(document_->path()));
+        document_.reset();
+    }
 }
 
 void MainWindow::closeViews()
@@ -313,14 +320,8 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
 
 void MainWindow::closeProject()
 {
-    closeViews();
+    releaseDocument();
     central_->setCurrentIndex(0);
-    projectTree_->setDocument(nullptr);
-    if (document_) {
-        undoGroup_->removeStack(document_->undoStack());
-        log(tr("closed %1").arg(document_->path()));
-        document_.reset();
-    }
     setWindowTitle(tr("CoArt Studio"));
     setTemplate(defaultTemplate());
     central_->findChild<QLabel*>("welcome")->setText(welcomeText(false));

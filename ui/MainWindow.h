@@ -105,6 +105,8 @@ private:
     void renameSelected();
     void deleteSelected();
     void closeViews();
+    /// The views, then the tree's and the undo group's hold on the document, then the document itself.
+    void releaseDocument();
     void updateStatus();
 
     QTreeWidget* templateView_ = nullptr;
