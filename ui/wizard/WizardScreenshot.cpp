@@ -44,6 +44,25 @@ const SessionClip* clipOf(const SessionManifest& session, const std::string& ges
     return it != session.clips.end() ? &*it : nullptr;
 }
 
+/// Stores clip `k` of the session on `page` as a user would: its video opened in the page's scrubber, then Store
+/// (which checks it). False with `error` set when the video cannot be opened or nothing was stored.
+bool storeFromVideo(ClipPage& page, const SessionManifest& session, const SessionClip& k, QString& error)
+{
+    ClipCapture* capture = page.capture();
+    try {
+        capture->scrubber()->open(QString::fromStdString(session.clipPath(k).string()));
+    } catch (const std::exception& e) {
+        error = QString::fromStdString(k.name) + ": " + e.what();
+        return false;
+    }
+    capture->refresh();
+    if (!capture->store()) {
+        error = QString::fromStdString(k.name) + ": the clip was not stored";
+        return false;
+    }
+    return true;
+}
+
 /// Runs the event loop until `view` has shown its first frame and then `seconds` more have gone (a video played in
 /// real time is then at that moment of the clip), or 20 s in all.
 void watch(const FramingView& view, double seconds)
@@ -86,16 +105,8 @@ QImage liveScreenshot(TrainingWizard& z, const QString& page, const SessionManif
     source()->findChild<QAbstractButton*>("source_videos")->click();
     z.next();
     auto* clipPage = qobject_cast<ClipPage*>(z.currentPage());
-    try {
-        clipPage->capture()->scrubber()->open(QString::fromStdString(session.clipPath(*neutral).string()));
-    } catch (const std::exception& e) {
-        error = QString::fromStdString(neutral->name) + ": " + e.what();
+    if (!storeFromVideo(*clipPage, session, *neutral, error))
         return {};
-    }
-    if (!clipPage->capture()->store()) {
-        error = "the neutral clip was not stored";
-        return {};
-    }
     z.back();
     stream();
     z.next();
@@ -152,25 +163,14 @@ QImage wizardScreenshot(MainWindow& window, const QString& page, const QString& 
     // Each clip page in turn: the session's clip of that gesture chosen and stored (a gesture it lacks is skipped).
     while (auto* clipPage = qobject_cast<ClipPage*>(z->currentPage())) {
         const int c = session.clipIndex(clipPage->gesture());
-        const auto clip = std::find_if(session.clips.begin(), session.clips.end(),
-                                       [&](const SessionClip& k) { return k.gesture == clipPage->gesture(); });
-        if (c < 0 && clip == session.clips.end()) {
+        const SessionClip* clip = clipOf(session, clipPage->gesture());
+        if (c < 0 && !clip) {
             z->next();
             continue;
         }
-        const SessionClip& k = clip != session.clips.end() ? *clip : session.clips[std::size_t(c)];
+        if (!storeFromVideo(*clipPage, session, clip ? *clip : session.clips[std::size_t(c)], error))
+            return {};
         ClipCapture* capture = clipPage->capture();
-        try {
-            capture->scrubber()->open(QString::fromStdString(session.clipPath(k).string()));
-        } catch (const std::exception& e) {
-            error = QString::fromStdString(k.name) + ": " + e.what();
-            return {};
-        }
-        capture->refresh();
-        if (!capture->store()) {
-            error = QString::fromStdString(k.name) + ": the clip was not stored";
-            return {};
-        }
         if (clipPage->gesture() == page.toStdString()) {
             // The gesture at its peak, as the check found it.
             const auto& check = capture->lastCheck();
