@@ -5,6 +5,7 @@
 #   make demo    deps + build + the main job (coart demo)
 #   make bench   build + coart-bench, writing build/bench.json
 #   make sanitize  the whole suite with AddressSanitizer + UBSan in build-sanitize/ (README "Hardening")
+#   make tsan    the tests whose threads share a project or frames, under ThreadSanitizer, in build-tsan/
 #   make fuzz    libFuzzer targets for every reader of untrusted input, FUZZ_SECONDS each, in build-fuzz/
 
 BUILD_DIR  ?= build
@@ -30,6 +31,9 @@ DEB_PACKAGES := \
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
 SANITIZE_DIR ?= build-sanitize
+TSAN_DIR     ?= build-tsan
+# The tests with threads that share one connection or frames: the db's, the live path's, the studio's.
+TSAN_TESTS   ?= test_db test_live test_livepreview test_takes test_studio_locks test_studio_file test_pipeline
 FUZZ_DIR     ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?=
@@ -41,7 +45,7 @@ SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEB
 FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCOART_BUILD_BENCH=OFF -DCOART_BUILD_TESTS=OFF -DCMAKE_CXX_COMPILER=clang++-14
 
-.PHONY: all build deps fuzz-deps test demo bench sanitize fuzz clean
+.PHONY: all build deps fuzz-deps test demo bench sanitize tsan fuzz clean
 
 # $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
 define install-missing
@@ -104,6 +108,20 @@ sanitize: deps
 	    echo "make sanitize: $$(echo $$reports | wc -w) sanitizer logs, $$ub UBSan reports in $(SANITIZE_DIR)/ctest.log"; exit 1; fi; \
 	  exit $$rc
 
+# ThreadSanitizer (GCC's): the tests in TSAN_TESTS and what they run (coart, coart-studio). A race ends its
+# process with exit code 66 and is written to $(TSAN_DIR)/tsan-logs, printed here; any report fails the target.
+tsan: deps
+	@cmake -S . -B $(TSAN_DIR) -G Ninja $(SANITIZE_FLAGS) -DCOART_TSAN=ON -DCOART_WERROR=OFF \
+	  > $(TSAN_DIR).configure.log 2>&1 || { cat $(TSAN_DIR).configure.log; exit 1; }
+	cmake --build $(TSAN_DIR) -j $(JOBS) --target coart coart-studio $(TSAN_TESTS)
+	@rm -rf $(TSAN_DIR)/tsan-logs; mkdir -p -m 1777 $(TSAN_DIR)/tsan-logs
+	@cd $(TSAN_DIR) && { ctest --output-on-failure -j $(JOBS) -R '^($(subst $(eval) ,|,$(strip $(TSAN_TESTS))))$$'; \
+	  echo $$? > ctest.rc; } 2>&1 | tee ctest.log; \
+	  rc=$$(cat ctest.rc); reports=$$(ls tsan-logs); \
+	  for f in $$reports; do echo "=== $(TSAN_DIR)/tsan-logs/$$f"; cat tsan-logs/$$f; done; \
+	  if [ -n "$$reports" ]; then echo "make tsan: $$(echo $$reports | wc -w) reports"; exit 1; fi; \
+	  exit $$rc
+
 # libFuzzer (clang) targets, only the libraries they need; seeds made by the normal build's coart.
 fuzz: deps fuzz-deps
 	@$(MAKE) --no-print-directory build
@@ -117,4 +135,5 @@ fuzz: deps fuzz-deps
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(SANITIZE_DIR) $(SANITIZE_DIR).configure.log \
+	  $(TSAN_DIR) $(TSAN_DIR).configure.log \
 	  $(FUZZ_DIR) $(FUZZ_DIR).configure.log

@@ -9,6 +9,9 @@
 # instrumentation (fuzzer-no-link) on every object; only the fuzz targets link libFuzzer itself (fuzz/).
 option(COART_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (make sanitize)" OFF)
 option(COART_FUZZ "Build the libFuzzer targets in fuzz/ (clang; make fuzz)" OFF)
+# COART_TSAN (`make tsan`, build-tsan/): ThreadSanitizer on everything we compile, for the tests whose threads
+# share one project connection or frames (the worker beside the live preview, the live pipeline, the recorder).
+option(COART_TSAN "Build with ThreadSanitizer (make tsan)" OFF)
 
 set(COART_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
@@ -18,6 +21,9 @@ if(COART_FUZZ)
   endif()
   add_compile_options(${COART_SANITIZER_FLAGS} -fsanitize=fuzzer-no-link)
   add_link_options(${COART_SANITIZER_FLAGS})
+elseif(COART_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 elseif(COART_SANITIZE)
   add_compile_options(${COART_SANITIZER_FLAGS})
   add_link_options(${COART_SANITIZER_FLAGS})

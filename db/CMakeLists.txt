@@ -11,6 +11,7 @@ target_sources(coart_db PRIVATE
   BlobTable.h BlobTable.cpp
   ActorPack.h ActorPack.cpp
   Sqlite.h Sqlite.cpp
+  FileLocks.h FileLocks.cpp
   Schema.h Schema.cpp
   MatrixBlob.h MatrixBlob.cpp
   Project.h Project.cpp

@@ -116,6 +116,9 @@ Character CharacterStore::load(long long id, const FaceTemplate& t) const
     BlobTable table(c_, "character_blobs", "character_id");
     const BlobSource blobs = table.source(id, who);
     Character ch = decodeCharacter(document, blobs, t, c_.name(), true);
+    // The name column is the character's name (what lists, find() and a rename change); the document's copy
+    // stays as it was written, so a renamed character loaded back said its old name.
+    ch.name = s.getText(0);
     // A sample outlives the clip it was extracted from: the reference is provenance only.
     Statement clip(c_, "SELECT 1 FROM clips WHERE id = ?1");
     for (CharacterRegion& r : ch.regions)

@@ -128,6 +128,15 @@ std::optional<ModelInfo> ModelStore::find(long long actor, const std::string& na
     return first(s, infoRow);
 }
 
+std::optional<ModelInfo> ModelStore::preferred(long long actor) const
+{
+    if (auto model = find(actor, "default"))
+        return model;
+    Statement s(c_, std::string(kInfoQuery) + "WHERE m.actor_id = ?1 ORDER BY m.id DESC LIMIT 1");
+    s.bind(1, actor);
+    return first(s, infoRow);
+}
+
 ModelInfo ModelStore::get(long long id) const
 {
     Statement s(c_, std::string(kInfoQuery) + "WHERE m.id = ?1");

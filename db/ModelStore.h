@@ -43,6 +43,10 @@ public:
 
     std::vector<ModelInfo> list(long long actor = 0) const; ///< 0: every actor's
     std::optional<ModelInfo> find(long long actor, const std::string& name) const;
+    /// The model a step uses when none is named: the actor's "default" (what `coart train` writes and every
+    /// `--model` option defaults to), else its newest; nothing for an untrained actor. The CLI and the studio
+    /// both pick through here.
+    std::optional<ModelInfo> preferred(long long actor) const;
     ModelInfo get(long long id) const;
     void remove(long long id);
 

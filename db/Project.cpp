@@ -11,9 +11,9 @@
 
 #include <array>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace coart::db {
@@ -37,9 +37,8 @@ long long fileSizeOr0(const fs::path& p)
     return ec ? 0 : static_cast<long long>(n);
 }
 
-// Recognise the file by its content before SQLite sees it, so the common wrong inputs get precise messages
-// (https://sqlite.org/fileformat2.html §1.3, the database header).
-void checkFileHeader(const fs::path& path)
+// A project must be a regular, non-empty file (stat only: no descriptor of it is opened here).
+void checkFileBeforeOpen(const fs::path& path)
 {
     const std::string name = path.string();
     std::error_code ec;
@@ -47,12 +46,21 @@ void checkFileHeader(const fs::path& path)
         throw Error(name + ": no such file");
     if (!fs::is_regular_file(path, ec))
         throw Error(name + ": not a regular file");
-    const long long size = fileSizeOr0(path);
-    if (size == 0)
+    if (fileSizeOr0(path) == 0)
         throw Error(name + ": the file is empty, not a CoArt project");
+}
+
+// Recognise the file by its content before SQLite reads it, so the common wrong inputs get precise messages
+// (https://sqlite.org/fileformat2.html §1.3, the database header). The header is read through the connection's
+// own file handle: this process may have the project open already (the studio), and closing a descriptor of our
+// own would cancel the POSIX locks SQLite holds on the file (docs/project-format.md, "One descriptor").
+void checkFileHeader(const Connection& c)
+{
+    const fs::path& path = c.path();
+    const std::string name = path.string();
+    const long long size = fileSizeOr0(path);
     std::array<unsigned char, 100> h{};
-    std::ifstream in(path, std::ios::binary);
-    if (!in.read(reinterpret_cast<char*>(h.data()), std::min<long long>(size, 100)))
+    if (!c.readFile(h.data(), static_cast<int>(std::min<long long>(size, 100)), 0))
         throw Error(name + ": cannot read the file");
     if (size < 16 || std::memcmp(h.data(), "SQLite format 3", 16) != 0)
         throw Error(name + ": not a CoArt project (the file is not an SQLite database)");
@@ -91,8 +99,14 @@ void copyPages(const Connection& from, Connection& to, const StepProgress& progr
     int rc = SQLITE_OK;
     try {
         do {
-            rc = sqlite3_backup_step(b, chunk);
-            const long long total = sqlite3_backup_pagecount(b);
+            // Each step under the source's thread lock; progress is reported outside it (the studio's progress
+            // report waits for the GUI thread, which may itself be waiting for the connection).
+            long long total = 0;
+            {
+                const Connection::Lock l = from.lock();
+                rc = sqlite3_backup_step(b, chunk);
+                total = sqlite3_backup_pagecount(b);
+            }
             if (rc == SQLITE_OK || rc == SQLITE_DONE)
                 reportStep(progress, total - sqlite3_backup_remaining(b), total, what);
         } while (rc == SQLITE_OK);
@@ -110,6 +124,11 @@ void copyPages(const Connection& from, Connection& to, const StepProgress& progr
 Project::Project(std::unique_ptr<Connection> c, int olderFileVersion)
     : conn_(std::move(c)), olderFileVersion_(olderFileVersion)
 {
+    struct stat st {};
+    if (olderFileVersion_ < 0 && ::stat(conn_->path().c_str(), &st) == 0) {
+        device_ = static_cast<unsigned long long>(st.st_dev);
+        inode_ = static_cast<unsigned long long>(st.st_ino);
+    }
 }
 Project::Project(Project&&) noexcept = default;
 Project& Project::operator=(Project&&) noexcept = default;
@@ -124,8 +143,8 @@ Project Project::create(const fs::path& path, const FaceTemplate& faceTemplate)
     try {
         auto c = std::make_unique<Connection>(path, Connection::Mode::ReadWriteCreate);
         firstRow(*c, "PRAGMA journal_mode = WAL");
-        c->exec("PRAGMA foreign_keys = ON");
-        c->exec("PRAGMA synchronous = NORMAL");
+        c->configure("PRAGMA foreign_keys = ON");
+        c->configure("PRAGMA synchronous = NORMAL");
         {
             Transaction t(*c);
             c->exec("PRAGMA application_id = " + std::to_string(kApplicationId));
@@ -152,7 +171,7 @@ Project Project::create(const fs::path& path, const FaceTemplate& faceTemplate)
 
 Project Project::open(const fs::path& path, Access access)
 {
-    checkFileHeader(path);
+    checkFileBeforeOpen(path);
     // Read-only access to a file we could write goes through a read-write connection that refuses every write
     // (query_only): the last connection to close a WAL database removes its -wal and -shm files only when it can
     // write, so a truly read-only one (coart info, analyze, export …) would leave both beside the user's project.
@@ -160,8 +179,9 @@ Project Project::open(const fs::path& path, Access access)
     const bool writable = ::access(path.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
     const bool trulyReadOnly = access == Access::ReadOnly && !writable;
     auto c = std::make_unique<Connection>(path, trulyReadOnly ? Connection::Mode::ReadOnly : Connection::Mode::ReadWrite);
+    checkFileHeader(*c);
     if (access == Access::ReadOnly && !trulyReadOnly)
-        c->exec("PRAGMA query_only = ON");
+        c->configure("PRAGMA query_only = ON");
     const std::string name = path.string();
     const long long appId = c->scalar("PRAGMA application_id");
     if (appId != kApplicationId) {
@@ -177,12 +197,12 @@ Project Project::open(const fs::path& path, Access access)
     const std::string quick = firstRow(*c, "PRAGMA quick_check");
     if (quick != "ok")
         throw Error(name + ": the project file is corrupt (quick_check: " + quick + ")");
-    c->exec("PRAGMA foreign_keys = ON");
+    c->configure("PRAGMA foreign_keys = ON");
     if (access == Access::ReadWrite) {
         firstRow(*c, "PRAGMA journal_mode = WAL");
         // WAL + NORMAL: a commit that returned survives a crash or kill of the program (the crash test checks
         // it); a power cut can lose the last commits but never corrupts the file. FULL costs an fsync per edit.
-        c->exec("PRAGMA synchronous = NORMAL");
+        c->configure("PRAGMA synchronous = NORMAL");
         if (version < currentSchemaVersion()) {
             Transaction t(*c);
             migrate(*c, version);
@@ -208,6 +228,26 @@ Project Project::open(const fs::path& path, Access access)
 }
 
 const fs::path& Project::path() const { return conn_->path(); }
+
+std::optional<LockHolders> Project::lockHolders() const
+{
+    if (olderFileVersion_ >= 0)
+        return std::nullopt;
+    return db::lockHolders(conn_->path());
+}
+
+bool Project::pathStillNamesTheFile() const
+{
+    if (inode_ == 0)
+        return true;
+    struct stat st {};
+    return ::stat(conn_->path().c_str(), &st) == 0 && static_cast<unsigned long long>(st.st_dev) == device_ &&
+           static_cast<unsigned long long>(st.st_ino) == inode_;
+}
+
+bool Project::reacquireLocks() { return olderFileVersion_ < 0 && pathStillNamesTheFile() && conn_->reopen(); }
+
+long long Project::dataVersion() const { return conn_->scalar("PRAGMA data_version"); }
 
 int Project::schemaVersion() const
 {
@@ -332,7 +372,7 @@ ProjectInfo Project::info(bool checkIntegrity) const
 void Project::setSizeLimit(long long bytes)
 {
     const long long pages = std::max<long long>(1, bytes / conn_->scalar("PRAGMA page_size"));
-    conn_->scalar("PRAGMA max_page_count = " + std::to_string(pages));
+    conn_->configure("PRAGMA max_page_count = " + std::to_string(pages));
 }
 
 } // namespace coart::db

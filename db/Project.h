@@ -11,6 +11,7 @@
 #include "db/ActorStore.h"
 #include "db/CharacterStore.h"
 #include "db/ClipStore.h"
+#include "db/FileLocks.h"
 #include "db/ModelStore.h"
 #include "db/TakeStore.h"
 
@@ -90,10 +91,25 @@ public:
 
     Connection& connection() const { return *conn_; }
 
+    // --- the file beside other programs (the studio's watch: ui/ProjectDocument)
+    /// Who holds SQLite's locks on the file (db/FileLocks.h); nothing for an in-memory copy or where unknown.
+    std::optional<LockHolders> lockHolders() const;
+    /// Takes SQLite's locks anew after they were cancelled behind its back (Connection::reopen): false while a
+    /// statement or transaction is open, or for an in-memory copy.
+    bool reacquireLocks();
+    /// False once the project's path no longer names the file this connection has open (deleted, moved, or
+    /// another file put in its place): the work is still in the open file (saveCopy() writes it out), but the
+    /// locks must not be taken anew at that path.
+    bool pathStillNamesTheFile() const;
+    /// SQLite's PRAGMA data_version: changes when another connection (another program) commits to the file, not
+    /// when this one does. Comparable only between two reads on the same connection (a reopen starts anew).
+    long long dataVersion() const;
+
 private:
     explicit Project(std::unique_ptr<Connection> c, int olderFileVersion = -1);
     std::unique_ptr<Connection> conn_;
     int olderFileVersion_ = -1; ///< >= 0: the file's version, older than the in-memory copy conn_ reads
+    unsigned long long device_ = 0, inode_ = 0; ///< the file opened (stat after open; 0 for a copy in memory)
 
 };
 

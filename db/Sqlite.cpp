@@ -59,17 +59,24 @@ std::string uriPath(const std::string& path)
 
 } // namespace
 
-Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path)
+// How long a thread waits for another thread's use of the connection, and SQLite for another process's lock.
+constexpr std::chrono::milliseconds kBusyTimeout{5000};
+
+Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path), mode_(mode) { open(); }
+
+void Connection::open()
 {
-    int flags = SQLITE_OPEN_NOMUTEX;
-    switch (mode) {
+    // Serialized (FULLMUTEX): the calls on a statement alone (bind, column) are safe beside another thread's step;
+    // everything that touches the connection also holds mutex_ (Connection::lock).
+    int flags = SQLITE_OPEN_FULLMUTEX;
+    switch (mode_) {
     case Mode::ReadWrite: flags |= SQLITE_OPEN_READWRITE; break;
     case Mode::ReadWriteCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
     case Mode::ReadOnly: flags |= SQLITE_OPEN_READONLY; break;
     case Mode::Memory: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_MEMORY; break;
     }
-    std::string target = mode == Mode::Memory ? std::string(":memory:") : path.string();
-    if (mode == Mode::ReadOnly && readOnlyWithoutSharedMemory(path)) {
+    std::string target = mode_ == Mode::Memory ? std::string(":memory:") : path_.string();
+    if (mode_ == Mode::ReadOnly && readOnlyWithoutSharedMemory(path_)) {
         // A WAL database opened read-only needs its -shm file, which SQLite cannot create in a folder it may not
         // write (a read-only mount, another user's folder): "unable to open database file". With no -wal beside
         // it no writer has the file open (a writer keeps its -wal until it closes), so it is opened immutable.
@@ -92,7 +99,51 @@ Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(pat
     sqlite3_db_config(db_, SQLITE_DBCONFIG_ENABLE_VIEW, 0, nullptr);
     // Bound what a hostile file can make us allocate (largest legitimate value: a clip's media, streamed).
     sqlite3_limit(db_, SQLITE_LIMIT_SQL_LENGTH, 100000);
-    sqlite3_busy_timeout(db_, 2000);
+    sqlite3_busy_timeout(db_, static_cast<int>(kBusyTimeout.count()));
+}
+
+Connection::Lock Connection::lock() const
+{
+    Lock l(mutex_, std::defer_lock);
+    if (!l.try_lock_for(kBusyTimeout))
+        throw Error(name() + ": the project is busy with another step (waited " +
+                    std::to_string(kBusyTimeout.count() / 1000) + " s): try again when it has finished");
+    return l;
+}
+
+Connection::Lock Connection::tryLock() const { return Lock(mutex_, std::try_to_lock); }
+
+bool Connection::readFile(void* out, int bytes, long long offset) const
+{
+    const Lock l = lock();
+    sqlite3_file* file = nullptr;
+    if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_FILE_POINTER, &file) != SQLITE_OK || !file || !file->pMethods)
+        return false;
+    // SQLITE_IOERR_SHORT_READ fills the rest with zeros: a short file reads as a short header, which the caller
+    // judges by the file's size.
+    const int rc = file->pMethods->xRead(file, out, bytes, offset);
+    return rc == SQLITE_OK || rc == SQLITE_IOERR_SHORT_READ;
+}
+
+bool Connection::reopen()
+{
+    const Lock l = lock();
+    // An in-memory database would come back empty.
+    if (mode_ == Mode::Memory || sqlite3_next_stmt(db_, nullptr) != nullptr || sqlite3_get_autocommit(db_) == 0)
+        return false;
+    // Not a "close if unused" (sqlite3_close_v2 would defer it): nothing is open, so it closes now.
+    sqlite3_close(db_);
+    db_ = nullptr;
+    open();
+    for (const std::string& pragma : configuration_)
+        Statement(*this, pragma).run();
+    return true;
+}
+
+void Connection::configure(const std::string& pragma)
+{
+    Statement(*this, pragma).run();
+    configuration_.push_back(pragma);
 }
 
 Connection::~Connection() { sqlite3_close_v2(db_); }
@@ -110,6 +161,7 @@ void Connection::fail(int rc, const std::string& doing) const
 
 void Connection::exec(const std::string& sql)
 {
+    const Lock l = lock();
     char* msg = nullptr;
     const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &msg);
     if (rc != SQLITE_OK) {
@@ -130,6 +182,7 @@ int Connection::changes() const { return sqlite3_changes(db_); }
 
 Statement::Statement(Connection& c, const std::string& sql) : c_(c), sql_(sql)
 {
+    const Connection::Lock l = c_.lock();
     c_.check(sqlite3_prepare_v3(c_.handle(), sql.c_str(), static_cast<int>(sql.size()), 0, &stmt_, nullptr),
              "preparing a query");
 }
@@ -176,6 +229,7 @@ Statement& Statement::bindNull(int i)
 
 bool Statement::step()
 {
+    const Connection::Lock l = c_.lock();
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW)
         return true;
@@ -215,7 +269,8 @@ std::vector<std::uint8_t> Statement::getBlob(int col) const
 
 long long Statement::getBytes(int col) const { return sqlite3_column_bytes(stmt_, col); }
 
-Transaction::Transaction(Connection& c) : c_(c), nested_(sqlite3_get_autocommit(c.handle()) == 0)
+// The lock first: whether this is a nested change depends on this thread's transactions alone.
+Transaction::Transaction(Connection& c) : c_(c), lock_(c.lock()), nested_(sqlite3_get_autocommit(c.handle()) == 0)
 {
     c_.exec(nested_ ? "SAVEPOINT coart_change" : "BEGIN IMMEDIATE");
 }
@@ -234,10 +289,12 @@ void Transaction::commit()
 {
     c_.exec(nested_ ? "RELEASE coart_change" : "COMMIT");
     open_ = false;
+    lock_.unlock();
 }
 
 Blob::Blob(Connection& c, const char* table, const char* column, long long rowid, bool write) : c_(c)
 {
+    const Connection::Lock l = c_.lock();
     c_.check(sqlite3_blob_open(c_.handle(), "main", table, column, rowid, write ? 1 : 0, &blob_),
              std::string("opening ") + table + "." + column + " #" + std::to_string(rowid));
 }
@@ -248,11 +305,13 @@ long long Blob::size() const { return sqlite3_blob_bytes(blob_); }
 
 void Blob::read(void* out, int bytes, long long offset)
 {
+    const Connection::Lock l = c_.lock();
     c_.check(sqlite3_blob_read(blob_, out, bytes, static_cast<int>(offset)), "reading media");
 }
 
 void Blob::write(const void* in, int bytes, long long offset)
 {
+    const Connection::Lock l = c_.lock();
     c_.check(sqlite3_blob_write(blob_, in, bytes, static_cast<int>(offset)), "writing media");
 }
 

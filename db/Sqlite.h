@@ -5,7 +5,9 @@
 //
 // Prepared statements only: values are always bound, never spliced into SQL text.
 #include <cstdint>
+#include <chrono>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,14 @@ namespace coart::db {
 
 /// An open SQLite connection configured for untrusted files: defensive mode, untrusted schema, no extension
 /// loading (the SQLite docs' "Defense against dark arts" list).
+///
+/// One thread at a time, by construction: the studio runs imports and training on a worker thread while the live
+/// preview records on the GUI thread, over the same connection. Every use of the connection (a prepare, a step,
+/// an exec) holds its recursive mutex, and a Transaction holds it from BEGIN to COMMIT or ROLLBACK, so another
+/// thread's write can never be folded into this thread's transaction (nor rolled back with it): it waits until
+/// the transaction ends. The handle is opened in SQLite's serialized mode as well, for the calls that touch only
+/// a statement (bind, column) while another thread steps. A thread that would wait longer than the busy timeout
+/// gets a coart::Error ("busy with another step") instead of a hang.
 class Connection {
 public:
     /// Memory: a new, empty in-memory database that names itself `path` in messages (a read-only look at an
@@ -30,11 +40,28 @@ public:
 
     sqlite3* handle() const { return db_; }
     const std::filesystem::path& path() const { return path_; }
+
+    /// The connection's thread lock (see the class comment). lock() waits up to the busy timeout, then throws;
+    /// tryLock() never waits (the GUI thread's periodic checks and the take recorder use it).
+    using Lock = std::unique_lock<std::recursive_timed_mutex>;
+    Lock lock() const;
+    Lock tryLock() const;
+
+    /// Reads `bytes` bytes at `offset` of the database file through SQLite's own file handle (the header checks):
+    /// a second descriptor of the file, once closed, would cancel every POSIX lock SQLite holds on it.
+    bool readFile(void* out, int bytes, long long offset) const;
+    /// Closes and opens the connection again, configured as before. SQLite's locks are taken anew, so this is how a
+    /// process whose locks were cancelled behind SQLite's back (db/FileLocks.h) gets them back. Refused (false)
+    /// while a statement or a transaction is open on it.
+    bool reopen();
     /// The file name as error messages show it.
     std::string name() const { return path_.string(); }
 
     /// Runs SQL without parameters (schema statements, pragmas). Never used with values from outside.
     void exec(const std::string& sql);
+    /// Runs a pragma that configures this connection (foreign keys, synchronous, query_only, a size limit) and
+    /// runs it again after every reopen(), which would otherwise lose it.
+    void configure(const std::string& pragma);
     /// The first column of the first row of a parameterless query as an integer (pragmas, counts).
     long long scalar(const std::string& sql);
     long long lastInsertId() const;
@@ -45,8 +72,13 @@ public:
     [[noreturn]] void fail(int rc, const std::string& doing) const;
 
 private:
+    void open();
+
     std::filesystem::path path_;
+    Mode mode_;
+    std::vector<std::string> configuration_; ///< configure()'s pragmas, in order
     sqlite3* db_ = nullptr;
+    mutable std::recursive_timed_mutex mutex_;
 };
 
 /// A prepared statement. Bind by 1-based index, step, read columns by 0-based index.
@@ -118,6 +150,7 @@ public:
 
 private:
     Connection& c_;
+    Connection::Lock lock_; ///< held from BEGIN to COMMIT/ROLLBACK: no other thread's statement runs inside it
     bool nested_;
     bool open_ = true;
 };

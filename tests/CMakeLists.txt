@@ -30,6 +30,15 @@ function(coart_add_test name)
       "LSAN_OPTIONS=exitcode=86:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
       "QTEST_FUNCTION_TIMEOUT=1800000")
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
+  elseif(COART_TSAN)
+    # `make tsan`: a data race ends the process (exit code 66) and is logged to tsan-logs/, which the Makefile
+    # prints. Qt, OpenCV and dlib are not instrumented: what their own synchronisation hides from TSan is in
+    # tests/sanitizers/tsan.supp, each entry with its reason.
+    set(logs "${PROJECT_BINARY_DIR}/tsan-logs")
+    list(APPEND env
+      "TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:log_path=${logs}/tsan:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp"
+      "QTEST_FUNCTION_TIMEOUT=1800000")
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}")
 endfunction()
@@ -86,6 +95,9 @@ add_dependencies(test_actorpack coart)
 # The studio's File menu on real projects; the synthetic actor and the screenshot come from the executables.
 coart_add_test(test_studio_file LABEL ui SOURCES test_studio_file.cpp LIBS coart::ui)
 add_dependencies(test_studio_file coart coart-studio)
+# The studio beside other programs on one file: its file dialogs, SQLite's locks, `coart` writing, a second studio.
+coart_add_test(test_studio_locks LABEL ui SOURCES test_studio_locks.cpp support/ScriptedPrompts.h LIBS coart::ui)
+add_dependencies(test_studio_locks coart coart-studio)
 coart_add_test(test_studio_video LABEL ui SOURCES test_studio_video.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_studio_video coart)
 # The character authoring workspace: document, undo commands, editors, real drops and mouse drags.

@@ -26,8 +26,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <chrono>
 #include <fstream>
+#include <future>
 #include <random>
+#include <thread>
 
 using namespace coart;
 using namespace coart::db;
@@ -854,6 +857,64 @@ private slots:
         QCOMPARE(r.code, 1);
         QVERIFY2(r.err.startsWith("coart info: " + noise.toUtf8()) && r.err.count('\n') == 1, r.err.constData());
         QVERIFY(r.out.isEmpty());
+    }
+
+    // One connection, two threads (the studio's worker importing while the live preview records): another
+    // thread's change never runs inside this thread's transaction — it waits for it to end, and is neither folded
+    // into it nor rolled back with it.
+    void anotherThreadsWriteIsNeverFoldedIntoATransaction()
+    {
+        QTemporaryDir dir;
+        Project p = Project::create(in(dir, "t.coart"));
+        std::promise<void> begun;
+        std::promise<void> otherStarted;
+        std::thread worker([&] {
+            Transaction tx(p.connection());
+            Statement(p.connection(), "INSERT INTO settings (key, value) VALUES ('worker', 'rolled back')").run();
+            begun.set_value();
+            otherStarted.get_future().wait();
+            // Give the other thread time to try its write while this transaction is open.
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+            // No commit: the worker's change is rolled back.
+        });
+        begun.get_future().wait();
+        std::thread other([&] {
+            otherStarted.set_value();
+            p.setSetting("other", "kept"); // its own transaction: waits for the worker's to end
+        });
+        other.join();
+        worker.join();
+        QCOMPARE(p.setting("other").value_or("lost"), std::string("kept"));
+        QVERIFY(!p.setting("worker"));
+    }
+
+    // The header is read through SQLite's own handle: opening the project a second time in the process (the
+    // studio reopening it, a read-only look) leaves the first connection's POSIX locks in place.
+    void openingTheProjectAgainKeepsTheLocks()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "l.coart");
+        Project p = Project::create(file);
+        p.setSetting("a", "1");
+        const auto before = lockHolders(file);
+        QVERIFY(before && before->self);
+        {
+            Project again = Project::open(file, Project::Access::ReadOnly);
+            QCOMPARE(again.setting("a").value_or(""), std::string("1"));
+        }
+        const auto after = lockHolders(file);
+        QVERIFY2(after && after->self, "a second open in the process cancelled the first connection's locks");
+        // And a reopen after they were lost takes them again, with the connection configured as before.
+        {
+            std::ifstream behind(file, std::ios::binary);
+            char b[4];
+            behind.read(b, 4);
+        }
+        QVERIFY(!lockHolders(file)->self);
+        QVERIFY(p.reacquireLocks());
+        QVERIFY(lockHolders(file)->self);
+        QCOMPARE(p.connection().scalar("PRAGMA foreign_keys"), 1LL);
+        QCOMPARE(p.setting("a").value_or(""), std::string("1"));
     }
 };
 

@@ -119,7 +119,7 @@ private slots:
         const test::CsvTable truth = test::readCsvTable(path("perf/truth.csv"));
         QCOMPARE(csv.rows.size(), kFrames);
         // Every analysed frame is the CSV's row (its five decimals).
-        const std::vector<CurveFrame>& analysed = preview.analysedFrames();
+        const auto& analysed = preview.analysedFrames();
         QCOMPARE(analysed.size(), std::size_t(kFrames));
         const FaceTemplate& t = document->faceTemplate();
         for (int f = 0; f < kFrames; ++f)

@@ -5,12 +5,14 @@
 #include "core/Error.h"
 #include "core/io/FrameSource.h"
 #include "core/io/LiveSource.h"
+#include "core/io/SizeText.h"
 #include "core/io/VideoWriter.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio/registry.hpp>
 
+#include <QDir>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -255,6 +257,38 @@ private slots:
             cv::Mat f;
             QVERIFY(source->read(f));
         }
+    }
+
+    // A file whose name starts with "camera" is a file (it was refused as a bad camera spec).
+    void aFileNamedCameraIsAFile()
+    {
+        QVERIFY(isCameraSpec("camera") && isCameraSpec("camera:1") && isCameraSpec("camera:0@640x480@30") &&
+                isCameraSpec("camera@640x480"));
+        QVERIFY(!isCameraSpec("camera1.mp4") && !isCameraSpec("cameras/take.mkv") && !isLiveSpec("camera1.mp4"));
+        QVERIFY(isLiveSpec("gst:videotestsrc ! appsink"));
+        writeVideo(path("camera1.mkv"), 5, size_, 30);
+        const QString cwd = QDir::currentPath();
+        QVERIFY(QDir::setCurrent(dir_.path()));
+        std::unique_ptr<LiveSource> source;
+        const QString why = errorOf([&] { source = openLiveSource("camera1.mkv"); });
+        QDir::setCurrent(cwd);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        cv::Mat f;
+        QVERIFY(source->read(f));
+        QCOMPARE(frameNumber(f, size_), 0);
+    }
+
+    // One size parser for --size, --canvas and the studio's canvas field: the same spellings everywhere.
+    void sizesParseAlikeEverywhere()
+    {
+        QCOMPARE(parseSizeText("640x480", "--size"), cv::Size(640, 480));
+        QCOMPARE(parseSizeText("640X480", "--size"), cv::Size(640, 480));
+        QCOMPARE(parseSizeText(" 64 x 48 ", "--canvas"), cv::Size(64, 48));
+        for (const char* bad : {"640", "640x", "x480", "640x480x3", "-640x480", "0x480", "big", "99999x2"}) {
+            const QString why = errorOf([bad] { parseSizeText(bad, "--canvas", 1, 8192); });
+            QVERIFY2(why.startsWith(QString("--canvas \"%1\": expected WIDTHxHEIGHT").arg(bad)), qPrintable(why));
+        }
+        QVERIFY(errorOf([] { parseSizeText("1x1", "--size", 2); }).contains("each side 2 to 8192"));
     }
 
     void badPipelineNamesIt()

@@ -8,6 +8,7 @@ coart_target_warnings(coart_ui)
 target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
   StudioPrompts.h StudioPrompts.cpp
+  NameOnlyIconProvider.h NameOnlyIconProvider.cpp
   RecentProjects.h RecentProjects.cpp
   ProgressTask.h ProgressTask.cpp
   ProjectTree.h ProjectTree.cpp
@@ -27,7 +28,6 @@ target_sources(coart_ui PRIVATE
   commands/DocumentCommand.h commands/DocumentCommand.cpp
   commands/CharacterCommands.h commands/CharacterCommands.cpp
   commands/EntityCommands.h commands/EntityCommands.cpp
-  commands/TakeCommands.h commands/TakeCommands.cpp
   LivePlot.h LivePlot.cpp
   LivePreview.h LivePreview.cpp
   TakePlayer.h TakePlayer.cpp

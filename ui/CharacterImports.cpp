@@ -20,19 +20,6 @@ namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-/// Stores `character` as one command: a new one, or in place of the character of id `existing`.
-bool storeAsCommand(MainWindow& w, Character character, long long existing, const QString& text)
-{
-    ProjectDocument& doc = *w.document();
-    if (existing > 0)
-        return doc.push(new ReplaceCharacterCommand(doc, existing, std::move(character), text));
-    auto* add = new AddCharacterCommand(doc, std::move(character), text);
-    if (!doc.push(add))
-        return false;
-    w.editCharacter(add->characterId());
-    return true;
-}
-
 /// "New character" or one of the project's characters; nothing on cancel. `existing` is its id (0: new).
 std::optional<QString> chooseTarget(MainWindow& w, const QString& title, long long& existing)
 {
@@ -52,6 +39,18 @@ std::optional<QString> chooseTarget(MainWindow& w, const QString& title, long lo
 }
 
 } // namespace
+
+bool storeAsCommand(MainWindow& w, Character character, long long existing, const QString& text)
+{
+    ProjectDocument& doc = *w.document();
+    if (existing > 0)
+        return doc.push(new ReplaceCharacterCommand(doc, existing, std::move(character), text));
+    auto* add = new AddCharacterCommand(doc, std::move(character), text);
+    if (!doc.push(add))
+        return false;
+    w.editCharacter(add->characterId());
+    return true;
+}
 
 void importLayeredArt(MainWindow& w)
 {
@@ -113,7 +112,7 @@ void extractStatesFromVideo(MainWindow& w)
             actors << q(a.name);
     if (actors.isEmpty()) {
         w.reportError(QObject::tr("Nothing to extract from"), w.document()->path(),
-                      QObject::tr("the project has no trained actor (train one with coart train)"));
+                      QObject::tr("the project has no trained actor: train one first (Actor ▸ Training Session…)"));
         return;
     }
     db::VideoExtractionRequest request;
@@ -122,7 +121,7 @@ void extractStatesFromVideo(MainWindow& w)
         return;
     request.actor = actor.toStdString();
     const auto a = p.actors().find(request.actor);
-    request.model = p.models().list(a->id).front().name;
+    request.model = p.models().preferred(a->id)->name; // as `coart character extract` picks it
     QStringList clips;
     for (const auto& s : p.actors().sessions(a->id))
         for (const auto& c : p.clips().list(s.id))

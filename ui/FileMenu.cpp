@@ -6,8 +6,12 @@
 #include "core/svg/SvgRasterizer.h"
 #include "db/ActorPack.h"
 #include "db/CharacterTransfer.h"
+#include "core/render/CharacterPack.h"
+#include "ui/CharacterImports.h"
 #include "ui/MainWindow.h"
+#include "ui/ProjectDocument.h"
 #include "ui/RecentProjects.h"
+#include "ui/commands/EntityCommands.h"
 
 #include <QAction>
 #include <QFileInfo>
@@ -195,14 +199,14 @@ void FileMenu::importCharacterPack()
     const QString pack = window_.prompts().openFile(tr("Import Character Pack"), packFilter());
     if (pack.isEmpty())
         return;
-    db::Project& project = *window_.project();
-    db::StoredCharacter stored;
+    const db::Project& project = *window_.project();
+    Character character;
     if (!runStep(tr("Importing %1").arg(pack), tr("Cannot import character pack"), pack,
-                 [&](const StepProgress& progress) { stored = db::importCharacterPack(project, local(pack), progress); }))
+                 [&](const StepProgress& progress) {
+                     character = readCharacterPack(local(pack), project.faceTemplate(), {}, progress);
+                 }))
         return;
-    window_.refreshProject();
-    showStatus(tr("%1 character \"%2\" from %3")
-                   .arg(stored.replaced ? tr("Replaced") : tr("Imported"), QString::fromStdString(stored.name), pack));
+    storeImported(std::move(character), pack);
 }
 
 void FileMenu::importCharacterFolder()
@@ -210,20 +214,36 @@ void FileMenu::importCharacterFolder()
     const QString folder = window_.prompts().chooseFolder(tr("Import Character Folder"));
     if (folder.isEmpty())
         return;
-    db::Project& project = *window_.project();
-    db::StoredCharacter stored;
+    const db::Project& project = *window_.project();
+    Character character;
     if (!runStep(tr("Importing %1").arg(folder), tr("Cannot import character folder"), folder,
                  [&](const StepProgress& progress) {
                      reportStep(progress, 0, 0, local(folder));
-                     const Character c = loadCharacterFolder(local(folder), svgRasterizer(), project.faceTemplate());
-                     // The last chance to stop: the save is one transaction and cannot be interrupted.
-                     reportStep(progress, 0, 0, local(folder));
-                     stored = db::storeCharacter(project, c);
+                     character = loadCharacterFolder(local(folder), svgRasterizer(), project.faceTemplate());
                  }))
         return;
-    window_.refreshProject();
-    showStatus(tr("%1 character \"%2\" from %3")
-                   .arg(stored.replaced ? tr("Replaced") : tr("Imported"), QString::fromStdString(stored.name), folder));
+    storeImported(std::move(character), folder);
+}
+
+void FileMenu::storeImported(Character character, const QString& from)
+{
+    // The file was read on the worker; the change itself is a command on the GUI thread, so undo takes the
+    // import back whole and the edits made before it can never be undone over it.
+    const QString name = QString::fromStdString(character.name);
+    long long existing = 0;
+    if (const auto found = window_.project()->characters().find(character.name)) {
+        existing = found->id;
+        if (!window_.prompts().confirm(tr("Replace character"),
+                                       tr("The project has a character \"%1\" already. Replace it with the one in "
+                                          "%2? (Edit ▸ Undo brings the current one back.)")
+                                           .arg(name, from)))
+            return;
+    }
+    const QString text = existing ? tr("Replace character %1 from %2").arg(name, QFileInfo(from).fileName())
+                                  : tr("Import character %1 from %2").arg(name, QFileInfo(from).fileName());
+    if (!storeAsCommand(window_, std::move(character), existing, text))
+        return;
+    showStatus(tr("%1 character \"%2\" from %3").arg(existing ? tr("Replaced") : tr("Imported"), name, from));
 }
 
 void FileMenu::exportCharacterPack()
@@ -264,9 +284,10 @@ void FileMenu::importActor()
     const QString pack = window_.prompts().openFile(tr("Import Actor"), actorPackFilter());
     if (pack.isEmpty())
         return;
-    db::Project& project = *window_.project();
+    db::Project& project = window_.document()->project();
     std::string name;
-    // The pack is read whole before the one transaction that writes it: no Cancel, nothing half-imported.
+    // The pack is read whole before the one transaction that writes it: no Cancel, nothing half-imported. The
+    // step is then put on the undo stack as done (undo removes the actor with its models, redo restores them).
     if (!runStep(tr("Importing %1").arg(pack), tr("Cannot import actor"), pack,
                  [&](const StepProgress& progress) {
                      db::ActorPackImportOptions o;
@@ -275,7 +296,9 @@ void FileMenu::importActor()
                  },
                  false))
         return;
-    window_.refreshProject();
+    if (const auto actor = project.actors().find(name))
+        window_.document()->push(new AddedEntityCommand(*window_.document(), db::EntityKind::Actor, actor->id,
+                                                        tr("Import actor %1").arg(QString::fromStdString(name))));
     showStatus(tr("Imported actor \"%1\" from %2").arg(QString::fromStdString(name), pack));
 }
 
@@ -287,7 +310,7 @@ void FileMenu::exportActor()
         names << QString::fromStdString(a.name);
     QString name;
     const QString pack = choosePackTarget(tr("Export Actor"), tr("Actor:"), names, actorPackFilter(),
-                                          tr("the project has no actors: train one first (coart train)"), name);
+                                          tr("the project has no actors: train one first (Actor ▸ Training Session…)"), name);
     if (pack.isEmpty())
         return;
     if (runStep(tr("Exporting actor \"%1\" to %2").arg(name, pack), tr("Cannot export actor"), pack,
@@ -349,7 +372,7 @@ long long FileMenu::chooseTrainedModel(const QString& title)
         }
     if (items.isEmpty()) {
         window_.reportError(tr("Nothing to analyse with"), QString::fromStdString(project.path().string()),
-                            tr("the project has no trained actor: train one first (coart train)"));
+                            tr("the project has no trained actor: train one first (Actor ▸ Training Session…)"));
         return 0;
     }
     const QString item = window_.prompts().chooseItem(title, tr("Actor:"), items);

@@ -7,6 +7,7 @@
 //
 // Every action has an object name ("actionNewProject", …) so tests find and trigger it; the files and choices it
 // asks for come from the window's StudioPrompts.
+#include "core/render/Character.h"
 #include "ui/ProgressTask.h"
 
 #include <QObject>
@@ -43,6 +44,8 @@ private:
     void saveCopy();
     void importCharacterPack();
     void importCharacterFolder();
+    /// Puts a character read from `from` into the project as one undoable command (asking before a replace).
+    void storeImported(Character character, const QString& from);
     void exportCharacterPack();
     void importActor();
     void exportActor();

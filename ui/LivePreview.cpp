@@ -10,7 +10,7 @@
 #include "ui/ImageConvert.h"
 #include "ui/LivePlot.h"
 #include "ui/ProjectDocument.h"
-#include "ui/commands/TakeCommands.h"
+#include "ui/commands/EntityCommands.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -467,7 +467,7 @@ bool LivePreview::start()
         auto pipeline = std::make_unique<LivePipeline>(*loadedModel_, o);
         const std::string spec = source_.toStdString();
         std::unique_ptr<FrameSource> source;
-        if (spec.rfind("gst:", 0) == 0 || spec.rfind("camera", 0) == 0 || realTime_)
+        if (isLiveSpec(spec) || realTime_)
             source = openLiveSource(spec);
         else
             source = openFrameSource(spec);
@@ -478,10 +478,14 @@ bool LivePreview::start()
         shownFrame_ = -1;
         pipeline_ = std::move(pipeline);
         pipeline_->setPaused(paused_);
+        // The end of this run arrives queued; a stop and a new start may come before it does, so it names its
+        // run and the new one ignores it (it stopped the new run).
+        const int run = ++run_;
         pipeline_->start(
             std::move(source), [this](LiveFrame&& f) { onFrame(std::move(f)); },
-            [this](const std::string& error) {
-                QMetaObject::invokeMethod(this, [this, e = q(error)] { finish(e); }, Qt::QueuedConnection);
+            [this, run](const std::string& error) {
+                QMetaObject::invokeMethod(
+                    this, [this, run, e = q(error)] { if (run == run_) finish(e); }, Qt::QueuedConnection);
             });
     } catch (const Error& e) {
         reportFailure(tr("Cannot start the live preview"), q(e.what()));
@@ -562,6 +566,8 @@ void LivePreview::drain()
     }
     for (const CurveFrame& c : curves) {
         analysed_.push_back(c);
+        if (analysed_.size() > kKeptFrames)
+            analysed_.pop_front();
         plot_->append(c);
         if (recorder_) {
             try {
@@ -572,7 +578,8 @@ void LivePreview::drain()
                 shifted.time -= *recordFrom_;
                 recorder_->append(shifted);
             } catch (const Error& e) {
-                recorder_.reset(); // what is recorded so far stays in the file
+                // What is recorded so far stays in the file, and is a step on the stack like any other take.
+                stopRecording();
                 reportFailure(tr("Recording stopped"), q(e.what()));
             }
         }
@@ -755,7 +762,9 @@ long long LivePreview::stopRecording()
     recorder_.reset();
     recordButton_->setText(tr("Record"));
     scrub_->setEnabled(isRunning() && sourceFrames_ > 1);
-    document_.push(new RecordTakeCommand(document_, id, tr("Record take %1").arg(name)));
+    // The take's frames are in the file already (appended as they came, so a crash keeps them); the step that
+    // recorded it goes on the stack now: undo removes the take, redo restores it.
+    document_.push(new AddedEntityCommand(document_, db::EntityKind::Take, id, tr("Record take %1").arg(name)));
     status_ = tr("Take \"%1\": %2 frames recorded").arg(name).arg(frames);
     statusLabel_->setText(status_);
     emit takeRecorded(id);

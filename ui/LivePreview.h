@@ -12,7 +12,7 @@
 //
 // The project is read through the ProjectDocument; recording appends frames to the file as they come
 // (db/TakeRecorder: a crash keeps them) and, when it stops, puts one undoable "Record take" step on the
-// document's undo stack (ui/commands/TakeCommands.h), which tells every view that the take is there.
+// document's undo stack (ui/commands/EntityCommands.h, AddedEntityCommand), which tells every view that the take is there.
 #include "core/pipeline/LivePipeline.h"
 
 #include <QImage>
@@ -20,6 +20,7 @@
 #include <QWidget>
 
 #include <atomic>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -106,8 +107,11 @@ public:
     QString readout() const;       ///< fps · dropped · latency
     QString trackingState() const; ///< "found", "holding" or "lost"
     QString status() const;        ///< the last message (an error, the end of the source, a take recorded)
-    /// Every frame analysed since start(), in order (the plot's data; a recording's frames).
-    const std::vector<CurveFrame>& analysedFrames() const { return analysed_; }
+    /// The frames analysed since start(), in order: the last kKeptFrames of them (a performer streams for
+    /// hours; a recording's frames are in the project as they come, not here).
+    const std::deque<CurveFrame>& analysedFrames() const { return analysed_; }
+    /// Ten minutes at 30 fps (a few MB).
+    static constexpr std::size_t kKeptFrames = 18000;
     LiveStats stats() const;
     LivePlot* plot() const { return plot_; }
 
@@ -150,7 +154,8 @@ private:
     std::optional<LiveFrame> pendingLatest_;
     std::atomic<bool> posted_{false};
 
-    std::vector<CurveFrame> analysed_;
+    std::deque<CurveFrame> analysed_; // bounded: kKeptFrames
+    int run_ = 0;                     // which start() the pipeline running now came from
     std::unique_ptr<db::TakeRecorder> recorder_;
     std::optional<double> recordFrom_; // the stream time of the take's first frame
     double sourceFps_ = 0;

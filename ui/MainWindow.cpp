@@ -1,6 +1,7 @@
 #include "ui/MainWindow.h"
 
 #include "core/Error.h"
+#include "core/io/SizeText.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterFolder.h"
 #include "db/SqliteVersion.h"
@@ -263,7 +264,21 @@ bool MainWindow::openProject(const QString& path)
     try {
         auto project = std::make_unique<db::Project>(db::Project::open(
             path.toStdString(), writable ? db::Project::Access::ReadWrite : db::Project::Access::ReadOnly));
-        showProject(std::move(project), !writable);
+        bool readOnly = !writable;
+        // Another studio (or a `coart` command still running) holds the file: say so before the two write it.
+        if (const auto holders = project->lockHolders(); writable && holders && !holders->others.empty()) {
+            QStringList pids;
+            for (int pid : holders->others)
+                pids << QString::number(pid);
+            readOnly = prompts_.confirm(
+                tr("Project already open"),
+                tr("%1 is open in another program (process %2).\n\nOpen it read-only? (No: open it for writing "
+                   "too; each program then sees the other's changes, and undo never writes over them.)")
+                    .arg(path, pids.join(", ")));
+            if (readOnly) // a connection that refuses every write (query_only), not only a window that does
+                project = std::make_unique<db::Project>(db::Project::open(path.toStdString(), db::Project::Access::ReadOnly));
+        }
+        showProject(std::move(project), readOnly);
         return true;
     } catch (const std::exception& e) {
         reportError(tr("Cannot open project"), path, QString::fromStdString(e.what()));
@@ -299,9 +314,19 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
         if (kind == db::EntityKind::Take && takePlayer_ && takePlayer_->take() == id &&
             central_->currentWidget() == takePlayer_)
             central_->setCurrentIndex(0);
-        updateActions();
+        contentsMoved();
     });
+    // Every change the document reports updates the status line and every menu's actions at once (Export ▸
+    // Character Video needs a character and an actor; it stayed greyed until a reopen when only the File menu's
+    // own steps refreshed it).
+    connect(document_.get(), &ProjectDocument::added, this, [this] { contentsMoved(); });
+    connect(document_.get(), &ProjectDocument::renamed, this, [this] { contentsMoved(); });
+    connect(document_.get(), &ProjectDocument::reset, this, [this] { contentsMoved(); });
     connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] { updateStatus(); });
+    connect(document_.get(), &ProjectDocument::changedOutside, this, [this](const QString& text) {
+        log(text);
+        statusBar()->showMessage(text);
+    });
     characterEditor_ = new CharacterEditor(*document_, &prompts_, central_);
     central_->addWidget(characterEditor_);
     takePlayer_ = new TakePlayer(*document_, &prompts_, central_);
@@ -337,6 +362,11 @@ void MainWindow::refreshProject()
 {
     if (document_)
         document_->contentsChanged();
+    contentsMoved();
+}
+
+void MainWindow::contentsMoved()
+{
     updateStatus();
     updateActions();
     emit projectChanged();
@@ -444,18 +474,12 @@ void MainWindow::newCharacter()
     const QString file = prompts_.openFile(tr("Neutral face of %1").arg(name), tr("Art (*.png *.svg)"));
     if (file.isEmpty())
         return;
-    const QString canvasText = prompts_.askText(tr("Canvas size"), tr("Width x height in pixels (empty: the PNG's own size, 512x512 for an SVG):"),
-                                                QStringLiteral("512x512"));
+    // Empty by default: the art's own size (a pre-filled 512x512 stretched a 400x480 face).
+    const QString canvasText = prompts_.askText(
+        tr("Canvas size"), tr("Width x height in pixels (empty: the PNG's own size, 512x512 for an SVG):"), QString());
     try {
-        cv::Size canvas;
-        if (!canvasText.isEmpty()) {
-            const QStringList wh = canvasText.toLower().split('x');
-            bool okW = false, okH = false;
-            canvas = wh.size() == 2 ? cv::Size(wh[0].trimmed().toInt(&okW), wh[1].trimmed().toInt(&okH)) : cv::Size();
-            if (!okW || !okH || canvas.width <= 0 || canvas.height <= 0 || canvas.width > int(kMaxArtSide) ||
-                canvas.height > int(kMaxArtSide))
-                throw Error("canvas \"" + canvasText.toStdString() + "\": expected WIDTHxHEIGHT, e.g. 512x512");
-        }
+        const cv::Size canvas =
+            canvasText.isEmpty() ? cv::Size() : parseSizeText(canvasText.toStdString(), "canvas", 1, int(kMaxArtSide));
         const cv::Mat art = loadArt(file.toStdString(), canvas.empty() ? cv::Size(512, 512) : canvas, svgRasterizer(),
                                     "the neutral face of \"" + name.toStdString() + "\"");
         auto* command = new AddCharacterCommand(

@@ -107,6 +107,8 @@ private:
     void closeViews();
     /// The views, then the tree's and the undo group's hold on the document, then the document itself.
     void releaseDocument();
+    /// The project's contents changed (a command, an import, another program): status line, actions, menus.
+    void contentsMoved();
     void updateStatus();
 
     QTreeWidget* templateView_ = nullptr;

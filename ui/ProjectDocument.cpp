@@ -2,14 +2,25 @@
 
 #include "ui/commands/DocumentCommand.h"
 
+#include "db/Sqlite.h"
+
+#include <QTimer>
 #include <QUndoStack>
 
 namespace coart::ui {
 
+namespace {
+// How often the document looks at the file (a /proc/locks read and a pragma: microseconds).
+constexpr int kWatchMs = 1000;
+} // namespace
+
 ProjectDocument::ProjectDocument(std::unique_ptr<db::Project> project, bool readOnly, QObject* parent)
     : QObject(parent), project_(std::move(project)), readOnly_(readOnly), undoStack_(new QUndoStack(this)),
-      template_(project_->faceTemplate())
+      template_(project_->faceTemplate()), watch_(new QTimer(this)), dataVersion_(project_->dataVersion())
 {
+    watch_->setInterval(kWatchMs);
+    connect(watch_, &QTimer::timeout, this, [this] { checkFile(); });
+    watch_->start();
 }
 
 ProjectDocument::~ProjectDocument()
@@ -28,9 +39,61 @@ const Character& ProjectDocument::character(long long id)
     return it->second;
 }
 
+ProjectDocument::FileCheck ProjectDocument::checkFile()
+{
+    // Never wait for a worker's step on the GUI thread: the worker may itself be waiting for the GUI (progress).
+    const db::Connection::Lock lock = project_->connection().tryLock();
+    if (!lock.owns_lock())
+        return FileCheck::Busy;
+    if (!project_->pathStillNamesTheFile()) {
+        if (!goneSaid_) {
+            goneSaid_ = true;
+            emit failed(tr("Project file moved or deleted"),
+                        tr("%1 was moved or deleted while open. Your work is safe in the file the studio has open: "
+                           "use File ▸ Save a Copy… to write it out before closing the project.")
+                            .arg(path()));
+        }
+        return FileCheck::Gone;
+    }
+    goneSaid_ = false;
+    bool reopened = false;
+    if (const auto holders = project_->lockHolders(); holders && !holders->self) {
+        if (!project_->reacquireLocks())
+            return FileCheck::Busy;
+        reopened = true;
+    }
+    const long long version = project_->dataVersion();
+    // A new connection counts data_version anew; while the locks were gone another program may also have
+    // written unseen, so a reopen is taken as a change made elsewhere.
+    if (!reopened && version == dataVersion_)
+        return FileCheck::Unchanged;
+    dataVersion_ = version;
+    undoStack_->clear();
+    characters_.clear();
+    template_ = project_->faceTemplate();
+    emit reset();
+    emit changedOutside(
+        reopened ? tr("%1: the studio had lost its locks on the file (something read it behind SQLite's back) and "
+                      "has taken them again; the views were reloaded and the undo history cleared")
+                       .arg(path())
+                 : tr("%1 was changed by another program: the views were reloaded and the undo history cleared "
+                      "(undoing an older step would have written over that change)")
+                       .arg(path()));
+    return reopened ? FileCheck::LocksRestored : FileCheck::ChangedElsewhere;
+}
+
 bool ProjectDocument::push(DocumentCommand* command)
 {
     std::unique_ptr<DocumentCommand> owned(command);
+    // The command was made from what the views show: if the file changed under them, it is not done.
+    const FileCheck check = checkFile();
+    if (check == FileCheck::ChangedElsewhere || check == FileCheck::LocksRestored) {
+        lastError_ = tr("%1 changed outside the studio just before \"%2\": the views now show the file as it is; "
+                        "do it again")
+                         .arg(path(), command->text());
+        emit failed(tr("Project changed"), lastError_);
+        return false;
+    }
     if (readOnly_) {
         lastError_ = tr("%1 is open read-only: \"%2\" was not done").arg(path(), command->text());
         emit failed(tr("Read-only project"), lastError_);

@@ -7,6 +7,13 @@
 //
 // A command whose first redo fails (an invalid character, a taken name, a full disk) is not pushed: the stack
 // and the file stay as they were, and failed() carries the message for a dialog.
+//
+// The file beside other programs: once a second, and before every push, the document checks that SQLite still
+// holds its locks on the file (a read of the file by anything else in the process cancels them: db/FileLocks.h)
+// and takes them back when lost, and asks SQLite whether another program committed to the file (PRAGMA
+// data_version). A change made elsewhere reloads every view and clears the undo stack — its commands hold
+// snapshots taken before that change, and undoing one would write over it — and the push that noticed it is
+// refused (the user does it again on what the views now show).
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
 #include "db/Project.h"
@@ -18,6 +25,7 @@
 #include <map>
 #include <memory>
 
+class QTimer;
 class QUndoStack;
 
 namespace coart::ui {
@@ -46,6 +54,14 @@ public:
     /// The message of the last failed push().
     const QString& lastError() const { return lastError_; }
 
+    /// What checkFile() found.
+    /// Gone: the file was deleted or moved while open (said once; the work stays in the open file, and File ▸
+    /// Save a Copy… writes it out).
+    enum class FileCheck { Unchanged, LocksRestored, ChangedElsewhere, Busy, Gone };
+    /// Checks the file's locks and whether another program changed it (see the header comment); the timer calls
+    /// it once a second. Busy: another thread is using the connection (checked again on the next tick).
+    FileCheck checkFile();
+
     // --- for commands: what they changed (they call these after each successful redo and undo)
     void characterStored(long long id, const Character& character, const QString& region = {});
     void entityAdded(db::EntityKind kind, long long id);
@@ -64,6 +80,9 @@ signals:
     void renamed(coart::db::EntityKind kind, long long id);
     void reset();
     void failed(const QString& title, const QString& text);
+    /// The file changed outside this document (another program wrote it, or its locks had to be taken again):
+    /// `text` says what happened and what the studio did, for the status bar and the log.
+    void changedOutside(const QString& text);
 
 private:
     std::unique_ptr<db::Project> project_;
@@ -72,6 +91,9 @@ private:
     FaceTemplate template_;
     std::map<long long, Character> characters_;
     QString lastError_;
+    QTimer* watch_;
+    long long dataVersion_ = 0;
+    bool goneSaid_ = false;
 };
 
 } // namespace coart::ui

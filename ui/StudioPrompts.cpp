@@ -1,5 +1,7 @@
 #include "ui/StudioPrompts.h"
 
+#include "ui/NameOnlyIconProvider.h"
+
 #include <QFileDialog>
 #include <QInputDialog>
 #include <QLineEdit>
@@ -7,16 +9,38 @@
 
 namespace coart::ui {
 
+namespace {
+
+// A file dialog that never reads the files it lists (ui/NameOnlyIconProvider.h says why); QFileDialog's static
+// functions would make a native dialog or Qt's with its default provider.
+QString runFileDialog(QWidget* parent, const QString& title, const QString& start, const QString& filter,
+                      QFileDialog::FileMode mode, QFileDialog::AcceptMode accept)
+{
+    QFileDialog dialog(parent, title, start, filter);
+    makeFileDialogSafe(dialog);
+    dialog.setFileMode(mode);
+    dialog.setAcceptMode(accept);
+    if (mode == QFileDialog::Directory)
+        dialog.setOption(QFileDialog::ShowDirsOnly);
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
+        return {};
+    return dialog.selectedFiles().first();
+}
+
+} // namespace
+
 StudioPrompts StudioPrompts::dialogs(QWidget* parent)
 {
     StudioPrompts p;
     p.openFile = [parent](const QString& title, const QString& filter) {
-        return QFileDialog::getOpenFileName(parent, title, QString(), filter);
+        return runFileDialog(parent, title, QString(), filter, QFileDialog::ExistingFile, QFileDialog::AcceptOpen);
     };
     p.saveFile = [parent](const QString& title, const QString& filter, const QString& suggested) {
-        return QFileDialog::getSaveFileName(parent, title, suggested, filter);
+        return runFileDialog(parent, title, suggested, filter, QFileDialog::AnyFile, QFileDialog::AcceptSave);
     };
-    p.chooseFolder = [parent](const QString& title) { return QFileDialog::getExistingDirectory(parent, title); };
+    p.chooseFolder = [parent](const QString& title) {
+        return runFileDialog(parent, title, QString(), QString(), QFileDialog::Directory, QFileDialog::AcceptOpen);
+    };
     p.chooseItem = [parent](const QString& title, const QString& label, const QStringList& items) {
         bool ok = false;
         const QString item = QInputDialog::getItem(parent, title, label, items, 0, false, &ok);

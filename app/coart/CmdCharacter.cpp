@@ -3,6 +3,7 @@
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/io/SizeText.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterSheet.h"
 #include "core/render/SampleArt.h"
@@ -12,7 +13,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <cstdio>
 #include <iostream>
 
 namespace coart::cli {
@@ -116,16 +116,7 @@ long long characterId(const db::Project& p, const std::string& name)
     throw Error(p.path().string() + ": no character \"" + name + "\" (the project has " + characterNames(p) + ")");
 }
 
-cv::Size parseCanvas(const std::string& text)
-{
-    int w = 0, h = 0;
-    char x = 0, rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w <= 0 ||
-        h <= 0 || w > int(kMaxArtSide) || h > int(kMaxArtSide))
-        throw Error("--canvas " + text + ": expected WIDTHxHEIGHT, e.g. 512x512 (at most " +
-                    std::to_string(kMaxArtSide) + " a side)");
-    return {w, h};
-}
+cv::Size parseCanvas(const std::string& text) { return parseSizeText(text, "--canvas", 1, int(kMaxArtSide)); }
 
 void addNew(CLI::App* cmd)
 {

@@ -1,6 +1,7 @@
 // coart synth — the synthetic actor: training sessions, performances and a contact sheet of its muscles.
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/io/SizeText.h"
 #include "core/synth/ContactSheet.h"
 #include "core/synth/PerformanceGenerator.h"
 #include "core/synth/SessionGenerator.h"
@@ -9,20 +10,10 @@
 
 #include <chrono>
 #include <iostream>
-#include <regex>
 
 namespace coart::cli {
 
 namespace {
-
-cv::Size parseSize(const std::string& text)
-{
-    static const std::regex form(R"((\d{1,5})x(\d{1,5}))");
-    std::smatch m;
-    if (!std::regex_match(text, m, form))
-        throw Error("--size \"" + text + "\" must be WIDTHxHEIGHT, e.g. 360x240");
-    return {std::stoi(m[1]), std::stoi(m[2])};
-}
 
 double secondsSince(std::chrono::steady_clock::time_point t0)
 {
@@ -59,7 +50,7 @@ void addSynthCommand(CLI::App& app)
         SessionOptions o;
         o.identity = identity;
         o.seed = seed;
-        o.size = parseSize(size);
+        o.size = parseSizeText(size, "--size");
         o.fps = fps;
         o.markers = markers;
         o.coarticulation = coarticulation;
@@ -81,7 +72,7 @@ void addSynthCommand(CLI::App& app)
         o.identity = identity;
         o.seed = seed;
         o.seconds = seconds;
-        o.size = parseSize(size);
+        o.size = parseSizeText(size, "--size");
         o.markers = markers;
         o.colour = !grey;
         o.talk = talk;

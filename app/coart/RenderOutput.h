@@ -3,23 +3,14 @@
 // `--cross-fade` — shared by `coart render` and `coart take render`, which then call the same
 // renderCharacterVideo.
 #include "core/Error.h"
+#include "core/io/SizeText.h"
 #include "core/pipeline/CharacterVideo.h"
 
 #include <CLI/CLI.hpp>
 
-#include <regex>
 #include <string>
 
 namespace coart::cli {
-
-inline cv::Size parseSize(const std::string& text)
-{
-    std::smatch m;
-    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
-    if (!std::regex_match(text, m, pattern) || std::stoi(m[1]) < 2 || std::stoi(m[2]) < 2)
-        throw Error("--size \"" + text + "\" is not WIDTHxHEIGHT (e.g. 512x512)");
-    return {std::stoi(m[1]), std::stoi(m[2])};
-}
 
 struct RenderOutput {
     std::string out, size, blend = "hard";
@@ -40,7 +31,7 @@ struct RenderOutput {
         v.render.blend = parseBlendMode(blend);
         v.render.crossFadeFrames = crossFade;
         if (!size.empty())
-            v.render.size = parseSize(size);
+            v.render.size = parseSizeText(size, "--size", 2);
         return v;
     }
 };

@@ -12,6 +12,7 @@ coart_core_module(io
   Csv.h Csv.cpp
   FrameSource.h FrameSource.cpp
   LiveSource.h LiveSource.cpp
+  SizeText.h SizeText.cpp
   VideoProbe.h VideoProbe.cpp
   ZipArchive.h ZipArchive.cpp
   JsonFields.h

@@ -188,9 +188,17 @@ std::unique_ptr<LiveSource> openCamera(int device, cv::Size size, double fps)
     });
 }
 
+bool isCameraSpec(const std::string& spec)
+{
+    // "camera1.mp4" is a file: a camera is "camera" itself or "camera" followed by ':' or '@'.
+    return spec == "camera" || spec.rfind("camera:", 0) == 0 || spec.rfind("camera@", 0) == 0;
+}
+
+bool isLiveSpec(const std::string& spec) { return isCameraSpec(spec) || spec.rfind("gst:", 0) == 0; }
+
 std::unique_ptr<LiveSource> openLiveSource(const std::string& spec)
 {
-    if (spec.rfind("camera", 0) == 0) {
+    if (isCameraSpec(spec)) {
         // camera, camera:N, camera:N@WxH, camera:N@WxH@FPS (the size and rate are asked of the device)
         static const std::regex pattern(R"(camera(?::(\d{1,3}))?(?:@(\d{2,5})x(\d{2,5})(?:@(\d{1,3}))?)?)");
         std::smatch m;

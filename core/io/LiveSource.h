@@ -83,6 +83,12 @@ std::vector<std::string> cameraDevices();
 /// device when it is busy or cannot deliver a frame. A camera unplugged while running makes read() throw.
 std::unique_ptr<LiveSource> openCamera(int device = 0, cv::Size size = {}, double fps = 0);
 
+/// True for a camera spec (camera, camera:N, camera:N@WxH[@FPS], camera@WxH…) — not for a file whose name starts
+/// with "camera" (camera1.mp4).
+bool isCameraSpec(const std::string& spec);
+/// A camera or a GStreamer pipeline (gst:…): a source that runs in real time whatever the options say.
+bool isLiveSpec(const std::string& spec);
+
 /// What the studio's source field and `--source` options accept: "camera", "camera:N", "camera:N@WxH" or
 /// "camera:N@WxH@FPS" (openCamera, asking the device for that size and rate),
 /// "gst:PIPELINE" (openGStreamerSource), or a path played in real time (openRealtimeSource).

@@ -25,7 +25,7 @@ void add(LiveStageTimes& sum, const LiveStageTimes& t)
     sum.latency += t.latency;
 }
 
-double percentile(std::vector<double> v, double p)
+double percentile(std::vector<double>& v, double p)
 {
     if (v.empty())
         return 0;
@@ -193,17 +193,29 @@ void LivePipeline::applyControls()
 
 LiveStats LivePipeline::stats() const
 {
-    std::lock_guard lock(mutex_);
-    LiveStats s = totals_;
+    LiveStats s;
+    std::vector<double> latencies;
+    {
+        // Copied under the lock, sorted outside it: the worker takes this lock once a frame.
+        std::lock_guard lock(mutex_);
+        s = totals_;
+        latencies.assign(latencies_.begin(), latencies_.end());
+    }
     if (s.analysed > 0) {
         const double n = static_cast<double>(s.analysed);
         s.mean = {s.mean.wait / n, s.mean.align / n, s.mean.classify / n, s.mean.compose / n, s.mean.osc / n,
                   s.mean.latency / n};
         s.fps = s.seconds > 0 ? n / s.seconds : 0;
     }
-    s.latencyMedian = percentile(latencies_, 0.5);
-    s.latency95 = percentile(latencies_, 0.95);
+    s.latencyMedian = percentile(latencies, 0.5);
+    s.latency95 = percentile(latencies, 0.95);
     return s;
+}
+
+std::size_t LivePipeline::latenciesKept() const
+{
+    std::lock_guard lock(mutex_);
+    return latencies_.size();
 }
 
 void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const EndCallback& onEnd)
@@ -248,6 +260,8 @@ void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const 
                 totals_.seconds = ms(start, done) / 1000.0;
                 add(totals_.mean, out.times);
                 latencies_.push_back(out.times.latency);
+                if (latencies_.size() > kLatencyWindow)
+                    latencies_.pop_front();
             }
             if (onFrame)
                 onFrame(std::move(out));

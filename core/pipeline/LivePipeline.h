@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -65,11 +66,17 @@ struct LiveStats {
     double seconds = 0;   ///< from start() to the last frame
     double fps = 0;       ///< analysed / seconds
     LiveStageTimes mean;
-    double latencyMedian = 0, latency95 = 0;
+    double latencyMedian = 0, latency95 = 0; ///< over the last LivePipeline::kLatencyWindow frames
 };
 
 class LivePipeline {
 public:
+    /// How many frames the latency median and 95th percentile are taken over: a minute at 30 fps. Every buffer
+    /// of the live path is bounded like this one, so a stream of hours keeps its memory flat.
+    static constexpr std::size_t kLatencyWindow = 1800;
+    /// The latencies kept now (≤ kLatencyWindow).
+    std::size_t latenciesKept() const;
+
     using FrameCallback = std::function<void(LiveFrame&& frame)>;
     /// Called once on the worker thread when it stops by itself: "" at the end of the stream, else the error (a
     /// truncated video, a camera unplugged…), naming the source.
@@ -136,7 +143,7 @@ private:
     bool pendingReset_ = false;
     std::optional<std::unique_ptr<OscSender>> pendingOsc_;
     LiveStats totals_;       // sums in `mean` until stats() divides
-    std::vector<double> latencies_;
+    std::deque<double> latencies_; // the last kLatencyWindow frames' latencies (a stream runs for hours)
 };
 
 } // namespace coart

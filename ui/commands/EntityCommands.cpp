@@ -56,6 +56,29 @@ void RenameEntityCommand::revert()
     document_.entityRenamed(kind_, id_);
 }
 
+AddedEntityCommand::AddedEntityCommand(ProjectDocument& document, db::EntityKind kind, long long id,
+                                       const QString& text)
+    : DocumentCommand(document, text), kind_(kind), id_(id)
+{
+}
+
+void AddedEntityCommand::apply()
+{
+    if (removed_) {
+        db::restoreEntity(document_.project(), *removed_);
+        removed_.reset();
+    } else {
+        db::entityName(document_.project(), kind_, id_); // throws, naming the project, when the step left nothing
+    }
+    document_.entityAdded(kind_, id_);
+}
+
+void AddedEntityCommand::revert()
+{
+    removed_ = db::removeEntity(document_.project(), kind_, id_);
+    document_.entityRemoved(kind_, id_);
+}
+
 RemoveEntityCommand::RemoveEntityCommand(ProjectDocument& document, db::EntityKind kind, long long id)
     : DocumentCommand(document,
                       QObject::tr("Delete %1 %2").arg(db::entityKindName(kind), q(db::entityName(document.project(), kind, id)))),

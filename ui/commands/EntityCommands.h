@@ -38,6 +38,23 @@ private:
     std::string before_, after_;
 };
 
+/// A step done outside a command that added entity `id` (an actor pack read and stored on a worker, a take
+/// recorded frame by frame, the training wizard's actor): pushed once the step is done, it puts that step on the
+/// stack. Its first apply checks the entity is there; undo deletes it (keeping db::removeEntity's snapshot) and
+/// redo restores it with the same ids. Being on the stack is what matters: an older command can then never be
+/// undone over the step, and undoing the step itself takes it back whole.
+class AddedEntityCommand : public DocumentCommand {
+public:
+    AddedEntityCommand(ProjectDocument& document, db::EntityKind kind, long long id, const QString& text);
+    void apply() override;
+    void revert() override;
+
+private:
+    db::EntityKind kind_;
+    long long id_;
+    std::optional<db::EntitySnapshot> removed_;
+};
+
 class RemoveEntityCommand : public DocumentCommand {
 public:
     RemoveEntityCommand(ProjectDocument& document, db::EntityKind kind, long long id);

@@ -5,6 +5,7 @@
 #include "core/model/SessionBuilder.h"
 #include "core/train/SignatureBasis.h"
 #include "ui/ProjectDocument.h"
+#include "ui/commands/EntityCommands.h"
 
 #include <algorithm>
 
@@ -246,6 +247,9 @@ long long WizardSession::storeModel()
     modelId_ = db::finishWizardSession(document_.project(), stored_->session, *model_, modelName);
     stored_->state = nullptr;
     document_.contentsChanged();
+    // The trained model as a step on the stack (undo removes it): no older command can be undone over it.
+    document_.push(new AddedEntityCommand(document_, db::EntityKind::Model, modelId_,
+                                          QObject::tr("Train actor %1").arg(QString::fromStdString(actor))));
     return modelId_;
 }
 
