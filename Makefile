@@ -5,6 +5,7 @@
 #   make demo    deps + build + the main job (coart demo)
 #   make bench   build + coart-bench, writing build/bench.json
 #   make sanitize  the whole suite with AddressSanitizer + UBSan in build-sanitize/ (README "Hardening")
+#   make soak    the live preview streaming two hours' worth of frames, memory per streamed minute (SOAK_FRAMES)
 #   make tsan    the tests whose threads share a project or frames, under ThreadSanitizer, in build-tsan/
 #   make fuzz    libFuzzer targets for every reader of untrusted input, FUZZ_SECONDS each, in build-fuzz/
 
@@ -45,7 +46,7 @@ SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEB
 FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCOART_BUILD_BENCH=OFF -DCOART_BUILD_TESTS=OFF -DCMAKE_CXX_COMPILER=clang++-14
 
-.PHONY: all build deps fuzz-deps test demo bench sanitize tsan fuzz clean
+.PHONY: all build deps fuzz-deps test demo bench soak sanitize tsan fuzz clean
 
 # $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
 define install-missing
@@ -77,7 +78,7 @@ build:
 
 test: deps
 	@$(MAKE) --no-print-directory build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE soak
 
 demo: deps
 	@$(MAKE) --no-print-directory build
@@ -86,6 +87,10 @@ demo: deps
 	  echo "opening the studio on $(DEMO_OUT)/demo.coart (NO_GUI=1 skips this)"; \
 	  $(BUILD_DIR)/bin/coart-studio $(DEMO_OUT)/demo.coart & \
 	fi
+
+soak: deps
+	@$(MAKE) --no-print-directory build
+	cd $(BUILD_DIR) && ctest --output-on-failure -V -L soak
 
 bench: build
 	$(BUILD_DIR)/bin/coart-bench --benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json

@@ -50,6 +50,7 @@ std::optional<LockHolders> lockHolders(const std::filesystem::path& project)
         return std::nullopt;
     const int self = static_cast<int>(::getpid());
     LockHolders holders;
+    bool onDatabase = false, onSharedMemory = false;
     std::string line;
     while (std::getline(in, line)) {
         // "1: POSIX  ADVISORY  READ 9424 fe:00:10953105 128 128"; a waiting lock is listed as "1: -> POSIX …".
@@ -60,13 +61,15 @@ std::optional<LockHolders> lockHolders(const std::filesystem::path& project)
             continue;
         if (!(fields >> mode >> access >> pid >> file))
             continue;
-        if (!sameFile(file, *db) && !(shm && sameFile(file, *shm)))
+        const bool database = sameFile(file, *db);
+        if (!database && !(shm && sameFile(file, *shm)))
             continue;
         if (pid == self)
-            holders.self = true;
+            (database ? onDatabase : onSharedMemory) = true;
         else if (std::find(holders.others.begin(), holders.others.end(), pid) == holders.others.end())
             holders.others.push_back(pid);
     }
+    holders.self = onDatabase && onSharedMemory;
     return holders;
 }
 

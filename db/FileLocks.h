@@ -16,8 +16,11 @@
 namespace coart::db {
 
 struct LockHolders {
-    bool self = false;       ///< this process holds a lock on the file or its -shm
-    std::vector<int> others; ///< other processes that do (another studio, a running `coart` command)
+    /// This process holds a lock on the database file and one on its -shm: both are needed. Without the first,
+    /// another program closing the file takes it exclusively and deletes the write-ahead log; without the
+    /// second, it thinks itself the last user of the log's index. (A connection in WAL mode always holds both.)
+    bool self = false;
+    std::vector<int> others; ///< other processes that hold either (another studio, a running `coart` command)
 };
 
 /// The holders of locks on `project` and `project`-shm, or nothing where the kernel does not list them (no

@@ -231,7 +231,7 @@ const fs::path& Project::path() const { return conn_->path(); }
 
 std::optional<LockHolders> Project::lockHolders() const
 {
-    if (olderFileVersion_ >= 0)
+    if (olderFileVersion_ >= 0 || !conn_->takesLocks())
         return std::nullopt;
     return db::lockHolders(conn_->path());
 }
@@ -300,11 +300,16 @@ std::map<std::string, std::string> Project::settings() const
     return out;
 }
 
-ActorStore Project::actors() const { return ActorStore(*conn_); }
-ClipStore Project::clips() const { return ClipStore(*conn_); }
-ModelStore Project::models() const { return ModelStore(*conn_); }
-CharacterStore Project::characters() const { return CharacterStore(*conn_); }
-TakeStore Project::takes() const { return TakeStore(*conn_); }
+const ActorStore Project::actors() const { return ActorStore(*conn_); }
+const ClipStore Project::clips() const { return ClipStore(*conn_); }
+const ModelStore Project::models() const { return ModelStore(*conn_); }
+const CharacterStore Project::characters() const { return CharacterStore(*conn_); }
+const TakeStore Project::takes() const { return TakeStore(*conn_); }
+ActorStore Project::actors() { return ActorStore(*conn_); }
+ClipStore Project::clips() { return ClipStore(*conn_); }
+ModelStore Project::models() { return ModelStore(*conn_); }
+CharacterStore Project::characters() { return CharacterStore(*conn_); }
+TakeStore Project::takes() { return TakeStore(*conn_); }
 
 void Project::saveCopy(const fs::path& dest, const StepProgress& progress) const
 {
@@ -369,7 +374,7 @@ ProjectInfo Project::info(bool checkIntegrity) const
     return i;
 }
 
-void Project::setSizeLimit(long long bytes)
+void Project::setSizeLimit(long long bytes) const
 {
     const long long pages = std::max<long long>(1, bytes / conn_->scalar("PRAGMA page_size"));
     conn_->configure("PRAGMA max_page_count = " + std::to_string(pages));

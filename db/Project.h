@@ -69,11 +69,19 @@ public:
     void removeSetting(const std::string& key);
     std::map<std::string, std::string> settings() const;
 
-    ActorStore actors() const;
-    ClipStore clips() const;
-    ModelStore models() const;
-    CharacterStore characters() const;
-    TakeStore takes() const;
+    // The stores. Through a const Project they are const too, so only their reading functions can be called:
+    // the studio's views and dialogs get a const project (ui/ProjectDocument), and the compiler keeps them
+    // from writing it except through the document's commands.
+    const ActorStore actors() const;
+    const ClipStore clips() const;
+    const ModelStore models() const;
+    const CharacterStore characters() const;
+    const TakeStore takes() const;
+    ActorStore actors();
+    ClipStore clips();
+    ModelStore models();
+    CharacterStore characters();
+    TakeStore takes();
 
     /// "Save a copy": a consistent snapshot of the project written to `dest` with the SQLite backup API
     /// (safe while the project is open and changing). Refuses to overwrite an existing file. `progress` (optional)
@@ -87,7 +95,8 @@ public:
 
     /// Caps the file at about `bytes` (PRAGMA max_page_count) for this connection: a quota, and how the tests
     /// make a "full disk". A change that would exceed it fails with a clear error and is rolled back.
-    void setSizeLimit(long long bytes);
+    /// Const: it sets this connection's quota and writes nothing to the file.
+    void setSizeLimit(long long bytes) const;
 
     Connection& connection() const { return *conn_; }
 

@@ -82,7 +82,10 @@ void Connection::open()
         // it no writer has the file open (a writer keeps its -wal until it closes), so it is opened immutable.
         flags |= SQLITE_OPEN_URI;
         target = "file:" + uriPath(target) + "?mode=ro&immutable=1";
+        takesLocks_ = false;
     }
+    if (mode_ == Mode::Memory)
+        takesLocks_ = false;
     const int rc = sqlite3_open_v2(target.c_str(), &db_, flags, nullptr);
     if (rc != SQLITE_OK) {
         const std::string why = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);

@@ -54,6 +54,9 @@ public:
     /// process whose locks were cancelled behind SQLite's back (db/FileLocks.h) gets them back. Refused (false)
     /// while a statement or a transaction is open on it.
     bool reopen();
+    /// False for a connection that takes no locks by design: an in-memory database, or a file opened immutable
+    /// (read-only in a folder it may not write, with no writer: see the constructor).
+    bool takesLocks() const { return takesLocks_; }
     /// The file name as error messages show it.
     std::string name() const { return path_.string(); }
 
@@ -77,6 +80,7 @@ private:
     std::filesystem::path path_;
     Mode mode_;
     std::vector<std::string> configuration_; ///< configure()'s pragmas, in order
+    bool takesLocks_ = true;
     sqlite3* db_ = nullptr;
     mutable std::recursive_timed_mutex mutex_;
 };

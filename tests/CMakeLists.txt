@@ -95,6 +95,9 @@ add_dependencies(test_actorpack coart)
 # The studio's File menu on real projects; the synthetic actor and the screenshot come from the executables.
 coart_add_test(test_studio_file LABEL ui SOURCES test_studio_file.cpp LIBS coart::ui)
 add_dependencies(test_studio_file coart coart-studio)
+# `make soak` only (label soak; `make test` leaves it out): the live preview streaming for two hours' worth of frames.
+coart_add_test(soak_live LABEL soak SOURCES soak_live.cpp LIBS coart::ui TIMEOUT 21600)
+add_dependencies(soak_live coart)
 # The studio beside other programs on one file: its file dialogs, SQLite's locks, `coart` writing, a second studio.
 coart_add_test(test_studio_locks LABEL ui SOURCES test_studio_locks.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_studio_locks coart coart-studio)

@@ -905,6 +905,8 @@ private slots:
         const auto after = lockHolders(file);
         QVERIFY2(after && after->self, "a second open in the process cancelled the first connection's locks");
         // And a reopen after they were lost takes them again, with the connection configured as before.
+        // Losing the lock on the database file alone is enough to be invisible (another program closing it would
+        // take it exclusively and delete the log), though the one on -shm stays.
         {
             std::ifstream behind(file, std::ios::binary);
             char b[4];

@@ -7,6 +7,7 @@
 #include "core/io/LiveSource.h"
 #include "db/ActorModels.h"
 #include "db/Project.h"
+#include "db/Sqlite.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/CsvTable.h"
 #include "core/render/Compositor.h"
@@ -230,15 +231,19 @@ private slots:
         auto document = openDocument();
         ui::LivePreview preview(*document);
         QVERIFY(!preview.modelLabels().contains("bob/default"));
-        const ActorModel ann = db::loadActorModel(document->project(), "ann");
-        const long long bob = document->project().actors().add("bob");
-        document->project().models().save(bob, "default", ann);
+        // (Stored by another connection, as the wizard's steps are not reachable from here; the document notices.)
+        db::Project other = db::Project::open(path("p.coart").toStdString());
+        const ActorModel ann = db::loadActorModel(other, "ann");
+        const long long bob = other.actors().add("bob");
+        other.models().save(bob, "default", ann);
+        QCOMPARE(document->checkFile(), ui::ProjectDocument::FileCheck::ChangedElsewhere);
         QVERIFY(preview.setModel("bob/default"));
         auto* box = preview.findChild<QComboBox*>("modelBox");
         QVERIFY(box);
         QCOMPARE(box->currentText(), QString("bob/default"));
         QVERIFY(box->findText("ann/default") >= 0);
-        document->project().actors().remove(bob);
+        other.actors().remove(bob);
+        QCOMPARE(document->checkFile(), ui::ProjectDocument::FileCheck::ChangedElsewhere);
 
         // The chosen character renamed in the studio stays chosen under its new name; removed, the box is empty.
         auto* character = preview.findChild<QComboBox*>("characterBox0");
@@ -441,11 +446,52 @@ private slots:
         QVERIFY(preview.status().contains("truncated"));
         const auto info = document->project().takes().find("broken");
         QVERIFY(info);
+        // A source that fails mid-take (a camera unplugged) ends the take as a step like any other: undoable.
+        QCOMPARE(document->undoStack()->count(), 1);
+        QVERIFY(document->undoStack()->text(0).contains("broken"));
         QVERIFY(info->frames > 0 && info->frames < kFrames);
         QCOMPARE(info->frames, static_cast<long long>(preview.analysedFrames().size()));
         const db::Take take = document->project().takes().load(info->id);
         for (std::size_t f = 0; f < take.frames.size(); ++f)
             QCOMPARE(take.frames[f].levels, preview.analysedFrames()[f].analysis.levels);
+    }
+
+    // The disk fills up during a take: recording stops with a message naming the project, every frame committed
+    // before stays in the take, the take is a step on the undo stack, and the preview goes on.
+    void aFullDiskStopsTheTakeAndKeepsItsFrames()
+    {
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource(performance());
+        QSignalSpy failed(&preview, &ui::LivePreview::failed);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        db::Connection& c = document->project().connection();
+        QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
+            if (frame == 10) // the project may not grow by a single page from now on
+                document->project().setSizeLimit(c.scalar("PRAGMA page_count") * c.scalar("PRAGMA page_size"));
+        });
+        QVERIFY(preview.start());
+        QVERIFY(preview.startRecording("full"));
+        QVERIFY(stopped.wait(120000));
+        QCOMPARE(stopped.first().first().toString(), QString()); // the source itself ended well
+        QCOMPARE(failed.size(), 1);
+        QCOMPARE(failed.first().first().toString(), QString("Recording stopped"));
+        const QString why = failed.first().at(1).toString();
+        QVERIFY2(why.contains(path("p.coart")) && why.contains("disk is full"), qPrintable(why));
+        QVERIFY(!preview.isRecording());
+        QCOMPARE(static_cast<int>(preview.analysedFrames().size()), kFrames); // the preview went on to the end
+        const auto info = document->project().takes().find("full");
+        QVERIFY(info);
+        QVERIFY2(info->frames >= 10 && info->frames < kFrames, qPrintable(QString::number(info->frames)));
+        const db::Take take = document->project().takes().load(info->id);
+        for (std::size_t f = 0; f < take.frames.size(); ++f)
+            QCOMPARE(take.frames[f].levels, preview.analysedFrames()[f].analysis.levels);
+        QCOMPARE(document->undoStack()->count(), 1);
+        document->project().setSizeLimit(1LL << 40);
+        document->undoStack()->undo();
+        QVERIFY(!document->project().takes().find("full"));
+        QCOMPARE(QString::fromStdString(document->project().integrityCheck()), QString("ok"));
     }
 
     void liveStreamCountsDrops()

@@ -476,8 +476,9 @@ private slots:
     {
         const QString file = path("entities.coart");
         auto w = windowWithCharacter(file);
-        db::Project& p = *w->project();
-        // An actor with a session, a clip and a trained model, and a take that refers to the model.
+        // An actor with a session, a clip and a trained model, and a take that refers to the model — written by
+        // another program (the studio's views cannot write the project: only its commands can).
+        db::Project p = db::Project::open(file.toStdString());
         const long long actor = p.actors().add("ann");
         const long long session = p.actors().addSession(actor, "s1");
         const auto video = std::filesystem::path(path("clip.mkv").toStdString());
@@ -490,7 +491,7 @@ private slots:
         take.muscles = static_cast<int>(defaultTemplate().muscles.size());
         take.frames = {{0.0, std::vector<double>(defaultTemplate().muscles.size(), 0.5)}};
         p.takes().save(take);
-        w->refreshProject();
+        QCOMPARE(w->document()->checkFile(), ui::ProjectDocument::FileCheck::ChangedElsewhere);
         ui::ProjectTreeModel* tree = w->projectTree()->treeModel();
         const QModelIndex actors = tree->groupIndex(ui::ProjectTreeModel::Group::Actors);
         QCOMPARE(tree->childNames(actors), QStringList{"ann"});

@@ -160,8 +160,9 @@ private slots:
         // The sequence that left a file that no longer opened: the studio's locks cancelled behind SQLite's back,
         // a `coart` command writing the file (and, finding no other user, checkpointing and deleting the log the
         // studio writes into), the studio writing again, then closing.
+        // The database file alone: the lock on -shm stays, but without the one on the file another program that
+        // closes it takes it exclusively and deletes the log.
         readBehindSqlite(path);
-        readBehindSqlite(path + "-shm");
         QVERIFY(!studioHoldsLocks(path));
         QCOMPARE(doc.checkFile(), FileCheck::LocksRestored);
         QVERIFY(studioHoldsLocks(path));

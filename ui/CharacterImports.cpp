@@ -105,7 +105,7 @@ void extractStatesFromVideo(MainWindow& w)
 {
     if (!w.document() || w.isReadOnly())
         return;
-    db::Project& p = *w.project();
+    const db::Project& p = *w.project();
     QStringList actors;
     for (const auto& a : p.actors().list())
         if (!p.models().list(a.id).empty())

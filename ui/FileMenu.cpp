@@ -182,7 +182,7 @@ void FileMenu::closeProject() { window_.closeProject(); }
 
 void FileMenu::saveCopy()
 {
-    db::Project& project = *window_.project();
+    const db::Project& project = *window_.project();
     const QFileInfo current(QString::fromStdString(project.path().string()));
     const QString dest = window_.prompts().saveFile(
         tr("Save a Copy"), projectFilter(), current.dir().filePath(current.completeBaseName() + tr("-copy.coart")));
@@ -284,7 +284,7 @@ void FileMenu::importActor()
     const QString pack = window_.prompts().openFile(tr("Import Actor"), actorPackFilter());
     if (pack.isEmpty())
         return;
-    db::Project& project = window_.document()->project();
+    db::Project& project = window_.document()->writable();
     std::string name;
     // The pack is read whole before the one transaction that writes it: no Cancel, nothing half-imported. The
     // step is then put on the undo stack as done (undo removes the actor with its models, redo restores them).

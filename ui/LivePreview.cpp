@@ -739,7 +739,7 @@ bool LivePreview::startRecording(const QString& name)
             throw Error(document_.path().toStdString() + ": the project is read-only; takes cannot be recorded");
         if (!isRunning() || !loadedModel_)
             throw Error("start the preview before recording");
-        recorder_ = std::make_unique<db::TakeRecorder>(document_.project(), name.toStdString(),
+        recorder_ = std::make_unique<db::TakeRecorder>(document_.writable(), name.toStdString(),
                                                        static_cast<int>(loadedModel_->faceTemplate.muscles.size()),
                                                        sourceFps_ > 0 ? sourceFps_ : 30.0, model_);
         recordFrom_.reset();

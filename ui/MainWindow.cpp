@@ -354,7 +354,7 @@ void MainWindow::closeProject()
     emit projectChanged();
 }
 
-db::Project* MainWindow::project() const { return document_ ? &document_->project() : nullptr; }
+const db::Project* MainWindow::project() const { return document_ ? &document_->project() : nullptr; }
 
 bool MainWindow::isReadOnly() const { return document_ && document_->isReadOnly(); }
 
@@ -376,7 +376,7 @@ void MainWindow::updateStatus()
 {
     if (!document_)
         return;
-    db::Project& p = document_->project();
+    const db::Project& p = document_->project();
     statusBar()->showMessage(tr("%1: %2 actors, %3 clips, %4 characters")
                                  .arg(document_->path())
                                  .arg(p.actors().list().size())

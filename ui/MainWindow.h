@@ -51,7 +51,7 @@ public:
     void closeProject();
 
     /// The open project, or null.
-    db::Project* project() const;
+    const db::Project* project() const;
     /// The open project's document (undo stack, change signals), or null.
     ProjectDocument* document() const { return document_.get(); }
     bool isReadOnly() const;

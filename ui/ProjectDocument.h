@@ -31,6 +31,9 @@ class QUndoStack;
 namespace coart::ui {
 
 class DocumentCommand;
+class FileMenu;
+class LivePreview;
+class WizardSession;
 
 class ProjectDocument : public QObject {
     Q_OBJECT
@@ -38,7 +41,9 @@ public:
     ProjectDocument(std::unique_ptr<db::Project> project, bool readOnly, QObject* parent = nullptr);
     ~ProjectDocument() override;
 
-    db::Project& project() const { return *project_; }
+    /// The project, to read: its stores are const through it (db/Project.h), so a view or dialog cannot write
+    /// the file — every change is a command pushed here (or one of the steps below).
+    const db::Project& project() const { return *project_; }
     QString path() const;
     bool isReadOnly() const { return readOnly_; }
     QUndoStack* undoStack() const { return undoStack_; }
@@ -85,6 +90,15 @@ signals:
     void changedOutside(const QString& text);
 
 private:
+    /// The project, to write: for the commands, and for the steps that store media as it comes and then put
+    /// themselves on the stack (a take recorded frame by frame, the wizard's clips and model, an actor pack read
+    /// and stored on a worker). Nothing else in the studio can reach it.
+    db::Project& writable() const { return *project_; }
+    friend class DocumentCommand;
+    friend class LivePreview;   // db::TakeRecorder, then AddedEntityCommand
+    friend class WizardSession; // clips as recorded, then the model as AddedEntityCommand
+    friend class FileMenu;      // an actor pack on the worker, then AddedEntityCommand
+
     std::unique_ptr<db::Project> project_;
     bool readOnly_;
     QUndoStack* undoStack_;

@@ -4,13 +4,16 @@
 #include "core/toy/ToyFixtures.h" // the same toy model and character the db tests use
 #include "db/ActorPack.h"
 #include "db/Project.h"
+#include "db/TakeRecorder.h"
 
 #include <benchmark/benchmark.h>
 
 #include <opencv2/imgproc.hpp>
 
+#include <atomic>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include <unistd.h>
 
@@ -147,5 +150,45 @@ void BM_WriteTake(benchmark::State& state)
     state.SetLabel("30 s at 30 fps, 16 levels");
 }
 BENCHMARK(BM_WriteTake)->Unit(benchmark::kMillisecond);
+
+// What the live preview's recording costs: one frame appended per transaction (db::TakeRecorder), alone and with
+// another thread reading the same connection all the while (the studio's worker beside the recorder). Every use
+// of the connection holds its lock (db/Sqlite.h), so the two take turns; items/s is frames written per second.
+void BM_RecordTakeFrames(benchmark::State& state)
+{
+    const fs::path file = benchDir() / "record.coart";
+    fs::remove(file);
+    fs::remove(file.string() + "-wal");
+    fs::remove(file.string() + "-shm");
+    db::Project p = db::Project::create(file);
+    db::TakeRecorder recorder(p, "live", 19, 30.0);
+    std::atomic<bool> stop{false};
+    std::atomic<long long> reads{0};
+    std::thread reader;
+    if (state.range(0))
+        reader = std::thread([&] {
+            while (!stop) {
+                benchmark::DoNotOptimize(p.takes().list());
+                ++reads;
+            }
+        });
+    CurveFrame f;
+    f.analysis.levels.assign(19, 0.25);
+    long long n = 0;
+    for (auto _ : state) {
+        f.frame = static_cast<int>(n);
+        f.time = static_cast<double>(n) / 30.0;
+        recorder.append(f);
+        ++n;
+    }
+    stop = true;
+    if (reader.joinable())
+        reader.join();
+    state.SetItemsProcessed(n);
+    state.SetLabel(state.range(0) ? "19 levels a frame; another thread reading the connection (" +
+                                        std::to_string(reads.load()) + " listings)"
+                                  : "19 levels a frame, one transaction each");
+}
+BENCHMARK(BM_RecordTakeFrames)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 } // namespace

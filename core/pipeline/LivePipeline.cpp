@@ -207,15 +207,10 @@ LiveStats LivePipeline::stats() const
                   s.mean.latency / n};
         s.fps = s.seconds > 0 ? n / s.seconds : 0;
     }
+    s.latencySamples = latencies.size();
     s.latencyMedian = percentile(latencies, 0.5);
     s.latency95 = percentile(latencies, 0.95);
     return s;
-}
-
-std::size_t LivePipeline::latenciesKept() const
-{
-    std::lock_guard lock(mutex_);
-    return latencies_.size();
 }
 
 void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const EndCallback& onEnd)

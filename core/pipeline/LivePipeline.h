@@ -67,6 +67,7 @@ struct LiveStats {
     double fps = 0;       ///< analysed / seconds
     LiveStageTimes mean;
     double latencyMedian = 0, latency95 = 0; ///< over the last LivePipeline::kLatencyWindow frames
+    std::size_t latencySamples = 0;          ///< how many that is now (≤ kLatencyWindow)
 };
 
 class LivePipeline {
@@ -74,8 +75,6 @@ public:
     /// How many frames the latency median and 95th percentile are taken over: a minute at 30 fps. Every buffer
     /// of the live path is bounded like this one, so a stream of hours keeps its memory flat.
     static constexpr std::size_t kLatencyWindow = 1800;
-    /// The latencies kept now (≤ kLatencyWindow).
-    std::size_t latenciesKept() const;
 
     using FrameCallback = std::function<void(LiveFrame&& frame)>;
     /// Called once on the worker thread when it stops by itself: "" at the end of the stream, else the error (a

@@ -26,12 +26,12 @@ void MoveRegionCommand::apply()
     // From the region as it was before the drag, so a resize scales the original art once, not step by step.
     CharacterRegion after = before_;
     setRegionPlacement(after, placement_);
-    document_.characterStored(character_, db::setCharacterRegion(document_.project(), character_, after), q(before_.name));
+    document_.characterStored(character_, db::setCharacterRegion(project(), character_, after), q(before_.name));
 }
 
 void MoveRegionCommand::revert()
 {
-    document_.characterStored(character_, db::setCharacterRegion(document_.project(), character_, before_),
+    document_.characterStored(character_, db::setCharacterRegion(project(), character_, before_),
                               q(before_.name));
 }
 
@@ -55,12 +55,12 @@ SetMaskCommand::SetMaskCommand(ProjectDocument& document, long long character, c
 
 void SetMaskCommand::apply()
 {
-    document_.characterStored(character_, db::setRegionMask(document_.project(), character_, region_, after_), q(region_));
+    document_.characterStored(character_, db::setRegionMask(project(), character_, region_, after_), q(region_));
 }
 
 void SetMaskCommand::revert()
 {
-    document_.characterStored(character_, db::setRegionMask(document_.project(), character_, region_, before_), q(region_));
+    document_.characterStored(character_, db::setRegionMask(project(), character_, region_, before_), q(region_));
 }
 
 bool SetMaskCommand::mergeWith(const QUndoCommand* other)
@@ -82,12 +82,12 @@ SetFeatherCommand::SetFeatherCommand(ProjectDocument& document, long long charac
 
 void SetFeatherCommand::apply()
 {
-    document_.characterStored(character_, db::setCharacterFeather(document_.project(), character_, after_));
+    document_.characterStored(character_, db::setCharacterFeather(project(), character_, after_));
 }
 
 void SetFeatherCommand::revert()
 {
-    document_.characterStored(character_, db::setCharacterFeather(document_.project(), character_, before_));
+    document_.characterStored(character_, db::setCharacterFeather(project(), character_, before_));
 }
 
 bool SetFeatherCommand::mergeWith(const QUndoCommand* other)
@@ -111,12 +111,12 @@ SetRegionOrderCommand::SetRegionOrderCommand(ProjectDocument& document, long lon
 
 void SetRegionOrderCommand::apply()
 {
-    document_.characterStored(character_, db::setRegionOrder(document_.project(), character_, after_));
+    document_.characterStored(character_, db::setRegionOrder(project(), character_, after_));
 }
 
 void SetRegionOrderCommand::revert()
 {
-    document_.characterStored(character_, db::setRegionOrder(document_.project(), character_, before_));
+    document_.characterStored(character_, db::setRegionOrder(project(), character_, before_));
 }
 
 // --- SetMuscleStatesCommand
@@ -135,14 +135,14 @@ SetMuscleStatesCommand::SetMuscleStatesCommand(ProjectDocument& document, long l
 
 void SetMuscleStatesCommand::apply()
 {
-    document_.characterStored(character_, db::setMuscleStates(document_.project(), character_, region_, muscle_, states_),
+    document_.characterStored(character_, db::setMuscleStates(project(), character_, region_, muscle_, states_),
                               q(region_));
 }
 
 void SetMuscleStatesCommand::revert()
 {
     document_.characterStored(character_,
-                              db::setMuscleSamples(document_.project(), character_, region_, muscle_, before_), q(region_));
+                              db::setMuscleSamples(project(), character_, region_, muscle_, before_), q(region_));
 }
 
 // --- SetMuscleSamplesCommand
@@ -157,14 +157,14 @@ SetMuscleSamplesCommand::SetMuscleSamplesCommand(ProjectDocument& document, long
 
 void SetMuscleSamplesCommand::apply()
 {
-    document_.characterStored(character_, db::setMuscleSamples(document_.project(), character_, region_, muscle_, after_),
+    document_.characterStored(character_, db::setMuscleSamples(project(), character_, region_, muscle_, after_),
                               q(region_));
 }
 
 void SetMuscleSamplesCommand::revert()
 {
     document_.characterStored(character_,
-                              db::setMuscleSamples(document_.project(), character_, region_, muscle_, before_), q(region_));
+                              db::setMuscleSamples(project(), character_, region_, muscle_, before_), q(region_));
 }
 
 // --- SetSampleCommand
@@ -181,12 +181,12 @@ SetSampleCommand::SetSampleCommand(ProjectDocument& document, long long characte
 
 void SetSampleCommand::apply()
 {
-    document_.characterStored(character_, db::setStateSample(document_.project(), character_, region_, after_), q(region_));
+    document_.characterStored(character_, db::setStateSample(project(), character_, region_, after_), q(region_));
 }
 
 void SetSampleCommand::revert()
 {
-    document_.characterStored(character_, db::setStateSample(document_.project(), character_, region_, before_), q(region_));
+    document_.characterStored(character_, db::setStateSample(project(), character_, region_, before_), q(region_));
 }
 
 // --- ReplaceCharacterCommand
@@ -201,13 +201,13 @@ ReplaceCharacterCommand::ReplaceCharacterCommand(ProjectDocument& document, long
 
 void ReplaceCharacterCommand::apply()
 {
-    document_.project().characters().save(after_);
+    project().characters().save(after_);
     document_.characterStored(character_, after_);
 }
 
 void ReplaceCharacterCommand::revert()
 {
-    document_.project().characters().save(before_);
+    project().characters().save(before_);
     document_.characterStored(character_, before_);
 }
 

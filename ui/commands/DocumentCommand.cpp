@@ -12,6 +12,8 @@ int nextGesture()
     return ++gesture;
 }
 
+db::Project& DocumentCommand::project() const { return document_.writable(); }
+
 DocumentCommand::DocumentCommand(ProjectDocument& document, const QString& text) : document_(document)
 {
     setText(text);

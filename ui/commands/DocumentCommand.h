@@ -6,6 +6,10 @@
 // stack. A later redo or undo that fails is reported and the command drops out of the stack (setObsolete).
 #include <QUndoCommand>
 
+namespace coart::db {
+class Project;
+}
+
 namespace coart::ui {
 
 class ProjectDocument;
@@ -29,6 +33,8 @@ public:
     void skipNextRedo() { skipRedo_ = true; }
 
 protected:
+    /// The project to change (only commands, and the steps ProjectDocument names, can write it).
+    db::Project& project() const;
     ProjectDocument& document_;
 
 private:

@@ -18,7 +18,7 @@ AddCharacterCommand::AddCharacterCommand(ProjectDocument& document, Character ch
 
 void AddCharacterCommand::apply()
 {
-    db::Project& p = document_.project();
+    db::Project& p = project();
     if (removed_) {
         db::restoreEntity(p, *removed_);
         removed_.reset();
@@ -32,7 +32,7 @@ void AddCharacterCommand::apply()
 
 void AddCharacterCommand::revert()
 {
-    removed_ = db::removeEntity(document_.project(), db::EntityKind::Character, id_);
+    removed_ = db::removeEntity(project(), db::EntityKind::Character, id_);
     document_.entityRemoved(db::EntityKind::Character, id_);
 }
 
@@ -46,13 +46,13 @@ RenameEntityCommand::RenameEntityCommand(ProjectDocument& document, db::EntityKi
 
 void RenameEntityCommand::apply()
 {
-    db::renameEntity(document_.project(), kind_, id_, after_);
+    db::renameEntity(project(), kind_, id_, after_);
     document_.entityRenamed(kind_, id_);
 }
 
 void RenameEntityCommand::revert()
 {
-    db::renameEntity(document_.project(), kind_, id_, before_);
+    db::renameEntity(project(), kind_, id_, before_);
     document_.entityRenamed(kind_, id_);
 }
 
@@ -65,17 +65,17 @@ AddedEntityCommand::AddedEntityCommand(ProjectDocument& document, db::EntityKind
 void AddedEntityCommand::apply()
 {
     if (removed_) {
-        db::restoreEntity(document_.project(), *removed_);
+        db::restoreEntity(project(), *removed_);
         removed_.reset();
     } else {
-        db::entityName(document_.project(), kind_, id_); // throws, naming the project, when the step left nothing
+        db::entityName(project(), kind_, id_); // throws, naming the project, when the step left nothing
     }
     document_.entityAdded(kind_, id_);
 }
 
 void AddedEntityCommand::revert()
 {
-    removed_ = db::removeEntity(document_.project(), kind_, id_);
+    removed_ = db::removeEntity(project(), kind_, id_);
     document_.entityRemoved(kind_, id_);
 }
 
@@ -88,14 +88,14 @@ RemoveEntityCommand::RemoveEntityCommand(ProjectDocument& document, db::EntityKi
 
 void RemoveEntityCommand::apply()
 {
-    snapshot_ = db::removeEntity(document_.project(), kind_, id_);
+    snapshot_ = db::removeEntity(project(), kind_, id_);
     document_.entityRemoved(kind_, id_);
 }
 
 void RemoveEntityCommand::revert()
 {
     if (snapshot_)
-        db::restoreEntity(document_.project(), *snapshot_);
+        db::restoreEntity(project(), *snapshot_);
     snapshot_.reset();
     document_.entityAdded(kind_, id_);
 }

@@ -64,14 +64,14 @@ void WizardSession::saveState()
     if (!stored_)
         return;
     stored_->state = {{"source", sourceName(source)}, {"long_video", longVideo}, {"live", liveSpec}, {"markers", markers}};
-    db::setWizardState(document_.project(), stored_->session, stored_->state);
+    db::setWizardState(document_.writable(), stored_->session, stored_->state);
 }
 
 void WizardSession::ensureStarted()
 {
     if (stored_)
         return;
-    stored_ = db::beginWizardSession(document_.project(), actor, nlohmann::json::object());
+    stored_ = db::beginWizardSession(document_.writable(), actor, nlohmann::json::object());
     saveState();
 }
 
@@ -80,7 +80,7 @@ long long WizardSession::storeClip(const std::string& gesture, const fs::path& f
     sessionGestureMuscles(faceTemplate(), gesture); // an unknown gesture is refused before anything is stored
     const VideoInfo info = probeVideo(file);
     ensureStarted();
-    const long long id = db::storeWizardClip(document_.project(), stored_->session, gesture, gesture, file, info);
+    const long long id = db::storeWizardClip(document_.writable(), stored_->session, gesture, gesture, file, info);
     document_.contentsChanged();
     loadedClips_.clear(); // the review must load the session again
     model_.reset();
@@ -211,7 +211,7 @@ void WizardSession::setManualRange(std::size_t i, const FrameRange& range)
     if (!range.valid() || range.last >= static_cast<int>(clip.frames.size()))
         throw Error("clip \"" + clip.name + "\": the range " + std::to_string(range.first) + ":" +
                     std::to_string(range.last) + " is outside its " + std::to_string(clip.frames.size()) + " frames");
-    document_.project().clips().setRange(
+    document_.writable().clips().setRange(
         {loadedClipIds_.at(i), clip.gesture, db::GestureRange::Kind::Manual, range.first, range.last});
     clip.range = range;
     model_.reset();
@@ -244,7 +244,7 @@ long long WizardSession::storeModel()
 {
     if (!model_ || !stored_)
         throw Error("actor \"" + actor + "\": nothing trained to store");
-    modelId_ = db::finishWizardSession(document_.project(), stored_->session, *model_, modelName);
+    modelId_ = db::finishWizardSession(document_.writable(), stored_->session, *model_, modelName);
     stored_->state = nullptr;
     document_.contentsChanged();
     // The trained model as a step on the stack (undo removes it): no older command can be undone over it.
