@@ -26,6 +26,7 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(CoartDependencies)
 include(CoartWarnings)
 include(CoartSanitizers)
+include(CoartVersion)
 
 enable_testing()
 
@@ -35,6 +36,8 @@ add_subdirectory(ui)
 add_subdirectory(app)
 # The readers of untrusted input as fuzz targets (COART_FUZZ) and for the regression test of what they found.
 add_subdirectory(fuzz)
+# Install rules and the build tree's data folder (core/io/DataPaths.h).
+include(CoartInstall)
 if(COART_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

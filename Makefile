@@ -2,7 +2,8 @@
 #   make deps    install the Debian packages the project needs (idempotent, quick when all are present)
 #   make         build Release into build/
 #   make test    deps + build + ctest
-#   make demo    deps + build + the main job (coart demo)
+#   make demo    deps + the two programs only (not the tests) + the main job (coart demo)
+#   make startup the programs' start-up times (hyperfine, medians of whole-process runs)
 #   make bench   build + coart-bench, writing build/bench.json
 #   make sanitize  the whole suite with AddressSanitizer + UBSan in build-sanitize/ (README "Hardening")
 #   make fuzz    libFuzzer targets for every reader of untrusted input, FUZZ_SECONDS each, in build-fuzz/
@@ -14,6 +15,10 @@ DEMO_OUT   ?= demo-out
 WERROR     := $(if $(filter true 1 yes,$(CI)),ON,OFF)
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
+# help2man writes the man pages at build time; the rest is what test_install checks the install tree with (the
+# desktop entry, the AppStream file, the MIME database through xdg-mime and gio, the bash completion).
+INSTALL_TEST_PACKAGES := \
+  help2man desktop-file-utils appstream shared-mime-info xdg-utils libglib2.0-bin bash-completion
 # Exactly what the build, the tests and the demo use (Debian 12 names).
 DEB_PACKAGES := \
   cmake ninja-build g++ pkg-config ccache \
@@ -24,7 +29,12 @@ DEB_PACKAGES := \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
   libsqlite3-dev zlib1g-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
   liblo-dev libexpat1-dev libmagick++-6.q16-dev \
-  xvfb xauth
+  xvfb xauth \
+  $(INSTALL_TEST_PACKAGES)
+# What `make package` adds: dpkg-shlibdeps (dpkg-dev) and `file` for CPack's dependencies, lintian to check the
+# result; `make startup` needs hyperfine.
+PACKAGE_PACKAGES := dpkg-dev file lintian
+STARTUP_PACKAGES := hyperfine
 # What `make fuzz` adds: clang 14 and its runtime libraries (libFuzzer, the sanitizers' clang runtime).
 # `make sanitize` needs nothing more: GCC's libasan and libubsan come with g++.
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
@@ -41,7 +51,7 @@ SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEB
 FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCOART_BUILD_BENCH=OFF -DCOART_BUILD_TESTS=OFF -DCMAKE_CXX_COMPILER=clang++-14
 
-.PHONY: all build deps fuzz-deps test demo bench sanitize fuzz clean
+.PHONY: all configure build deps fuzz-deps test demo startup bench sanitize fuzz clean
 
 # $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
 define install-missing
@@ -66,22 +76,35 @@ deps:
 fuzz-deps:
 	$(call install-missing,$(FUZZ_PACKAGES))
 
-build:
+configure:
 	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCOART_WERROR=$(WERROR) > $(BUILD_DIR).configure.log 2>&1 \
 	  || { cat $(BUILD_DIR).configure.log; exit 1; }
+
+build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 test: deps
 	@$(MAKE) --no-print-directory build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# Only what the demo runs: the two programs and the data they read (not the 29 test executables).
+DEMO_TARGETS := coart coart-studio coart_data
+
 demo: deps
-	@$(MAKE) --no-print-directory build
+	@$(MAKE) --no-print-directory configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(DEMO_TARGETS)
 	$(BUILD_DIR)/bin/coart demo --out $(DEMO_OUT)
 	@if [ -z "$(NO_GUI)" ] && [ -n "$$DISPLAY" ]; then \
 	  echo "opening the studio on $(DEMO_OUT)/demo.coart (NO_GUI=1 skips this)"; \
 	  $(BUILD_DIR)/bin/coart-studio $(DEMO_OUT)/demo.coart & \
 	fi
+
+# Whole-process start-up, medians of several runs (docs/accuracy-and-benchmarks.md): app/bench/startup-times.sh.
+startup: deps
+	$(call install-missing,$(STARTUP_PACKAGES))
+	@$(MAKE) --no-print-directory configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(DEMO_TARGETS)
+	app/bench/startup-times.sh $(BUILD_DIR)
 
 bench: build
 	$(BUILD_DIR)/bin/coart-bench --benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json

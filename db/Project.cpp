@@ -134,7 +134,7 @@ Project Project::create(const fs::path& path, const FaceTemplate& faceTemplate)
             meta.bind(1, "created_at").bind(2, firstRow(*c, "SELECT strftime('%Y-%m-%dT%H:%M:%SZ', 'now')")).run();
             meta.reset();
             meta.bind(1, "created_by")
-                .bind(2, std::string("coart ") + kVersion + " (SQLite " + sqlite3_libversion() + ")")
+                .bind(2, std::string("coart ") + kFullVersion + " (SQLite " + sqlite3_libversion() + ")")
                 .run();
             Statement tpl(*c, "INSERT INTO templates (id, name, json) VALUES (1, ?1, ?2)");
             tpl.bind(1, faceTemplate.name).bind(2, writeTemplateJson(faceTemplate)).run();

@@ -40,7 +40,7 @@ coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core
 coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
 coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_cli coart)
-target_compile_definitions(test_cli PRIVATE COART_EXPECTED_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(test_cli PRIVATE COART_EXPECTED_VERSION="${COART_FULL_VERSION}")
 coart_add_test(test_synth LABEL core SOURCES test_synth.cpp LIBS coart::core coart::synth Qt6::Core)
 add_dependencies(test_synth coart)
 
@@ -51,6 +51,7 @@ coart_target_warnings(coart_testsupport)
 coart_add_test(test_actor LABEL core SOURCES test_actor.cpp LIBS coart_testsupport)
 coart_add_test(test_face LABEL core SOURCES test_face.cpp LIBS coart::core coart::synth Qt6::Core)
 add_dependencies(test_face coart)
+target_compile_definitions(test_face PRIVATE COART_DLIB_MODEL_PATH="${COART_DLIB_MODEL_PATH}") # DataPaths' fallback
 coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::svg)
 add_dependencies(test_render coart)
 # Characters in projects and character packs, through the CLI; the hostile zips are built with libzip.
@@ -119,3 +120,4 @@ add_dependencies(test_wizard coart)
 # What the fuzzers found (make fuzz): each input of tests/data/fuzz/TARGET/ through that target's reader, refused
 # with a coart::Error.
 coart_add_test(test_fuzz_regressions LABEL core SOURCES test_fuzz_regressions.cpp LIBS coart_fuzzreaders Qt6::Core)
+

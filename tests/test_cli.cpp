@@ -27,8 +27,15 @@ private slots:
         QVERIFY(help.out.contains("train"));
         const Run version = runCli({"--version"});
         QCOMPARE(version.code, 0);
-        // The version comes from CMake's project(VERSION), as this test's definition does.
+        // The version comes from CMake's project(VERSION) and the git revision (cmake/CoartVersion.cmake), as this
+        // test's definition does; a new project records the same one as its creator.
         QVERIFY2(version.out.startsWith("coart " COART_EXPECTED_VERSION " (SQLite 3."), version.out.constData());
+        QTemporaryDir dir;
+        const QString project = dir.filePath("v.coart");
+        QCOMPARE(runCli({"new", project}).code, 0);
+        const Run info = runCli({"info", project, "--json"});
+        QCOMPARE(info.code, 0);
+        QVERIFY2(info.out.contains("\"created_by\": \"coart " COART_EXPECTED_VERSION " (SQLite 3."), info.out.constData());
         QVERIFY(runCli({"no-such-command"}).code != 0);
         QVERIFY(runCli({}).code != 0);
     }

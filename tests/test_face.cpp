@@ -11,6 +11,7 @@
 #include "core/face/NeutralReference.h"
 #include "core/face/OneEuroFilter.h"
 #include "core/face/Transform2D.h"
+#include "core/io/DataPaths.h"
 #include "core/io/FrameSource.h"
 #include "core/synth/PerformanceGenerator.h"
 #include "core/synth/SynthIdentity.h"
@@ -19,8 +20,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
@@ -193,6 +196,18 @@ double jitter(const std::vector<cv::Matx23d>& ts)
 QString sharedClip()
 {
     return qEnvironmentVariable("COART_SOURCE_DIR") + "/../shared/data/real/single_face.mp4";
+}
+
+/// `coart align PHOTO --out OUT` in `env` (the cache tests' own cache folder): its align.csv, or why there is none.
+QByteArray alignedCsv(const QProcessEnvironment& env, const QString& photo, const QString& out)
+{
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", {"align", photo, "--out", out});
+    if (!p.waitForFinished(120000) || p.exitCode() != 0)
+        return QByteArray("failed: ") + p.readAllStandardError();
+    QFile csv(out + "/align.csv");
+    return csv.open(QIODevice::ReadOnly) ? csv.readAll() : QByteArray("no align.csv");
 }
 
 } // namespace
@@ -464,6 +479,26 @@ private slots:
         std::filesystem::rename(dir.filePath("junk.png").toStdString(), junk);
         o.modelPath = junk;
         QVERIFY(throwsErrorWith([&] { createAligner("landmarks", o); }, junk + ": not a dlib shape predictor"));
+    }
+
+    // The data a program ships with is found from the executable (this test's, in build/tests, reads
+    // build/share/coart-studio, which the configure step links to the source tree), not the working folder.
+    void dataIsFoundFromTheExecutableNotTheWorkingFolder()
+    {
+        const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe");
+        QCOMPARE(executableDir(), exe.parent_path());
+        QCOMPARE(dataDir(), exe.parent_path().parent_path() / "share" / "coart-studio");
+        const std::filesystem::path before = std::filesystem::current_path();
+        QTemporaryDir elsewhere;
+        std::filesystem::current_path(elsewhere.path().toStdString());
+        const bool found = std::filesystem::is_regular_file(bundledCharacterDir("pip") / "manifest.json");
+        std::filesystem::current_path(before);
+        QVERIFY2(found, (bundledCharacterDir("pip") / "manifest.json").string().c_str());
+        QVERIFY(bundledCharacterDir("pip").is_absolute());
+        // Without COART_DLIB_MODEL and with no share/dlib beside us, the configured libdlib-data path.
+        qunsetenv("COART_DLIB_MODEL");
+        QCOMPARE(dlibModelPath(), std::string(COART_DLIB_MODEL_PATH));
+        QCOMPARE(defaultDlibModelPath(), dlibModelPath());
     }
 
     // ---- marker aligner ---------------------------------------------------------------------------------
@@ -890,15 +925,7 @@ private slots:
         QTemporaryDir dir;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert("XDG_CACHE_HOME", dir.filePath("cache"));
-        auto align = [&](const QString& out) {
-            QProcess p;
-            p.setProcessEnvironment(env);
-            p.start(qEnvironmentVariable("COART_BIN_DIR") + "/coart", {"align", photo, "--out", dir.filePath(out)});
-            if (!p.waitForFinished(120000) || p.exitCode() != 0)
-                return QByteArray("failed: ") + p.readAllStandardError();
-            QFile csv(dir.filePath(out + "/align.csv"));
-            return csv.open(QIODevice::ReadOnly) ? csv.readAll() : QByteArray("no align.csv");
-        };
+        auto align = [&](const QString& out) { return alignedCsv(env, photo, dir.filePath(out)); };
         const QByteArray first = align("a");
         QVERIFY2(first.contains("\n0,"), first.constData());
         const QStringList cached = QDir(dir.filePath("cache/coart")).entryList({"frontal_face_detector-dlib-*.dat"});
@@ -910,7 +937,48 @@ private slots:
         QVERIFY(cache.resize(100));  // damaged
         QCOMPARE(align("c"), first);
         QCOMPARE(QFile(cache.fileName()).size(), size); // decoded again and replaced
-        QCOMPARE(QDir(dir.filePath("cache/coart")).entryList(QDir::Files).size(), 1); // no temporary left behind
+        QCOMPARE(QDir(dir.filePath("cache/coart")).entryList({"*.part"}, QDir::Files).size(), 0); // no temporary left
+    }
+
+    void shapePredictorIsCachedFlat()
+    {
+        // The 99 MB predictor is parsed once and left as flat arrays in the user's cache folder (PredictorCache.h):
+        // later runs read that and fit the same landmarks to the digit; a damaged cache, or one of a model that
+        // changed since, is parsed again and replaced.
+        const QString photo = kDlibFaces + "/2008_002506.jpg";
+        if (!QFile::exists(photo))
+            QSKIP(qPrintable(photo + " not found (Debian package libdlib19.1)"));
+        if (!QFile::exists(QString::fromStdString(defaultDlibModelPath())))
+            QSKIP("dlib's landmark model not found (Debian package libdlib-data)");
+        QTemporaryDir dir;
+        // A copy of the model, so that the test can change its time stamp.
+        const QString model = dir.filePath("sp68.dat");
+        QVERIFY(QFile::copy(QString::fromStdString(defaultDlibModelPath()), model));
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("XDG_CACHE_HOME", dir.filePath("cache"));
+        env.insert("COART_DLIB_MODEL", model);
+        auto align = [&](const QString& out) { return alignedCsv(env, photo, dir.filePath(out)); };
+        const QByteArray first = align("a");
+        QVERIFY2(first.contains("\n0,"), first.constData());
+        const QStringList cached = QDir(dir.filePath("cache/coart")).entryList({"shape_predictor-*.bin"});
+        QCOMPARE(cached.size(), 1);
+        QFile cache(dir.filePath("cache/coart/" + cached.front()));
+        const qint64 size = cache.size();
+        QVERIFY2(size > 60'000'000, qPrintable(QString::number(size))); // the 68 MB of floats the 99 MB file encodes
+        const QDateTime written = QFileInfo(cache.fileName()).lastModified();
+        QCOMPARE(align("b"), first);
+        QCOMPARE(QFileInfo(cache.fileName()).lastModified(), written); // read from the cache, not written again
+        // The model changes (here only its time stamp): the cache of the old one is not used, but replaced.
+        QFile m(model);
+        QVERIFY(m.open(QIODevice::ReadWrite));
+        QVERIFY(m.setFileTime(QDateTime::currentDateTime().addSecs(-3600), QFileDevice::FileModificationTime));
+        m.close();
+        QCOMPARE(align("d"), first);
+        QVERIFY(QFileInfo(cache.fileName()).lastModified() > written);
+        QVERIFY(cache.resize(size / 2)); // cut short
+        QCOMPARE(align("c"), first);
+        QCOMPARE(QFile(cache.fileName()).size(), size); // parsed again and replaced
+        QCOMPARE(QDir(dir.filePath("cache/coart")).entryList({"*.part"}, QDir::Files).size(), 0);
     }
 };
 

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterFolder.h"
+#include "core/Version.h"
 #include "db/SqliteVersion.h"
 #include "ui/CharacterEditor.h"
 #include "ui/CharacterImports.h"
@@ -118,9 +119,9 @@ MainWindow::MainWindow(QWidget* parent)
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About"), this, [this] {
         QMessageBox::about(this, tr("About CoArt Studio"),
-                           tr("CoArt Studio — co-articulation region analysis for control of 2D characters.\n"
-                              "SQLite %1, Qt %2")
-                               .arg(QString::fromStdString(db::sqliteVersion()), qVersion()));
+                           tr("CoArt Studio %1 — co-articulation region analysis for control of 2D characters.\n"
+                              "SQLite %2, Qt %3")
+                               .arg(QString::fromUtf8(kFullVersion), QString::fromStdString(db::sqliteVersion()), qVersion()));
     });
     setTemplate(defaultTemplate());
     resize(1280, 800);

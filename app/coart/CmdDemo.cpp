@@ -7,6 +7,7 @@
 #include "core/analyze/CurvePlot.h"
 #include "core/analyze/Evaluation.h"
 #include "core/analyze/StreamAnalyzer.h"
+#include "core/io/DataPaths.h"
 #include "core/io/FrameSource.h"
 #include "core/render/Compositor.h"
 #include "core/render/FrameWriter.h"
@@ -73,7 +74,9 @@ cv::Mat onWhite(const cv::Mat& bgra, cv::Size size) { return flatten(fitInto(bgr
 void addDemoCommand(CLI::App& app)
 {
     auto* cmd = app.add_subcommand("demo", "Run the main job end to end and write its results to --out");
-    static std::string out = "demo-out", characterDir = "characters/pip";
+    // The bundled pip by default, found from the program's install prefix (or the source tree, run from build/),
+    // so the demo runs from any folder.
+    static std::string out = "demo-out", characterDir = bundledCharacterDir("pip").string();
     static int identity = 3;
     static double seconds = 10;
     cmd->add_option("--out", out, "Output folder")->capture_default_str();
@@ -88,8 +91,8 @@ void addDemoCommand(CLI::App& app)
         if (ec)
             throw Error(out + ": cannot create output folder (" + ec.message() + ")");
         if (!fs::exists(fs::path(characterDir) / "manifest.json"))
-            throw Error("character folder " + characterDir + ": no manifest.json there (the demo's pip is " +
-                        "characters/pip of the source tree: run it there, or pass --character DIR)");
+            throw Error("character folder " + characterDir + ": no manifest.json there (pass --character DIR, or " +
+                        "reinstall CoArt Studio: its pip is in " + bundledCharacterDir("pip").string() + ")");
         const Character pip = loadCharacterFromFolder(characterDir); // fail early on a broken character
 
         step(1, "synthesising the training session of actor " + std::to_string(identity));

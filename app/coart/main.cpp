@@ -17,7 +17,7 @@ int main(int argc, char** argv)
     CLI::App app{"coart — co-articulation region analysis for control of 2D characters"};
     app.require_subcommand(1);
     app.set_version_flag("--version",
-                         std::string("coart ") + coart::kVersion + " (SQLite " + coart::db::sqliteVersion() + ")");
+                         std::string("coart ") + coart::kFullVersion + " (SQLite " + coart::db::sqliteVersion() + ")");
     coart::cli::addTemplateCommand(app);
     coart::cli::addDemoCommand(app);
     coart::cli::addTrainCommand(app);

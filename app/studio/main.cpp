@@ -9,6 +9,7 @@
 //       [--wizard-page PAGE --wizard-session DIR [--wizard-actor NAME]]
 //       the training wizard driven with the session folder's clips up to PAGE (ui/wizard/WizardScreenshot.h)
 #include "core/Error.h"
+#include "core/Version.h"
 #include "ui/CharacterEditor.h"
 #include "ui/ClipFramePicker.h"
 #include "ui/DiscretisationEditor.h"
@@ -31,6 +32,8 @@
 #include <QTemporaryDir>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace {
 
@@ -110,13 +113,20 @@ QImage liveScreenshot(coart::ui::MainWindow& window, const QString& video, const
 
 int main(int argc, char** argv)
 {
+    // --help and --version print and exit, so they need no display (help2man runs them on a build machine).
+    for (int i = 1; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--version") ||
+            !std::strcmp(argv[i], "-v"))
+            setenv("QT_QPA_PLATFORM", "offscreen", 0);
     QApplication app(argc, argv);
     QApplication::setApplicationName("CoArt Studio");
     QApplication::setOrganizationName("CoArt");
+    QApplication::setApplicationVersion(coart::kFullVersion);
 
     QCommandLineParser parser;
     parser.setApplicationDescription("CoArt Studio — co-articulation region analysis for control of 2D characters");
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addOption({"screenshot", "Save a PNG of the window (with PROJECT open) to FILE and exit.", "FILE"});
     parser.addOption({"character", "With --screenshot: open character NAME in its editor.", "NAME"});
     parser.addOption({"region", "With --character: select REGION in the region editor.", "REGION"});

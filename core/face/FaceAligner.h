@@ -37,7 +37,7 @@ struct AlignerOptions {
     cv::Mat reference;
 
     // landmarks
-    std::string modelPath;     ///< the dlib 68-point model; empty → $COART_DLIB_MODEL → kDefaultDlibModel
+    std::string modelPath;     ///< the dlib 68-point model; empty → defaultDlibModelPath()
     double detectWidth = 640;  ///< frames are resampled to this width for detection (0: native size)
     double fitResolution = 320; ///< faces narrower are fitted upsampled 2x, for half-pixel landmarks (0: off)
     int verifyEvery = 30;      ///< re-check the tracked box with the detector every N frames (0: never)

@@ -1,7 +1,10 @@
-// The one file that includes dlib (it compiles slowly: keep it small and stable). See FaceLandmarker.h.
+// With PredictorCache.cpp, the one file that includes dlib (it compiles slowly: keep it small and stable). See
+// FaceLandmarker.h.
 #include "core/face/FaceLandmarker.h"
+#include "core/face/PredictorCache.h"
 
 #include "core/Error.h"
+#include "core/io/DataPaths.h"
 
 #include <dlib/image_processing.h>
 #include <dlib/image_processing/frontal_face_detector.h>
@@ -49,6 +52,19 @@ void requireGrey(const cv::Mat& grey, const char* what)
         throw Error(std::string("FaceLandmarker::") + what + ": expects a non-empty 8-bit grey image (CV_8UC1)");
 }
 
+// Where decoded dlib models are kept between runs: $XDG_CACHE_HOME/coart, else ~/.cache/coart; empty when neither
+// is known.
+std::filesystem::path cacheFolder()
+{
+    const char* xdg = std::getenv("XDG_CACHE_HOME");
+    const char* home = std::getenv("HOME");
+    if (xdg && *xdg)
+        return std::filesystem::path(xdg) / "coart";
+    if (home && *home)
+        return std::filesystem::path(home) / ".cache" / "coart";
+    return {};
+}
+
 // Loaded predictors shared by path: the file is 99 MB and takes ≈0.5 s to read. The last one loaded stays loaded
 // after its landmarkers are gone, so a process that makes aligner after aligner (training aligns the neutral clip,
 // then every clip registered; the studio's previews) reads it once.
@@ -66,10 +82,27 @@ std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& pa
                     ": file not found (install Debian's libdlib-data, or set COART_DLIB_MODEL or the aligner's "
                     "model option to shape_predictor_68_face_landmarks.dat)");
     auto predictor = std::make_shared<dlib::shape_predictor>();
-    try {
-        dlib::deserialize(path) >> *predictor;
-    } catch (const std::exception& e) {
-        throw Error("dlib landmark model " + path + ": not a dlib shape predictor (" + e.what() + ")");
+    // dlib's parser takes ≈0.5 s over the 99 MB file, most of a short `coart analyze`; the flat copy made the
+    // first time (PredictorCache.h) reads in a tenth of that. The cache is only a cache: unreadable, stale or
+    // unwritable, the model is parsed as before.
+    face_detail::PredictorKey key;
+    std::filesystem::path cacheFile;
+    if (const std::filesystem::path dir = cacheFolder(); !dir.empty()) {
+        try {
+            key = face_detail::predictorKey(path);
+            cacheFile = face_detail::predictorCacheFile(dir, key);
+        } catch (const std::filesystem::filesystem_error&) {
+            cacheFile.clear();
+        }
+    }
+    if (cacheFile.empty() || !face_detail::readPredictorCache(cacheFile, key, *predictor)) {
+        try {
+            dlib::deserialize(path) >> *predictor;
+        } catch (const std::exception& e) {
+            throw Error("dlib landmark model " + path + ": not a dlib shape predictor (" + e.what() + ")");
+        }
+        if (!cacheFile.empty() && predictor->num_parts() == 68)
+            face_detail::writePredictorCache(cacheFile, key, *predictor);
     }
     if (predictor->num_parts() != 68)
         throw Error("dlib landmark model " + path + ": has " + std::to_string(predictor->num_parts()) +
@@ -79,18 +112,11 @@ std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& pa
     return predictor;
 }
 
-// Where the decoded detector is kept between runs: $XDG_CACHE_HOME/coart, else ~/.cache/coart; empty when neither
-// is known. Named after dlib's version, whose detector it is.
+// The decoded detector's file in cacheFolder(), named after dlib's version, whose detector it is.
 std::filesystem::path detectorCachePath()
 {
-    const char* xdg = std::getenv("XDG_CACHE_HOME");
-    const char* home = std::getenv("HOME");
-    std::filesystem::path dir;
-    if (xdg && *xdg)
-        dir = std::filesystem::path(xdg) / "coart";
-    else if (home && *home)
-        dir = std::filesystem::path(home) / ".cache" / "coart";
-    else
+    const std::filesystem::path dir = cacheFolder();
+    if (dir.empty())
         return {};
     return dir / ("frontal_face_detector-dlib-" + std::to_string(DLIB_MAJOR_VERSION) + "." +
                   std::to_string(DLIB_MINOR_VERSION) + "." + std::to_string(DLIB_PATCH_VERSION) + ".dat");
@@ -146,11 +172,7 @@ const dlib::frontal_face_detector& detectorPrototype()
 
 } // namespace
 
-std::string defaultDlibModelPath()
-{
-    const char* env = std::getenv("COART_DLIB_MODEL");
-    return env && *env ? std::string(env) : std::string(kDefaultDlibModel);
-}
+std::string defaultDlibModelPath() { return dlibModelPath(); }
 
 struct FaceLandmarker::Impl {
     std::string path;

@@ -1,11 +1,14 @@
 #pragma once
 // FaceLandmarker — dlib's HOG frontal face detector and its 68-point shape predictor (iBUG 300-W scheme), behind
-// a pimpl: this header and FaceLandmarker.cpp are the only place in the project that knows dlib exists.
+// a pimpl: this header, FaceLandmarker.cpp and its private PredictorCache are the only place in the project that
+// knows dlib exists.
 //
-// The 68-point model is Debian's libdlib-data file; its path is, in order of precedence, the constructor
-// argument, the environment variable COART_DLIB_MODEL, then kDefaultDlibModel. Loading it takes ≈0.5 s, so
-// instances created for the same path share one loaded model (the predictor is read-only once loaded), and the last
-// model loaded stays in memory for the next instance; the HOG detector is decoded once per process and copied.
+// The 68-point model is Debian's libdlib-data file; its path is the constructor argument, else dlibModelPath()
+// (core/io/DataPaths.h: $COART_DLIB_MODEL, then the install prefix's share/dlib, then /usr/share/dlib). Parsing
+// it takes ≈0.5 s, so the first load leaves a flat copy in the user's cache folder that later processes read in a
+// fraction of that (PredictorCache.h); instances created for the same path share one loaded model (the predictor
+// is read-only once loaded), and the last model loaded stays in memory for the next instance; the HOG detector is
+// decoded once per process and copied.
 #include <opencv2/core.hpp>
 
 #include <memory>
@@ -14,9 +17,7 @@
 
 namespace coart {
 
-inline constexpr const char* kDefaultDlibModel = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
-
-/// The model path used when none is given: $COART_DLIB_MODEL if set and non-empty, else kDefaultDlibModel.
+/// The model path used when none is given: dlibModelPath() (core/io/DataPaths.h).
 std::string defaultDlibModelPath();
 
 class FaceLandmarker {

@@ -19,7 +19,12 @@ coart_core_module(io
   NamedBlobs.h
   Base64.h Base64.cpp
   PrintableText.h PrintableText.cpp
+  DataPaths.h DataPaths.cpp
   EnumNames.h)
 # core/Version.h, generated from the project's version.
 configure_file("${PROJECT_SOURCE_DIR}/core/Version.h.in" "${PROJECT_BINARY_DIR}/generated/core/Version.h" @ONLY)
 target_include_directories(coart_io PUBLIC "${PROJECT_BINARY_DIR}/generated")
+# Where dlib's landmark model is when the prefix has none of its own (core/io/DataPaths.h): Debian's libdlib-data.
+set(COART_DLIB_MODEL_PATH "/usr/share/dlib/shape_predictor_68_face_landmarks.dat" CACHE FILEPATH
+    "dlib's 68-point shape predictor, used when PREFIX/share/dlib has none")
+set_property(SOURCE DataPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS "COART_DLIB_MODEL_PATH=\"${COART_DLIB_MODEL_PATH}\"")
