@@ -38,6 +38,8 @@ add_subdirectory(app)
 add_subdirectory(fuzz)
 # Install rules and the build tree's data folder (core/io/DataPaths.h).
 include(CoartInstall)
+include(CoartDesktop)
+include(CoartPackage)
 if(COART_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -3,6 +3,7 @@
 #   make         build Release into build/
 #   make test    deps + build + ctest
 #   make demo    deps + the two programs only (not the tests) + the main job (coart demo)
+#   make package deps + build + the Debian package build/coart-studio_VERSION_ARCH.deb, checked by lintian
 #   make startup the programs' start-up times (hyperfine, medians of whole-process runs)
 #   make bench   build + coart-bench, writing build/bench.json
 #   make sanitize  the whole suite with AddressSanitizer + UBSan in build-sanitize/ (README "Hardening")
@@ -51,7 +52,7 @@ SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEB
 FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCOART_BUILD_BENCH=OFF -DCOART_BUILD_TESTS=OFF -DCMAKE_CXX_COMPILER=clang++-14
 
-.PHONY: all configure build deps fuzz-deps test demo startup bench sanitize fuzz clean
+.PHONY: all configure build deps fuzz-deps package-deps test demo package startup bench sanitize fuzz clean
 
 # $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
 define install-missing
@@ -76,6 +77,9 @@ deps:
 fuzz-deps:
 	$(call install-missing,$(FUZZ_PACKAGES))
 
+package-deps:
+	$(call install-missing,$(PACKAGE_PACKAGES))
+
 configure:
 	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCOART_WERROR=$(WERROR) > $(BUILD_DIR).configure.log 2>&1 \
 	  || { cat $(BUILD_DIR).configure.log; exit 1; }
@@ -98,6 +102,12 @@ demo: deps
 	  echo "opening the studio on $(DEMO_OUT)/demo.coart (NO_GUI=1 skips this)"; \
 	  $(BUILD_DIR)/bin/coart-studio $(DEMO_OUT)/demo.coart & \
 	fi
+
+# The .deb (cmake/CoartPackage.cmake), then lintian: errors fail the target, warnings are shown.
+package: deps package-deps
+	@$(MAKE) --no-print-directory build
+	cd $(BUILD_DIR) && cpack -G DEB
+	lintian --fail-on error $(BUILD_DIR)/coart-studio_*.deb
 
 # Whole-process start-up, medians of several runs (docs/accuracy-and-benchmarks.md): app/bench/startup-times.sh.
 startup: deps

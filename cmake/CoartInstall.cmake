@@ -35,3 +35,29 @@ install(DIRECTORY docs/ DESTINATION share/doc/coart-studio)
 install(FILES README.md CHANGELOG.md DESTINATION share/doc/coart-studio)
 
 
+# The example project the studio's start page opens (share/coart-studio/example/): made by the program itself, as
+# a user would with the command line — a synthetic actor's training session, the actor trained from it, the bundled
+# pip imported, an unseen performance analysed and recorded as a take — and that performance's video beside it for
+# the live preview. Grey video at 15 fps keeps the clips inside the project small (13 MB, against 73 MB for the
+# demo's colour session at 30 fps) and the build step at about 10 s.
+set(example_work "${PROJECT_BINARY_DIR}/example-work")
+set(example_dir "${COART_STAGE_DATA}/example")
+add_custom_command(OUTPUT "${example_dir}/example.coart" "${example_dir}/performance.mkv"
+  COMMAND "${CMAKE_COMMAND}" -E rm -rf "${example_work}"
+  COMMAND coart synth session --identity 3 --seed 1 --markers --fps 15 --grey --out "${example_work}/session"
+  COMMAND coart synth performance --identity 3 --seed 2 --seconds 6 --markers --grey --out "${example_work}/performance"
+  COMMAND coart new "${example_work}/example.coart"
+  COMMAND coart train "${example_work}/example.coart" --actor synth-3 --session "${example_work}/session/manifest.json"
+          --folds 0
+  COMMAND coart character import "${example_work}/example.coart" "${PROJECT_SOURCE_DIR}/characters/pip"
+  COMMAND coart analyze "${example_work}/example.coart" "${example_work}/performance/performance.mkv"
+          --actor synth-3 --take performance
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${example_dir}"
+  COMMAND "${CMAKE_COMMAND}" -E copy "${example_work}/example.coart" "${example_dir}/example.coart"
+  COMMAND "${CMAKE_COMMAND}" -E copy "${example_work}/performance/performance.mkv" "${example_dir}/performance.mkv"
+  COMMAND "${CMAKE_COMMAND}" -E rm -rf "${example_work}"
+  DEPENDS coart
+  COMMENT "Making the example project (coart synth, train, character import, analyze --take)"
+  VERBATIM)
+add_custom_target(coart_example ALL DEPENDS "${example_dir}/example.coart")
+install(FILES "${example_dir}/example.coart" "${example_dir}/performance.mkv" DESTINATION share/coart-studio/example)

@@ -121,3 +121,15 @@ add_dependencies(test_wizard coart)
 # with a coart::Error.
 coart_add_test(test_fuzz_regressions LABEL core SOURCES test_fuzz_regressions.cpp LIBS coart_fuzzreaders Qt6::Core)
 
+# The install tree as the package ships it (DESTDIR staging), the installed programs, the desktop files' validators
+# and the MIME database. It needs every file the install rules list, so it depends on their targets.
+coart_add_test(test_install LABEL app SOURCES test_install.cpp LIBS coart::io Qt6::Core)
+add_dependencies(test_install coart coart-studio coart_data coart_icons coart_debian_doc)
+if(TARGET coart_man)
+  add_dependencies(test_install coart_man)
+endif()
+if(TARGET coart_example)
+  add_dependencies(test_install coart_example)
+endif()
+target_compile_definitions(test_install PRIVATE COART_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  COART_BUILD_DIR="${PROJECT_BINARY_DIR}" COART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
