@@ -38,6 +38,7 @@ coart_add_test(test_model LABEL core SOURCES test_model.cpp LIBS coart::core)
 coart_add_test(test_train LABEL core SOURCES test_train.cpp LIBS coart::core coart::toy)
 coart_add_test(test_analyze LABEL core SOURCES test_analyze.cpp LIBS coart::core coart::toy)
 coart_add_test(test_ui LABEL ui SOURCES test_ui.cpp LIBS coart::ui)
+add_dependencies(test_ui coart_example) # the start page opens it
 coart_add_test(test_cli LABEL app SOURCES test_cli.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_cli coart)
 target_compile_definitions(test_cli PRIVATE COART_EXPECTED_VERSION="${COART_FULL_VERSION}")

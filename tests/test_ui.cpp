@@ -1,12 +1,35 @@
-// ui: the studio's main window in a real (offscreen) Qt window.
+// ui: the studio's main window in a real (offscreen) Qt window: the template view, the start page with the example
+// project, a drawing opened with the studio.
+#include "core/io/DataPaths.h"
+#include "db/Project.h"
+#include "tests/support/ScriptedPrompts.h"
 #include "ui/MainWindow.h"
+#include "ui/OpenWithArt.h"
+#include "ui/RecentProjects.h"
+#include "ui/StartPage.h"
 
+#include <QImage>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <QTreeWidget>
 
 class TestUi : public QObject {
     Q_OBJECT
+    QTemporaryDir settings_;
+
 private slots:
+    void initTestCase()
+    {
+        // The user's recent projects and the example's copy stay out of reach: settings and data of the test's own.
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+        QStandardPaths::setTestModeEnabled(true);
+        QFile::remove(coart::ui::exampleProjectCopy());
+    }
+
     void showsTheTemplate()
     {
         coart::ui::MainWindow w;
@@ -19,6 +42,83 @@ private slots:
         const QImage shot = w.grab().toImage();
         QVERIFY(!shot.isNull());
         QCOMPARE(shot.size(), w.size() * w.devicePixelRatio());
+    }
+
+    void startPageOpensTheExampleAndRecentProjects()
+    {
+        QTemporaryDir dir;
+        const QString recent = dir.filePath("recent.coart");
+        (void)coart::db::Project::create(recent.toStdString());
+        coart::ui::RecentProjects().clear();
+        coart::ui::RecentProjects().add(dir.filePath("gone.coart")); // listed in the menu, but not on the page
+        coart::ui::RecentProjects().add(recent);
+        coart::ui::MainWindow w;
+        coart::test::ScriptedPrompts prompts;
+        prompts.install(w);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* list = w.findChild<QListWidget*>("startRecentProjects");
+        auto* example = w.findChild<QPushButton*>("startOpenExample");
+        QVERIFY(list && example && list->isVisible());
+        QCOMPARE(list->count(), 1);
+        QCOMPARE(list->item(0)->data(Qt::UserRole).toString(), QFileInfo(recent).absoluteFilePath());
+
+        // The example the build made (cmake/CoartInstall.cmake), opened as the user's own writable copy.
+        QVERIFY2(QFileInfo::exists(QString::fromStdString(coart::exampleProjectFile().string())),
+                 coart::exampleProjectFile().c_str());
+        QVERIFY(example->isEnabled());
+        QTest::mouseClick(example, Qt::LeftButton);
+        QVERIFY2(prompts.errors.isEmpty(), qPrintable(prompts.errors.join("\n")));
+        QVERIFY(w.project());
+        QCOMPARE(QString::fromStdString(w.project()->path().string()), coart::ui::exampleProjectCopy());
+        QVERIFY(!w.isReadOnly());
+        QVERIFY(w.project()->characters().find("pip"));
+        QVERIFY(!w.project()->takes().list().empty());
+        QVERIFY(!w.project()->models().list().empty());
+        QVERIFY(!list->isVisible()); // a project is open: the centre gives the next steps instead
+
+        // Closed, the start page comes back with the example among the recent projects; activating one opens it.
+        w.closeProject();
+        QVERIFY(list->isVisible());
+        QCOMPARE(list->count(), 2);
+        QCOMPARE(list->item(0)->data(Qt::UserRole).toString(), coart::ui::exampleProjectCopy());
+        emit list->itemActivated(list->item(1));
+        QVERIFY(w.project());
+        QCOMPARE(QString::fromStdString(w.project()->path().string()), QFileInfo(recent).absoluteFilePath());
+    }
+
+    void aDrawingOpenedWithTheStudioBecomesACharacter()
+    {
+        QTemporaryDir dir;
+        const QString png = dir.filePath("face.png"), svg = dir.filePath("face.svg"), psd = dir.filePath("face.bin");
+        QImage image(64, 80, QImage::Format_ARGB32);
+        image.fill(Qt::white);
+        QVERIFY(image.save(png));
+        QFile::copy(QString::fromStdString((coart::bundledCharacterDir("pip") / "neutral.svg").string()), svg);
+        QFile f(psd);
+        QVERIFY(f.open(QIODevice::WriteOnly) && f.write(QByteArray("8BPS\0\1", 6)) == 6);
+        f.close();
+        using coart::ui::ArtKind;
+        QCOMPARE(coart::ui::artKindOf(png), ArtKind::Flat);
+        QCOMPARE(coart::ui::artKindOf(svg), ArtKind::Flat);
+        QCOMPARE(coart::ui::artKindOf(psd), ArtKind::Layered); // by content: the name says nothing
+        const QString project = dir.filePath("p.coart");
+        (void)coart::db::Project::create(project.toStdString());
+        QCOMPARE(coart::ui::artKindOf(project), ArtKind::None);
+
+        coart::ui::MainWindow w;
+        coart::test::ScriptedPrompts prompts;
+        prompts.install(w);
+        QVERIFY(!coart::ui::openArtFile(w, png)); // no project to put it in: said so
+        QCOMPARE(prompts.errors.size(), 1);
+        QVERIFY2(prompts.errors.first().contains("open or create a project first"), qPrintable(prompts.errors.first()));
+        QVERIFY(w.openProject(project));
+        prompts.answers = {"drawn", "512x512"}; // New Character's name and canvas; its file is the drawing
+        QVERIFY(coart::ui::openArtFile(w, svg));
+        QVERIFY2(prompts.unexpected.isEmpty(), qPrintable(prompts.unexpected.join("\n")));
+        QCOMPARE(prompts.errors.size(), 1);
+        const auto drawn = w.project()->characters().find("drawn");
+        QVERIFY(drawn);
     }
 };
 

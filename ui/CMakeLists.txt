@@ -9,6 +9,8 @@ target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
   StudioPrompts.h StudioPrompts.cpp
   RecentProjects.h RecentProjects.cpp
+  StartPage.h StartPage.cpp
+  OpenWithArt.h OpenWithArt.cpp
   ProgressTask.h ProgressTask.cpp
   ProjectTree.h ProjectTree.cpp
   FileMenu.h FileMenu.cpp

@@ -14,6 +14,7 @@
 #include "ui/ProjectTree.h"
 #include "ui/ProjectTreeModel.h"
 #include "ui/RecentProjects.h"
+#include "ui/StartPage.h"
 #include "ui/TakePlayer.h"
 #include "core/svg/SvgRasterizer.h"
 #include "ui/commands/EntityCommands.h"
@@ -73,12 +74,7 @@ MainWindow::MainWindow(QWidget* parent)
     setDockNestingEnabled(true);
 
     central_ = new QStackedWidget(this);
-    auto* welcome = new QLabel(welcomeText(false), central_);
-    welcome->setObjectName("welcome");
-    welcome->setAlignment(Qt::AlignCenter);
-    welcome->setWordWrap(true);
-    welcome->setContentsMargins(48, 0, 48, 0);
-    central_->addWidget(welcome);
+    central_->addWidget(new StartPage(*this, welcomeText(false), central_));
     setCentralWidget(central_);
 
     projectTree_ = new ProjectTree(this);
@@ -117,6 +113,8 @@ MainWindow::MainWindow(QWidget* parent)
     for (QDockWidget* d : {projectDock, templateDock, undoDock, logDock})
         viewMenu_->addAction(d->toggleViewAction());
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&User Guide"), this, [this] { openUserGuide(*this); })->setObjectName("actionUserGuide");
+    help->addAction(tr("Open the &Example"), this, [this] { openExampleProject(*this); })->setObjectName("actionOpenExample");
     help->addAction(tr("&About"), this, [this] {
         QMessageBox::about(this, tr("About CoArt Studio"),
                            tr("CoArt Studio %1 — co-articulation region analysis for control of 2D characters.\n"

@@ -1,5 +1,6 @@
 // coart-studio — the CoArt Studio desktop application.
 //   coart-studio [PROJECT.coart]                    open the studio (on a project; without one, on the last one)
+//   coart-studio DRAWING.png|svg|ora|psd            the last project, with a new character made of the drawing
 //   coart-studio --screenshot OUT.png PROJECT.coart  save a picture of the window with the project open, and exit
 //       [--character NAME [--region REGION] [--pose MUSCLE=LEVEL,…] [--view window|regions|states|pose]]
 //       with the character open in its editor: the whole window, or one of its three panes
@@ -15,6 +16,7 @@
 #include "ui/DiscretisationEditor.h"
 #include "ui/LivePreview.h"
 #include "ui/MainWindow.h"
+#include "ui/OpenWithArt.h"
 #include "ui/PosePreview.h"
 #include "ui/ProjectDocument.h"
 #include "ui/RecentProjects.h"
@@ -30,10 +32,12 @@
 #include <QSettings>
 #include <QEventLoop>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 namespace {
 
@@ -142,7 +146,8 @@ int main(int argc, char** argv)
                                      "gesture, GESTURE-live, coarticulation, review, regions, train, report).", "PAGE"});
     parser.addOption({"wizard-session", "With --wizard-page: the session folder whose clips the wizard stores.", "DIR"});
     parser.addOption({"wizard-actor", "With --wizard-page: the actor's name (default ann).", "NAME", "ann"});
-    parser.addPositionalArgument("PROJECT", "The project file (*.coart) to open.");
+    parser.addPositionalArgument("PROJECT", "The project file (*.coart) to open; or a drawing (PNG, SVG, OpenRaster, PSD) "
+                                            "to make a character of, in the last project.");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
 
@@ -269,6 +274,10 @@ int main(int argc, char** argv)
     }
     window.show();
     QString project = args.isEmpty() ? QString() : args.first();
+    // A drawing handed over by the desktop's Open With becomes a character of the last project (ui/OpenWithArt.h).
+    QString art;
+    if (!project.isEmpty() && coart::ui::artKindOf(project) != coart::ui::ArtKind::None)
+        art = std::exchange(project, QString());
     // Without a project on the command line the studio reopens the last one, as it was left.
     if (project.isEmpty()) {
         const QStringList recent = coart::ui::RecentProjects().paths();
@@ -277,5 +286,7 @@ int main(int argc, char** argv)
     }
     if (!project.isEmpty())
         window.openProject(project);
+    if (!art.isEmpty())
+        QTimer::singleShot(0, &window, [&window, art] { coart::ui::openArtFile(window, art); });
     return QApplication::exec();
 }
