@@ -76,6 +76,7 @@ private slots:
             "share/bash-completion/completions/coart",
             "share/doc/coart-studio/README.md", "share/doc/coart-studio/CHANGELOG.md",
             "share/doc/coart-studio/copyright", "share/doc/coart-studio/changelog.gz",
+            "share/doc/coart-studio/user-guide.md", "share/doc/coart-studio/cli.md",
             "share/doc/coart-studio/project-format.md", "share/doc/coart-studio/images/studio-file.png",
         };
         for (const char* size : {"16x16", "24x24", "32x32", "48x48", "64x64", "128x128", "256x256", "512x512"})
