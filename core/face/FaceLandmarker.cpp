@@ -65,14 +65,26 @@ std::filesystem::path cacheFolder()
     return {};
 }
 
-// Loaded predictors shared by path: the file is 99 MB and takes ≈0.5 s to read. The last one loaded stays loaded
+// A loaded 68-point model: parsed by dlib, or mapped from the cache (PredictorCache.h); the two fit alike.
+struct Predictor {
+    std::unique_ptr<const dlib::shape_predictor> parsed;
+    std::unique_ptr<const face_detail::MappedShapePredictor> mapped;
+
+    dlib::full_object_detection operator()(const GreyView& image, const dlib::rectangle& box) const
+    {
+        return mapped ? (*mapped)(image, box) : (*parsed)(image, box);
+    }
+    unsigned long parts() const { return mapped ? mapped->num_parts() : parsed->num_parts(); }
+};
+
+// Loaded predictors shared by path: the file is 99 MB and takes ≈0.5 s to parse. The last one loaded stays loaded
 // after its landmarkers are gone, so a process that makes aligner after aligner (training aligns the neutral clip,
-// then every clip registered; the studio's previews) reads it once.
-std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& path)
+// then every clip registered; the studio's previews) loads it once.
+std::shared_ptr<const Predictor> loadPredictor(const std::string& path)
 {
     static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const dlib::shape_predictor>> cache;
-    static std::shared_ptr<const dlib::shape_predictor> last;
+    static std::map<std::string, std::weak_ptr<const Predictor>> cache;
+    static std::shared_ptr<const Predictor> last;
     const std::lock_guard lock(mutex);
     if (auto loaded = cache[path].lock())
         return loaded;
@@ -81,31 +93,34 @@ std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& pa
         throw Error("dlib landmark model " + path +
                     ": file not found (install Debian's libdlib-data, or set COART_DLIB_MODEL or the aligner's "
                     "model option to shape_predictor_68_face_landmarks.dat)");
-    auto predictor = std::make_shared<dlib::shape_predictor>();
-    // dlib's parser takes ≈0.5 s over the 99 MB file, most of a short `coart analyze`; the flat copy made the
-    // first time (PredictorCache.h) reads in a tenth of that. The cache is only a cache: unreadable, stale or
+    // dlib's parser takes ≈0.5 s over the 99 MB file, most of a short `coart analyze`; the flat copy made the first
+    // time (PredictorCache.h) is mapped in a few milliseconds. The cache is only a cache: missing, stale, damaged or
     // unwritable, the model is parsed as before.
+    auto predictor = std::make_shared<Predictor>();
     face_detail::PredictorKey key;
     std::filesystem::path cacheFile;
     if (const std::filesystem::path dir = cacheFolder(); !dir.empty()) {
         try {
             key = face_detail::predictorKey(path);
             cacheFile = face_detail::predictorCacheFile(dir, key);
+            predictor->mapped = face_detail::MappedShapePredictor::open(cacheFile, key);
         } catch (const std::filesystem::filesystem_error&) {
             cacheFile.clear();
         }
     }
-    if (cacheFile.empty() || !face_detail::readPredictorCache(cacheFile, key, *predictor)) {
+    if (!predictor->mapped) {
+        auto parsed = std::make_unique<dlib::shape_predictor>();
         try {
-            dlib::deserialize(path) >> *predictor;
+            dlib::deserialize(path) >> *parsed;
         } catch (const std::exception& e) {
             throw Error("dlib landmark model " + path + ": not a dlib shape predictor (" + e.what() + ")");
         }
-        if (!cacheFile.empty() && predictor->num_parts() == 68)
-            face_detail::writePredictorCache(cacheFile, key, *predictor);
+        if (!cacheFile.empty() && parsed->num_parts() == 68)
+            face_detail::writePredictorCache(cacheFile, key, *parsed);
+        predictor->parsed = std::move(parsed);
     }
-    if (predictor->num_parts() != 68)
-        throw Error("dlib landmark model " + path + ": has " + std::to_string(predictor->num_parts()) +
+    if (predictor->parts() != 68)
+        throw Error("dlib landmark model " + path + ": has " + std::to_string(predictor->parts()) +
                     " landmarks; the aligner needs the 68-point iBUG model");
     cache[path] = predictor;
     last = predictor;
@@ -176,7 +191,7 @@ std::string defaultDlibModelPath() { return dlibModelPath(); }
 
 struct FaceLandmarker::Impl {
     std::string path;
-    std::shared_ptr<const dlib::shape_predictor> predictor;
+    std::shared_ptr<const Predictor> predictor;
     dlib::frontal_face_detector detector = detectorPrototype();
 };
 

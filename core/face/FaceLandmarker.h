@@ -5,8 +5,8 @@
 //
 // The 68-point model is Debian's libdlib-data file; its path is the constructor argument, else dlibModelPath()
 // (core/io/DataPaths.h: $COART_DLIB_MODEL, then the install prefix's share/dlib, then /usr/share/dlib). Parsing
-// it takes ≈0.5 s, so the first load leaves a flat copy in the user's cache folder that later processes read in a
-// fraction of that (PredictorCache.h); instances created for the same path share one loaded model (the predictor
+// it takes ≈0.5 s, so the first load leaves a flat copy in the user's cache folder that later processes map and
+// evaluate in place (PredictorCache.h); instances created for the same path share one loaded model (the predictor
 // is read-only once loaded), and the last model loaded stays in memory for the next instance; the HOG detector is
 // decoded once per process and copied.
 #include <opencv2/core.hpp>
