@@ -10,6 +10,8 @@ target_sources(coart_ui PRIVATE
   StudioPrompts.h StudioPrompts.cpp
   NameOnlyIconProvider.h NameOnlyIconProvider.cpp
   RecentProjects.h RecentProjects.cpp
+  StartPage.h StartPage.cpp
+  OpenWithArt.h OpenWithArt.cpp
   ProgressTask.h ProgressTask.cpp
   ProjectTree.h ProjectTree.cpp
   FileMenu.h FileMenu.cpp
