@@ -471,6 +471,140 @@ private slots:
         QVERIFY(half >= 1 && half <= blinks / 2);
     }
 
+    void naturalSessionCarriesIncidentalMotionWithTruth()
+    {
+        // `coart synth session --natural` (issue 28): the same gestures as the clean session of that seed, with the
+        // actor blinking, glancing, breathing and talking around them, and the truth saying so.
+        SessionOptions clean;
+        clean.identity = 3;
+        clean.seed = 5;
+        SessionOptions natural = clean;
+        natural.natural = true;
+        const auto c = planSession(clean), n = planSession(natural);
+        QCOMPARE(n.size(), c.size() + 1); // and the speech clip
+        QCOMPARE(n.back().gesture.name, std::string("speech"));
+        QCOMPARE(n.back().gesture.muscles, (std::vector<int>{16, 17, 18}));
+        const FaceTemplate t = defaultTemplate();
+        auto inRegions = [&](const std::vector<int>& muscles, std::initializer_list<const char*> names) {
+            for (const char* name : names)
+                for (int m : t.regions[static_cast<std::size_t>(t.regionIndex(name))].muscles)
+                    if (std::find(muscles.begin(), muscles.end(), m) != muscles.end())
+                        return true;
+            return false;
+        };
+        int blinks = 0, half = 0, talkingClips = 0, frames = 0, glancing = 0;
+        for (std::size_t k = 0; k + 1 < n.size(); ++k) {
+            const PlannedClip& a = c[k];
+            const PlannedClip& b = n[k];
+            QCOMPARE(b.gesture.name, a.gesture.name);
+            frames += static_cast<int>(b.frames.size());
+            // The gesture itself is the clean one, later by the time between gestures.
+            const int shift = b.bounded.first - a.bounded.first;
+            QVERIFY(a.gesture.muscles.empty() || shift > 0);
+            QCOMPARE(b.bounded.last - b.bounded.first, a.bounded.last - a.bounded.first);
+            for (int f = a.bounded.first; f <= a.bounded.last && !a.gesture.muscles.empty(); ++f)
+                for (int m : a.gesture.muscles)
+                    QCOMPARE(b.frames[static_cast<std::size_t>(f + shift)].levels[static_cast<std::size_t>(m)],
+                             a.frames[static_cast<std::size_t>(f)].levels[static_cast<std::size_t>(m)]);
+            const bool eyes = inRegions(a.gesture.muscles, {"eye-left", "eye-right"});
+            const bool mouth = inRegions(a.gesture.muscles, {"mouth-left", "mouth-right", "chin"});
+            bool talks = false;
+            for (std::size_t f = 0; f < b.frames.size(); ++f) {
+                const SynthFrame& s = b.frames[f];
+                const bool closing = s.levels[6] > 0 && (f == 0 || b.frames[f - 1].levels[6] == 0);
+                if (closing && !eyes) {
+                    ++blinks;
+                    double depth = 0;
+                    for (std::size_t g = f; g < b.frames.size() && b.frames[g].levels[6] > 0; ++g)
+                        depth = std::max(depth, b.frames[g].levels[6]);
+                    half += depth < 0.75;
+                }
+                if (eyes) // no blink or glance while the eyes train: the lids are the gesture's alone
+                    QVERIFY(s.gaze == cv::Point2d(0, 0));
+                glancing += s.gaze != cv::Point2d(0, 0);
+                const bool jawGesture = std::find(a.gesture.muscles.begin(), a.gesture.muscles.end(), 18) != a.gesture.muscles.end();
+                talks = talks || (!jawGesture && (s.levels[16] > 0 || s.levels[18] > 0));
+                // Breathing: the pose is the clean session's drift plus a breath (under a pixel, under 0.5 %).
+                if (f < a.frames.size() && a.gesture.muscles.empty()) {
+                    QVERIFY(std::abs(s.pose.dy - a.frames[f].pose.dy) < 1.0);
+                    QVERIFY(std::abs(s.pose.scale / a.frames[f].pose.scale - 1) < 0.005);
+                }
+            }
+            QVERIFY2(!(talks && (mouth || a.gesture.muscles.empty())), a.gesture.name.c_str());
+            talkingClips += talks;
+            if (a.gesture.muscles.empty()) {
+                QCOMPARE(b.frames.size(), std::size_t(90)); // a 3 s neutral clip
+                QVERIFY(std::any_of(b.frames.begin(), b.frames.end(), [](const SynthFrame& s) { return s.levels[6] > 0.9; }));
+            }
+        }
+        // Human rates: 15–20 blinks a minute at rest (here 10–30), some of them half; glances; a few words in some
+        // of the five clips that leave the mouth and the chin alone.
+        const double minutes = frames / clean.fps / 60;
+        qInfo("natural session: %d blinks (%d half) in %.2f min, %d talking clips, %d frames glancing", blinks, half,
+              minutes, talkingClips, glancing);
+        QVERIFY(blinks / minutes >= 10 && blinks / minutes <= 30);
+        QVERIFY(half >= 1);
+        QVERIFY(glancing > frames / 10);
+        QVERIFY(talkingClips >= 1);
+        // The speech clip: a sentence, the lips and the jaw opening and closing on its syllables.
+        int openings = 0;
+        for (std::size_t f = 1; f < n.back().frames.size(); ++f)
+            openings += n.back().frames[f].levels[18] > 0.15 && n.back().frames[f - 1].levels[18] <= 0.15;
+        QVERIFY(openings >= 8);
+        // Deterministic in the seed.
+        const auto again = planSession(natural);
+        for (std::size_t k = 0; k < n.size(); ++k)
+            for (std::size_t f = 0; f < n[k].frames.size(); ++f) {
+                QVERIFY(again[k].frames[f].levels == n[k].frames[f].levels);
+                QVERIFY(again[k].frames[f].gaze == n[k].frames[f].gaze);
+                QVERIFY(again[k].frames[f].pose == n[k].frames[f].pose);
+            }
+    }
+
+    void glancesMoveOnlyTheEyes()
+    {
+        // A glance slides the iris inside the eye opening: the picture changes inside the eye regions only.
+        const FaceTemplate t = defaultTemplate();
+        const FaceRenderer r(makeIdentity(3));
+        const cv::Mat1f ahead = grey(r.render({}));
+        SynthFrame f;
+        f.gaze = {2.5, 0};
+        const cv::Mat1f d = grey(r.render(f)) - ahead;
+        cv::Mat1b eyes = cv::Mat1b::zeros(r.size());
+        for (const char* name : {"eye-left", "eye-right"}) {
+            cv::Mat1b mask;
+            cv::warpAffine(regionMask(t.regions[static_cast<std::size_t>(t.regionIndex(name))], t.canonicalSize), mask,
+                           cv::Mat(r.transform({})), r.size(), cv::INTER_NEAREST);
+            eyes |= mask;
+        }
+        QVERIFY(energy(d, eyes) >= 0.99 * energy(d));
+        QVERIFY(cv::countNonZero((cv::abs(d) > 12) & (eyes > 0)) >= 20);
+    }
+
+    void naturalSessionManifestHasTheTruth()
+    {
+        QTemporaryDir dir;
+        SessionOptions o;
+        o.identity = 2;
+        o.seed = 3;
+        o.size = {180, 120};
+        o.fps = 15;
+        o.natural = true;
+        const SessionManifest written = generateSession(o, dir.path().toStdString());
+        const SessionManifest m = loadSessionManifest(dir.filePath("manifest.json").toStdString());
+        QVERIFY(m.natural);
+        const SessionClip& speech = m.clips.back();
+        QCOMPARE(speech.gesture, std::string("speech"));
+        QCOMPARE(speech.muscles, (std::vector<std::string>{"lips-apart-left", "lips-apart-right", "jaw-drop"}));
+        QVERIFY(!speech.bounded); // speech is no bounded gesture
+        for (std::size_t k = 0; k < m.clips.size(); ++k) {
+            QCOMPARE(m.clips[k].gaze.size(), static_cast<std::size_t>(m.clips[k].frames));
+            QVERIFY(m.clips[k].gaze == written.clips[k].gaze);
+            QCOMPARE(countFrames(m.clipPath(m.clips[k]).string()), m.clips[k].frames);
+        }
+        QCOMPARE(writeSessionManifest(m), writeSessionManifest(written));
+    }
+
     void commandLineWritesPerformanceAndSheet()
     {
         QTemporaryDir dir;

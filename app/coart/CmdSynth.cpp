@@ -39,7 +39,7 @@ void addSynthCommand(CLI::App& app)
     static int identity = 0;
     static std::uint64_t seed = 0;
     static std::string out, size = "360x240";
-    static bool markers = false, coarticulation = false, grey = false, talk = false;
+    static bool markers = false, coarticulation = false, grey = false, talk = false, natural = false;
     static double fps = 30, seconds = 10;
 
     auto common = [&](CLI::App* sub) {
@@ -55,6 +55,9 @@ void addSynthCommand(CLI::App& app)
     common(session);
     session->add_option("--fps", fps, "Frames per second (default 30)");
     session->add_flag("--coarticulation", coarticulation, "Add co-articulation gestures (sad, wince, smile-pinch, grimace)");
+    session->add_flag("--natural", natural,
+                      "An actor as a camera records one: blinks (some half), glances, breathing and a few words in the "
+                      "clips that do not train those regions, time between gestures, a neutral clip that is not still");
     session->callback([] {
         SessionOptions o;
         o.identity = identity;
@@ -63,6 +66,7 @@ void addSynthCommand(CLI::App& app)
         o.fps = fps;
         o.markers = markers;
         o.coarticulation = coarticulation;
+        o.natural = natural;
         o.colour = !grey;
         const auto t0 = std::chrono::steady_clock::now();
         const SessionManifest m = generateSession(o, out);

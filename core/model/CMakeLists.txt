@@ -3,6 +3,7 @@
 coart_core_module(model DEPS io SOURCES
   CanonicalFace.h
   FaceTemplate.h FaceTemplate.cpp
+  SpeechGesture.h SpeechGesture.cpp
   TemplateJson.h TemplateJson.cpp
   RegionMask.h RegionMask.cpp
   RegionSampler.h RegionSampler.cpp

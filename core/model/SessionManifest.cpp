@@ -117,6 +117,14 @@ SessionClip readClip(const json& c, const SessionManifest& m, std::size_t index)
                 clip.pose.push_back({p[0], p[1], p[2], p[3], p[4], p[5]});
             }
         }
+        if (t.contains("gaze")) {
+            if (!t["gaze"].is_array())
+                throw Error(owner + ": truth \"gaze\" must be an array (one entry per frame)");
+            for (std::size_t f = 0; f < t["gaze"].size(); ++f) {
+                const auto g = readNumbers(t["gaze"][f], 2, owner + ": truth gaze of frame " + std::to_string(f));
+                clip.gaze.emplace_back(g[0], g[1]);
+            }
+        }
         if (t.contains("transform")) {
             if (!t["transform"].is_array())
                 throw Error(owner + ": truth \"transform\" must be an array (one entry per frame)");
@@ -189,6 +197,8 @@ void validateSessionManifest(const SessionManifest& m, const std::string& source
                 throw Error(owner + ": truth has poses for " + std::to_string(c.pose.size()) + " frames, the clip has " + std::to_string(n));
             if (!c.transform.empty() && c.transform.size() != n)
                 throw Error(owner + ": truth has transforms for " + std::to_string(c.transform.size()) + " frames, the clip has " + std::to_string(n));
+            if (!c.gaze.empty() && c.gaze.size() != n)
+                throw Error(owner + ": truth has gaze for " + std::to_string(c.gaze.size()) + " frames, the clip has " + std::to_string(n));
             for (std::size_t f = 0; f < c.levels.size(); ++f) {
                 if (c.levels[f].size() != m.muscles.size())
                     throw Error(owner + ": frame " + std::to_string(f) + " has " + std::to_string(c.levels[f].size()) + " levels, expected " +
@@ -234,6 +244,7 @@ SessionManifest readSessionManifest(const std::string& text, const std::string& 
         if (j.contains("template"))
             m.templateName = needString(j, "template", "manifest");
         m.markers = j.value("markers", false);
+        m.natural = jsonOptional(j, "natural", false, "manifest");
         if (j.contains("canonical_size"))
             m.canonicalSize = readSize(j["canonical_size"], "manifest", "canonical_size");
         const json& muscles = need(j, "muscles", "manifest");
@@ -277,6 +288,8 @@ std::string writeSessionManifest(const SessionManifest& m)
     j["seed"] = m.seed;
     j["template"] = m.templateName;
     j["markers"] = m.markers;
+    if (m.natural)
+        j["natural"] = true;
     j["canonical_size"] = {m.canonicalSize.width, m.canonicalSize.height};
     j["muscles"] = m.muscles;
     j["clips"] = json::array();
@@ -296,6 +309,12 @@ std::string writeSessionManifest(const SessionManifest& m)
                 for (const auto& p : c.pose)
                     poses.push_back({p.dx, p.dy, p.roll, p.scale, p.yaw, p.pitch});
                 truth["pose"] = poses;
+            }
+            if (!c.gaze.empty()) {
+                json gaze = json::array();
+                for (const auto& g : c.gaze)
+                    gaze.push_back({g.x, g.y});
+                truth["gaze"] = gaze;
             }
             if (!c.transform.empty()) {
                 json ts = json::array();

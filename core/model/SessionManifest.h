@@ -33,6 +33,7 @@ struct SessionClip {
     std::vector<std::vector<double>> levels; ///< per frame, one level in [0,1] per manifest muscle
     std::vector<HeadPose> pose;
     std::vector<cv::Matx23d> transform;      ///< canonical-pixel → image-pixel affine (frame canonicalSize)
+    std::vector<cv::Point2d> gaze;           ///< where the eyes look: the irises' offset, canonical pixels
 };
 
 struct SessionManifest {
@@ -42,6 +43,7 @@ struct SessionManifest {
     unsigned long long seed = 0;       ///< synthetic jitter/expression seed
     std::string templateName = "default";
     bool markers = false;              ///< the actor wears the four-marker head frame
+    bool natural = false;              ///< synthetic: the actor blinks, glances, breathes and talks in every clip
     cv::Size canonicalSize{160, 200};  ///< the frame the transforms refer to
     std::vector<std::string> muscles;  ///< order of the per-frame levels
     std::vector<SessionClip> clips;

@@ -10,6 +10,7 @@ coart_core_module(synth DEPS io model SOURCES
   FaceRenderer.h FaceRenderer.cpp
   ContactSheet.h ContactSheet.cpp
   SmoothMotion.h SmoothMotion.cpp
+  NaturalMotion.h NaturalMotion.cpp
   SessionGenerator.h SessionGenerator.cpp
   PerformanceGenerator.h PerformanceGenerator.cpp
   GesturePicture.h GesturePicture.cpp)

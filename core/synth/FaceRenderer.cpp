@@ -84,7 +84,7 @@ cv::Mat FaceRenderer::render(const SynthFrame& f) const
         w.shade(box).setTo(cv::Scalar::all(0));
         neutral_(raster_.face)(box).copyTo(w.face(box));
     }
-    w.dirty = effects_.apply(f.levels, w.disp, w.shade);
+    w.dirty = effects_.apply(f.levels, w.disp, w.shade, f.gaze);
     for (const cv::Rect& box : w.dirty)
         for (int y = box.y; y < box.y + box.height; ++y)
             for (int x = box.x; x < box.x + box.width; ++x)

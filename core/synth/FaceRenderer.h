@@ -29,6 +29,7 @@ struct SynthLighting {
 /// Everything that varies per frame.
 struct SynthFrame {
     MuscleLevels levels{};      ///< one value in [0,1] per default-template muscle
+    cv::Point2d gaze{0, 0};     ///< where the eyes look: the irises' offset, canonical pixels (+ right, + down)
     HeadPose pose;
     SynthLighting light;
     double noise = 0;           ///< sensor noise standard deviation, grey levels (0..255 scale)

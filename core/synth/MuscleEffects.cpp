@@ -252,6 +252,28 @@ void MuscleEffects::render(int region, const Work& w, cv::Mat2f& disp, cv::Mat1f
                                               std::exp(-0.5 * (px * px / 144 + py * py / 49)));
             }
     }
+    if (w.eye >= 0 && (w.gaze.x != 0 || w.gaze.y != 0)) {
+        // The gaze map: inside the eye opening the eyeball turns, so the iris and the sclera around it slide by the
+        // gaze, fully at the middle of the opening and not at all at the lid lines and corners (the lids stay where
+        // they are). A closing lid covers what it slides over, so the gaze fades with the closure.
+        const EyeShape& e = g_.eye[w.eye];
+        const double open = 1 - std::min(1.0, w.blink + 0.5 * w.squint);
+        const cv::Rect r = clip(e.centre.x - e.halfWidth, e.centre.y - e.upper, e.centre.x + e.halfWidth, e.centre.y + e.lower);
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            const double cxp = (x + box.x) / k;
+            const double t = e.t(cxp);
+            if (std::abs(t) >= 1)
+                continue;
+            const double yt = e.top(cxp), yb = e.bottom(cxp);
+            for (int y = r.y; y < r.y + r.height; ++y) {
+                const double v = ((y + box.y) / k - yt) / (yb - yt);
+                if (v <= 0 || v >= 1)
+                    continue;
+                const double f = open * (1 - t * t) * std::min(1.0, 6 * v * (1 - v));
+                d(y, x) += cv::Vec2f(static_cast<float>(w.gaze.x * f * k), static_cast<float>(w.gaze.y * f * k));
+            }
+        }
+    }
     if (w.eye >= 0 && (w.squint > 0 || w.blink > 0)) {
         // The lid map (a sphincter's slide rather than a pull): the upper lid's skin between crease and lash
         // line stretches down to the current lid edge and covers the eye; below the edge the eye is unchanged.
@@ -326,7 +348,8 @@ void MuscleEffects::render(int region, const Work& w, cv::Mat2f& disp, cv::Mat1f
         }
 }
 
-std::vector<cv::Rect> MuscleEffects::apply(const MuscleLevels& levels, cv::Mat2f& displacement, cv::Mat1f& shade) const
+std::vector<cv::Rect> MuscleEffects::apply(const MuscleLevels& levels, cv::Mat2f& displacement, cv::Mat1f& shade,
+                                           cv::Point2d gaze) const
 {
     if (displacement.size() != frameSize() || shade.size() != frameSize())
         throw Error("muscle effects: field size does not match the canonical raster");
@@ -339,10 +362,16 @@ std::vector<cv::Rect> MuscleEffects::apply(const MuscleLevels& levels, cv::Mat2f
         bool active = false;
         for (int m : regionMuscles_[static_cast<std::size_t>(r)])
             active = active || levels[static_cast<std::size_t>(m)] > 0;
-        if (!active)
+        const bool eye = r == kEyeLeft || r == kEyeRight;
+        const bool looking = eye && (gaze.x != 0 || gaze.y != 0);
+        if (!active && !looking)
             continue;
         Work w;
         regionWork(r, levels, w);
+        if (looking) {
+            w.eye = r == kEyeLeft ? 0 : 1;
+            w.gaze = gaze;
+        }
         render(r, w, displacement, shade);
         touched.push_back(boxes_[static_cast<std::size_t>(r)]);
     }

@@ -29,7 +29,9 @@ public:
     /// Adds the muscles' effect to `displacement` (raster pixels the content moves by; CV_32FC2) and `shade`
     /// (relative brightness change; CV_32FC1), both of the frame's raster size and zeroed by the caller.
     /// Returns the bounding boxes that were touched (for the renderer to limit its work). Levels in [0,1].
-    std::vector<cv::Rect> apply(const MuscleLevels& levels, cv::Mat2f& displacement, cv::Mat1f& shade) const;
+    /// `gaze`: where the eyes look, the irises' offset from straight ahead in canonical pixels (+ right, + down).
+    std::vector<cv::Rect> apply(const MuscleLevels& levels, cv::Mat2f& displacement, cv::Mat1f& shade,
+                                cv::Point2d gaze = {0, 0}) const;
 
     cv::Size frameSize() const { return {160 * k_, 200 * k_}; }
 
@@ -49,6 +51,7 @@ private:
         double chinTexture = 0;   // weight of the chin's dimpling
         int eye = -1;             // eye index whose lid map applies
         double squint = 0, blink = 0;
+        cv::Point2d gaze;         // the iris's offset inside the eye opening (canonical pixels)
         double gap = 0;           // how far the lips are apart in this mouth region (0..1: the jaw map)
     };
 

@@ -4,13 +4,13 @@
 #include "core/io/TextFile.h"
 #include "core/io/VideoWriter.h"
 #include "core/model/FaceTemplate.h"
+#include "core/synth/NaturalMotion.h"
 #include "core/synth/SessionGenerator.h"
 #include "core/synth/SmoothMotion.h"
 #include "core/synth/SynthRandom.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace coart {
 
@@ -98,50 +98,25 @@ std::vector<SynthFrame> planPerformance(const PerformanceOptions& o)
         e.release = uniform(rng, 0.3, 0.8);
         events.push_back(std::move(e));
     }
-    // Blinks every 2–6 s, as people blink (Kwon et al., "High-speed camera characterization of voluntary eye
-    // blinking kinematics", J R Soc Interface 2013: the lid closes in ≈100 ms and reopens more slowly): both lids
-    // close together in 100–150 ms, stay shut for up to one frame and reopen in 150–250 ms; one blink in five is a
-    // half blink (the lids stop at 40–70 % closure), and now and then a single lid closes (a wink). Their shapes are
-    // drawn from a stream of their own, so the expression events and the head motion stay what they were.
-    struct Blink {
-        double start;
-        int side; // -1 both, 6 or 7 one lid
-        double close, shut, open, depth;
-    };
+    // Blinks every 2–6 s (NaturalMotion.h: drawBlinkShape, after Kwon et al. 2013): both lids close together in
+    // 100–150 ms, stay shut for up to one frame and reopen in 150–250 ms; one blink in five is a half blink, and
+    // now and then a single lid closes (a wink). Their shapes are drawn from a stream of their own, so the
+    // expression events and the head motion stay what they were.
     std::vector<Blink> blinks;
     std::mt19937_64 blinkRng(synthrandom::mix(o.seed, 0xB1E4));
     for (double t = uniform(rng, 0.5, 3.0); t < duration; t += uniform(rng, 2.0, 6.0)) {
-        Blink b{t, uniform(rng) < 0.1 ? (uniform(rng) < 0.5 ? 6 : 7) : -1, 0, 0, 0, 1};
-        b.close = uniform(blinkRng, 0.10, 0.15);
-        b.shut = uniform(blinkRng, 0.0, 1.0 / o.fps);
-        b.open = uniform(blinkRng, 0.15, 0.25);
-        if (uniform(blinkRng) < 0.2)
-            b.depth = uniform(blinkRng, 0.4, 0.7);
+        Blink b;
+        b.start = t;
+        b.side = uniform(rng) < 0.1 ? (uniform(rng) < 0.5 ? 6 : 7) : -1;
+        drawBlinkShape(blinkRng, o.fps, b);
         blinks.push_back(b);
     }
 
-    // Speech: utterances separated by pauses; in each, syllables at 4–6 Hz, the jaw opening to 0.2–0.7 on each one
-    // (a raised-cosine bump) and nearly closing between them; the lips stay a little apart through an utterance
-    // and follow the jaw, each side a few percent off the other.
-    struct Syllable {
-        double start, length, peak;
-    };
-    std::vector<Syllable> syllables;
-    std::vector<std::pair<double, double>> utterances; // [start, end)
-    double lipsLeft = 1, lipsRight = 1;
+    // Speech (NaturalMotion.h: SpeechTrack): utterances of 1.5–4 s separated by pauses of 1–3 s.
+    SpeechTrack speech;
     if (o.talk) {
         std::mt19937_64 talkRng(synthrandom::mix(o.seed, 0x7A1C));
-        lipsLeft = uniform(talkRng, 0.95, 1.05);
-        lipsRight = uniform(talkRng, 0.95, 1.05);
-        for (double t = uniform(talkRng, 0.3, 1.5); t < duration; t += uniform(talkRng, 1.0, 3.0)) {
-            const double end = std::min(duration, t + uniform(talkRng, 1.5, 4.0));
-            utterances.emplace_back(t, end);
-            while (t < end) {
-                const double length = 1.0 / uniform(talkRng, 4.0, 6.0);
-                syllables.push_back({t, length, uniform(talkRng, 0.2, 0.7)});
-                t += length;
-            }
-        }
+        speech = planSpeech(talkRng, duration, {0.3, 1.5}, {1.5, 4.0}, {1.0, 3.0});
     }
 
     MotionAmplitude amplitude;
@@ -170,30 +145,12 @@ std::vector<SynthFrame> planPerformance(const PerformanceOptions& o)
             }
         }
         for (const Blink& b : blinks) {
-            const double u = t - b.start;
-            const double closed = b.depth * (u < 0                   ? 0
-                                             : u < b.close          ? u / b.close
-                                             : u < b.close + b.shut ? 1
-                                             : u < b.close + b.shut + b.open
-                                                 ? 1 - (u - b.close - b.shut) / b.open
-                                                 : 0);
+            const double closed = b.closure(t);
             for (int lid : {6, 7})
                 if (b.side < 0 || b.side == lid)
                     s.levels[static_cast<std::size_t>(lid)] = std::max(s.levels[static_cast<std::size_t>(lid)], closed);
         }
-        if (o.talk) {
-            double jaw = 0, apart = 0;
-            for (const Syllable& y : syllables)
-                if (t >= y.start && t < y.start + y.length)
-                    jaw = std::max(jaw, y.peak * 0.5 * (1 - std::cos(2 * std::numbers::pi * (t - y.start) / y.length)));
-            for (const auto& [from, to] : utterances)
-                if (t >= from && t < to)
-                    apart = 0.05;
-            jaw = std::max(jaw, apart * 0.5);
-            s.levels[16] = std::max(s.levels[16], std::min(1.0, lipsLeft * (jaw + apart)));
-            s.levels[17] = std::max(s.levels[17], std::min(1.0, lipsRight * (jaw + apart)));
-            s.levels[18] = std::max(s.levels[18], jaw);
-        }
+        speech.apply(t, s.levels);
         for (double& v : s.levels)
             v = std::clamp(v, 0.0, 1.0);
         s.pose = motion.pose(t);

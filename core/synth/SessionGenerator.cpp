@@ -4,11 +4,14 @@
 #include "core/io/TextFile.h"
 #include "core/io/VideoWriter.h"
 #include "core/model/FaceTemplate.h"
+#include "core/model/SpeechGesture.h"
+#include "core/synth/NaturalMotion.h"
 #include "core/synth/SmoothMotion.h"
 #include "core/synth/SynthRandom.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace coart {
 
@@ -27,6 +30,61 @@ double easeCurve(double t)
 
 int frames(double seconds, double fps) { return std::max(1, static_cast<int>(std::lround(seconds * fps))); }
 
+// What a natural clip of `g` carries besides the gesture: no blinks or glances while the eyes are trained, no
+// words while the mouth or the chin is (the incidental motion lands in the regions the gesture does not train).
+NaturalOptions naturalOptions(const SessionGesture& g)
+{
+    const FaceTemplate t = defaultTemplate();
+    auto touches = [&](const std::vector<std::string>& regions) {
+        for (const std::string& name : regions) {
+            const Region& r = t.regions[static_cast<std::size_t>(t.regionIndex(name))];
+            for (int m : g.muscles)
+                if (std::find(r.muscles.begin(), r.muscles.end(), m) != r.muscles.end())
+                    return true;
+        }
+        return false;
+    };
+    NaturalOptions n;
+    n.eyes = !touches({"eye-left", "eye-right"});
+    n.talk = !g.muscles.empty() && !touches({"mouth-left", "mouth-right", "chin"});
+    return n;
+}
+
+// Frame f of clip number `clip` at rest: the pose and light drift from t0 on, the sensor noise.
+SynthFrame restFrame(const SmoothMotion& motion, double t0, int f, int clip, const SessionOptions& o)
+{
+    SynthFrame s;
+    const double time = t0 + f / o.fps;
+    s.pose = motion.pose(time);
+    s.light = motion.light(time);
+    s.noise = o.noise;
+    s.markers = o.markers;
+    s.noiseSeed = synthrandom::mix(o.seed, (static_cast<std::uint64_t>(clip) << 20) + static_cast<std::uint64_t>(f));
+    return s;
+}
+
+// The natural session's speech clip (gesture "speech", FaceTemplate.h): half a second at rest, a sentence of
+// 2.5–3.5 s read aloud (SpeechTrack), half a second at rest; the actor blinks and glances as in any clip.
+PlannedClip planSpeechClip(int clip, const SessionOptions& o)
+{
+    std::mt19937_64 rng(synthrandom::mix(o.seed, 1000 + static_cast<std::uint64_t>(clip)));
+    PlannedClip p;
+    p.gesture = {kSpeechGesture, speechMuscles(defaultTemplate())};
+    const SmoothMotion motion(rng(), MotionAmplitude{});
+    const double t0 = uniform(rng, 0, 100);
+    const SpeechTrack speech = planSpeech(rng, 1e9, {0.5, 0.5}, {2.5, 3.5}, {1e9, 1e9});
+    const int total = frames(speech.utterances.front().second + 0.5, o.fps);
+    const NaturalMotion natural(synthrandom::mix(o.seed, 6000 + static_cast<std::uint64_t>(clip)), total / o.fps, o.fps,
+                                naturalOptions(p.gesture));
+    for (int f = 0; f < total; ++f) {
+        SynthFrame s = restFrame(motion, t0, f, clip, o);
+        speech.apply(f / o.fps, s.levels);
+        natural.apply(f / o.fps, s);
+        p.frames.push_back(s);
+    }
+    return p;
+}
+
 PlannedClip planGesture(const SessionGesture& g, int clip, const SessionOptions& o)
 {
     std::mt19937_64 rng(synthrandom::mix(o.seed, 1000 + static_cast<std::uint64_t>(clip)));
@@ -38,7 +96,17 @@ PlannedClip planGesture(const SessionGesture& g, int clip, const SessionOptions&
     const int ramp = frames(uniform(rng, 0.6, 0.9), o.fps);
     const int hold = frames(uniform(rng, 0.3, 0.6), o.fps);
     const int release = uniform(rng) < 0.6 ? frames(uniform(rng, 0.3, 0.5), o.fps) : 0;
-    const int total = neutral ? frames(1.5, o.fps) : lead + ramp + hold + release;
+    const int gestureFrames = neutral ? frames(1.5, o.fps) : lead + ramp + hold + release;
+    // A natural clip: the camera runs a little before the actor starts and after the gesture (between gestures),
+    // and the neutral clip is longer, as a user records one.
+    std::mt19937_64 naturalRng(synthrandom::mix(o.seed, 5000 + static_cast<std::uint64_t>(clip)));
+    const int before = o.natural && !neutral ? frames(uniform(naturalRng, 0.4, 1.0), o.fps) : 0;
+    const int after = o.natural && !neutral ? frames(uniform(naturalRng, 0.3, 0.8), o.fps) : 0;
+    const int total = o.natural && neutral ? frames(3.0, o.fps) : before + gestureFrames + after;
+    std::optional<NaturalMotion> natural;
+    if (o.natural)
+        natural.emplace(synthrandom::mix(o.seed, 6000 + static_cast<std::uint64_t>(clip)), total / o.fps, o.fps,
+                        naturalOptions(g));
     // Each muscle of the gesture peaks a little differently and may start a frame or two late (left and right
     // are never perfectly in step), but all reach their peak by the end of the ramp.
     struct Drive {
@@ -51,25 +119,23 @@ PlannedClip planGesture(const SessionGesture& g, int clip, const SessionOptions&
         drives.push_back({m, uniform(rng, 0.85, 1.0), static_cast<int>(uniform(rng, 0, 2.99))});
     const double t0 = uniform(rng, 0, 100); // where in the drift this clip starts
     for (int f = 0; f < total; ++f) {
-        SynthFrame s;
-        const double time = t0 + f / o.fps;
-        s.pose = motion.pose(time);
-        s.light = motion.light(time);
-        s.noise = o.noise;
-        s.markers = o.markers;
-        s.noiseSeed = synthrandom::mix(o.seed, (static_cast<std::uint64_t>(clip) << 20) + static_cast<std::uint64_t>(f));
+        SynthFrame s = restFrame(motion, t0, f, clip, o);
+        // Frame of the gesture itself: before it the actor is at rest, after it the gesture's last level stays.
+        const int gf = std::clamp(f - before, 0, gestureFrames - 1);
         for (const Drive& d : drives) {
             double level;
-            if (f < lead + d.delay)
+            if (f < before || gf < lead + d.delay)
                 level = 0;
-            else if (f < lead + ramp)
-                level = easeCurve((f - lead - d.delay + 1.0) / (ramp - d.delay));
-            else if (f < lead + ramp + hold)
+            else if (gf < lead + ramp)
+                level = easeCurve((gf - lead - d.delay + 1.0) / (ramp - d.delay));
+            else if (gf < lead + ramp + hold)
                 level = 1;
             else
-                level = 1 - easeCurve((f - lead - ramp - hold + 1.0) / (release + 1.0)) * 0.9;
+                level = 1 - easeCurve((gf - lead - ramp - hold + 1.0) / (release + 1.0)) * 0.9;
             s.levels[static_cast<std::size_t>(d.muscle)] = std::clamp(level * d.peak, 0.0, 1.0);
         }
+        if (natural)
+            natural->apply(f / o.fps, s);
         p.frames.push_back(s);
     }
     if (!neutral) {
@@ -150,6 +216,8 @@ std::vector<PlannedClip> planSession(const SessionOptions& o)
             number = static_cast<int>(kPaperGestures) + 1 + extra++;
         clips.push_back(planGesture(gestures[i], number, o));
     }
+    if (o.natural)
+        clips.push_back(planSpeechClip(200, o));
     return clips;
 }
 
@@ -165,6 +233,7 @@ SessionManifest generateSession(const SessionOptions& o, const std::filesystem::
     m.identity = o.identity;
     m.seed = o.seed;
     m.markers = o.markers;
+    m.natural = o.natural;
     for (const auto& mg : t.muscles)
         m.muscles.push_back(mg.name);
     for (const PlannedClip& p : plan) {
@@ -177,14 +246,16 @@ SessionManifest generateSession(const SessionOptions& o, const std::filesystem::
         c.frames = static_cast<int>(p.frames.size());
         c.fps = o.fps;
         c.size = o.size;
-        if (!p.gesture.muscles.empty())
-            c.bounded = p.bounded;
+        if (!p.gesture.muscles.empty() && p.gesture.name != kSpeechGesture)
+            c.bounded = p.bounded; // speech is no bounded gesture (SpeechSamples.h)
         VideoWriter video(dir / c.file, o.size, o.fps, o.colour);
         for (const SynthFrame& f : p.frames) {
             video.write(renderer.render(f));
             c.levels.emplace_back(f.levels.begin(), f.levels.end());
             c.pose.push_back(f.pose);
             c.transform.push_back(renderer.transform(f.pose));
+            if (o.natural)
+                c.gaze.push_back(f.gaze);
         }
         video.close();
         m.clips.push_back(std::move(c));

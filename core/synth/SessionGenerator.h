@@ -23,6 +23,13 @@ struct SessionOptions {
     bool coarticulation = false;
     bool colour = true;
     double noise = 2.0; ///< sensor noise, grey levels
+    /// An actor as a camera records one (issue 28): every clip starts and ends with a little time between gestures,
+    /// and the actor blinks (now and then half-way) and glances in every clip that does not train the eyes, talks a
+    /// little in some of the clips that do not train the mouth or chin, and breathes throughout; the neutral clip
+    /// is longer (3 s) and not perfectly still; a last clip, "speech", has the actor read a sentence aloud. The
+    /// truth records it all (levels, gaze, pose). Drawn from streams of their own: the gestures of a seed are the
+    /// same as in the clean session.
+    bool natural = false;
 };
 
 /// A gesture the session records: its name and the muscles it actuates.
