@@ -2,6 +2,7 @@
 #include "app/coart/AnalysisSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/analyze/BehaviourMetrics.h"
 #include "core/analyze/Evaluation.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/io/FrameSource.h"
@@ -49,6 +50,7 @@ void addEvalCommand(CLI::App& app)
             found += frames[f].analysis.found;
         }
         nlohmann::json j = evaluationToJson(t, evaluateCurves(t, predicted, expected));
+        j["behaviour"] = behaviourToJson(evaluateBehaviour(t, predicted, expected));
         j["fps"] = frames.size() / seconds;
         j["mode"] = src.mode;
         j["level"] = src.level;

@@ -3,6 +3,7 @@ coart_core_module(analyze DEPS io model face SOURCES
   CoarticulationSeparation.h CoarticulationSeparation.cpp
   FrameAnalyzer.h FrameAnalyzer.cpp
   Evaluation.h Evaluation.cpp
+  BehaviourMetrics.h BehaviourMetrics.cpp
   TemporalFilter.h TemporalFilter.cpp
   Curves.h Curves.cpp
   OpenFaceCsv.h OpenFaceCsv.cpp
