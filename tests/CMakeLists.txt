@@ -43,6 +43,8 @@ add_dependencies(test_cli coart)
 target_compile_definitions(test_cli PRIVATE COART_EXPECTED_VERSION="${PROJECT_VERSION}")
 coart_add_test(test_synth LABEL core SOURCES test_synth.cpp LIBS coart::core coart::synth Qt6::Core)
 add_dependencies(test_synth coart)
+# Training from natural footage (issue 28): the natural synthetic session, trained and analysed in process.
+coart_add_test(test_natural LABEL core SOURCES test_natural.cpp LIBS coart::core coart::synth Qt6::Core)
 
 # Canonical-frame test actor shared by the actor-level tests.
 add_library(coart_testsupport STATIC support/ToyFace.h support/ToyFace.cpp)

@@ -9,6 +9,7 @@
 #include "core/model/TruthCsv.h"
 #include "core/synth/ContactSheet.h"
 #include "core/synth/FaceRenderer.h"
+#include "core/synth/NaturalMotion.h"
 #include "core/synth/PerformanceGenerator.h"
 #include "core/synth/PoseTransform.h"
 #include "core/synth/SessionGenerator.h"
@@ -543,7 +544,14 @@ private slots:
         qInfo("natural session: %d blinks (%d half) in %.2f min, %d talking clips, %d frames glancing", blinks, half,
               minutes, talkingClips, glancing);
         QVERIFY(blinks / minutes >= 10 && blinks / minutes <= 30);
-        QVERIFY(half >= 1);
+        // Over ten minutes the rate holds and about one blink in five is a half blink.
+        const NaturalMotion tenMinutes(77, 600, 30, NaturalOptions{});
+        std::size_t halves = 0;
+        for (const Blink& b : tenMinutes.blinks())
+            halves += b.depth < 0.75;
+        const double perMinute = double(tenMinutes.blinks().size()) / 10;
+        QVERIFY(perMinute >= 12 && perMinute <= 30);
+        QVERIFY(halves >= tenMinutes.blinks().size() / 10 && halves <= tenMinutes.blinks().size() * 35 / 100);
         QVERIFY(glancing > frames / 10);
         QVERIFY(talkingClips >= 1);
         // The speech clip: a sentence, the lips and the jaw opening and closing on its syllables.

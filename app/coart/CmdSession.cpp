@@ -50,8 +50,9 @@ void addSessionCommand(CLI::App& app)
 
     auto* add = session->add_subcommand("add", "Add the clip of one gesture (or the neutral face) from a video");
     add->add_option("DIR", dir, "The session folder")->required();
-    add->add_option("--gesture", gesture, "neutral, a template gesture (smile, eye-blink, …) or gestures joined "
-                                          "with + for a co-articulation gesture")
+    add->add_option("--gesture", gesture, "neutral, a template gesture (smile, eye-blink, …), gestures joined "
+                                          "with + for a co-articulation gesture, or speech (a sentence read aloud: "
+                                          "trains talking as talking, driving lips-apart and jaw-drop)")
         ->required();
     add->add_option("--video", video, "The video (linked or copied into the session folder)")->required();
     add->add_option("--range", range, "FIRST:LAST frames of the video to use (default: all)");

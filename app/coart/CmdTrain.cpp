@@ -48,6 +48,14 @@ void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>
                       << ": frames [" << e["range"][0] << ", " << e["range"][1] << "]"
                       << (e["automatic"].get<bool>() ? " (detected)" : " (given)") << "\n";
     }
+    // Issue 28: which clips showed a region moving on its own (a blink in a smile clip) and what training did.
+    for (const auto& i : report.value("incidental_motion", nlohmann::json::array())) {
+        std::cout << "  incidental motion: " << i["region"].get<std::string>() << " in clip \""
+                  << i["clip"].get<std::string>() << "\", frames";
+        for (const auto& r : i["frames"])
+            std::cout << " " << r[0] << "-" << r[1];
+        std::cout << ": " << i["action"].get<std::string>() << "\n";
+    }
     for (const auto& [key, s] : report["summary"].items())
         std::cout << key << ": accuracy " << s["accuracy"].get<double>() << ", actuation MAE "
                   << s["actuation_mae"].get<double>() << " over " << s["held_out"] << " held-out frames\n";

@@ -39,6 +39,8 @@ double mean(const std::vector<double>& levels, const std::vector<std::size_t>& m
 
 double pearson(const std::vector<double>& a, const std::vector<double>& b)
 {
+    if (a.empty())
+        return std::numeric_limits<double>::quiet_NaN();
     const double n = double(a.size());
     double ma = 0, mb = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -52,6 +54,22 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b)
         sbb += (b[i] - mb) * (b[i] - mb);
     }
     return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The speech muscles (SpeechGesture.h) of the mouth regions (the lips) and of the chin (the jaw).
+struct SpeechMuscles {
+    std::vector<std::size_t> lips, jaw, all;
+};
+SpeechMuscles splitSpeechMuscles(const FaceTemplate& t)
+{
+    SpeechMuscles m;
+    for (int s : speechMuscles(t)) {
+        const int r = t.regionOfMuscle(s);
+        const bool chin = r >= 0 && t.regions[static_cast<std::size_t>(r)].name == "chin";
+        (chin ? m.jaw : m.lips).push_back(static_cast<std::size_t>(s));
+        m.all.push_back(static_cast<std::size_t>(s));
+    }
+    return m;
 }
 
 BlinkMetrics blinkMetrics(const std::vector<std::size_t>& lids, const std::vector<std::vector<double>>& predicted,
@@ -108,13 +126,8 @@ BehaviourMetrics evaluateBehaviour(const FaceTemplate& t, const std::vector<std:
     BehaviourMetrics m;
     m.blinks = blinkMetrics(gestureMuscles(t, "eye-blink"), predicted, truth);
     const std::vector<std::size_t> smile = gestureMuscles(t, "smile");
-    std::vector<std::size_t> lips, jaw, speech;
-    for (int s : speechMuscles(t)) {
-        const int r = t.regionOfMuscle(s);
-        const bool chin = r >= 0 && t.regions[static_cast<std::size_t>(r)].name == "chin";
-        (chin ? jaw : lips).push_back(static_cast<std::size_t>(s));
-        speech.push_back(static_cast<std::size_t>(s));
-    }
+    const SpeechMuscles sm = splitSpeechMuscles(t);
+    const std::vector<std::size_t>&lips = sm.lips, &jaw = sm.jaw, &speech = sm.all;
     std::vector<double> lipsTrue, lipsPredicted, jawTrue, jawPredicted;
     for (std::size_t f = 0; f < truth.size(); ++f) {
         if (!speech.empty() && strongest(truth[f], speech) >= kTrueNeutralLevel &&
@@ -139,6 +152,23 @@ BehaviourMetrics evaluateBehaviour(const FaceTemplate& t, const std::vector<std:
     m.lipsApartR = lips.empty() ? 0 : pearson(lipsPredicted, lipsTrue);
     m.jawDropR = jaw.empty() ? 0 : pearson(jawPredicted, jawTrue);
     return m;
+}
+
+OpeningAgreement lipsAgainstOpening(const FaceTemplate& t, const std::vector<CurveFrame>& frames)
+{
+    const SpeechMuscles sm = splitSpeechMuscles(t);
+    std::vector<double> opening, lips, jaw;
+    for (const CurveFrame& f : frames)
+        if (std::isfinite(f.mouthOpening) && f.analysis.levels.size() == t.muscles.size()) {
+            opening.push_back(f.mouthOpening);
+            lips.push_back(mean(f.analysis.levels, sm.lips));
+            jaw.push_back(mean(f.analysis.levels, sm.jaw));
+        }
+    OpeningAgreement a;
+    a.frames = static_cast<int>(opening.size());
+    a.lipsR = pearson(lips, opening);
+    a.jawR = pearson(jaw, opening);
+    return a;
 }
 
 nlohmann::json behaviourToJson(const BehaviourMetrics& m)

@@ -3,6 +3,7 @@
 // blink reach both eyes of the character, and how far; does the character smile while the performer only talks;
 // do the lips follow the lips. Predicted muscle curves against ground truth, by the template's gestures: the
 // eye-blink gesture's muscles (the lids), the smile gesture's, the speech muscles (speechMuscles()).
+#include "core/analyze/Curves.h"
 #include "core/model/FaceTemplate.h"
 
 #include <nlohmann/json.hpp>
@@ -43,6 +44,15 @@ inline constexpr double kFullBlink = 0.9;
 /// eye-blink, smile or mouth-open gesture gives zeros for that part.
 BehaviourMetrics evaluateBehaviour(const FaceTemplate& t, const std::vector<std::vector<double>>& predicted,
                                    const std::vector<std::vector<double>>& truth);
+
+/// Lips against the landmarks' inner-lip opening (MouthOpening.h) on any clip, real ones included: over the frames
+/// with a measured opening, Pearson r of the mean predicted lips-apart (the speech muscles of the mouth regions)
+/// and of jaw-drop (the chin's) against it; NaN when undefined (no frames, a constant curve).
+struct OpeningAgreement {
+    int frames = 0;
+    double lipsR = 0, jawR = 0;
+};
+OpeningAgreement lipsAgainstOpening(const FaceTemplate& t, const std::vector<CurveFrame>& frames);
 
 /// {"blinks": {count, full, both_eyes, any_eye, level_at_closure}, "talking": {frames, smile_mean, smile_max,
 /// smile_frames, open_frames, open_seen}, "lips_apart_r", "jaw_drop_r"} (fractions of the blinks, open_seen a

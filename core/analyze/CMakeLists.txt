@@ -4,6 +4,7 @@ coart_core_module(analyze DEPS io model face SOURCES
   FrameAnalyzer.h FrameAnalyzer.cpp
   Evaluation.h Evaluation.cpp
   BehaviourMetrics.h BehaviourMetrics.cpp
+  MouthOpening.h MouthOpening.cpp
   TemporalFilter.h TemporalFilter.cpp
   Curves.h Curves.cpp
   OpenFaceCsv.h OpenFaceCsv.cpp

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct CurveFrame {
     int frame = 0;
     double time = 0; ///< seconds
     FrameAnalysis analysis;
+    /// The landmarks' inner-lip gap (MouthOpening.h), a measurement beside the curves to check the lips against;
+    /// NaN with the markers aligner or a lost face. Not written to the curves files.
+    double mouthOpening = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Names of the entries per region (for the state columns), from the actor model that produced the frames.

@@ -1,6 +1,7 @@
 #include "core/analyze/StreamAnalyzer.h"
 
 #include "core/Error.h"
+#include "core/analyze/MouthOpening.h"
 #include "core/io/FrameSource.h"
 
 #include <chrono>
@@ -62,6 +63,7 @@ CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* 
     } else {
         const FrameAnalysis raw = analyzer_.analyze(face.normalised);
         out.analysis = options_.smooth ? filter_.update(raw) : raw;
+        out.mouthOpening = innerLipOpening(face.points);
     }
     if (times)
         *times = {ms(start, alignedAt), ms(alignedAt, Clock::now())};

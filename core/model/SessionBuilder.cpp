@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/VideoProbe.h"
+#include "core/model/SpeechGesture.h"
 
 #include <algorithm>
 #include <fstream>
@@ -95,12 +96,19 @@ std::vector<std::string> sessionGestureMuscles(const FaceTemplate& t, const std:
         return {};
     std::vector<int> muscles;
     std::size_t start = 0;
-    for (;;) {
+    if (gesture == kSpeechGesture) {
+        muscles = speechMuscles(t);
+        if (muscles.empty())
+            throw Error("gesture \"speech\" drives the muscles of the template's mouth-open gesture; template \"" + t.name +
+                        "\" has none");
+        start = std::string::npos;
+    }
+    while (start != std::string::npos) {
         const std::size_t plus = gesture.find('+', start);
         const std::string part = gesture.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
         const int g = t.gestureIndex(part);
         if (g < 0) {
-            std::string known = "neutral";
+            std::string known = speechMuscles(t).empty() ? "neutral" : std::string("neutral, ") + kSpeechGesture;
             for (const Gesture& k : t.gestures)
                 known += ", " + k.name;
             throw Error("unknown gesture \"" + part + "\" (template \"" + t.name + "\" has " + known +
@@ -109,9 +117,7 @@ std::vector<std::string> sessionGestureMuscles(const FaceTemplate& t, const std:
         for (int m : t.gestures[static_cast<std::size_t>(g)].muscles)
             if (std::find(muscles.begin(), muscles.end(), m) == muscles.end())
                 muscles.push_back(m);
-        if (plus == std::string::npos)
-            break;
-        start = plus + 1;
+        start = plus == std::string::npos ? plus : plus + 1;
     }
     std::sort(muscles.begin(), muscles.end());
     std::vector<std::string> names;

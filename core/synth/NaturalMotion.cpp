@@ -12,6 +12,7 @@ namespace {
 
 using synthrandom::uniform;
 
+constexpr double kEndAtRest = 0.4; // seconds at rest after the last blink or word of a clip
 constexpr std::size_t kLidLeft = 6, kLidRight = 7, kLipsLeft = 16, kLipsRight = 17, kJaw = 18;
 
 } // namespace
@@ -82,8 +83,10 @@ NaturalMotion::NaturalMotion(std::uint64_t seed, double seconds, double fps, con
     std::mt19937_64 blinkRng(synthrandom::mix(seed, 0xB11));
     // A person at rest blinks about 15–20 times a minute (a blink every 2–5 s, here), including while holding an
     // expression; the first one may come at any moment of the clip.
+    // A clip ends at rest: the last blink and word are over 0.4 s before its end (a clip cut mid-blink would
+    // show the blink as the clip's gesture reaching into the eyes: IncidentalMotion.h).
     if (o.eyes)
-        for (double t = uniform(blinkRng, 0.2, 3.5); t < seconds; t += uniform(blinkRng, 2.0, 5.0)) {
+        for (double t = uniform(blinkRng, 0.2, 3.5); t < seconds - kEndAtRest; t += uniform(blinkRng, 2.0, 5.0)) {
             Blink b;
             b.start = t;
             drawBlinkShape(blinkRng, fps, b);
@@ -111,7 +114,8 @@ NaturalMotion::NaturalMotion(std::uint64_t seed, double seconds, double fps, con
     // A few words (to the director, to oneself) in three clips of four: one utterance of 0.6–1.4 s anywhere in the clip.
     std::mt19937_64 talkRng(synthrandom::mix(seed, 0x7A1C));
     if (o.talk && uniform(talkRng) < 0.75)
-        speech_ = planSpeech(talkRng, seconds, {0.0, std::max(0.0, seconds - 0.8)}, {0.6, 1.4}, {1e9, 1e9});
+        speech_ = planSpeech(talkRng, std::max(0.0, seconds - kEndAtRest), {0.0, std::max(0.0, seconds - 1.2)},
+                             {0.6, 1.4}, {1e9, 1e9});
 }
 
 void NaturalMotion::apply(double t, SynthFrame& f) const

@@ -5,6 +5,9 @@
 #include "core/model/RegionClassifier.h"
 #include "core/model/RegionMask.h"
 #include "core/model/RegionSampler.h"
+#include "core/model/SpeechGesture.h"
+#include "core/train/IncidentalMotion.h"
+#include "core/train/SpeechSamples.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,24 +42,147 @@ ClipSamples sampleClip(const TrainingClip& clip, const RegionSampler& sampler)
     return s;
 }
 
-// The region samples of every clip `take` accepts, side by side (d x total frames with a face).
-template <typename Predicate>
-Eigen::MatrixXd sampleClips(const std::vector<TrainingClip>& clips, const RegionSampler& sampler, Predicate take)
+// The columns of `s` that `flags` leaves unmarked (all of them when fewer than `least` would be left).
+Eigen::MatrixXd unflagged(const ClipSamples& s, const std::vector<bool>& flags, Eigen::Index least)
 {
-    std::vector<Eigen::MatrixXd> parts;
+    const auto kept = static_cast<Eigen::Index>(std::count(flags.begin(), flags.end(), false));
+    if (kept < least)
+        return s.X;
+    Eigen::MatrixXd out(s.X.rows(), kept);
+    Eigen::Index col = 0;
+    for (std::size_t t = 0; t < flags.size(); ++t)
+        if (!flags[t])
+            out.col(col++) = s.X.col(static_cast<Eigen::Index>(t));
+    return out;
+}
+
+Eigen::MatrixXd sideBySide(const std::vector<Eigen::MatrixXd>& parts, Eigen::Index rows)
+{
     Eigen::Index total = 0;
-    for (const auto& c : clips)
-        if (take(c)) {
-            parts.push_back(sampleClip(c, sampler).X);
-            total += parts.back().cols();
-        }
-    Eigen::MatrixXd out(sampler.dimension(), total);
+    for (const auto& p : parts)
+        total += p.cols();
+    Eigen::MatrixXd out(rows, total);
     total = 0;
     for (const auto& p : parts) {
         out.middleCols(total, p.cols()) = p;
         total += p.cols();
     }
     return out;
+}
+
+void appendColumns(Eigen::MatrixXd& m, const std::vector<Eigen::VectorXd>& cols)
+{
+    if (cols.empty())
+        return;
+    const Eigen::Index n = m.cols();
+    m.conservativeResize(cols.front().size(), n + static_cast<Eigen::Index>(cols.size()));
+    for (std::size_t i = 0; i < cols.size(); ++i)
+        m.col(n + static_cast<Eigen::Index>(i)) = cols[i];
+}
+
+// A frame in which a region moved on its own, held back from its rest until the region's own signatures have
+// looked at it (resolveIncidental).
+struct HeldBack {
+    Eigen::VectorXd x;
+    bool neutral;       // from the neutral clip (else from another gesture's clip)
+    std::size_t report; // its run's entry in the report's "incidental_motion"
+};
+
+// A region's samples at rest from the clips `take` accepts (the neutral clip, or the gestures that do not train
+// the region), without the frames in which the region moves on its own (IncidentalMotion.h): those are held back
+// in `held`, and each run of them is reported with the clip's frame numbers.
+template <typename Predicate>
+Eigen::MatrixXd restSamples(const std::vector<TrainingClip>& clips, const RegionSampler& sampler, Predicate take,
+                            const NeutralEnergy* neutral, const RestSpread* reference, const std::string& region,
+                            json& incidental, std::vector<HeldBack>& held)
+{
+    std::vector<Eigen::MatrixXd> parts;
+    for (const auto& c : clips) {
+        if (!take(c))
+            continue;
+        const ClipSamples s = sampleClip(c, sampler);
+        const std::vector<bool> flags =
+            findIncidentalMotion(s.X, reference ? *reference : restSpread(s.X), neutral ? &neutral->mean : nullptr);
+        // A neutral clip keeps at least kLeadFrames + 1 frames for its energy model (BoundedGesture.h).
+        const Eigen::MatrixXd kept = unflagged(s, flags, kLeadFrames + 1);
+        parts.push_back(kept);
+        if (kept.cols() == s.X.cols())
+            continue;
+        std::vector<Eigen::VectorXd> sustained;
+        for (const FrameRange& r : flaggedRuns(flags)) {
+            incidental.push_back({{"clip", c.name},
+                                  {"gesture", c.gesture},
+                                  {"region", region},
+                                  {"frames", {s.frameIndex[static_cast<std::size_t>(r.first)], s.frameIndex[static_cast<std::size_t>(r.last)]}},
+                                  {"from", c.gesture == "neutral" ? "neutral samples" : "rest samples"}});
+            // Incidental motion comes and goes within the clip (a blink, a word). Motion that lasts to the end of
+            // another gesture's clip is that gesture's share of the region (a laugh narrowing the eyes), what its
+            // rest samples are for: it stays.
+            if (c.gesture != "neutral" && r.last + 1 == static_cast<int>(s.X.cols())) {
+                incidental.back()["count"] = 0;
+                incidental.back()["returned"] = r.last - r.first + 1;
+                incidental.back()["action"] = "kept in the region's rest samples: it lasts to the clip's end (the "
+                                              "clip's gesture reaching into the region)";
+                for (int t = r.first; t <= r.last; ++t)
+                    sustained.push_back(s.X.col(t));
+                continue;
+            }
+            for (int t = r.first; t <= r.last; ++t)
+                held.push_back({s.X.col(t), c.gesture == "neutral", incidental.size() - 1});
+        }
+        appendColumns(parts.back(), sustained);
+    }
+    return sideBySide(parts, sampler.dimension());
+}
+
+// Beyond the paper: what a region moves on its own is not all its own muscles. A blink or a word is (the region's
+// signatures match it), and must stay out of its rest; a glance is not (no signature matches it well), and is
+// what the rest is for — the nuisance the gate and the whitening must hold. A first model trained without the
+// held-back frames reads each: those it reports clearly as one of its entries — a cosine (eq. 4) of at least
+// kOwnMotionScore and a gate statistic of at least kOwnMotionGates times its gate — stay out; the others go back
+// to the rest they came from. Clearly, because what the region does only faintly at rest (a laugh narrowing the
+// eyes a little, on the Pexels clip) is better held by the gate than reported (test_realclip's open eyes).
+// Each run's report says which.
+constexpr double kOwnMotionScore = 0.6, kOwnMotionGates = 2.0;
+
+void resolveIncidental(RegionTrainingSet& set, const std::vector<HeldBack>& held, const BasisOptions& basis,
+                       json& incidental)
+{
+    if (held.empty())
+        return;
+    const RegionModel first = trainRegion(set, basis);
+    std::vector<Eigen::VectorXd> neutralBack, restBack;
+    std::map<std::size_t, std::map<std::string, int>> own; // report entry → the entries its frames were read as
+    std::map<std::size_t, int> back;
+    for (const HeldBack& h : held) {
+        const RegionState st = classifyRegion(first, h.x);
+        if (!st.neutral() && st.score >= kOwnMotionScore && st.energy >= kOwnMotionGates * first.gate.threshold) {
+            ++own[h.report][first.entries[static_cast<std::size_t>(st.entry)].name];
+        } else {
+            ++back[h.report];
+            (h.neutral ? neutralBack : restBack).push_back(h.x);
+        }
+    }
+    appendColumns(set.neutral, neutralBack);
+    appendColumns(set.rest, restBack);
+    for (std::size_t i = 0; i < incidental.size(); ++i) {
+        json& r = incidental[i];
+        if (r.contains("action"))
+            continue;
+        int ownFrames = 0;
+        json readAs = json::object();
+        for (const auto& [entry, n] : own[i]) {
+            readAs[entry] = n;
+            ownFrames += n;
+        }
+        r["count"] = ownFrames;
+        r["returned"] = back[i];
+        r["read_as"] = readAs;
+        r["action"] = ownFrames > 0 ? "left out of the region's " + r["from"].get<std::string>() +
+                                          " (gate, noise whitening" + (r["from"] == "neutral samples" ? ", mean)" : ")")
+                                    : "kept in the region's " + r["from"].get<std::string>() +
+                                          ": not the region's own motion (a glance, a neighbour)";
+    }
 }
 
 std::vector<int> intersect(const std::vector<int>& a, const std::vector<int>& b)
@@ -133,6 +259,40 @@ json crossValidate(const RegionTrainingSet& set, const BasisOptions& basis, int 
                      {"held_out", counts.second}};
     j["per_entry"] = per;
     return j;
+}
+
+// The speech pseudo-muscle of a region (SpeechSamples.h): an entry "speech" from each speech clip, driving the
+// clip's muscles in the region, its levels against the widest opening the region's jaw entries were trained on.
+void addSpeechEntries(const std::vector<const TrainingClip*>& speech, const RegionSampler& sampler, const Region& region,
+                      const NeutralEnergy& neutral, RegionTrainingSet& set, json& entriesReport)
+{
+    if (speech.empty())
+        return;
+    double widest = 0;
+    for (const auto& e : set.entries) {
+        const std::vector<int> jaw = intersect(e.muscles, speech.front()->muscles);
+        if (jaw.size() == e.muscles.size())
+            widest = std::max(widest, differenceEnergy(e.samples, neutral.mean, neutral).maxCoeff());
+    }
+    for (const TrainingClip* c : speech) {
+        const ClipSamples s = sampleClip(*c, sampler);
+        const SpeechSamples sp =
+            speechSamples(s.X, neutral, widest, "clip \"" + c->name + "\", region \"" + region.name + "\"");
+        RegionTrainingSet::Entry entry;
+        entry.name = kSpeechGesture;
+        entry.muscles = intersect(c->muscles, region.muscles);
+        entry.samples = sp.samples;
+        entry.levels = sp.levels;
+        set.entries.push_back(std::move(entry));
+        const auto [first, last] = std::minmax_element(sp.frames.begin(), sp.frames.end());
+        entriesReport.push_back({{"entry", kSpeechGesture},
+                                 {"clip", c->name},
+                                 {"muscles", set.entries.back().muscles},
+                                 {"range", {s.frameIndex[static_cast<std::size_t>(*first)], s.frameIndex[static_cast<std::size_t>(*last)]}},
+                                 {"automatic", true},
+                                 {"states", static_cast<int>(sp.frames.size())},
+                                 {"levels_against", widest > 0 ? "the widest trained opening" : "the clip's widest frame"}});
+    }
 }
 
 } // namespace
@@ -255,6 +415,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
                                 {"use_proposed_regions", o.useProposedRegions}};
     json regionsReport = json::array();
     json untrainedRegions = json::array();
+    json incidental = json::array(); // frames in which a region moved on its own in a clip that does not train it
 
     const double regionShare = 1.0 / double(t.regions.size());
     for (std::size_t j = 0; j < t.regions.size(); ++j) {
@@ -264,16 +425,33 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
 
         RegionTrainingSet set;
         set.region = region.name;
-        set.neutral = sampleClips(clips, sampler, [](const TrainingClip& c) { return c.gesture == "neutral"; });
+        // Issue 28: the region at rest is what its neutral and rest samples show only when it is at rest. A blink
+        // in the neutral clip or in another gesture's clip would otherwise become part of the eyes' "rest": the
+        // noise whitening would shrink the blink's direction and the gate would rise over it (the gate statistic's
+        // spread over rest), and a clip of another gesture would silence the eyes. Each region therefore holds
+        // back the frames in which it moves on its own (a blink, a word, a glance), found against the clip's own
+        // rest (IncidentalMotion.h; the neutral clip's spread, measured without them, keeps a still clip's noise
+        // from counting as motion in the others), and leaves out those its own signatures recognise
+        // (resolveIncidental).
+        std::vector<HeldBack> held;
+        const std::size_t firstIncidental = incidental.size();
+        set.neutral = restSamples(clips, sampler, [](const TrainingClip& c) { return c.gesture == "neutral"; }, nullptr,
+                                  nullptr, region.name, incidental, held);
         const NeutralEnergy neutral = neutralEnergy(set.neutral);
+        const RestSpread neutralSpread = restSpread(set.neutral);
 
         json entriesReport = json::array();
+        std::vector<const TrainingClip*> speech; // trained after the gestures, against their widest opening
         for (const auto& c : clips) {
             if (c.gesture == "neutral")
                 continue;
             const std::vector<int> muscles = intersect(c.muscles, region.muscles);
             if (muscles.empty())
                 continue;
+            if (c.gesture == kSpeechGesture) {
+                speech.push_back(&c);
+                continue;
+            }
             const ClipSamples s = sampleClip(c, sampler);
             const std::string who = "clip \"" + c.name + "\", region \"" + region.name + "\"";
             FrameRange range;
@@ -311,6 +489,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
                                      {"automatic", automatic},
                                      {"states", static_cast<int>(cols.size())}});
         }
+        addSpeechEntries(speech, sampler, region, neutral, set, entriesReport);
         if (set.entries.empty()) {
             // A session that records only some gestures (e.g. neutral + smile) trains the regions it actuates; this
             // one keeps its neutral mean, no basis and no entries, so analysis reports it neutral (untrained).
@@ -326,6 +505,8 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             for (int m : region.muscles)
                 missing.push_back(t.muscles[static_cast<std::size_t>(m)].name);
             untrainedRegions.push_back(region.name);
+            for (std::size_t i = firstIncidental; i < incidental.size(); ++i) // no signatures to read them with
+                incidental[i]["action"] = "left out of the region's neutral mean (the region is untrained)";
             regionsReport.push_back({{"region", region.name},
                                      {"untrained", true},
                                      {"missing_muscles", missing},
@@ -337,9 +518,11 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             continue;
         }
         if (o.restFromOtherGestures)
-            set.rest = sampleClips(clips, sampler, [&](const TrainingClip& c) {
-                return c.gesture != "neutral" && intersect(c.muscles, region.muscles).empty();
-            });
+            set.rest = restSamples(
+                clips, sampler,
+                [&](const TrainingClip& c) { return c.gesture != "neutral" && intersect(c.muscles, region.muscles).empty(); },
+                &neutral, &neutralSpread, region.name, incidental, held);
+        resolveIncidental(set, held, o.basis, incidental);
 
         RegionTrainingReport rep;
         model.regions.push_back(trainRegion(set, o.basis, &rep));
@@ -398,6 +581,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
                     {"summary", summary},
                     {"proposed_regions", proposalReport},
                     {"untrained_regions", untrainedRegions},
+                    {"incidental_motion", incidental},
                     {"trained_on", o.useProposedRegions ? "proposed regions" : "template regions"}};
     report(1.0, "done");
     return model;

@@ -94,6 +94,12 @@ NeutralEnergy neutralEnergy(const Eigen::MatrixXd& neutral, const NeutralDriftOp
     return n;
 }
 
+Eigen::VectorXd differenceEnergy(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
+                                 const NeutralEnergy& neutral)
+{
+    return energies(samples, reference, neutral.nuisance);
+}
+
 BoundedGestureResult findBoundedGesture(const Eigen::MatrixXd& clip, const NeutralEnergy& neutral,
                                         const std::string& who, const BoundedGestureOptions& o)
 {

@@ -40,6 +40,11 @@ struct NeutralDriftOptions {
 /// they are not finite.
 NeutralEnergy neutralEnergy(const Eigen::MatrixXd& neutral, const NeutralDriftOptions& options = {});
 
+/// ‖P(x_t − reference)‖ per column of `samples` (d x T), P projecting out the neutral drift directions: how far
+/// each sample stands from `reference` in what the neutral clip does not explain.
+Eigen::VectorXd differenceEnergy(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
+                                 const NeutralEnergy& neutral);
+
 /// Energies are measured against the mean of a clip's first frames (the actor at rest before the gesture), so
 /// lighting and pose that differ between clips do not count as motion.
 inline constexpr int kLeadFrames = 3;

@@ -4,6 +4,8 @@ coart_core_module(train DEPS io model face SOURCES
   FastIca.h FastIca.cpp
   SignatureBasis.h SignatureBasis.cpp
   BoundedGesture.h BoundedGesture.cpp
+  IncidentalMotion.h IncidentalMotion.cpp
+  SpeechSamples.h SpeechSamples.cpp
   ActorTrainer.h ActorTrainer.cpp
   RoiProposal.h RoiProposal.cpp
   SessionLoader.h SessionLoader.cpp

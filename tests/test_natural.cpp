@@ -1,0 +1,181 @@
+// Training from natural footage (issue 28), on the natural synthetic session (`coart synth session --natural`):
+// the actor blinks, glances, breathes and talks in the clips of other gestures, as a real actor does, and a
+// clip of one gesture must not take away what another clip taught. One session (markers, so the aligner is the
+// truth's), trained with and without a mouth clip that carries a blink, analysed on an unseen talking
+// performance of the same identity; the behaviours are asserted, never timings.
+#include "core/analyze/BehaviourMetrics.h"
+#include "core/analyze/StreamAnalyzer.h"
+#include "core/model/FaceTemplate.h"
+#include "core/synth/FaceRenderer.h"
+#include "core/synth/PerformanceGenerator.h"
+#include "core/synth/SessionGenerator.h"
+#include "core/train/ActorTrainer.h"
+#include "core/train/SessionLoader.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+
+using namespace coart;
+
+namespace {
+
+constexpr int kIdentity = 6;
+
+// The eye-left region's entry for the eyelid, or null.
+const nlohmann::json* eyelidEntry(const ActorModel& m, const char* region)
+{
+    for (const auto& r : m.report["regions"])
+        if (r["region"] == region)
+            for (const auto& e : r["entries"])
+                if (e["entry"].get<std::string>().rfind("eyelid", 0) == 0)
+                    return &e;
+    return nullptr;
+}
+
+double gateOf(const ActorModel& m, const char* region)
+{
+    const FaceTemplate& t = m.faceTemplate;
+    return m.regions[static_cast<std::size_t>(t.regionIndex(region))].gate.threshold;
+}
+
+} // namespace
+
+class TestNatural : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir dir_;
+    std::vector<TrainingClip> clips_;
+    SessionManifest manifest_;
+    std::vector<SynthFrame> performance_;
+    std::vector<cv::Mat> rendered_;
+    std::vector<std::vector<double>> truth_;
+    ActorModel all_, without_;
+    std::string blinkingClip_;
+    BehaviourMetrics allBehaviour_, withoutBehaviour_;
+
+    std::vector<std::vector<double>> analyse(const ActorModel& model) const
+    {
+        StreamAnalyzer a(model);
+        std::vector<std::vector<double>> out;
+        for (std::size_t f = 0; f < rendered_.size(); ++f)
+            out.push_back(a.push(rendered_[f], double(f) / 30).analysis.levels);
+        return out;
+    }
+
+    ActorModel train(const std::vector<TrainingClip>& clips) const
+    {
+        ActorTrainingOptions o;
+        o.crossValidationFolds = 0;
+        o.proposeRegions = false;
+        o.normalisation = normalisationOf(loadOptions());
+        return trainActor("natural", defaultTemplate(), clips, o);
+    }
+
+    static SessionLoadOptions loadOptions()
+    {
+        SessionLoadOptions lo;
+        lo.aligner = "markers";
+        return lo;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        SessionOptions so;
+        so.identity = kIdentity;
+        so.seed = 4;
+        so.markers = true;
+        so.natural = true;
+        manifest_ = generateSession(so, dir_.path().toStdString());
+        clips_ = loadSession(manifest_, defaultTemplate(), loadOptions());
+        // A mouth clip whose truth holds a full blink (the issue's "mouth-open clip whose frames contain a blink").
+        for (const SessionClip& c : manifest_.clips) {
+            const bool mouth = c.gesture == "smile" || c.gesture == "mouth-open" || c.gesture == "frown-mouth" ||
+                               c.gesture == "cheek-pinch";
+            const bool blinks = std::any_of(c.levels.begin(), c.levels.end(), [](const std::vector<double>& l) {
+                return l[6] > 0.9 && l[7] > 0.9;
+            });
+            if (mouth && blinks && blinkingClip_.empty())
+                blinkingClip_ = c.name;
+        }
+        QVERIFY2(!blinkingClip_.empty(), "the natural session has no mouth clip with a blink in it");
+        qInfo("the mouth clip with a blink: %s", blinkingClip_.c_str());
+
+        PerformanceOptions po;
+        po.identity = kIdentity;
+        po.seed = 12;
+        po.seconds = 24;
+        po.markers = true;
+        po.talk = true;
+        performance_ = planPerformance(po);
+        const FaceRenderer renderer(makeIdentity(kIdentity), po.size);
+        for (const SynthFrame& f : performance_) {
+            rendered_.push_back(renderer.render(f));
+            truth_.emplace_back(f.levels.begin(), f.levels.end());
+        }
+
+        all_ = train(clips_);
+        std::vector<TrainingClip> fewer;
+        for (const TrainingClip& c : clips_)
+            if (c.name != blinkingClip_)
+                fewer.push_back(c);
+        without_ = train(fewer);
+        allBehaviour_ = evaluateBehaviour(all_.faceTemplate, analyse(all_), truth_);
+        withoutBehaviour_ = evaluateBehaviour(without_.faceTemplate, analyse(without_), truth_);
+        for (const auto* b : {&withoutBehaviour_, &allBehaviour_})
+            qInfo("%s: %d blinks, both eyes on %d, any on %d, level at closure %.2f; talking %d frames, smile mean "
+                  "%.3f max %.2f, lips seen open on %d of %d; lips-apart r %.2f, jaw r %.2f",
+                  b == &allBehaviour_ ? "all clips" : ("without " + blinkingClip_).c_str(), b->blinks.blinks,
+                  b->blinks.bothEyes, b->blinks.anyEye, b->blinks.levelAtClosure, b->talking.frames,
+                  b->talking.smileMean, b->talking.smileMax, b->talking.openSeen, b->talking.open, b->lipsApartR,
+                  b->jawDropR);
+    }
+
+    void aBlinkInAMouthClipDoesNotSilenceTheEyes()
+    {
+        // Issue 28: a mouth clip whose frames hold a blink took the blink away from the eyes (their gate rose over
+        // it). With it, every blink of the performance still reaches both eyes, as without it.
+        QVERIFY(allBehaviour_.blinks.full >= 3);
+        for (const auto* b : {&withoutBehaviour_, &allBehaviour_}) {
+            QVERIFY2(b->blinks.bothEyes >= b->blinks.blinks * 9 / 10, b == &allBehaviour_ ? "all clips" : "without");
+            QVERIFY(b->blinks.levelAtClosure >= 0.5);
+        }
+        // The eye regions' gates do not move with a clip that does not train them …
+        for (const char* region : {"eye-left", "eye-right"}) {
+            QVERIFY2(gateOf(all_, region) <= 1.1 * gateOf(without_, region), region);
+            const nlohmann::json* lid = eyelidEntry(all_, region);
+            QVERIFY(lid);
+            QVERIFY((*lid)["peak_over_gate"].get<double>() > 1.5);
+        }
+        // … and the report says where the eyes moved on their own, what they were read as (the blink) and what
+        // training did with it.
+        for (const char* region : {"eye-left", "eye-right"}) {
+            int blinks = 0;
+            for (const auto& i : all_.report.value("incidental_motion", nlohmann::json::array()))
+                if (i["clip"] == blinkingClip_ && i["region"] == region && i["count"].get<int>() > 0) {
+                    QVERIFY(i["action"].get<std::string>().rfind("left out", 0) == 0);
+                    for (const auto& [entry, n] : i["read_as"].items())
+                        blinks += entry.rfind("eyelid", 0) == 0 ? n.get<int>() : 0;
+                }
+            QVERIFY2(blinks >= 2, region);
+        }
+    }
+
+    void talkingIsNotASmile()
+    {
+        // The performer talks (jaw and lips, syllable by syllable) without smiling: the character talks — its lips
+        // part on most frames the performer's are open — and does not smile.
+        QVERIFY(allBehaviour_.talking.frames >= 100);
+        QVERIFY(allBehaviour_.talking.open >= 30);
+        QVERIFY2(allBehaviour_.talking.openSeen >= allBehaviour_.talking.open * 6 / 10,
+                 qPrintable(QString("%1 of %2").arg(allBehaviour_.talking.openSeen).arg(allBehaviour_.talking.open)));
+        QVERIFY2(allBehaviour_.talking.smileMean <= 0.03, qPrintable(QString::number(allBehaviour_.talking.smileMean)));
+        QVERIFY(allBehaviour_.talking.smileFrames <= allBehaviour_.talking.frames / 20);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestNatural)
+#include "test_natural.moc"
