@@ -175,6 +175,26 @@ private slots:
         QVERIFY2(allBehaviour_.talking.smileMean <= 0.03, qPrintable(QString::number(allBehaviour_.talking.smileMean)));
         QVERIFY(allBehaviour_.talking.smileFrames <= allBehaviour_.talking.frames / 20);
     }
+
+    void lipsApartRisesWithTheTruth()
+    {
+        // The lips' level follows the opening of the performer's mouth: it grows from closed to half open to
+        // open lips (the truth's lips-apart in thirds), and goes with it frame by frame.
+        double sum[3] = {0, 0, 0};
+        int n[3] = {0, 0, 0};
+        const std::vector<std::vector<double>> levels = analyse(all_);
+        for (std::size_t f = 0; f < truth_.size(); ++f) {
+            const double open = (truth_[f][16] + truth_[f][17]) / 2;
+            const int bin = open < 0.05 ? 0 : open < 0.25 ? 1 : 2;
+            sum[bin] += (levels[f][16] + levels[f][17]) / 2;
+            ++n[bin];
+        }
+        QVERIFY(n[0] > 30 && n[1] > 30 && n[2] > 30);
+        qInfo("lips-apart read %.3f / %.3f / %.3f on closed / half-open / open lips", sum[0] / n[0], sum[1] / n[1],
+              sum[2] / n[2]);
+        QVERIFY(sum[0] / n[0] < sum[1] / n[1] && sum[1] / n[1] < sum[2] / n[2]);
+        QVERIFY2(allBehaviour_.lipsApartR >= 0.5, qPrintable(QString::number(allBehaviour_.lipsApartR)));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestNatural)

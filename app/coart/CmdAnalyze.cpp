@@ -5,7 +5,9 @@
 #include "app/coart/Commands.h"
 #include "app/coart/CurvesOutput.h"
 #include "core/Error.h"
+#include "core/analyze/BehaviourMetrics.h"
 #include "core/analyze/StreamAnalyzer.h"
+#include "core/io/TextFile.h"
 #include "core/io/FrameSource.h"
 #include "core/live/BlendshapeMappingJson.h"
 #include "core/live/FramePacer.h"
@@ -13,9 +15,11 @@
 #include "db/TakeRecorder.h"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace coart::cli {
 
@@ -58,6 +62,28 @@ struct OscOptions {
     }
 };
 
+// The lips against the lips (issue 28): the opening measured on the landmarks beside the levels, and their r.
+void writeOpening(const std::string& file, const FaceTemplate& t, const std::vector<CurveFrame>& frames)
+{
+    const int lipsLeft = t.muscleIndex("lips-apart-left"), lipsRight = t.muscleIndex("lips-apart-right"),
+              jaw = t.muscleIndex("jaw-drop");
+    if (lipsLeft < 0 || lipsRight < 0 || jaw < 0)
+        throw Error("--opening: the template has no lips-apart-left, lips-apart-right or jaw-drop");
+    std::ostringstream csv;
+    csv << "frame,opening,lips-apart-left,lips-apart-right,jaw-drop\n";
+    for (const CurveFrame& f : frames) {
+        const auto level = [&](int m) { return f.analysis.levels[static_cast<std::size_t>(m)]; };
+        csv << f.frame << ",";
+        if (std::isfinite(f.mouthOpening))
+            csv << f.mouthOpening;
+        csv << "," << level(lipsLeft) << "," << level(lipsRight) << "," << level(jaw) << "\n";
+    }
+    writeTextFileAtomic(file, csv.str(), "mouth opening CSV");
+    const OpeningAgreement a = lipsAgainstOpening(t, frames);
+    std::cout << file << ": lips-apart r " << a.lipsR << ", jaw-drop r " << a.jawR
+              << " against the landmarks' inner-lip opening over " << a.frames << " frames\n";
+}
+
 } // namespace
 
 void addAnalyzeCommand(CLI::App& app)
@@ -73,6 +99,10 @@ void addAnalyzeCommand(CLI::App& app)
     cmd->add_option("--take", take, "Record the analysis as a take of this name in the project, frame by frame "
                                     "(a failure mid-stream keeps the frames so far)");
     osc.addOptions(cmd);
+    static std::string opening;
+    cmd->add_option("--opening", opening,
+                    "Also write OPENING.csv: per frame the landmarks' inner-lip opening (over the eye distance) beside "
+                    "the lips-apart and jaw-drop levels, to check that the lips follow the lips (landmarks aligner)");
     cmd->callback([] {
         if (curves.out.empty() && osc.address.empty() && take.empty())
             throw Error("give --out FILE, --osc HOST:PORT or both, and/or --take NAME");
@@ -131,6 +161,8 @@ void addAnalyzeCommand(CLI::App& app)
             std::cout << " → OSC " << osc.scheme << " " << sender->target() << " (" << sender->packetsSent()
                       << " packets)";
         std::cout << "\n";
+        if (!opening.empty())
+            writeOpening(opening, model.faceTemplate, frames);
     });
 }
 
