@@ -51,9 +51,10 @@ void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>
     // Issue 28: which clips showed a region moving on its own (a blink in a smile clip) and what training did.
     for (const auto& i : report.value("incidental_motion", nlohmann::json::array())) {
         std::cout << "  incidental motion: " << i["region"].get<std::string>() << " in clip \""
-                  << i["clip"].get<std::string>() << "\", frames";
-        for (const auto& r : i["frames"])
-            std::cout << " " << r[0] << "-" << r[1];
+                  << i["clip"].get<std::string>() << "\", frames " << i["frames"][0] << "-" << i["frames"][1];
+        if (i.contains("read_as"))
+            for (const auto& [entry, n] : i["read_as"].items())
+                std::cout << " (" << n << " read as " << entry << ")";
         std::cout << ": " << i["action"].get<std::string>() << "\n";
     }
     for (const auto& [key, s] : report["summary"].items())
