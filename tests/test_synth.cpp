@@ -62,6 +62,17 @@ QString errorOf(F&& f)
 using Run = coart::test::CliRun;
 using coart::test::runCoart;
 
+// A session small and short enough to write quickly (180x120 at 15 fps).
+SessionOptions smallSession(int identity, std::uint64_t seed)
+{
+    SessionOptions o;
+    o.identity = identity;
+    o.seed = seed;
+    o.size = {180, 120};
+    o.fps = 15;
+    return o;
+}
+
 int countFrames(const std::string& file)
 {
     cv::VideoCapture cap(file, cv::CAP_FFMPEG);
@@ -297,11 +308,7 @@ private slots:
     void sessionWritesVideosAndAManifestThatRoundTrips()
     {
         QTemporaryDir dir;
-        SessionOptions o;
-        o.identity = 4;
-        o.seed = 21;
-        o.size = {180, 120};
-        o.fps = 15;
+        SessionOptions o = smallSession(4, 21);
         o.markers = true;
         o.coarticulation = true;
         const SessionManifest written = generateSession(o, dir.path().toStdString());
@@ -592,11 +599,7 @@ private slots:
     void naturalSessionManifestHasTheTruth()
     {
         QTemporaryDir dir;
-        SessionOptions o;
-        o.identity = 2;
-        o.seed = 3;
-        o.size = {180, 120};
-        o.fps = 15;
+        SessionOptions o = smallSession(2, 3);
         o.natural = true;
         const SessionManifest written = generateSession(o, dir.path().toStdString());
         const SessionManifest m = loadSessionManifest(dir.filePath("manifest.json").toStdString());
