@@ -134,7 +134,10 @@ bool Connection::reopen()
     // An in-memory database would come back empty.
     if (mode_ == Mode::Memory || sqlite3_next_stmt(db_, nullptr) != nullptr || sqlite3_get_autocommit(db_) == 0)
         return false;
-    // Not a "close if unused" (sqlite3_close_v2 would defer it): nothing is open, so it closes now.
+    // Closing a handle that lost its locks would find no other user of the file, checkpoint the log into it and
+    // delete the log: a write nobody asked for, beside another program that may be using that log. So no
+    // checkpoint on this close. Not a "close if unused" (sqlite3_close_v2 would defer it): nothing is open.
+    sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
     sqlite3_close(db_);
     db_ = nullptr;
     open();

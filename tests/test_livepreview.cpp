@@ -467,9 +467,12 @@ private slots:
         QSignalSpy failed(&preview, &ui::LivePreview::failed);
         QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
         db::Connection& c = document->project().connection();
+        bool limited = false;
         QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
-            if (frame == 10) // the project may not grow by a single page from now on
+            if (frame >= 10 && !limited) { // the project may not grow by a single page from now on
                 document->project().setSizeLimit(c.scalar("PRAGMA page_count") * c.scalar("PRAGMA page_size"));
+                limited = true;
+            }
         });
         QVERIFY(preview.start());
         QVERIFY(preview.startRecording("full"));

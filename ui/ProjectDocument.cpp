@@ -56,38 +56,36 @@ ProjectDocument::FileCheck ProjectDocument::checkFile()
         return FileCheck::Gone;
     }
     goneSaid_ = false;
-    bool reopened = false;
+    // Another program's commits show in data_version, read on this connection even while its locks are gone.
+    const long long version = project_->dataVersion();
+    const bool changed = version != dataVersion_;
+    bool restored = false;
     if (const auto holders = project_->lockHolders(); holders && !holders->self) {
         if (!project_->reacquireLocks())
             return FileCheck::Busy;
-        reopened = true;
+        restored = true;
+        emit changedOutside(tr("%1: the studio had lost its locks on the file (something read it behind SQLite's "
+                               "back) and has taken them again")
+                                .arg(path()));
     }
-    const long long version = project_->dataVersion();
-    // A new connection counts data_version anew; while the locks were gone another program may also have
-    // written unseen, so a reopen is taken as a change made elsewhere.
-    if (!reopened && version == dataVersion_)
-        return FileCheck::Unchanged;
-    dataVersion_ = version;
+    dataVersion_ = project_->dataVersion(); // a new connection counts anew
+    if (!changed)
+        return restored ? FileCheck::LocksRestored : FileCheck::Unchanged;
     undoStack_->clear();
     characters_.clear();
     template_ = project_->faceTemplate();
     emit reset();
-    emit changedOutside(
-        reopened ? tr("%1: the studio had lost its locks on the file (something read it behind SQLite's back) and "
-                      "has taken them again; the views were reloaded and the undo history cleared")
-                       .arg(path())
-                 : tr("%1 was changed by another program: the views were reloaded and the undo history cleared "
-                      "(undoing an older step would have written over that change)")
-                       .arg(path()));
-    return reopened ? FileCheck::LocksRestored : FileCheck::ChangedElsewhere;
+    emit changedOutside(tr("%1 was changed by another program: the views were reloaded and the undo history cleared "
+                           "(undoing an older step would have written over that change)")
+                            .arg(path()));
+    return FileCheck::ChangedElsewhere;
 }
 
 bool ProjectDocument::push(DocumentCommand* command)
 {
     std::unique_ptr<DocumentCommand> owned(command);
     // The command was made from what the views show: if the file changed under them, it is not done.
-    const FileCheck check = checkFile();
-    if (check == FileCheck::ChangedElsewhere || check == FileCheck::LocksRestored) {
+    if (checkFile() == FileCheck::ChangedElsewhere) {
         lastError_ = tr("%1 changed outside the studio just before \"%2\": the views now show the file as it is; "
                         "do it again")
                          .arg(path(), command->text());

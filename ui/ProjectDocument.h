@@ -10,8 +10,8 @@
 //
 // The file beside other programs: once a second, and before every push, the document checks that SQLite still
 // holds its locks on the file (a read of the file by anything else in the process cancels them: db/FileLocks.h)
-// and takes them back when lost, and asks SQLite whether another program committed to the file (PRAGMA
-// data_version). A change made elsewhere reloads every view and clears the undo stack — its commands hold
+// and takes them back when lost (without a checkpoint or any other write), and asks SQLite whether another program
+// committed to the file (PRAGMA data_version, read on the connection before it is reopened). A change made elsewhere reloads every view and clears the undo stack — its commands hold
 // snapshots taken before that change, and undoing one would write over it — and the push that noticed it is
 // refused (the user does it again on what the views now show).
 #include "core/model/FaceTemplate.h"
