@@ -40,3 +40,21 @@ if(NOT OpenCV_FOUND)
       INTERFACE_INCLUDE_DIRECTORIES "${COART_OPENCV_INCLUDE}")
   endforeach()
 endif()
+
+# The voice (core/audio, core/lipsync): FFmpeg's demuxers, decoders and resampler read the audio of any clip;
+# PocketSphinx (with sphinxbase) recognises phonemes with its US-English acoustic model (pocketsphinx-en-us).
+# Debian 12 ships pkg-config files only.
+pkg_check_modules(FFMPEG_AUDIO REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswresample libavutil)
+add_library(FFmpeg::audio ALIAS PkgConfig::FFMPEG_AUDIO)
+pkg_check_modules(POCKETSPHINX REQUIRED IMPORTED_TARGET GLOBAL pocketsphinx sphinxbase)
+# Debian 12's sphinxbase.pc names /usr/include/sphinxbase, which the package does not ship (its headers are under
+# the multiarch folder); CMake refuses an imported target with a missing include folder.
+get_target_property(COART_PS_INCLUDES PkgConfig::POCKETSPHINX INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER COART_PS_INCLUDES EXCLUDE REGEX "^/usr/include/sphinxbase$")
+set_target_properties(PkgConfig::POCKETSPHINX PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${COART_PS_INCLUDES}")
+add_library(PocketSphinx::pocketsphinx ALIAS PkgConfig::POCKETSPHINX)
+# espeak-ng: the voice tests' synthetic speech with known phoneme timing (tests/support/EspeakSpeech).
+if(COART_BUILD_TESTS)
+  pkg_check_modules(ESPEAKNG REQUIRED IMPORTED_TARGET GLOBAL espeak-ng)
+  add_library(espeak-ng::espeak-ng ALIAS PkgConfig::ESPEAKNG)
+endif()

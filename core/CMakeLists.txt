@@ -1,7 +1,8 @@
 # core/ — the CoArt engine, one static library per folder (OpenCV's module layout). OpenCV, Eigen, dlib; never Qt
 # Widgets or SQL (no module links them, so a stray include fails to build). The declared order, lowest first:
 #
-#     io → model → face, synth → train → analyze → render, live → art → pipeline        (svg, toy: beside, see below)
+#     io → audio → lipsync → model → face, synth → train → analyze → render, live → art → pipeline
+#                                                                                  (svg, toy: beside, see below)
 #
 # A module may use only the modules it declares (DEPS), all of them earlier in the order. Static archives do not
 # resolve their symbols when they are made, so each module also gets a layer check: an executable that links
@@ -34,6 +35,8 @@ function(coart_core_module name)
 endfunction()
 
 add_subdirectory(io)
+add_subdirectory(audio)
+add_subdirectory(lipsync)
 add_subdirectory(model)
 add_subdirectory(face)
 add_subdirectory(synth)
@@ -49,4 +52,4 @@ add_subdirectory(toy)
 add_library(coart_core INTERFACE)
 add_library(coart::core ALIAS coart_core)
 target_link_libraries(coart_core INTERFACE
-  coart_io coart_model coart_face coart_train coart_analyze coart_render coart_live coart_art coart_pipeline)
+  coart_io coart_audio coart_lipsync coart_model coart_face coart_train coart_analyze coart_render coart_live coart_art coart_pipeline)

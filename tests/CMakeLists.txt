@@ -119,3 +119,16 @@ add_dependencies(test_wizard coart)
 # What the fuzzers found (make fuzz): each input of tests/data/fuzz/TARGET/ through that target's reader, refused
 # with a coart::Error.
 coart_add_test(test_fuzz_regressions LABEL core SOURCES test_fuzz_regressions.cpp LIBS coart_fuzzreaders Qt6::Core)
+
+# The voice (issue 25): audio decoding, voice activity, phoneme recognition, mouth cues and `coart lipsync`, on
+# synthetic speech with known timing (espeak-ng) in the containers ffmpeg makes from it.
+add_library(coart_speech STATIC support/EspeakSpeech.h support/EspeakSpeech.cpp)
+target_link_libraries(coart_speech PUBLIC coart::lipsync PRIVATE espeak-ng::espeak-ng)
+coart_target_warnings(coart_speech)
+coart_add_test(test_voice LABEL core SOURCES test_voice.cpp LIBS coart::core coart_speech Qt6::Core TIMEOUT 300)
+add_dependencies(test_voice coart)
+# The accuracy and speed figures of docs/lipsync.md (run by hand: build/tests/lipsync_eval).
+add_executable(lipsync_eval lipsync_eval.cpp)
+set_target_properties(lipsync_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+target_link_libraries(lipsync_eval PRIVATE coart::lipsync coart::face coart_speech)
+coart_target_warnings(lipsync_eval)

@@ -24,5 +24,6 @@ void addImportCommand(CLI::App& app);
 void addOscMappingCommand(CLI::App& app);
 void addTakeCommand(CLI::App& app);
 void addSessionCommand(CLI::App& app);
+void addLipsyncCommand(CLI::App& app);
 
 } // namespace coart::cli

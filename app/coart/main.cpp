@@ -34,6 +34,7 @@ int main(int argc, char** argv)
     coart::cli::addOscMappingCommand(app);
     coart::cli::addTakeCommand(app);
     coart::cli::addSessionCommand(app);
+    coart::cli::addLipsyncCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,406 @@
+// core/audio + core/lipsync + `coart lipsync`: the voice drives the mouth. Real files throughout: espeak-ng speaks
+// English with known phoneme timing (tests/support/EspeakSpeech), ffmpeg turns the WAV into the containers users
+// bring (MP4/AAC, MKV/Opus, a video whose audio starts late), FFmpeg's libraries decode them, PocketSphinx and the
+// phonetic recogniser hear them. Behaviour is asserted, never timings.
+#include "core/Error.h"
+#include "core/audio/AudioDecoder.h"
+#include "core/lipsync/LipSync.h"
+#include "core/lipsync/MouthCueBuilder.h"
+#include "core/lipsync/MouthCueFile.h"
+#include "core/lipsync/PhoneShapes.h"
+#include "tests/support/CoartProcess.h"
+#include "tests/support/EspeakSpeech.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <memory>
+
+using namespace coart;
+
+namespace {
+
+// Consonants at the start, middle and end of words, each closure between two vowels or next to another consonant.
+const char* kDialog = "Bob bought my big maple table. Mum may bake a pumpkin pie.";
+constexpr double kLeadingSilence = 0.6; // s before the speech: silence the cues must show as X
+
+// Runs ffmpeg quietly; returns its error output when it fails, else an empty string.
+QByteArray ffmpeg(const QStringList& args)
+{
+    QProcess p;
+    p.start("ffmpeg", QStringList{"-hide_banner", "-loglevel", "error", "-y"} + args);
+    if (!p.waitForFinished(60000) || p.exitCode() != 0)
+        return "ffmpeg " + args.join(' ').toUtf8() + ": " + p.readAllStandardError();
+    return {};
+}
+
+bool overlaps(const MouthCue& c, double from, double to) { return c.start < to && from < c.end; }
+
+double voiceOnset(const LipSyncResult& r) { return r.voice.empty() ? -1 : r.voice.front().start; }
+
+} // namespace
+
+class TestVoice : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir dir_;
+    QString wav_;
+    test::Speech speech_;
+    std::unique_ptr<PhoneRecognizer> sphinx_;
+
+    QString path(const QString& name) const { return dir_.filePath(name); }
+
+private slots:
+    void initTestCase()
+    {
+        if (QStandardPaths::findExecutable("ffmpeg").isEmpty())
+            QFAIL("ffmpeg is not on PATH (Debian package ffmpeg; `make deps`)");
+        wav_ = path("speech.wav");
+        speech_ = test::speakToWav(kDialog, wav_.toStdString(), 150, kLeadingSilence);
+        QVERIFY(speech_.duration > 3);
+        sphinx_ = makePhoneRecognizer("pocketsphinx"); // loaded once: half a second each time
+    }
+
+    void decodesWavToMonoSixteenKilohertz()
+    {
+        const AudioClip clip = decodeAudio(wav_.toStdString());
+        QCOMPARE(clip.sampleRate, 16000);
+        QCOMPARE(clip.start, 0.0);
+        QVERIFY2(std::abs(clip.duration() - speech_.duration) < 0.02, qPrintable(QString::number(clip.duration())));
+        float peak = 0;
+        for (const float s : clip.samples)
+            peak = std::max(peak, std::abs(s));
+        QVERIFY(peak > 0.05f && peak <= 1.0f); // the speech is there, in [-1, 1]
+        // The leading silence decodes as silence.
+        for (size_t i = 0; i < static_cast<size_t>(0.5 * 16000); ++i)
+            QVERIFY(std::abs(clip.samples[i]) < 1e-3f);
+    }
+
+    // A phone's or video's track: AAC in MP4, Opus in MKV, WMA in WMV; the same voice comes out of each.
+    void decodesTheContainersUsersBring_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QStringList>("codec");
+        QTest::addColumn<double>("tolerance"); // s the voice may move
+        QTest::newRow("MP4/AAC") << "speech.mp4" << QStringList{"-c:a", "aac", "-b:a", "96k"} << 0.03;
+        QTest::newRow("MKV/Opus") << "speech.mkv" << QStringList{"-c:a", "libopus", "-b:a", "48k"} << 0.03;
+        // WMA's decoder delay (about 2048 samples) is signalled nowhere in ASF: players hear it ~45 ms late too.
+        QTest::newRow("WMV/WMA") << "speech.wmv" << QStringList{"-c:a", "wmav2"} << 0.06;
+        QTest::newRow("FLAC") << "speech.flac" << QStringList{"-c:a", "flac"} << 0.03;
+        QTest::newRow("OGG/Vorbis") << "speech.ogg" << QStringList{"-c:a", "libvorbis"} << 0.03;
+    }
+    void decodesTheContainersUsersBring()
+    {
+        QFETCH(QString, file);
+        QFETCH(QStringList, codec);
+        QFETCH(double, tolerance);
+        const QByteArray failed = ffmpeg(QStringList{"-i", wav_} + codec + QStringList{path(file)});
+        if (failed.contains("Unknown encoder"))
+            QSKIP(failed.constData());
+        QVERIFY2(failed.isEmpty(), failed.constData());
+        const AudioClip clip = decodeAudio(path(file).toStdString());
+        QCOMPARE(clip.sampleRate, 16000);
+        QVERIFY2(std::abs(clip.end() - speech_.duration) < 0.1, qPrintable(QString::number(clip.end())));
+        // The same voice: it starts where the WAV's does.
+        LipSyncOptions o;
+        o.recognizer = "phonetic";
+        const double wavOnset = voiceOnset(lipSync(decodeAudio(wav_.toStdString()), o));
+        const double onset = voiceOnset(lipSync(clip, o));
+        QVERIFY2(std::abs(onset - wavOnset) < tolerance, qPrintable(QString("%1 vs %2").arg(onset).arg(wavOnset)));
+    }
+
+    // A video whose audio starts 0.5 s after its first frame: the clip's start says so, and the cues stay X until
+    // the voice comes, on the video's clock.
+    void lateAudioKeepsItsOffset()
+    {
+        const QString late = path("late.mp4");
+        const QByteArray failed = ffmpeg({"-f", "lavfi", "-i", "testsrc=duration=5:size=64x64:rate=25", "-itsoffset",
+                                          "0.5", "-i", wav_, "-map", "0:v", "-map", "1:a", "-c:v", "libx264", "-c:a",
+                                          "aac", "-shortest", late});
+        QVERIFY2(failed.isEmpty(), failed.constData());
+        const AudioClip clip = decodeAudio(late.toStdString());
+        // The container's time of the first sample: 0.5 s, less the AAC encoder's 1024 priming samples that FFmpeg
+        // places before it (46 ms at the WAV's 22.05 kHz) — the voice itself must land exactly (below).
+        QVERIFY2(clip.start > 0.44 && clip.start < 0.51, qPrintable(QString::number(clip.start)));
+        LipSyncOptions o;
+        o.recognizer = "phonetic";
+        const LipSyncResult r = lipSync(clip, o);
+        const double wavOnset = voiceOnset(lipSync(decodeAudio(wav_.toStdString()), o));
+        QVERIFY2(std::abs(voiceOnset(r) - (wavOnset + 0.5)) < 0.04, qPrintable(QString::number(voiceOnset(r))));
+        QCOMPARE(r.cues.front().start, 0.0); // the track starts at the first frame
+        QCOMPARE(r.cues.front().shape, MouthShape::X);
+        QVERIFY(r.cues.front().end > 0.5 + kLeadingSilence - 0.15);
+    }
+
+    // Each M, B and P that espeak-ng said shows a closure (A) around it. From the true phonemes the cue rules must
+    // keep every closure where it is (held for its whole phoneme, led by the anticipation, never merged away). From
+    // what PocketSphinx heard, given the dialogue, every closure of the text must be there, within a syllable
+    // (0.25 s) of its sound: the recognisers' timing on synthetic speech is what docs/lipsync.md measures. (The
+    // phonetic recogniser's gestures align to the text less well: its dialogue closures are not promised.)
+    void closureOnEveryMbp_data()
+    {
+        QTest::addColumn<QString>("recognizer");
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("true phonemes") << "" << 0.0;
+        QTest::newRow("pocketsphinx, dialogue") << "pocketsphinx" << 0.25;
+    }
+    void closureOnEveryMbp()
+    {
+        QFETCH(QString, recognizer);
+        QFETCH(double, tolerance);
+        LipSyncOptions o;
+        o.recognizer = recognizer.toStdString();
+        o.dialog = kDialog;
+        LipSyncResult r;
+        if (recognizer.isEmpty()) {
+            r.phones = speech_.phones;
+            r.cues = MouthCueBuilder(o.cues).build(speech_.phones, 0, speech_.duration);
+        } else {
+            r = lipSync(decodeAudio(wav_.toStdString()), *sphinx_, o);
+        }
+        int closures = 0;
+        for (const TimedPhone& p : speech_.phones) {
+            if (p.phone != "M" && p.phone != "B" && p.phone != "P")
+                continue;
+            ++closures;
+            // The cue leads its sound (anticipation); rounding to centiseconds moves a boundary by 5 ms.
+            const double from = p.start - o.cues.lead - o.cues.closureLead - 0.006 - tolerance,
+                         to = p.end + 0.006 + tolerance;
+            const bool closed = std::any_of(r.cues.begin(), r.cues.end(), [&](const MouthCue& c) {
+                return c.shape == MouthShape::A && overlaps(c, from, to);
+            });
+            QString near; // what was heard and shown around it, for the failure message
+            for (const TimedPhone& h : r.phones)
+                if (h.end > from - 0.2 && h.start < to + 0.2)
+                    near += QString(" %1@%2").arg(h.phone.c_str()).arg(h.start);
+            near += " | cues";
+            for (const MouthCue& c : r.cues)
+                if (overlaps(c, from - 0.2, to + 0.2))
+                    near += QString(" %1@%2").arg(shapeLetter(c.shape)).arg(c.start);
+            QVERIFY2(closed, qPrintable(QString("no closure for %1 at %2-%3 s; heard%4")
+                                            .arg(p.phone.c_str()).arg(p.start).arg(p.end).arg(near)));
+        }
+        QVERIFY(closures >= 12); // the dialogue has 15 (espeak-ng may merge some)
+    }
+
+    // Silence before, between sentences and after the speech is X; the rules of the track hold.
+    void silenceIsRestAndTheTrackIsWellFormed_data()
+    {
+        QTest::addColumn<QString>("recognizer");
+        QTest::newRow("pocketsphinx") << "pocketsphinx";
+        QTest::newRow("phonetic") << "phonetic";
+    }
+    void silenceIsRestAndTheTrackIsWellFormed()
+    {
+        QFETCH(QString, recognizer);
+        LipSyncOptions o;
+        const auto phonetic = makePhoneRecognizer("phonetic");
+        const LipSyncResult r =
+            lipSync(decodeAudio(wav_.toStdString()), recognizer == "phonetic" ? *phonetic : *sphinx_, o);
+        QVERIFY(r.cues.size() > 10);
+        QCOMPARE(r.cues.front().shape, MouthShape::X);
+        QVERIFY(r.cues.front().end > kLeadingSilence - 0.15); // the silence before the voice, less anticipation
+        QVERIFY(r.cues.front().end <= kLeadingSilence + 0.1);
+        QCOMPARE(r.cues.back().shape, MouthShape::X); // espeak-ng ends with a pause
+        QVERIFY(std::abs(r.cues.back().end - speech_.duration) < 0.011);
+        bool speaking = false;
+        for (size_t i = 0; i < r.cues.size(); ++i) {
+            const MouthCue& c = r.cues[i];
+            if (i > 0)
+                QCOMPARE(c.start, r.cues[i - 1].end); // contiguous
+            if (i > 0)
+                QVERIFY(c.shape != r.cues[i - 1].shape); // merged
+            // No shape shorter than a frame (24 fps, times in centiseconds) unless a closure.
+            if (c.shape != MouthShape::A)
+                QVERIFY2(c.end - c.start >= 1.0 / o.cues.fps - 0.0051,
+                         qPrintable(QString("%1 at %2-%3").arg(shapeLetter(c.shape)).arg(c.start).arg(c.end)));
+            speaking = speaking || (c.shape != MouthShape::X && c.shape != MouthShape::A);
+        }
+        QVERIFY(speaking);
+        // The pause between the two sentences (espeak-ng's "_:") is a rest.
+        for (const TimedPhone& p : speech_.phones)
+            if (p.phone == "SIL" && p.end - p.start > 0.3 && p.start > kLeadingSilence + 0.5 &&
+                p.end < speech_.duration - 0.3)
+                QVERIFY2(std::any_of(r.cues.begin(), r.cues.end(),
+                                     [&](const MouthCue& c) {
+                                         return c.shape == MouthShape::X && overlaps(c, p.start + 0.05, p.end - 0.1);
+                                     }),
+                         qPrintable(QString("no rest in the pause at %1-%2 s").arg(p.start).arg(p.end)));
+    }
+
+    void silentFileYieldsOnlyRest()
+    {
+        const QString silent = path("silent.wav");
+        const QByteArray failed = ffmpeg({"-f", "lavfi", "-i", "anullsrc=r=44100:cl=stereo", "-t", "2", silent});
+        QVERIFY2(failed.isEmpty(), failed.constData());
+        for (const char* recognizer : {"pocketsphinx", "phonetic"}) {
+            const coart::test::CliRun run =
+                coart::test::runCoart({"lipsync", silent, "--out", path("silent.tsv"), "--recognizer", recognizer});
+            QVERIFY2(run.code == 0, run.err.constData());
+            const MouthCueTrack cues = readMouthCueFile(path("silent.tsv").toStdString());
+            QCOMPARE(cues.size(), size_t(1));
+            QCOMPARE(cues[0].shape, MouthShape::X);
+            QCOMPARE(cues[0].start, 0.0);
+            QCOMPARE(cues[0].end, 2.0);
+            QVERIFY2(run.out.contains("0 s voiced"), run.out.constData());
+        }
+        // Near-silence (hiss at -70 dB) is no voice either.
+        const QString hiss = path("hiss.wav");
+        QVERIFY(ffmpeg({"-f", "lavfi", "-i", "anoisesrc=a=0.0003:d=2", hiss}).isEmpty());
+        LipSyncOptions o;
+        o.recognizer = "phonetic";
+        const LipSyncResult r = lipSync(decodeAudio(hiss.toStdString()), o);
+        QCOMPARE(r.cues.size(), size_t(1));
+        QCOMPARE(r.cues[0].shape, MouthShape::X);
+    }
+
+    // Damaged and wrong files are refused with a message that names the file and says what is wrong.
+    void badFilesAreRefused_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("garbage") << "garbage.wav" << QByteArray(4000, '\x5a') << "not a media file";
+        QByteArray header("RIFF\x24\x10\x00\x00WAVEfmt ", 16);
+        QTest::newRow("truncated WAV header") << "cut.wav" << header << "not a media file";
+        QTest::newRow("empty") << "empty.mp3" << QByteArray() << "not a media file";
+    }
+    void badFilesAreRefused()
+    {
+        QFETCH(QString, file);
+        QFETCH(QByteArray, content);
+        QFETCH(QString, reason);
+        QFile f(path(file));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(content);
+        f.close();
+        try {
+            decodeAudio(path(file).toStdString());
+            QFAIL("decoded a damaged file");
+        } catch (const Error& e) {
+            QVERIFY2(QString(e.what()).startsWith(path(file) + ": " + reason), e.what());
+        }
+        const coart::test::CliRun run = coart::test::runCoart({"lipsync", path(file), "--out", path("x.json")});
+        QCOMPARE(run.code, 1);
+        QVERIFY2(run.err.startsWith("coart lipsync: " + path(file).toUtf8() + ": "), run.err.constData());
+        QCOMPARE(run.err.count('\n'), 1);
+        QVERIFY(!QFile::exists(path("x.json")));
+    }
+
+    void videoWithoutAudioIsRefused()
+    {
+        const QString mute = path("mute.mp4");
+        QVERIFY(ffmpeg({"-f", "lavfi", "-i", "testsrc=duration=1:size=64x64:rate=25", "-c:v", "libx264", mute}).isEmpty());
+        try {
+            decodeAudio(mute.toStdString());
+            QFAIL("decoded a file without audio");
+        } catch (const Error& e) {
+            QCOMPARE(QString(e.what()), mute + ": has no audio stream");
+        }
+        try {
+            decodeAudio(path("missing.wav").toStdString());
+            QFAIL("decoded a missing file");
+        } catch (const Error& e) {
+            QCOMPARE(QString(e.what()), path("missing.wav") + ": no such file");
+        }
+    }
+
+    // `coart lipsync`: Rhubarb's JSON and TSV, the shape set, the bad options.
+    void cliWritesRhubarbFormats()
+    {
+        const QString json = path("cues.json"), tsv = path("cues.tsv");
+        coart::test::CliRun run = coart::test::runCoart({"lipsync", wav_, "--out", json, "--recognizer", "phonetic"});
+        QVERIFY2(run.code == 0, run.err.constData());
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject j = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(j["metadata"].toObject()["soundFile"].toString(), wav_);
+        QVERIFY(std::abs(j["metadata"].toObject()["duration"].toDouble() - speech_.duration) < 0.011);
+        const QJsonArray cues = j["mouthCues"].toArray();
+        QVERIFY(cues.size() > 10);
+        QCOMPARE(cues.first().toObject()["start"].toDouble(), 0.0);
+        for (const auto& c : cues) {
+            const QJsonObject o = c.toObject();
+            QCOMPARE(o.keys(), (QStringList{"end", "start", "value"}));
+            QVERIFY(QString("ABCDEFGHX").contains(o["value"].toString()) && o["value"].toString().size() == 1);
+        }
+        // TSV: one "start<TAB>shape" line per cue and the closing line, the same cues as the JSON.
+        run = coart::test::runCoart({"lipsync", wav_, "--out", tsv, "--recognizer", "phonetic"});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const MouthCueTrack fromTsv = readMouthCueFile(tsv.toStdString()), fromJson = readMouthCueFile(json.toStdString());
+        QCOMPARE(fromTsv.size(), fromJson.size());
+        for (size_t i = 0; i < fromTsv.size(); ++i) {
+            QCOMPARE(fromTsv[i].shape, fromJson[i].shape);
+            QCOMPARE(fromTsv[i].start, fromJson[i].start);
+        }
+        QFile t(tsv);
+        QVERIFY(t.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = t.readAll().trimmed().split('\n');
+        QCOMPARE(lines.size(), static_cast<qsizetype>(fromTsv.size() + 1));
+        QVERIFY(QRegularExpression("^0\\.00\\t[A-HX]$").match(QString(lines.first())).hasMatch());
+        QVERIFY(lines.last().endsWith("\tX"));
+        // --shapes ABCDEF: a character without G, H, X gets their fallbacks (B, C, A), nothing else.
+        run = coart::test::runCoart({"lipsync", wav_, "--out", json, "--recognizer", "phonetic", "--shapes", "ABCDEF"});
+        QVERIFY2(run.code == 0, run.err.constData());
+        for (const MouthCue& c : readMouthCueFile(json.toStdString()))
+            QVERIFY(c.shape != MouthShape::G && c.shape != MouthShape::H && c.shape != MouthShape::X);
+    }
+
+    void cliRefusesBadOptions_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("format") << QStringList{"--out", "cues.xml"} << "unknown mouth-cue format \".xml\"";
+        QTest::newRow("shapes") << QStringList{"--out", "c.json", "--shapes", "ABCDX"} << "lack the basic shape E";
+        QTest::newRow("letter") << QStringList{"--out", "c.json", "--shapes", "ABCDEFQ"} << "\"Q\" is not a mouth shape";
+    }
+    void cliRefusesBadOptions()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, reason);
+        for (QString& a : args)
+            if (a.contains('.'))
+                a = path(a);
+        const coart::test::CliRun run = coart::test::runCoart(QStringList{"lipsync", wav_} + args);
+        QCOMPARE(run.code, 1);
+        QVERIFY2(run.err.startsWith("coart lipsync: ") && run.err.contains(reason.toUtf8()), run.err.constData());
+        QCOMPARE(run.err.count('\n'), 1);
+        QVERIFY(coart::test::runCoart({"lipsync", wav_, "--out", path("c.json"), "--recognizer", "rhubarb"}).code != 0);
+    }
+
+    void cueFilesRefuseDamage()
+    {
+        const QString bad = path("bad.tsv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("0.00\tX\n0.50\tQ\n1.00\tX\n");
+        f.close();
+        try {
+            readMouthCueFile(bad.toStdString());
+            QFAIL("read a cue file with a bad shape");
+        } catch (const Error& e) {
+            QVERIFY2(QString(e.what()).startsWith(bad + ": line 2: "), e.what());
+        }
+    }
+
+    // A frame sees a closure shorter than itself (the rule that lets closures be short).
+    void framesSeeShortClosures()
+    {
+        const MouthCueTrack cues{{0, 0.5, MouthShape::C}, {0.5, 0.52, MouthShape::A}, {0.52, 1, MouthShape::D}};
+        QCOMPARE(shapeForFrame(cues, 0.25, 1 / 24.0), MouthShape::C);
+        QCOMPARE(shapeForFrame(cues, 0.5 + 1 / 48.0, 1 / 24.0), MouthShape::A); // the frame spans the closure
+        QCOMPARE(shapeForFrame(cues, 0.7, 1 / 24.0), MouthShape::D);
+        QCOMPARE(shapeForFrame(cues, 2.0, 1 / 24.0), MouthShape::X);
+        QCOMPARE(shapesOfPhone("AY1").second.value(), MouthShape::B); // stress ignored, diphthong's second shape
+        QVERIFY(isSilencePhone("+NSN+"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestVoice)
+#include "test_voice.moc"
