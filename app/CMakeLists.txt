@@ -29,7 +29,7 @@ target_sources(coart PRIVATE coart/CmdCharacterLayered.cpp coart/CmdCharacterExt
 # Takes (issue 14) and training sessions built from one's own footage (issue 15).
 target_sources(coart PRIVATE coart/CurvesOutput.h coart/RenderOutput.h coart/CmdTake.cpp coart/CmdSession.cpp)
 # The voice: mouth cues from audio (issue 25, core/audio, core/lipsync).
-target_sources(coart PRIVATE coart/CmdLipsync.cpp)
+target_sources(coart PRIVATE coart/CmdLipsync.cpp coart/VoiceOptions.h)
 
 add_executable(coart-studio studio/main.cpp)
 target_link_libraries(coart-studio PRIVATE coart::ui)

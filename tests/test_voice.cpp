@@ -4,11 +4,14 @@
 // phonetic recogniser hear them. Behaviour is asserted, never timings.
 #include "core/Error.h"
 #include "core/audio/AudioDecoder.h"
+#include "core/analyze/VoiceMouth.h"
 #include "core/lipsync/LipSync.h"
 #include "core/lipsync/MouthCueBuilder.h"
 #include "core/lipsync/MouthCueFile.h"
 #include "core/lipsync/PhoneShapes.h"
+#include "core/model/FaceTemplate.h"
 #include "tests/support/CoartProcess.h"
+#include "tests/support/CsvTable.h"
 #include "tests/support/EspeakSpeech.h"
 
 #include <QFile>
@@ -21,6 +24,9 @@
 #include <QtTest>
 
 #include <memory>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 
 using namespace coart;
 
@@ -387,6 +393,127 @@ private slots:
         } catch (const Error& e) {
             QVERIFY2(QString(e.what()).startsWith(bad + ": line 2: "), e.what());
         }
+    }
+
+    // `coart render --audio --lipsync`: a character without mouth drawings (pip) talks — its mouth opens on the
+    // voice's open shapes and rests on X — in an MP4 whose AAC track is as long as the video and in sync with it.
+    void renderTalksWithSound()
+    {
+        constexpr double fps = 24;
+        const int frames = static_cast<int>(speech_.duration * fps);
+        QFile csv(path("still.csv")); // the face does nothing: every muscle at 0
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        QByteArray header = "frame,time";
+        for (const auto& m : defaultTemplate().muscles)
+            header += "," + QByteArray::fromStdString(m.name);
+        csv.write(header + "\n");
+        for (int i = 0; i < frames; ++i)
+            csv.write(QByteArray::number(i) + "," + QByteArray::number(i / fps, 'f', 5) +
+                      QByteArray(",0").repeated(static_cast<int>(defaultTemplate().muscles.size())) + "\n");
+        csv.close();
+        const QString pip = QString(qgetenv("COART_SOURCE_DIR")) + "/characters/pip", mp4 = path("talk.mp4");
+        const QStringList render{"render", "--folder", pip, "--curves", csv.fileName(), "--size", "200x240"};
+        coart::test::CliRun run = coart::test::runCoart(render + QStringList{"--audio", wav_, "--lipsync", "--out", mp4});
+        QVERIFY2(run.code == 0, run.err.constData());
+        QVERIFY2(run.out.contains("sound from"), run.out.constData());
+        // The streams, as ffprobe sees them.
+        QProcess probe;
+        probe.start("ffprobe", {"-v", "error", "-show_entries", "stream=codec_type,codec_name,start_time,duration",
+                                "-of", "json", mp4});
+        QVERIFY(probe.waitForFinished(30000) && probe.exitCode() == 0);
+        QJsonObject video, audio;
+        for (const auto& st : QJsonDocument::fromJson(probe.readAllStandardOutput()).object()["streams"].toArray())
+            (st.toObject()["codec_type"].toString() == "audio" ? audio : video) = st.toObject();
+        QCOMPARE(audio["codec_name"].toString(), QString("aac"));
+        const double videoSeconds = video["duration"].toString().toDouble();
+        QVERIFY2(std::abs(videoSeconds - frames / fps) < 0.5 / fps, qPrintable(QString::number(videoSeconds)));
+        QVERIFY2(std::abs(audio["duration"].toString().toDouble() - videoSeconds) <= 1 / fps,
+                 qPrintable(audio["duration"].toString()));
+        QVERIFY(std::abs(audio["start_time"].toString().toDouble() - video["start_time"].toString().toDouble()) <=
+                1 / fps);
+        // The sound inside it is where it was: the voice starts when the WAV's does.
+        LipSyncOptions o;
+        o.recognizer = "phonetic";
+        o.cues.fps = fps;
+        const LipSyncResult wav = lipSync(decodeAudio(wav_.toStdString()), o);
+        QVERIFY(std::abs(voiceOnset(lipSync(decodeAudio(mp4.toStdString()), o)) - voiceOnset(wav)) < 0.03);
+        // The mouth: frames whose cue is open differ from the resting first frame around the mouth; rest frames don't.
+        cv::VideoCapture in(mp4.toStdString(), cv::CAP_FFMPEG);
+        std::vector<cv::Mat> shown;
+        for (cv::Mat f; in.read(f);)
+            shown.push_back(f(cv::Rect(50, 150, 100, 70)).clone()); // pip's mouth and chin at 200x240
+        QCOMPARE(static_cast<int>(shown.size()), frames);
+        int open = 0, rest = 0;
+        for (int i = 1; i < frames; ++i) {
+            const MouthShape cue = shapeForFrame(wav.cues, i / fps, 1 / fps);
+            const double change = cv::mean(cv::abs(shown[static_cast<size_t>(i)] - shown[0]) +
+                                           cv::abs(shown[0] - shown[static_cast<size_t>(i)]))[0];
+            if (shapeOpenness(cue) >= 0.5) {
+                ++open;
+                QVERIFY2(change > 2, qPrintable(QString("frame %1 (%2) barely changed: %3").arg(i).arg(shapeLetter(cue)).arg(change)));
+            } else if (cue == MouthShape::X) {
+                ++rest;
+                QVERIFY2(change < 1, qPrintable(QString("rest frame %1 changed: %2").arg(i).arg(change)));
+            }
+        }
+        QVERIFY(open > 5 && rest > 5);
+        // PNG frames cannot carry sound; --lipsync needs the voice.
+        run = coart::test::runCoart(render + QStringList{"--audio", wav_, "--out", path("frames")});
+        QCOMPARE(run.code, 1);
+        QVERIFY2(run.err.contains("needs an .mp4 output"), run.err.constData());
+        run = coart::test::runCoart(render + QStringList{"--lipsync", "--out", path("x.mp4")});
+        QCOMPARE(run.code, 1);
+        QCOMPARE(run.err.count('\n'), 1);
+    }
+
+    // `coart analyze --lipsync`: the cues join the face's curves, frame by frame, from the video's own track or from
+    // --audio, and the voice opens the lips and jaw on the open shapes.
+    void analyzeJoinsTheCues()
+    {
+        const QByteArray failed = coart::test::makeSmallTrainedActor(dir_.path(), 5);
+        QVERIFY2(failed.isEmpty(), failed.constData());
+        const QString talking = path("talking.mkv"); // the synthetic actor's video with the speech as its track
+        const QByteArray muxed = ffmpeg({"-i", path("perf/performance.mkv"), "-i", wav_, "-map", "0:v", "-map", "1:a",
+                                         "-c:v", "copy", "-c:a", "libopus", talking});
+        QVERIFY2(muxed.isEmpty(), muxed.constData());
+        const QStringList analyze{"analyze", path("p.coart"), "--actor", "ann"};
+        coart::test::CliRun run =
+            coart::test::runCoart(analyze + QStringList{talking, "--out", path("talk.csv"), "--lipsync"});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const coart::test::CsvTable t = coart::test::readCsvTable(path("talk.csv"));
+        QVERIFY(t.column.contains("mouth_cue") && t.rows.size() >= 140);
+        int open = 0;
+        bool restAtStart = true;
+        for (int i = 0; i < t.rows.size(); ++i) {
+            const QString cue = t.rows[i][t.column["mouth_cue"]];
+            QVERIFY(cue.size() == 1 && QString("ABCDEFGHX").contains(cue));
+            const double openness = shapeOpenness(shapeFromLetter(cue[0].toLatin1()));
+            QVERIFY(t.value(i, "lips-apart-left") >= openness - 1e-4 && t.value(i, "lips-apart-right") >= openness - 1e-4);
+            QVERIFY(t.value(i, "jaw-drop") >= jawDropOfOpenness(openness) - 1e-4);
+            open += openness >= 0.5;
+            if (t.value(i, "time") < kLeadingSilence - 0.2)
+                restAtStart = restAtStart && cue == "X";
+        }
+        QVERIFY(open > 10);
+        QVERIFY(restAtStart); // the silence before the voice
+        // The silent video with the voice from a file; JSON carries the cue per frame too.
+        run = coart::test::runCoart(analyze + QStringList{path("perf/performance.mkv"), "--out", path("talk.json"),
+                                                          "--lipsync", "--audio", wav_});
+        QVERIFY2(run.code == 0, run.err.constData());
+        QFile json(path("talk.json"));
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonArray frames = QJsonDocument::fromJson(json.readAll()).object()["frames"].toArray();
+        QVERIFY(frames.size() >= 140);
+        QVERIFY(std::all_of(frames.begin(), frames.end(), [](const QJsonValue& f) {
+            return f.toObject()["mouth_cue"].toString().size() == 1;
+        }));
+        // A video without sound, and --audio without --lipsync, are refused in one line.
+        run = coart::test::runCoart(analyze + QStringList{path("perf/performance.mkv"), "--out", path("x.csv"), "--lipsync"});
+        QCOMPARE(run.code, 1);
+        QVERIFY2(run.err.contains("has no audio stream") && run.err.count('\n') == 1, run.err.constData());
+        run = coart::test::runCoart(analyze + QStringList{talking, "--out", path("x.csv"), "--audio", wav_});
+        QCOMPARE(run.code, 1);
+        QVERIFY(!QFile::exists(path("x.csv")));
     }
 
     // A frame sees a closure shorter than itself (the rule that lets closures be short).

@@ -4,8 +4,10 @@
 #include "app/coart/AnalysisSource.h"
 #include "app/coart/Commands.h"
 #include "app/coart/CurvesOutput.h"
+#include "app/coart/VoiceOptions.h"
 #include "core/Error.h"
 #include "core/analyze/StreamAnalyzer.h"
+#include "core/analyze/VoiceMouth.h"
 #include "core/io/FrameSource.h"
 #include "core/live/BlendshapeMappingJson.h"
 #include "core/live/FramePacer.h"
@@ -66,6 +68,8 @@ void addAnalyzeCommand(CLI::App& app)
     static OscOptions osc;
     static CurvesOutput curves;
     static std::string take;
+    static VoiceOptions voice;
+    static std::string audio;
     auto* cmd = app.add_subcommand("analyze", "Analyse a video or image folder into muscle curves (CSV or JSON), "
                                               "a take in the project and/or live over OSC");
     src.addOptions(cmd);
@@ -73,20 +77,29 @@ void addAnalyzeCommand(CLI::App& app)
     cmd->add_option("--take", take, "Record the analysis as a take of this name in the project, frame by frame "
                                     "(a failure mid-stream keeps the frames so far)");
     osc.addOptions(cmd);
+    voice.addOptions(cmd, "Add the voice's mouth cue per frame (mouth_cue) and open the lips and jaw with it "
+                          "(docs/lipsync.md)");
+    cmd->add_option("--audio", audio, "With --lipsync: the sound (default: the input video's own track)");
     cmd->callback([] {
         if (curves.out.empty() && osc.address.empty() && take.empty())
             throw Error("give --out FILE, --osc HOST:PORT or both, and/or --take NAME");
+        if (!voice.enabled && !audio.empty())
+            throw Error("--audio needs --lipsync");
+        if (voice.enabled && curves.out.empty())
+            throw Error("--lipsync adds the mouth cues to the curves file: give --out FILE");
         const auto begin = std::chrono::steady_clock::now(); // the model's decoding and the aligner's start-up count
         const ActorModel model = src.model();
         // Before opening the input, so a bad address or mapping fails at once.
         const std::unique_ptr<OscSender> sender = osc.makeSender(model);
         auto source = openFrameSource(src.input);
+        const double fps = source->fps() > 0 ? source->fps() : 30.0;
+        const MouthCueTrack cues = voice.enabled ? voice.cues(audio.empty() ? src.input : audio, fps) : MouthCueTrack{};
         std::optional<db::Project> project;
         std::unique_ptr<db::TakeRecorder> recorder;
         if (!take.empty()) {
             project = db::Project::open(src.project);
             recorder = std::make_unique<db::TakeRecorder>(*project, take, static_cast<int>(model.faceTemplate.muscles.size()),
-                                                          source->fps() > 0 ? source->fps() : 30.0,
+                                                          fps,
                                                           db::actorModelId(*project, src.actor));
         }
         FramePacer pacer;
@@ -114,6 +127,8 @@ void addAnalyzeCommand(CLI::App& app)
             throw;
         }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (voice.enabled)
+            applyMouthCues(model.faceTemplate, cues, fps, frames);
         if (!curves.out.empty())
             curves.write(model.faceTemplate, entryNames(model), frames);
         int found = 0;

@@ -3,7 +3,9 @@
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "app/coart/RenderOutput.h"
+#include "app/coart/VoiceOptions.h"
 #include "core/Error.h"
+#include "core/analyze/VoiceMouth.h"
 #include "core/pipeline/CharacterVideo.h"
 #include "core/render/CurvesCsv.h"
 
@@ -20,6 +22,7 @@ void addRenderCommand(CLI::App& app)
     static RenderOutput output;
     static std::string curvesFile, actor, input;
     static bool sideBySide = false;
+    static VoiceOptions voice;
     source.addOptions(cmd);
     // What drives the character: curves from a file, or a trained actor analysing a video (same MuscleCurves).
     cmd->add_option("--curves", curvesFile, "Muscle curves CSV: frame,time,<the template's muscle names>");
@@ -27,6 +30,8 @@ void addRenderCommand(CLI::App& app)
     cmd->add_option("INPUT", input, "With --actor: the video, image or image folder to analyse");
     cmd->add_flag("--side-by-side", sideBySide, "With --actor: the input frame beside the character");
     output.addOptions(cmd);
+    voice.addOptions(cmd, "With --curves and --audio: the voice opens the character's mouth (lips-apart, jaw-drop) "
+                          "in time with the sound (docs/lipsync.md)");
     cmd->callback([] {
         CharacterVideoOptions v = output.options();
         v.sideBySide = sideBySide;
@@ -37,17 +42,32 @@ void addRenderCommand(CLI::App& app)
             throw Error("--actor needs the project (PROJECT.coart --character NAME) and an INPUT to analyse");
         if (sideBySide && actor.empty())
             throw Error("--side-by-side needs --actor NAME INPUT (the input frames to show)");
+        if (voice.enabled && (curvesFile.empty() || output.audio.empty()))
+            throw Error("--lipsync needs --curves FILE and the voice in --audio FILE (with --actor: coart analyze "
+                        "--lipsync writes the curves)");
         const LoadedCharacter l = source.load();
         const Character& c = l.character;
         const std::string& out = output.out;
+        MuscleCurves curves;
+        if (actor.empty())
+            curves = readCurvesCsv(curvesFile, l.faceTemplate);
+        if (voice.enabled) {
+            const double fps = curves.framesPerSecond();
+            const MouthCueTrack cues = voice.cues(output.audio, fps);
+            for (size_t i = 0; i < curves.levels.size(); ++i)
+                openMouthWithVoice(l.faceTemplate, shapeForFrame(cues, curves.times[i], 1 / fps), curves.levels[i]);
+        }
         const CharacterVideoResult r =
             actor.empty()
-                ? renderCharacterVideo(c, readCurvesCsv(curvesFile, l.faceTemplate), out, v)
+                ? renderCharacterVideo(c, curves, out, v)
                 : analyzeAndRenderCharacterVideo(
                       c, db::loadActorModel(db::Project::open(source.project, db::Project::Access::ReadOnly), actor),
                       input, out, v);
         std::cout << out << ": " << r.frames << " frames of character \"" << c.name << "\", " << r.size.width << "x"
-                  << r.size.height << ", " << r.codec << ", blend " << output.blend << "\n";
+                  << r.size.height << ", " << r.codec << ", blend " << output.blend;
+        if (r.audio)
+            std::cout << ", sound from " << output.audio;
+        std::cout << "\n";
     });
 }
 

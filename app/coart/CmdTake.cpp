@@ -173,7 +173,7 @@ void addTakeCommand(CLI::App& app)
         const CharacterVideoResult r = renderCharacterVideo(c, m, output.out, output.options());
         std::cout << output.out << ": " << r.frames << " frames of character \"" << c.name << "\" driven by take \""
                   << name << "\", " << r.size.width << "x" << r.size.height << ", " << r.codec << ", blend "
-                  << output.blend << "\n";
+                  << output.blend << (r.audio ? ", sound from " + output.audio : std::string()) << "\n";
     });
 }
 

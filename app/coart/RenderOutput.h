@@ -1,6 +1,6 @@
 #pragma once
 // The options that say how a character video is rendered — `--out F.mp4|DIR`, `--size`, `--blend`,
-// `--cross-fade` — shared by `coart render` and `coart take render`, which then call the same
+// `--cross-fade`, `--audio` — shared by `coart render` and `coart take render`, which then call the same
 // renderCharacterVideo.
 #include "core/Error.h"
 #include "core/pipeline/CharacterVideo.h"
@@ -22,7 +22,7 @@ inline cv::Size parseSize(const std::string& text)
 }
 
 struct RenderOutput {
-    std::string out, size, blend = "hard";
+    std::string out, size, blend = "hard", audio;
     int crossFade = 0;
 
     void addOptions(CLI::App* cmd)
@@ -32,6 +32,8 @@ struct RenderOutput {
         cmd->add_option("--blend", blend, "hard (nearest state) or linear (two nearest states)")->capture_default_str();
         cmd->add_option("--cross-fade", crossFade, "Cross-fade state changes over this many frames (0: none)")
             ->check(CLI::NonNegativeNumber);
+        cmd->add_option("--audio", audio, "Sound for the MP4 (WAV, MP3, a video's own track, ...), muxed as AAC on the "
+                                          "frames' clock");
     }
 
     CharacterVideoOptions options() const
@@ -41,6 +43,7 @@ struct RenderOutput {
         v.render.crossFadeFrames = crossFade;
         if (!size.empty())
             v.render.size = parseSize(size);
+        v.audio = audio;
         return v;
     }
 };

@@ -1,5 +1,6 @@
-# core/analyze — frames to muscle curves (paper §5): separation, smoothing, the stream analyser, curve export.
-coart_core_module(analyze DEPS io model face SOURCES
+# core/analyze — frames to muscle curves (paper §5): separation, smoothing, the stream analyser, curve export,
+# and the voice's mouth cues joined to the curves (VoiceMouth).
+coart_core_module(analyze DEPS io lipsync model face SOURCES
   CoarticulationSeparation.h CoarticulationSeparation.cpp
   FrameAnalyzer.h FrameAnalyzer.cpp
   Evaluation.h Evaluation.cpp
@@ -8,4 +9,5 @@ coart_core_module(analyze DEPS io model face SOURCES
   OpenFaceCsv.h OpenFaceCsv.cpp
   StreamAnalyzer.h StreamAnalyzer.cpp
   CurvesExport.h CurvesExport.cpp
-  CurvePlot.h CurvePlot.cpp)
+  CurvePlot.h CurvePlot.cpp
+  VoiceMouth.h VoiceMouth.cpp)

@@ -4,6 +4,7 @@
 #include "core/io/Csv.h"
 #include "core/io/TextFile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -38,12 +39,15 @@ std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std
                         const std::vector<CurveFrame>& frames)
 {
     std::ostringstream out;
+    const bool cues = std::any_of(frames.begin(), frames.end(), [](const CurveFrame& f) { return f.mouthCue.has_value(); });
     out << "frame,time,found";
     for (const auto& m : t.muscles)
         out << ',' << csvCell(m.name);
     for (const auto& r : t.regions)
         out << ',' << csvCell(r.name + ".entry") << ',' << csvCell(r.name + ".state") << ','
             << csvCell(r.name + ".confidence");
+    if (cues)
+        out << ",mouth_cue";
     out << '\n' << std::fixed;
     for (const auto& f : frames) {
         out << f.frame << ',' << std::setprecision(4) << f.time << ',' << (f.analysis.found ? 1 : 0);
@@ -54,6 +58,8 @@ std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std
             const RegionState& s = f.analysis.regions[j];
             out << ',' << csvCell(entryName(entries, j, s.entry)) << ',' << s.state << ',' << s.confidence;
         }
+        if (cues)
+            out << ',' << shapeLetter(f.mouthCue.value_or(MouthShape::X));
         out << '\n';
     }
     return out.str();
@@ -86,6 +92,8 @@ nlohmann::json curvesToJson(const FaceTemplate& t, const std::vector<std::vector
                                {"found", f.analysis.found},
                                {"levels", f.analysis.levels},
                                {"regions", regions}});
+        if (f.mouthCue)
+            j["frames"].back()["mouth_cue"] = std::string(1, shapeLetter(*f.mouthCue));
     }
     return j;
 }

@@ -4,11 +4,13 @@
 // Other tools (renderers, 3D rigs, plotting scripts) read these files (core/render/CurvesCsv.h reads the CSV);
 // the format is in docs/curves-format.md.
 #include "core/analyze/FrameAnalyzer.h"
+#include "core/lipsync/MouthShape.h"
 #include "core/model/FaceTemplate.h"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,12 +21,14 @@ struct CurveFrame {
     int frame = 0;
     double time = 0; ///< seconds
     FrameAnalysis analysis;
+    std::optional<MouthShape> mouthCue = std::nullopt; ///< the voice's mouth shape at this frame (`coart analyze --lipsync`)
 };
 
 /// Names of the entries per region (for the state columns), from the actor model that produced the frames.
 std::vector<std::vector<std::string>> entryNames(const ActorModel& model);
 
-/// CSV: header `frame,time,found,<muscle names…>,<region>.entry,<region>.state,<region>.confidence…`.
+/// CSV: header `frame,time,found,<muscle names…>,<region>.entry,<region>.state,<region>.confidence…`, then
+/// `mouth_cue` (A-H, X) when any frame has one; JSON frames then carry "mouth_cue".
 std::string curvesToCsv(const FaceTemplate& t, const std::vector<std::vector<std::string>>& entries,
                         const std::vector<CurveFrame>& frames);
 nlohmann::json curvesToJson(const FaceTemplate& t, const std::vector<std::vector<std::string>>& entries,

@@ -17,12 +17,13 @@ namespace coart {
 namespace {
 
 constexpr double kFrame = 0.01; // PocketSphinx's frame step
-// All-phone decoding with the language weight of CMU's phoneme-recognition tutorial. Its beams (1e-20) decode at
-// about 1x real time here; 1e-12 is 2-4x faster and gives the same phones — until the best path falls out of the
-// beam, after which the rest of the utterance comes out as one long phone (1e-10 did that 0.3 s into a 4 s sentence).
-// So: the narrow beam first, and the utterance again with the wide one when a phone comes out impossibly long.
+// All-phone decoding with the language weight of CMU's phoneme-recognition tutorial. Its beams (1e-20) cost 1.7 s
+// of CPU per second of speech here; 1e-12 costs 0.45 s and gives the same phones — until the best path falls out of
+// the beam, after which the rest of the utterance comes out as one long phone (1e-10 did that 0.3 s into a 4 s
+// sentence). So: the narrow beam first, and the utterance again with a wider one (1e-15: 0.85 s, and it held that
+// sentence) when a phone comes out impossibly long.
 constexpr const char* kFastBeam = "1e-12";
-constexpr const char* kCarefulBeam = "1e-20";
+constexpr const char* kCarefulBeam = "1e-15";
 constexpr double kLongestPhone = 0.45; // s: no spoken phoneme lasts this long; a longer one means a lost path
 
 } // namespace

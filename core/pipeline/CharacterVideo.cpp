@@ -1,6 +1,8 @@
 #include "core/pipeline/CharacterVideo.h"
 
 #include "core/Error.h"
+#include "core/audio/AudioDecoder.h"
+#include "core/audio/AudioMuxer.h"
 #include "core/io/FrameSource.h"
 #include "core/render/Compositor.h"
 #include "core/render/FrameWriter.h"
@@ -10,6 +12,7 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 namespace coart {
@@ -130,6 +133,13 @@ CharacterVideoResult renderStaged(StagedOutput& staged, const Character& charact
     const int inputWidth = first ? (first->cols * o.size.height / first->rows) & ~1 : 0;
     CharacterVideoResult r;
     r.size = o.size;
+    // The sound is decoded before any frame is drawn: a bad audio file fails at once. 48 kHz for listening.
+    std::optional<AudioClip> sound;
+    if (!options.audio.empty()) {
+        if (out.extension() != ".mp4")
+            throw Error(out.string() + ": sound (" + options.audio.string() + ") needs an .mp4 output, not PNG frames");
+        sound = decodeAudio(options.audio, {48000});
+    }
     const std::string what = "rendering character \"" + character.name + "\" to " + out.string();
     try {
         auto writer = std::make_unique<FrameWriter>(staged.staging(), curves.framesPerSecond(),
@@ -151,6 +161,22 @@ CharacterVideoResult renderStaged(StagedOutput& staged, const Character& charact
         r.video = writer->isVideo();
         r.codec = r.video ? writer->fourcc() : std::string("PNG");
         writer.reset(); // finishes the MP4 before it moves
+        if (sound) {
+            // Muxed into a second hidden file, which then replaces the silent one.
+            const fs::path silent = staged.staging(), withSound = fs::path(silent).concat(".sound.mp4");
+            try {
+                muxAudioIntoVideo(silent, *sound, withSound);
+            } catch (...) {
+                std::error_code ec;
+                fs::remove(withSound, ec);
+                throw;
+            }
+            std::error_code ec;
+            fs::rename(withSound, silent, ec);
+            if (ec)
+                throw Error(out.string() + ": cannot move the video with sound into place (" + ec.message() + ")");
+            r.audio = true;
+        }
     } catch (const StepCancelled&) {
         throw;
     } catch (const Error& e) {

@@ -26,12 +26,16 @@ struct CharacterVideoOptions {
     RenderOptions render;   ///< an empty size: the character's canvas rounded down to even (H.264 wants even)
     bool sideBySide = false; ///< the input frame, scaled to the character's height, left of the character
     StreamOptions analysis;  ///< for analyzeAndRenderCharacterVideo
+    /// Sound for the MP4 (any file core/audio decodes, a video's own track included), muxed as AAC on the frames'
+    /// clock (core/audio/AudioMuxer.h); empty: a silent video. Refused with PNG frames.
+    std::filesystem::path audio;
 };
 
 struct CharacterVideoResult {
     int frames = 0;
     std::string codec; ///< "avc1" or "mp4v" for an MP4, "PNG" for a folder of frames
     bool video = true; ///< false: PNG frames
+    bool audio = false; ///< the MP4 carries options.audio
     cv::Size size;     ///< the character's part of each frame (side by side adds the input's width)
 };
 
