@@ -1,10 +1,11 @@
 // lipsync_eval — the lip-sync figures of docs/lipsync.md: espeak-ng speaks English sentences with known phoneme
 // timing; each recogniser's cues are compared with the cues of the true phonemes (the same MouthCueBuilder rules):
-// shape accuracy per frame at --fps, the boundary error (ms from each true shape change to the nearest recognised
+// shape accuracy per frame at --fps, the correlation of the frames' openness (the table below) with the truth's, the
+// boundary error (ms from each true shape change to the nearest recognised
 // one), and speed (seconds of audio per second of processing, one thread, on a clip of --seconds).
 //
-//   lipsync_eval [--fps 24] [--seconds 60] [--recognizer phonetic|pocketsphinx|both] [--dialog] [--confusion]
-//                [--keep DIR]
+//   lipsync_eval [--fps 24] [--seconds 60] [--recognizer phonetic|pocketsphinx|both|baseline] [--lead S]
+//                [--dialog] [--confusion] [--keep DIR]
 //   lipsync_eval --video CLIP.mp4 [--recognizer ...]
 // The second form measures against a real talking face: the correlation of the cues' openness per frame (X/A 0,
 // B 0.25, C 0.6, D 1, E 0.5, F 0.3, G 0.2, H 0.45) with the inner-lip distance of dlib's 68 landmarks (over the
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -57,9 +59,24 @@ const std::vector<std::string> kSentences{
     "The girl at the booth sold fifty bonds.",
 };
 
+// The floor any recogniser must beat: the voice activity alone, every voiced span one Ⓑ (teeth together, the most
+// frequent shape), silence Ⓧ.
+class VoiceOnlyBaseline : public PhoneRecognizer {
+public:
+    PhoneTrack recognize(const SpeechInput& input) override
+    {
+        PhoneTrack out;
+        for (const VoiceSegment& v : input.voice)
+            out.push_back({v.start, v.end, "IH"});
+        return out;
+    }
+    std::string name() const override { return "voice-only"; }
+};
+
 struct Score {
     double frames = 0, correct = 0;
     double confusion[9][9] = {}; ///< [true][recognised] frames
+    std::vector<double> trueOpen, heardOpen; ///< per frame, shapeOpenness
     std::vector<double> boundaryMs;
     double audio = 0, seconds = 0;
 };
@@ -80,6 +97,8 @@ void compare(const MouthCueTrack& truth, const MouthCueTrack& heard, double fps,
         s.frames += 1;
         s.correct += want == got;
         s.confusion[static_cast<int>(want)][static_cast<int>(got)] += 1;
+        s.trueOpen.push_back(shapeOpenness(want));
+        s.heardOpen.push_back(shapeOpenness(got));
     }
     const std::vector<double> mine = boundaries(heard);
     for (const double b : boundaries(truth)) {
@@ -213,7 +232,7 @@ int main(int argc, char** argv)
         else if (a == "--keep")
             keep = value();
         else {
-            std::cerr << "usage: lipsync_eval [--fps 24] [--seconds 60] [--recognizer phonetic|pocketsphinx|both] "
+            std::cerr << "usage: lipsync_eval [--fps 24] [--seconds 60] [--recognizer phonetic|pocketsphinx|both|baseline] "
                          "[--lead S] [--dialog] [--confusion] [--keep DIR] [--video CLIP]\n";
             return 2;
         }
@@ -224,6 +243,8 @@ int main(int argc, char** argv)
             names.push_back("phonetic");
         if (which == "both" || which == "pocketsphinx")
             names.push_back("pocketsphinx");
+        if (which == "baseline")
+            names.push_back("voice-only");
         if (!video.empty())
             return correlateWithVideo(video, names, lead);
         const std::filesystem::path dir =
@@ -261,7 +282,8 @@ int main(int argc, char** argv)
         for (const std::string& name : names) {
             options.recognizer = name;
             const auto load = std::chrono::steady_clock::now();
-            const auto recognizer = makePhoneRecognizer(name);
+            const std::unique_ptr<PhoneRecognizer> recognizer =
+                name == "voice-only" ? std::make_unique<VoiceOnlyBaseline>() : makePhoneRecognizer(name);
             const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load).count();
             Score score;
             for (size_t i = 0; i < speech.size(); ++i) {
@@ -271,13 +293,17 @@ int main(int argc, char** argv)
                 compare(builder.build(s.phones, 0, r.duration), r.cues, fps, score);
             }
             options.dialog.clear();
+            // Speed in CPU time of this (single-threaded) process, so other work on a shared machine does not count.
+            const std::clock_t cpu = std::clock();
             const auto begin = std::chrono::steady_clock::now();
             lipSync(longClip, *recognizer, options);
             const double run = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-            std::printf("%-12s shape accuracy %.1f %% of %.0f frames; boundary error median %.0f ms; "
-                        "speed %.1fx real time (%.2f s for %.1f s, model load %.2f s more)\n",
+            const double cpuSeconds = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+            std::printf("%-12s shape accuracy %.1f %% of %.0f frames; openness r %.2f; boundary error median %.0f ms; "
+                        "speed %.1fx real time on one core (%.2f s CPU, %.2f s wall for %.1f s; model load %.2f s)\n",
                         name.c_str(), 100 * score.correct / std::max(1.0, score.frames), score.frames,
-                        median(score.boundaryMs), longClip.duration() / run, run, longClip.duration(), loadSeconds);
+                        pearson(score.trueOpen, score.heardOpen), median(score.boundaryMs), longClip.duration() / std::max(cpuSeconds, 1e-6), cpuSeconds, run,
+                        longClip.duration(), loadSeconds);
             if (confusion) {
                 std::printf("  true \\ recognised  A    B    C    D    E    F    G    H    X\n");
                 for (int t = 0; t < 9; ++t) {

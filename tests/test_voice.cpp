@@ -121,6 +121,18 @@ private slots:
         QVERIFY2(std::abs(onset - wavOnset) < tolerance, qPrintable(QString("%1 vs %2").arg(onset).arg(wavOnset)));
     }
 
+    // A real phone clip's MP3 track in MP4 (../shared, optional: a user's clone does not have it).
+    void decodesTheRealClipsMp3()
+    {
+        const QString clip = QString(qgetenv("COART_SOURCE_DIR")) + "/../shared/data/real/single_face.mp4";
+        if (!QFile::exists(clip))
+            QSKIP("../shared/data/real/single_face.mp4 is not there (development data only)");
+        const AudioClip a = decodeAudio(clip.toStdString());
+        QCOMPARE(a.sampleRate, 16000);
+        QVERIFY2(std::abs(a.start) < 0.03, qPrintable(QString::number(a.start)));
+        QVERIFY2(std::abs(a.end() - 2.42) < 0.05, qPrintable(QString::number(a.end()))); // ffprobe: 2.419 s
+    }
+
     // A video whose audio starts 0.5 s after its first frame: the clip's start says so, and the cues stay X until
     // the voice comes, on the video's clock.
     void lateAudioKeepsItsOffset()
@@ -254,7 +266,7 @@ private slots:
             QCOMPARE(cues[0].shape, MouthShape::X);
             QCOMPARE(cues[0].start, 0.0);
             QCOMPARE(cues[0].end, 2.0);
-            QVERIFY2(run.out.contains("0 s voiced"), run.out.constData());
+            QVERIFY2(run.out.contains(", 0.00 s voiced, 0 phones"), run.out.constData());
         }
         // Near-silence (hiss at -70 dB) is no voice either.
         const QString hiss = path("hiss.wav");

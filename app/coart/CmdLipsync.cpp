@@ -8,6 +8,7 @@
 #include "core/lipsync/MouthCueFile.h"
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 
 namespace coart::cli {
@@ -53,12 +54,12 @@ void addLipsyncCommand(CLI::App& app)
         double voiced = 0;
         for (const VoiceSegment& v : r.voice)
             voiced += v.end - v.start;
-        std::cout << input << ": " << clip.duration() << " s of audio";
+        std::cout << std::fixed << std::setprecision(2) << input << ": " << clip.duration() << " s of audio";
         if (clip.start > 0)
             std::cout << " starting at " << clip.start << " s";
         std::cout << ", " << voiced << " s voiced, " << r.phones.size() << " phones (" << recognizer << "), "
                   << r.cues.size() << " cues → " << out << " in " << seconds << " s ("
-                  << (seconds > 0 ? clip.duration() / seconds : 0) << "x real time)\n";
+                  << std::setprecision(0) << (seconds > 0 ? clip.duration() / seconds : 0) << "x real time)\n";
         if (!r.unknownWords.empty()) {
             std::cout << "dialogue words not in the dictionary (left to the recogniser):";
             for (const std::string& w : r.unknownWords)

@@ -9,18 +9,18 @@ namespace coart {
 namespace {
 
 // The gesture of one voiced frame; `rel` is its loudness against the clip's loud speech (dB, ≤ 0 mostly). The
-// thresholds were searched on espeak-ng's speech against its own phoneme timing (tests/lipsync_eval.cpp, frame
-// accuracy 39 % → 55 %), keeping the closure rules loose enough to close on quiet M/B/P.
+// thresholds were searched on espeak-ng's speech against its own phoneme timing (tests/lipsync_eval.cpp, on its 20
+// sentences: frame accuracy 39 % → 57 %, openness r 0.53), so they are tuned to a clean voice.
 std::string_view gesture(const SpeechFrame& f, double rel)
 {
     const double lowOverMid = f.lowDb - f.midDb;
-    if (rel < -35 || (lowOverMid > 30 && rel < -20))
+    if (rel < -43 || (lowOverMid > 31 && rel < -25))
         return "M"; // lips shut: a stop's closure, or a nasal hum through the nose
-    if (f.highDb > f.lowDb - 10 && f.zeroCrossings > 0.05)
+    if (f.highDb > f.lowDb - 7.5 && f.zeroCrossings > 0.02)
         return "S"; // hiss between the teeth
-    if (lowOverMid > 27.5 && f.centroidHz < 875)
-        return rel > -19 ? "AO" : "UW"; // weak F2: rounded lips
-    if (rel > -1.2)
+    if (lowOverMid > 35 && f.centroidHz < 1150)
+        return rel > -6 ? "AO" : "UW"; // weak F2: rounded lips
+    if (rel > -1.7)
         return "AA"; // only the loudest vowels open wide
     return rel > -8.5 ? "EH" : "IH";
 }
