@@ -26,6 +26,7 @@ DEB_PACKAGES := \
   liblo-dev libexpat1-dev libmagick++-6.q16-dev \
   libavformat-dev libavcodec-dev libswresample-dev libavutil-dev \
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng ffmpeg \
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev \
   xvfb xauth
 # What `make fuzz` adds: clang 14 and its runtime libraries (libFuzzer, the sanitizers' clang runtime).
 # `make sanitize` needs nothing more: GCC's libasan and libubsan come with g++.

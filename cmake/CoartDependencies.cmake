@@ -53,6 +53,9 @@ get_target_property(COART_PS_INCLUDES PkgConfig::POCKETSPHINX INTERFACE_INCLUDE_
 list(FILTER COART_PS_INCLUDES EXCLUDE REGEX "^/usr/include/sphinxbase$")
 set_target_properties(PkgConfig::POCKETSPHINX PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${COART_PS_INCLUDES}")
 add_library(PocketSphinx::pocketsphinx ALIAS PkgConfig::POCKETSPHINX)
+# GStreamer with its app library (appsink): live sound for core/audio/LiveAudioSource.
+pkg_check_modules(GSTREAMER_APP REQUIRED IMPORTED_TARGET GLOBAL gstreamer-1.0 gstreamer-app-1.0)
+add_library(GStreamer::app ALIAS PkgConfig::GSTREAMER_APP)
 # espeak-ng: the voice tests' synthetic speech with known phoneme timing (tests/support/EspeakSpeech).
 if(COART_BUILD_TESTS)
   pkg_check_modules(ESPEAKNG REQUIRED IMPORTED_TARGET GLOBAL espeak-ng)

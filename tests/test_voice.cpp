@@ -18,6 +18,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -526,6 +527,37 @@ private slots:
         run = coart::test::runCoart(analyze + QStringList{talking, "--out", path("x.csv"), "--audio", wav_});
         QCOMPARE(run.code, 1);
         QVERIFY(!QFile::exists(path("x.csv")));
+    }
+
+    // `coart lipsync --live`: GStreamer's test tone, a file played in real time (the same cues as offline, no sooner
+    // than the file lasts), and a clear refusal where there is no microphone.
+    void liveSources()
+    {
+        coart::test::CliRun run = coart::test::runCoart({"lipsync", "--live", "test", "--seconds", "0.5", "--out", path("tone.tsv")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        QVERIFY2(run.out.contains("live: ") && run.out.contains("cue latency median"), run.out.constData());
+        QElapsedTimer clock;
+        clock.start();
+        run = coart::test::runCoart({"lipsync", "--live", wav_, "--seconds", "60", "--out", path("live.tsv")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        QVERIFY2(clock.elapsed() > 1000 * (speech_.duration - 0.3), qPrintable(QString::number(clock.elapsed())));
+        run = coart::test::runCoart({"lipsync", wav_, "--recognizer", "phonetic", "--out", path("offline.tsv")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const MouthCueTrack live = readMouthCueFile(path("live.tsv").toStdString()),
+                            offline = readMouthCueFile(path("offline.tsv").toStdString());
+        QVERIFY(live.size() > 10);
+        QVERIFY(std::abs(live.back().end - offline.back().end) < 0.06);
+        QCOMPARE(live.front().shape, MouthShape::X);
+        QVERIFY2(std::abs(live.front().end - offline.front().end) < 0.05,
+                 qPrintable(QString("%1 vs %2").arg(live.front().end).arg(offline.front().end)));
+        // No capture device on this machine (and on CI): refused at once, in one line.
+        clock.restart();
+        run = coart::test::runCoart({"lipsync", "--live", "mic", "--seconds", "1", "--out", path("mic.tsv")});
+        if (run.code == 0)
+            QSKIP("this machine has a microphone");
+        QCOMPARE(run.code, 1);
+        QVERIFY2(run.err.startsWith("coart lipsync: no microphone") && run.err.count('\n') == 1, run.err.constData());
+        QVERIFY(clock.elapsed() < 10000);
     }
 
     // A frame sees a closure shorter than itself (the rule that lets closures be short).

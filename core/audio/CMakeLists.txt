@@ -1,10 +1,12 @@
 # core/audio — sound in and out: the audio track of a media file decoded to mono float at one rate, on the video's clock,
 # and an audio clip muxed into a rendered MP4 as AAC (FFmpeg's libavformat/libavcodec/libswresample, private:
-# nothing above sees FFmpeg's headers).
+# nothing above sees FFmpeg's headers), and live sound — a microphone, a test tone, a file played in real time —
+# through GStreamer's appsink (private too).
 coart_core_module(audio DEPS io
-  PRIVATE_LIBS FFmpeg::audio
+  PRIVATE_LIBS FFmpeg::audio GStreamer::app
   SOURCES
   AudioClip.h
   FfmpegHandles.h
   AudioDecoder.h AudioDecoder.cpp
-  AudioMuxer.h AudioMuxer.cpp)
+  AudioMuxer.h AudioMuxer.cpp
+  LiveAudioSource.h LiveAudioSource.cpp)
