@@ -151,3 +151,16 @@ if(TARGET coart_example)
 endif()
 target_compile_definitions(test_install PRIVATE COART_CMAKE_COMMAND="${CMAKE_COMMAND}"
   COART_BUILD_DIR="${PROJECT_BINARY_DIR}" COART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The voice (issue 25): audio decoding, voice activity, phoneme recognition, mouth cues and `coart lipsync`, on
+# synthetic speech with known timing (espeak-ng) in the containers ffmpeg makes from it.
+add_library(coart_speech STATIC support/EspeakSpeech.h support/EspeakSpeech.cpp)
+target_link_libraries(coart_speech PUBLIC coart::lipsync PRIVATE espeak-ng::espeak-ng)
+coart_target_warnings(coart_speech)
+coart_add_test(test_voice LABEL core SOURCES test_voice.cpp LIBS coart::core coart_speech Qt6::Core TIMEOUT 300)
+add_dependencies(test_voice coart)
+# The accuracy and speed figures of docs/lipsync.md (run by hand: build/tests/lipsync_eval).
+add_executable(lipsync_eval lipsync_eval.cpp)
+set_target_properties(lipsync_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+target_link_libraries(lipsync_eval PRIVATE coart::lipsync coart::face coart_speech)
+coart_target_warnings(lipsync_eval)
