@@ -467,15 +467,12 @@ private slots:
         QSignalSpy failed(&preview, &ui::LivePreview::failed);
         QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
         db::Connection& c = document->project().connection();
-        bool limited = false;
-        QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
-            if (frame >= 10 && !limited) { // the project may not grow by a single page from now on
-                document->project().setSizeLimit(c.scalar("PRAGMA page_count") * c.scalar("PRAGMA page_size"));
-                limited = true;
-            }
-        });
         QVERIFY(preview.start());
         QVERIFY(preview.startRecording("full"));
+        // From now on the project may grow by one page (4 KB): a few frames fit, then the disk is "full". (The
+        // file's free pages, left by the takes other cases removed, would be reused first: VACUUM drops them.)
+        c.exec("VACUUM");
+        document->project().setSizeLimit((c.scalar("PRAGMA page_count") + 1) * c.scalar("PRAGMA page_size"));
         QVERIFY(stopped.wait(120000));
         QCOMPARE(stopped.first().first().toString(), QString()); // the source itself ended well
         QCOMPARE(failed.size(), 1);
@@ -486,7 +483,7 @@ private slots:
         QCOMPARE(static_cast<int>(preview.analysedFrames().size()), kFrames); // the preview went on to the end
         const auto info = document->project().takes().find("full");
         QVERIFY(info);
-        QVERIFY2(info->frames >= 10 && info->frames < kFrames, qPrintable(QString::number(info->frames)));
+        QVERIFY2(info->frames > 0 && info->frames < kFrames, qPrintable(QString::number(info->frames)));
         const db::Take take = document->project().takes().load(info->id);
         for (std::size_t f = 0; f < take.frames.size(); ++f)
             QCOMPARE(take.frames[f].levels, preview.analysedFrames()[f].analysis.levels);
