@@ -102,6 +102,8 @@ add_dependencies(test_studio_file coart coart-studio)
 # `make soak` only (label soak; `make test` leaves it out): the live preview streaming for two hours' worth of frames.
 coart_add_test(soak_live LABEL soak SOURCES soak_live.cpp LIBS coart::ui TIMEOUT 21600)
 add_dependencies(soak_live coart)
+# QtTest's watchdog ends a slot after 5 minutes; the soak's one slot runs for as long as the stream does.
+set_property(TEST soak_live APPEND PROPERTY ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=21600000")
 # The studio beside other programs on one file: its file dialogs, SQLite's locks, `coart` writing, a second studio.
 coart_add_test(test_studio_locks LABEL ui SOURCES test_studio_locks.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_studio_locks coart coart-studio)

@@ -64,12 +64,20 @@ private slots:
                               .arg(frames));
         constexpr int kMinute = 1800;
         std::vector<double> curve;
+        bool recorded = false;
+        // The window shows the latest frame of each batch the worker hands over, so not every frame number is
+        // seen: each streamed minute is sampled at the first frame shown in it.
         QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
-            if (frame % kMinute == 0)
+            if (frame / kMinute >= static_cast<int>(curve.size())) {
                 curve.push_back(residentMb());
+                qInfo("streamed minute %d: %.1f MB resident, %zu frames kept", frame / kMinute, curve.back(),
+                      preview.analysedFrames().size());
+            }
             // The take: the stream's last ten seconds.
-            if (frame == frames - 300 && !preview.isRecording())
+            if (frame >= frames - 300 && !recorded) {
+                recorded = true;
                 QVERIFY(preview.startRecording("soak"));
+            }
         });
         QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
         QVERIFY(preview.start());
