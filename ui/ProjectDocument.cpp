@@ -68,13 +68,12 @@ ProjectDocument::FileCheck ProjectDocument::checkFile()
                                "back) and has taken them again")
                                 .arg(path()));
     }
-    dataVersion_ = project_->dataVersion(); // a new connection counts anew
+    dataVersion_ = restored ? project_->dataVersion() : version; // a new connection counts anew
     if (!changed)
         return restored ? FileCheck::LocksRestored : FileCheck::Unchanged;
     undoStack_->clear();
-    characters_.clear();
     template_ = project_->faceTemplate();
-    emit reset();
+    contentsChanged();
     emit changedOutside(tr("%1 was changed by another program: the views were reloaded and the undo history cleared "
                            "(undoing an older step would have written over that change)")
                             .arg(path()));
