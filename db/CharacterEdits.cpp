@@ -77,12 +77,6 @@ Character setCharacterRegion(Project& project, long long character, const Charac
     });
 }
 
-Character setRegionPlacement(Project& project, long long character, const std::string& region, const cv::Rect& placement)
-{
-    return editRegion(project, character, region,
-                      [&](const Character&, CharacterRegion& r) { coart::setRegionPlacement(r, placement); });
-}
-
 Character setRegionMask(Project& project, long long character, const std::string& region, const cv::Mat1b& mask)
 {
     return editRegion(project, character, region, [&](const Character&, CharacterRegion& r) { r.mask = mask.clone(); });

@@ -18,8 +18,6 @@ namespace coart::db {
 
 /// Replaces the stored region of that name (placement, mask, states and samples; its muscles must not change).
 Character setCharacterRegion(Project& project, long long character, const CharacterRegion& region);
-/// Moves or resizes a region (a new size scales its mask and samples: core setRegionPlacement).
-Character setRegionPlacement(Project& project, long long character, const std::string& region, const cv::Rect& placement);
 /// Replaces a region's mask (placement-sized, non-empty).
 Character setRegionMask(Project& project, long long character, const std::string& region, const cv::Mat1b& mask);
 /// The compositing order: every region name once, bottom first.

@@ -107,6 +107,8 @@ set_property(TEST soak_live APPEND PROPERTY ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=
 # The studio beside other programs on one file: its file dialogs, SQLite's locks, `coart` writing, a second studio.
 coart_add_test(test_studio_locks LABEL ui SOURCES test_studio_locks.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_studio_locks coart coart-studio)
+coart_add_test(test_studio_steps LABEL ui SOURCES test_studio_steps.cpp support/ScriptedPrompts.h LIBS coart::ui)
+add_dependencies(test_studio_steps coart coart_example)
 coart_add_test(test_studio_video LABEL ui SOURCES test_studio_video.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_studio_video coart)
 # The character authoring workspace: document, undo commands, editors, real drops and mouse drags.

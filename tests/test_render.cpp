@@ -3,6 +3,8 @@
 #include "core/Error.h"
 #include "core/model/FaceTemplate.h"
 #include "core/model/RegionMask.h"
+#include "core/render/AlphaResize.h"
+#include "core/render/CharacterEditing.h"
 #include "core/render/CharacterFolder.h"
 #include "core/render/CharacterSheet.h"
 #include "core/render/Compositor.h"
@@ -360,6 +362,97 @@ private slots:
         QCOMPARE(img.at<cv::Vec4b>(10, 30)[3], uchar(0)); // the right half of the viewBox is empty
         QVERIFY(ui::rasterizeSvg("<svg><rect", {10, 10}).empty());
         QVERIFY(ui::rasterizeSvg("not svg", {10, 10}).empty());
+    }
+
+    void scaledArtKeepsTransparentEdgesClean()
+    {
+        // An opaque red disc (a hard edge: the soft edges come from the scaling alone) on fully transparent *white*
+        // pixels: the colour of a transparent pixel is never seen, so scaled edges must stay red. Resampling the
+        // four channels independently mixes the white into the visible edge (a halo): green and blue show where
+        // alpha is partial.
+        cv::Mat art(64, 64, CV_8UC4, cv::Scalar(255, 255, 255, 0));
+        cv::circle(art, {32, 32}, 20, cv::Scalar(0, 0, 255, 255), cv::FILLED, cv::LINE_8);
+        for (const cv::Size size : {cv::Size(150, 150), cv::Size(23, 23), cv::Size(100, 40)}) {
+            const cv::Mat out = resizeArt(art, size);
+            QCOMPARE(out.size(), size);
+            QCOMPARE(out.type(), CV_8UC4);
+            int partial = 0, worst = 0;
+            for (int y = 0; y < out.rows; ++y)
+                for (int x = 0; x < out.cols; ++x) {
+                    const cv::Vec4b p = out.at<cv::Vec4b>(y, x);
+                    if (p[3] == 0)
+                        continue;
+                    partial += p[3] < 255;
+                    // What shows of blue and green over a background: colour × alpha (a pixel of alpha 1/255
+                    // may carry any colour, and none of it is seen).
+                    worst = std::max({worst, int(std::lround(p[0] * p[3] / 255.0)), int(std::lround(p[1] * p[3] / 255.0))});
+                }
+            QVERIFY2(partial > 0, "the edge was resampled"); // the test looks at soft edges
+            QVERIFY2(worst <= 2, qPrintable(QString("%1x%2: blue/green showing up to %3 at the edge")
+                                                .arg(size.width).arg(size.height).arg(worst)));
+        }
+        // Without alpha, the image is resampled as it is.
+        const cv::Mat gray(10, 10, CV_8UC1, cv::Scalar(77));
+        QCOMPARE(cv::countNonZero(resizeArt(gray, {20, 5}) != 77), 0);
+    }
+
+    void resizingARegionKeepsOrScalesItsArt()
+    {
+        cv::Mat neutral(120, 120, CV_8UC4, cv::Scalar(40, 80, 120, 255));
+        Character c;
+        c.name = "box";
+        c.neutral = neutral;
+        CharacterRegion r;
+        r.name = "nose";
+        r.placement = {30, 30, 40, 40};
+        r.mask = cv::Mat1b(40, 40, uchar(255));
+        r.muscles = {0, 1};
+        r.states = {1, 1};
+        StateSample drawn;
+        drawn.muscle = 0;
+        drawn.image = cv::Mat(40, 40, CV_8UC4);
+        cv::randu(drawn.image, 0, 255);
+        r.samples.push_back(drawn);
+        StateSample placeholder;
+        placeholder.muscle = 1;
+        placeholder.image = neutral(r.placement).clone();
+        placeholder.provenance.kind = SampleProvenance::Kind::Generated;
+        r.samples.push_back(placeholder);
+
+        // Keep: the box grows left and down; the art stays on the canvas where it was.
+        CharacterRegion kept = r;
+        const cv::Rect grown(20, 30, 50, 60);
+        setRegionPlacement(c, kept, grown, PlacementArt::Keep);
+        QCOMPARE(kept.placement, grown);
+        QCOMPARE(kept.mask.size(), grown.size());
+        const cv::Rect common = r.placement & grown;
+        QCOMPARE(cv::countNonZero(kept.mask(common - grown.tl()) != 255), 0);
+        QCOMPARE(cv::countNonZero(kept.mask), common.area()); // the new area is outside the mask
+        cv::Mat d;
+        cv::absdiff(kept.sample(0, 1)->image(common - grown.tl()), drawn.image(common - r.placement.tl()), d);
+        QCOMPARE(cv::countNonZero(d.reshape(1)), 0);
+        cv::absdiff(kept.sample(0, 1)->image(cv::Rect(0, 0, 10, 60)), neutral(cv::Rect(20, 30, 10, 60)), d);
+        QCOMPARE(cv::countNonZero(d.reshape(1)), 0); // where the box grew: the neutral face
+        cv::absdiff(kept.sample(1, 1)->image, neutral(grown), d);
+        QCOMPARE(cv::countNonZero(d.reshape(1)), 0); // a placeholder stays the neutral under its box
+        Character withKept = c;
+        withKept.regions = {kept};
+        validateCharacter(withKept); // throws on a wrongly sized mask or sample
+
+        // Scale: mask and drawing are scaled to the box.
+        CharacterRegion scaled = r;
+        setRegionPlacement(c, scaled, grown, PlacementArt::Scale);
+        QCOMPARE(scaled.mask.size(), grown.size());
+        QCOMPARE(cv::countNonZero(scaled.mask), grown.area());
+        cv::absdiff(scaled.sample(0, 1)->image, resizeArt(drawn.image, grown.size()), d);
+        QCOMPARE(cv::countNonZero(d.reshape(1)), 0);
+
+        // A move carries everything along, in either mode.
+        CharacterRegion moved = r;
+        setRegionPlacement(c, moved, {10, 50, 40, 40}, PlacementArt::Keep);
+        cv::absdiff(moved.sample(0, 1)->image, drawn.image, d);
+        QCOMPARE(cv::countNonZero(d.reshape(1)), 0);
+        QVERIFY_THROWS_EXCEPTION(Error, setRegionPlacement(c, moved, {100, 100, 40, 40}, PlacementArt::Keep));
     }
 
     void tinyCharacterLoads()

@@ -3,6 +3,7 @@
 // — on real project files. After every step the database is read back (through a second, read-only
 // connection, as a fresh open would), and every command is undone and redone.
 #include "core/io/ZipArchive.h"
+#include "core/render/AlphaResize.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/Compositor.h"
 #include "db/Project.h"
@@ -22,16 +23,20 @@
 #include "ui/StateSlot.h"
 #include "ui/commands/CharacterCommands.h"
 
+#include <QComboBox>
 #include <QDropEvent>
 #include <QFile>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QUrl>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
@@ -377,7 +382,18 @@ private slots:
         QCOMPARE(regionNamed(stored(file, "kit"), "nose").placement, start);
     }
 
-    void resizeScalesTheArtAndUndoRestoresIt()
+    /// Drags the bottom-right corner of `region` 16 canvas pixels out, in two moves, holding `modifiers`.
+    void dragCornerOut(MainWindow& w, const CharacterRegion& region, Qt::KeyboardModifiers modifiers)
+    {
+        ui::RegionView* view = w.characterEditor()->regionEditor()->view();
+        const QPointF br(region.placement.br().x, region.placement.br().y);
+        QTest::mousePress(view->viewport(), Qt::LeftButton, modifiers, view->mapFromScene(br));
+        QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(8, 8)));
+        QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(16, 16)));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, modifiers, view->mapFromScene(br + QPointF(16, 16)));
+    }
+
+    void resizeKeepsTheArtInPlaceAndUndoRestoresIt()
     {
         const QString file = path("resize.coart");
         auto w = windowWithCharacter(file);
@@ -385,24 +401,110 @@ private slots:
         QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), {smilePng_}));
         const Character before = stored(file, "kit");
         const CharacterRegion& r0 = regionNamed(before, "mouth-left");
-        ui::RegionView* view = w->characterEditor()->regionEditor()->view();
-        // Drag the bottom-right corner 16 canvas pixels out.
-        const QPointF br(r0.placement.br().x, r0.placement.br().y);
-        const QPoint corner = view->mapFromScene(br);
-        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, corner);
-        QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(8, 8)));
-        QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(16, 16)));
-        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(br + QPointF(16, 16)));
+        QVERIFY(!w->characterEditor()->regionEditor()->view()->scaleArt()); // the default: the box alone
+        dragCornerOut(*w, r0, Qt::NoModifier);
         const Character after = stored(file, "kit");
         const CharacterRegion& r1 = regionNamed(after, "mouth-left");
         QCOMPARE(r1.placement.tl(), r0.placement.tl());
         QVERIFY(std::abs(r1.placement.width - r0.placement.width - 16) <= 1);
         QCOMPARE(r1.sample(kSmileLeft, 1)->image.size(), r1.placement.size());
         QCOMPARE(r1.mask.size(), r1.placement.size());
+        // The drawing and the mask are where they were on the canvas, pixel for pixel (a scaled drawing no longer
+        // met its neighbour region's at the seam); where the box grew, the neutral face and no mask.
+        const cv::Rect old(cv::Point(0, 0), r0.placement.size());
+        QVERIFY(samePixels(r1.sample(kSmileLeft, 1)->image(old), r0.sample(kSmileLeft, 1)->image));
+        QVERIFY(samePixels(r1.mask(old), r0.mask));
+        QCOMPARE(cv::countNonZero(r1.mask), cv::countNonZero(r0.mask));
+        const cv::Rect grown(r0.placement.width, 0, r1.placement.width - r0.placement.width, r1.placement.height);
+        QVERIFY(samePixels(r1.sample(kSmileLeft, 1)->image(grown), after.neutral(grown + r1.placement.tl())));
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Resize region mouth-left"));
         w->document()->undoStack()->undo();
         const Character undone = stored(file, "kit");
         QVERIFY(samePixels(regionNamed(undone, "mouth-left").sample(kSmileLeft, 1)->image, r0.sample(kSmileLeft, 1)->image));
         QVERIFY(samePixels(regionNamed(undone, "mouth-left").mask, r0.mask));
+    }
+
+    void scaleArtScalesTheDrawingsWithTheBox()
+    {
+        const QString file = path("scale-art.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), {smilePng_}));
+        const CharacterRegion r0 = regionNamed(stored(file, "kit"), "mouth-left");
+        // Shift inverts the tool bar's setting for one drag: the art is scaled with the box.
+        dragCornerOut(*w, r0, Qt::ShiftModifier);
+        const CharacterRegion r1 = regionNamed(stored(file, "kit"), "mouth-left");
+        QVERIFY(r1.placement.width > r0.placement.width);
+        QVERIFY(samePixels(r1.sample(kSmileLeft, 1)->image, resizeArt(r0.sample(kSmileLeft, 1)->image, r1.placement.size())));
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Scale region mouth-left and its art"));
+        w->document()->undoStack()->undo();
+        // The tool bar's "Scale art" makes it the rule; Shift then keeps the art in place.
+        QAction* scale = w->characterEditor()->regionEditor()->findChild<QAction*>("scaleArt");
+        QVERIFY(scale);
+        scale->trigger();
+        QVERIFY(w->characterEditor()->regionEditor()->view()->scaleArt());
+        dragCornerOut(*w, r0, Qt::NoModifier);
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Scale region mouth-left and its art"));
+        w->document()->undoStack()->undo();
+        dragCornerOut(*w, r0, Qt::ShiftModifier);
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Resize region mouth-left"));
+    }
+
+    void undoAndRedoShowWhatTheyChanged()
+    {
+        const QString file = path("revisit.coart");
+        auto w = windowWithCharacter(file);
+        selectRegion(*w, "mouth-left");
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), {smilePng_}));
+        selectRegion(*w, "chin");
+        QCOMPARE(states(*w)->region(), QString("chin"));
+        // Undoing the mouth's step shows the mouth's states, as Tiled and Krita select what a step changed.
+        w->document()->undoStack()->undo();
+        QCOMPARE(w->characterEditor()->regionEditor()->view()->selectedRegion(), QString("mouth-left"));
+        QCOMPARE(states(*w)->region(), QString("mouth-left"));
+        selectRegion(*w, "nose");
+        w->document()->undoStack()->redo();
+        QCOMPARE(states(*w)->region(), QString("mouth-left"));
+        // Another character's step: the editor switches to that character.
+        prompts_.trigger(*w, "actionNewCharacter", {"kat", neutralPng_, ""});
+        QCOMPARE(w->characterEditor()->character(), w->project()->characters().find("kat")->id);
+        w->document()->undoStack()->undo(); // kat goes
+        w->document()->undoStack()->undo(); // kit's smile goes: kit is shown again, at the mouth
+        QCOMPARE(w->characterEditor()->character(), kitId(*w));
+        QCOMPARE(states(*w)->region(), QString("mouth-left"));
+        QCOMPARE(*w->projectTree()->currentEntity(), std::pair(db::EntityKind::Character, kitId(*w)));
+    }
+
+    void theWheelScrollsThePosePanel()
+    {
+        const QString file = path("wheel.coart");
+        auto w = windowWithCharacter(file);
+        ui::PosePreview* preview = w->characterEditor()->posePreview();
+        auto* scroll = preview->findChild<QScrollArea*>();
+        QVERIFY(scroll);
+        QVERIFY(scroll->verticalScrollBar()->maximum() > 0); // nine regions do not fit: the panel scrolls
+        // The first region's state box, at the top of the panel: the wheel scrolls down from there.
+        const QString first = QString::fromStdString(stored(file, "kit").regions.front().name);
+        auto* picker = preview->findChild<QComboBox*>("state-" + first);
+        QVERIFY(picker);
+        QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+        const int index = picker->currentIndex();
+        const int position = scroll->verticalScrollBar()->value();
+        const QPoint at(picker->width() / 2, picker->height() / 2);
+        QWheelEvent wheel(at, picker->mapToGlobal(at), {}, {0, -120}, Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                          false);
+        QApplication::sendEvent(picker, &wheel);
+        QCOMPARE(picker->currentIndex(), index);                    // the state under the cursor did not change …
+        QVERIFY(scroll->verticalScrollBar()->value() != position); // … the panel scrolled
+        // Once clicked (focused), the box takes the wheel as any combo box does.
+        w->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(w.get()));
+        picker->setFocus();
+        QVERIFY(picker->hasFocus());
+        QWheelEvent again(at, picker->mapToGlobal(at), {}, {0, -120}, Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                          false);
+        QApplication::sendEvent(picker, &again);
+        QVERIFY(picker->currentIndex() != index);
     }
 
     void maskVerticesAndPaint()

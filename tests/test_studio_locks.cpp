@@ -19,6 +19,7 @@
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/MainWindow.h"
 #include "ui/NameOnlyIconProvider.h"
+#include "ui/NoticeBar.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StudioPrompts.h"
 #include "ui/commands/CharacterCommands.h"
@@ -202,6 +203,9 @@ private slots:
         QVERIFY(!doc.push(new coart::ui::SetFeatherCommand(doc, pip, feather + 9)));
         QVERIFY2(doc.lastError().contains("changed outside"), qPrintable(doc.lastError()));
         QCOMPARE(resets, 1);
+        // Said where it is seen, above the editors, until dismissed (the status bar was overwritten or off-screen).
+        QVERIFY(!w.noticeBar()->isHidden());
+        QVERIFY2(w.noticeBar()->text().contains("changed by another program"), qPrintable(w.noticeBar()->text()));
         QCOMPARE(doc.undoStack()->count(), 0); // nothing left to undo over the rename
         QCOMPARE(QString::fromStdString(doc.project().characters().load(pip).name), QString("pop"));
         QCOMPARE(doc.character(pip).featherPixels, feather + 4);
@@ -297,6 +301,8 @@ private slots:
                  qPrintable(prompts_.errors.first()));
         QCOMPARE(doc.checkFile(), FileCheck::Gone); // said once
         QCOMPARE(prompts_.errors.size(), 1);
+        QVERIFY(!w.noticeBar()->isHidden()); // and it stays said, above the editors
+        QVERIFY(w.noticeBar()->text().contains("Save a Copy"));
         // Edits still go into the open file, and Save a Copy writes all of it out.
         QVERIFY(doc.push(new coart::ui::SetFeatherCommand(doc, pip, 19)));
         const QString rescued = QFileInfo(path).absolutePath() + "/rescued.coart";

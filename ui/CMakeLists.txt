@@ -9,6 +9,8 @@ target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
   StudioPrompts.h StudioPrompts.cpp
   NameOnlyIconProvider.h NameOnlyIconProvider.cpp
+  NoticeBar.h NoticeBar.cpp
+  WheelGuard.h WheelGuard.cpp
   RecentProjects.h RecentProjects.cpp
   StartPage.h StartPage.cpp
   OpenWithArt.h OpenWithArt.cpp

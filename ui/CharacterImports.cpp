@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/art/LayerMapping.h"
 #include "core/art/LayeredImage.h"
+#include "core/render/CharacterEditing.h"
 #include "db/VideoExtraction.h"
 #include "ui/MainWindow.h"
 #include "ui/ProgressTask.h"
@@ -152,7 +153,32 @@ void extractStatesFromVideo(MainWindow& w)
     }
     if (x->created && w.project()->characters().find(x->character.name))
         existing = w.project()->characters().find(x->character.name)->id;
-    if (storeAsCommand(w, x->character, x->created ? 0 : existing,
+    Character result = x->character;
+    if (!x->created && existing > 0) {
+        // Video crops must not silently take the place of drawings: ask, as for any step that overwrites art.
+        const Character& before = w.document()->character(existing);
+        if (const int drawn = drawnStatesReplaced(before, result); drawn > 0) {
+            const QString replace = QObject::tr("Replace them");
+            const QString fill = QObject::tr("Fill only the empty states");
+            const QString choice = w.prompts().choose(
+                QObject::tr("Replace drawn states?"),
+                QObject::tr("%n state(s) of \"%1\" hold art that the frames of clip \"%2\" would replace.", nullptr,
+                            drawn)
+                    .arg(q(before.name), clip),
+                {fill, replace});
+            if (choice.isEmpty())
+                return;
+            if (choice == fill) {
+                result = before;
+                if (fillPlaceholderStates(result, x->character) == 0) {
+                    w.log(QObject::tr("\"%1\": no empty state for clip \"%2\" to fill; nothing changed")
+                              .arg(q(before.name), clip));
+                    return;
+                }
+            }
+        }
+    }
+    if (storeAsCommand(w, result, x->created ? 0 : existing,
                        QObject::tr("Extract states of %1 from %2").arg(q(x->character.name), clip)))
         w.log(QObject::tr("%1 states of \"%2\" from clip \"%3\" (%4 frames with the face)")
                   .arg(x->states.size())

@@ -10,6 +10,9 @@
 #include "ui/CharacterImports.h"
 #include "ui/FileMenu.h"
 #include "ui/LivePreview.h"
+#include "ui/NoticeBar.h"
+#include "ui/RegionEditor.h"
+#include "ui/RegionView.h"
 #include "ui/wizard/TrainingWizard.h"
 #include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
@@ -37,6 +40,7 @@
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QVBoxLayout>
 
 namespace coart::ui {
 
@@ -74,9 +78,16 @@ MainWindow::MainWindow(QWidget* parent)
     setWindowTitle(tr("CoArt Studio"));
     setDockNestingEnabled(true);
 
-    central_ = new QStackedWidget(this);
+    auto* centre = new QWidget(this);
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    notice_ = new NoticeBar(centre);
+    centreLayout->addWidget(notice_);
+    central_ = new QStackedWidget(centre);
     central_->addWidget(new StartPage(*this, welcomeText(false), central_));
-    setCentralWidget(central_);
+    centreLayout->addWidget(central_, 1);
+    setCentralWidget(centre);
 
     projectTree_ = new ProjectTree(this);
     QDockWidget* projectDock = dock(this, "projectDock", tr("Project"), projectTree_, Qt::LeftDockWidgetArea);
@@ -140,6 +151,7 @@ MainWindow::~MainWindow()
 
 void MainWindow::releaseDocument()
 {
+    notice_->hide();
     closeViews();
     projectTree_->setDocument(nullptr);
     if (document_) {
@@ -324,8 +336,9 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
     connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] { updateStatus(); });
     connect(document_.get(), &ProjectDocument::changedOutside, this, [this](const QString& text) {
         log(text);
-        statusBar()->showMessage(text);
+        notice_->showNotice(text);
     });
+    connect(document_.get(), &ProjectDocument::revisited, this, &MainWindow::showRevisited);
     characterEditor_ = new CharacterEditor(*document_, &prompts_, central_);
     central_->addWidget(characterEditor_);
     takePlayer_ = new TakePlayer(*document_, &prompts_, central_);
@@ -426,6 +439,15 @@ void MainWindow::showSelection()
             takePlayer_->setTake(e->second);
         central_->setCurrentWidget(takePlayer_);
     }
+}
+
+void MainWindow::showRevisited(db::EntityKind kind, long long id, const QString& region)
+{
+    projectTree_->select(kind, id);
+    showSelection();
+    if (kind == db::EntityKind::Character && !region.isEmpty() && characterEditor_ &&
+        characterEditor_->character() == id)
+        characterEditor_->regionEditor()->view()->selectRegion(region);
 }
 
 void MainWindow::playTake(long long id)

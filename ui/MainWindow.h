@@ -10,6 +10,7 @@
 // read-only when the file cannot be written. A project that fails to open never replaces the one shown.
 #include "core/model/FaceTemplate.h"
 #include "db/Project.h"
+#include "db/ProjectEntities.h"
 #include "ui/StudioPrompts.h"
 
 #include <QMainWindow>
@@ -26,6 +27,7 @@ namespace coart::ui {
 
 class CharacterEditor;
 class LivePreview;
+class NoticeBar;
 class TakePlayer;
 class FileMenu;
 class ProjectDocument;
@@ -71,6 +73,8 @@ public:
     ProjectTree* projectTree() const { return projectTree_; }
     CharacterEditor* characterEditor() const { return characterEditor_; }
     QPlainTextEdit* logView() const { return log_; }
+    /// The strip above the editors that shows what changed the project outside the studio.
+    NoticeBar* noticeBar() const { return notice_; }
 
     /// Opens the character in the central editor (and selects it in the tree).
     void editCharacter(long long id);
@@ -99,6 +103,8 @@ private:
     void buildCharacterMenu();
     void buildActorMenu();
     void showSelection();
+    /// Selects what an undo or redo changed (ProjectDocument::revisited).
+    void showRevisited(db::EntityKind kind, long long id, const QString& region);
     void updateActions();
     void newCharacter();
     void copyCharacter();
@@ -115,6 +121,7 @@ private:
     ProjectTree* projectTree_ = nullptr;
     FileMenu* fileMenu_ = nullptr;
     QStackedWidget* central_ = nullptr;
+    NoticeBar* notice_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
     QMenu* viewMenu_ = nullptr;

@@ -4,6 +4,7 @@
 #include "core/render/CharacterEditing.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProjectDocument.h"
+#include "ui/WheelGuard.h"
 
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -104,6 +105,7 @@ void PosePreview::rebuildControls()
         form->setContentsMargins(6, 2, 6, 2);
         auto* picker = new QComboBox(box);
         picker->setObjectName(QString("state-%1").arg(q(r.name)));
+        WheelGuard::install(picker);
         picker->addItem(tr("from the sliders"), QVariant::fromValue(QPoint(-1, -1)));
         picker->addItem(tr("neutral"), QVariant::fromValue(QPoint(-1, 0)));
         for (std::size_t i = 0; i < r.muscles.size(); ++i)
@@ -123,6 +125,7 @@ void PosePreview::rebuildControls()
             auto* slider = new QSlider(Qt::Horizontal, box);
             slider->setObjectName(QString("level-%1").arg(m));
             slider->setRange(0, 100);
+            WheelGuard::install(slider);
             slider->setValue(static_cast<int>(std::lround(levels_[std::size_t(m)] * 100)));
             connect(slider, &QSlider::valueChanged, this, [this, m](int v) {
                 levels_[std::size_t(m)] = v / 100.0;

@@ -48,10 +48,11 @@ ProjectDocument::FileCheck ProjectDocument::checkFile()
     if (!project_->pathStillNamesTheFile()) {
         if (!goneSaid_) {
             goneSaid_ = true;
-            emit failed(tr("Project file moved or deleted"),
-                        tr("%1 was moved or deleted while open. Your work is safe in the file the studio has open: "
-                           "use File ▸ Save a Copy… to write it out before closing the project.")
-                            .arg(path()));
+            const QString text = tr("%1 was moved or deleted while open. Your work is safe in the file the studio "
+                                    "has open: use File ▸ Save a Copy… to write it out before closing the project.")
+                                     .arg(path());
+            emit failed(tr("Project file moved or deleted"), text);
+            emit changedOutside(text);
         }
         return FileCheck::Gone;
     }
@@ -113,9 +114,16 @@ void ProjectDocument::characterStored(long long id, const Character& character, 
 {
     characters_[id] = character;
     emit characterChanged(id, region);
+    if (replaying_)
+        emit revisited(db::EntityKind::Character, id, region);
 }
 
-void ProjectDocument::entityAdded(db::EntityKind kind, long long id) { emit added(kind, id); }
+void ProjectDocument::entityAdded(db::EntityKind kind, long long id)
+{
+    emit added(kind, id);
+    if (replaying_)
+        emit revisited(kind, id, QString());
+}
 
 void ProjectDocument::entityRemoved(db::EntityKind kind, long long id)
 {
@@ -131,6 +139,8 @@ void ProjectDocument::entityRenamed(db::EntityKind kind, long long id)
     emit renamed(kind, id);
     if (kind == db::EntityKind::Character)
         emit characterChanged(id, QString());
+    if (replaying_)
+        emit revisited(kind, id, QString());
 }
 
 void ProjectDocument::contentsChanged()

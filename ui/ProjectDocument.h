@@ -85,7 +85,12 @@ signals:
     void renamed(coart::db::EntityKind kind, long long id);
     void reset();
     void failed(const QString& title, const QString& text);
-    /// The file changed outside this document (another program wrote it, or its locks had to be taken again):
+    /// An undo or redo changed this entity (`region`: the one region of a character it changed, or empty): the
+    /// views select it, so the user sees what the step did, as Tiled and Krita do. Not emitted for a removal
+    /// (nothing is left to select) nor for a command's first apply (what it changed is already in view).
+    void revisited(coart::db::EntityKind kind, long long id, const QString& region);
+    /// The file changed outside this document (another program wrote it, its locks had to be taken again, or it
+    /// was moved or deleted):
     /// `text` says what happened and what the studio did, for the status bar and the log.
     void changedOutside(const QString& text);
 
@@ -95,6 +100,12 @@ private:
     /// and stored on a worker). Nothing else in the studio can reach it.
     db::Project& writable() const { return *project_; }
     friend class DocumentCommand;
+    /// DocumentCommand's undo() and redo() hold one while they run: the changes they report are revisits.
+    struct Replay {
+        explicit Replay(ProjectDocument& d) : document(d) { document.replaying_ = true; }
+        ~Replay() { document.replaying_ = false; }
+        ProjectDocument& document;
+    };
     friend class LivePreview;   // db::TakeRecorder, then AddedEntityCommand
     friend class WizardSession; // clips as recorded, then the model as AddedEntityCommand
     friend class FileMenu;      // an actor pack on the worker, then AddedEntityCommand
@@ -108,6 +119,7 @@ private:
     QTimer* watch_;
     long long dataVersion_ = 0;
     bool goneSaid_ = false;
+    bool replaying_ = false;
 };
 
 } // namespace coart::ui

@@ -51,6 +51,13 @@ RegionEditor::RegionEditor(ProjectDocument& document, QWidget* parent)
     tools->addWidget(new QLabel(tr(" brush "), this));
     tools->addWidget(brush);
     tools->addSeparator();
+    QAction* scaleArt = tools->addAction(tr("Scale art"));
+    scaleArt->setObjectName("scaleArt");
+    scaleArt->setCheckable(true);
+    scaleArt->setToolTip(tr("Resizing a region's box scales its mask and drawings with it (Shift while dragging does "
+                            "the opposite). Off: they stay where they are on the canvas."));
+    connect(scaleArt, &QAction::toggled, view_, &RegionView::setScaleArt);
+    tools->addSeparator();
     tools->addAction(tr("Fit"), view_, &RegionView::zoomToFit)->setObjectName("zoomFit");
     tools->addAction(tr("+"), view_, [this] { view_->zoomBy(1.25); })->setToolTip(tr("Zoom in"));
     tools->addAction(tr("−"), view_, [this] { view_->zoomBy(0.8); })->setToolTip(tr("Zoom out"));

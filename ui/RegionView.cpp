@@ -286,6 +286,7 @@ void RegionView::mousePressEvent(QMouseEvent* event)
         drag_.handle = corner;
         drag_.region = regionNamed(document_.character(character_), selected_.toStdString());
         drag_.placement = drag_.region->placement;
+        drag_.art = scaleArt_ != bool(event->modifiers() & Qt::ShiftModifier) ? PlacementArt::Scale : PlacementArt::Keep;
         return;
     }
     const QString hit = regionAt(p);
@@ -322,7 +323,8 @@ void RegionView::mouseMoveEvent(QMouseEvent* event)
         r.y += int(std::lround(d.y()));
         r = clampToCanvas(r);
         if (r != regionNamed(document_.character(character_), region).placement)
-            document_.push(new MoveRegionCommand(document_, character_, *drag_.region, r, drag_.gesture));
+            document_.push(new MoveRegionCommand(document_, character_, *drag_.region, r, PlacementArt::Keep,
+                                                 drag_.gesture));
         break;
     }
     case Drag::Resize: {
@@ -336,8 +338,12 @@ void RegionView::mouseMoveEvent(QMouseEvent* event)
         cv::Rect r(cv::Point(int(std::lround(std::min(fixed.x(), q.x()))), int(std::lround(std::min(fixed.y(), q.y())))),
                    cv::Point(int(std::lround(std::max(fixed.x(), q.x()))), int(std::lround(std::max(fixed.y(), q.y())))));
         r = clampToCanvas(r);
+        // A box that keeps its art must still hold some of its mask (a region is never empty): it stops there.
+        if (drag_.art == PlacementArt::Keep &&
+            (r & (cv::boundingRect(drag_.region->mask) + drag_.region->placement.tl())).empty())
+            break;
         if (r != regionNamed(document_.character(character_), region).placement)
-            document_.push(new MoveRegionCommand(document_, character_, *drag_.region, r, drag_.gesture));
+            document_.push(new MoveRegionCommand(document_, character_, *drag_.region, r, drag_.art, drag_.gesture));
         break;
     }
     case Drag::Vertex: {

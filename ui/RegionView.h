@@ -2,7 +2,9 @@
 // RegionView — the region editor's canvas: a QGraphicsView over the character's neutral image with every region's
 // placement and mask outline drawn over it, the selected one with its handles and its feathered edge tinted (the
 // alpha ramp of paper §6 as the compositor will apply it). Its tools:
-//   Select    click a region to select it; drag inside it to move it, drag a corner handle to resize it
+//   Select    click a region to select it; drag inside it to move it (its mask and drawings go with it), drag a
+//             corner handle to resize its box: the mask and drawings stay where they are on the canvas unless
+//             "Scale art" is on (or Shift is held, which inverts it), when they are scaled with the box
 //   Vertices  drag a vertex of the mask's outline; double-click an edge to add one; right-click one to delete it
 //   Paint / Erase   paint the mask in or out with a round brush
 // Wheel zooms about the cursor, the middle button pans. Each drag is one command on the document (repeated
@@ -10,6 +12,7 @@
 #include <QGraphicsView>
 
 #include "core/render/Character.h"
+#include "core/render/CharacterEditing.h"
 
 #include <opencv2/core.hpp>
 
@@ -35,6 +38,9 @@ public:
     void setTool(Tool tool);
     Tool tool() const { return tool_; }
     void setBrushRadius(int pixels) { brush_ = pixels; }
+    /// Whether a corner drag scales the region's mask and drawings with its box (off: they keep their place).
+    void setScaleArt(bool scale) { scaleArt_ = scale; }
+    bool scaleArt() const { return scaleArt_; }
     void selectRegion(const QString& region);
     const QString& selectedRegion() const { return selected_; }
     /// The selected region's mask outline in canvas coordinates (what the vertex tool edits).
@@ -63,6 +69,7 @@ private:
         cv::Rect placement;
         std::optional<CharacterRegion> region; ///< the region when a move or resize began
         int handle = -1; ///< corner (0 tl, 1 tr, 2 br, 3 bl) or vertex
+        PlacementArt art = PlacementArt::Keep; ///< what a resize does to the art
         std::vector<cv::Point> polygon;
         cv::Mat1b mask;
         std::vector<cv::Point> stroke;
@@ -83,6 +90,7 @@ private:
     QString selected_;
     Tool tool_ = Tool::Select;
     int brush_ = 6;
+    bool scaleArt_ = false;
     QGraphicsPixmapItem* neutral_;
     QGraphicsPixmapItem* feather_;
     cv::Size canvas_;

@@ -6,6 +6,7 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QPushButton>
 
 namespace coart::ui {
 
@@ -49,6 +50,17 @@ StudioPrompts StudioPrompts::dialogs(QWidget* parent)
     p.confirm = [parent](const QString& title, const QString& text) {
         return QMessageBox::question(parent, title, text, QMessageBox::Yes | QMessageBox::No, QMessageBox::No) ==
                QMessageBox::Yes;
+    };
+    p.choose = [parent](const QString& title, const QString& text, const QStringList& choices) {
+        QMessageBox box(QMessageBox::Question, title, text, QMessageBox::Cancel, parent);
+        QList<QAbstractButton*> buttons;
+        for (const QString& c : choices)
+            buttons << box.addButton(c, QMessageBox::AcceptRole);
+        if (!buttons.isEmpty())
+            box.setDefaultButton(qobject_cast<QPushButton*>(buttons.first()));
+        box.exec();
+        const int i = static_cast<int>(buttons.indexOf(box.clickedButton()));
+        return i >= 0 ? choices[i] : QString();
     };
     p.askText = [parent](const QString& title, const QString& label, const QString& initial) {
         bool ok = false;

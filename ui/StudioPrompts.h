@@ -20,6 +20,9 @@ struct StudioPrompts {
     std::function<QString(const QString& title)> chooseFolder;
     /// One of `items` (never empty when called); empty on cancel.
     std::function<QString(const QString& title, const QString& label, const QStringList& items)> chooseItem;
+    /// A question answered by one of `choices` (the dialog's buttons, first the default), e.g. "Replace them" /
+    /// "Fill only the empty states"; empty on cancel.
+    std::function<QString(const QString& title, const QString& text, const QStringList& choices)> choose;
     /// A yes/no question (deleting, scaling art of another size); true for yes.
     std::function<bool(const QString& title, const QString& text)> confirm;
     /// A line of text, starting at `initial` (a name, a size); empty on cancel.

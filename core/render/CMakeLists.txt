@@ -15,5 +15,6 @@ coart_core_module(render DEPS io model SOURCES
   CurvesCsv.h CurvesCsv.cpp
   FrameWriter.h FrameWriter.cpp
   RenderCurves.h RenderCurves.cpp
+  AlphaResize.h AlphaResize.cpp
   SampleArt.h SampleArt.cpp
   CharacterEditing.h CharacterEditing.cpp)

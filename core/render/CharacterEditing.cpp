@@ -1,6 +1,7 @@
 #include "core/render/CharacterEditing.h"
 
 #include "core/Error.h"
+#include "core/render/AlphaResize.h"
 #include "core/render/SampleArt.h"
 
 #include <opencv2/imgproc.hpp>
@@ -77,12 +78,8 @@ Character newCharacter(const std::string& name, const cv::Mat& neutral, cv::Size
     Character c;
     c.name = name;
     c.neutral = toBgra(neutral, "character \"" + name + "\" neutral image");
-    if (!canvas.empty() && canvas != c.neutral.size()) {
-        cv::Mat scaled;
-        const bool shrinking = canvas.width < c.neutral.cols || canvas.height < c.neutral.rows;
-        cv::resize(c.neutral, scaled, canvas, 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_CUBIC);
-        c.neutral = scaled;
-    }
+    if (!canvas.empty() && canvas != c.neutral.size())
+        c.neutral = resizeArt(c.neutral, canvas);
     for (const Region& region : t.regions) {
         CharacterRegion r = placeTemplateRegion(region, c.canvas());
         r.states.assign(r.muscles.size(), 1);
@@ -93,18 +90,42 @@ Character newCharacter(const std::string& name, const cv::Mat& neutral, cv::Size
     return c;
 }
 
-void setRegionPlacement(CharacterRegion& region, const cv::Rect& placement)
+namespace {
+
+/// `image` (laid out on `from`) cut to `to`, canvas coordinates: what the two rectangles share is copied, the
+/// rest comes from `fill` (`to`-sized).
+cv::Mat recut(const cv::Mat& image, const cv::Rect& from, const cv::Rect& to, cv::Mat fill)
 {
-    if (placement.size() != region.placement.size() && !placement.empty()) {
-        cv::Mat mask;
-        cv::resize(region.mask, mask, placement.size(), 0, 0, cv::INTER_LINEAR);
+    const cv::Rect common = from & to;
+    if (!common.empty())
+        image(common - from.tl()).copyTo(fill(common - to.tl()));
+    return fill;
+}
+
+} // namespace
+
+void setRegionPlacement(const Character& character, CharacterRegion& region, const cv::Rect& placement,
+                        PlacementArt art)
+{
+    if (placement.empty() || (placement & cv::Rect({0, 0}, character.canvas())) != placement)
+        throw Error("region \"" + region.name + "\": the placement lies outside the canvas");
+    const cv::Rect from = region.placement;
+    const bool resized = placement.size() != from.size();
+    const bool scale = resized && art == PlacementArt::Scale;
+    if (scale) {
+        cv::Mat mask = resizeArt(region.mask, placement.size());
         cv::threshold(mask, region.mask, 127, 255, cv::THRESH_BINARY);
-        for (auto& s : region.samples) {
-            cv::Mat scaled;
-            const bool shrinking = placement.width < s.image.cols || placement.height < s.image.rows;
-            cv::resize(s.image, scaled, placement.size(), 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_CUBIC);
-            s.image = scaled;
-        }
+    } else if (resized) {
+        region.mask = recut(region.mask, from, placement, cv::Mat1b(placement.size(), 0));
+    }
+    for (auto& s : region.samples) {
+        // A placeholder is the neutral under the placement, wherever it goes.
+        if (isPlaceholder(character, region, s))
+            s.image = character.neutral(placement).clone();
+        else if (scale)
+            s.image = resizeArt(s.image, placement.size());
+        else if (resized)
+            s.image = recut(s.image, from, placement, character.neutral(placement).clone());
     }
     region.placement = placement;
 }
@@ -192,6 +213,61 @@ void paintMask(cv::Mat1b& mask, const std::vector<cv::Point>& points, int radius
             cv::line(mask, points[i - 1], points[i], value, 2 * r, cv::LINE_8);
         cv::circle(mask, points[i], r, value, cv::FILLED, cv::LINE_8);
     }
+}
+
+namespace {
+
+const CharacterRegion* findRegion(const Character& c, const std::string& name)
+{
+    for (const auto& r : c.regions)
+        if (r.name == name)
+            return &r;
+    return nullptr;
+}
+
+bool samePixels(const cv::Mat& a, const cv::Mat& b)
+{
+    if (a.size() != b.size() || a.type() != b.type())
+        return false;
+    cv::Mat diff;
+    cv::absdiff(a, b, diff);
+    return cv::countNonZero(diff.reshape(1)) == 0;
+}
+
+} // namespace
+
+int drawnStatesReplaced(const Character& before, const Character& after)
+{
+    int n = 0;
+    for (const auto& r : before.regions) {
+        const CharacterRegion* other = findRegion(after, r.name);
+        for (const auto& s : r.samples) {
+            if (isPlaceholder(before, r, s))
+                continue;
+            const StateSample* o = other ? other->sample(s.muscle, s.state) : nullptr;
+            if (!o || !samePixels(o->image, s.image))
+                ++n;
+        }
+    }
+    return n;
+}
+
+int fillPlaceholderStates(Character& into, const Character& from)
+{
+    int n = 0;
+    for (auto& r : into.regions) {
+        const CharacterRegion* other = findRegion(from, r.name);
+        if (!other || other->placement != r.placement)
+            continue;
+        for (auto& s : r.samples) {
+            const StateSample* o = other->sample(s.muscle, s.state);
+            if (!o || isPlaceholder(from, *other, *o) || !isPlaceholder(into, r, s))
+                continue;
+            s = *o;
+            ++n;
+        }
+    }
+    return n;
 }
 
 void setRegionOrder(Character& character, const std::vector<std::string>& order)

@@ -30,9 +30,20 @@ bool isPlaceholder(const Character& character, const CharacterRegion& region, co
 /// muscle holding its placeholder. Throws coart::Error for an empty name or image.
 Character newCharacter(const std::string& name, const cv::Mat& neutral, cv::Size canvas, const FaceTemplate& t);
 
-/// Moves or resizes the region's placement. A move keeps the mask and samples; a new size scales them with it
-/// (the element is one object: its drawings follow its rectangle). The mask is re-thresholded after scaling.
-void setRegionPlacement(CharacterRegion& region, const cv::Rect& placement);
+/// What a new placement of another size does to the region's mask and drawings.
+enum class PlacementArt {
+    Keep,  ///< they stay where they are on the canvas, cut to the new rectangle: where it grows, the mask is out
+           ///< and each drawing shows the neutral face there (as a placeholder does), so art that meets the art
+           ///< of a neighbouring region still meets it
+    Scale, ///< they are scaled to the new rectangle (premultiplied: core/render/AlphaResize.h), the mask
+           ///< re-thresholded — only when the artist asks for it
+};
+
+/// Moves or resizes the region's placement (inside the canvas, else coart::Error). A move (same size) carries
+/// the mask and drawings with it; a new size keeps or scales them as `art` says. Placeholders always show the
+/// neutral under the new placement.
+void setRegionPlacement(const Character& character, CharacterRegion& region, const cv::Rect& placement,
+                        PlacementArt art);
 
 /// Sets the number of states of `muscle` (>= 1): new states get placeholders, states above `states` lose their
 /// samples. Throws coart::Error when the region has no such muscle or `states` < 1.
@@ -55,6 +66,13 @@ std::vector<cv::Point> maskOutline(const cv::Mat1b& mask, double tolerance = 1.0
 cv::Mat1b maskFromPolygon(const std::vector<cv::Point>& polygon, cv::Size size);
 /// Paints (255) or erases (0) a stroke through `points` (placement coordinates) with a round brush of `radius`.
 void paintMask(cv::Mat1b& mask, const std::vector<cv::Point>& points, int radius, bool erase);
+
+/// The states of `before` that hold art (not placeholders) and that `after` gives another drawing: what storing
+/// `after` in place of `before` would overwrite (regions, muscles and states matched by name and number).
+int drawnStatesReplaced(const Character& before, const Character& after);
+/// Each placeholder state of `into` for which `from` has art (same region, muscle and state, same placement)
+/// takes it from `from`; states holding art keep theirs. Returns how many states were filled.
+int fillPlaceholderStates(Character& into, const Character& from);
 
 /// Reorders the regions to `order` (every region name exactly once). Throws coart::Error otherwise.
 void setRegionOrder(Character& character, const std::vector<std::string>& order);

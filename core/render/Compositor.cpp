@@ -1,6 +1,7 @@
 #include "core/render/Compositor.h"
 
 #include "core/Error.h"
+#include "core/render/AlphaResize.h"
 #include "core/render/FeatherMask.h"
 
 #include <opencv2/imgproc.hpp>
@@ -100,8 +101,7 @@ cv::Mat fitInto(const cv::Mat& image, cv::Size size)
                                   static_cast<double>(size.height) / image.rows);
     const cv::Size scaled(std::max(1, static_cast<int>(std::lround(image.cols * scale))),
                           std::max(1, static_cast<int>(std::lround(image.rows * scale))));
-    cv::Mat resized;
-    cv::resize(image, resized, scaled, 0, 0, scale < 1.0 ? cv::INTER_AREA : cv::INTER_CUBIC);
+    const cv::Mat resized = resizeArt(image, scaled);
     cv::Mat out(size, image.type(), cv::Scalar::all(0));
     resized.copyTo(out(cv::Rect((size.width - scaled.width) / 2, (size.height - scaled.height) / 2, scaled.width,
                                 scaled.height)));

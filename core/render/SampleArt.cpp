@@ -1,6 +1,7 @@
 #include "core/render/SampleArt.h"
 
 #include "core/Error.h"
+#include "core/render/AlphaResize.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -52,10 +53,7 @@ cv::Mat sampleFromArt(const cv::Mat& art, cv::Size canvas, const cv::Rect& place
     if (!scale)
         throw Error(what + ": the art is " + sizeText(bgra.size()) + ", neither the canvas (" + sizeText(canvas) +
                     ") nor the region (" + sizeText(placement.size()) + "); scale it to use it");
-    cv::Mat out;
-    const bool shrinking = bgra.cols > placement.width || bgra.rows > placement.height;
-    cv::resize(bgra, out, placement.size(), 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_CUBIC);
-    return out;
+    return resizeArt(bgra, placement.size());
 }
 
 } // namespace coart

@@ -19,8 +19,8 @@ ArtFit classifyArt(cv::Size art, cv::Size canvas, const cv::Rect& placement);
 
 /// The state sample (CV_8UC4, the placement's size) made from `art` (8-bit, 1, 3 or 4 channels; no alpha means
 /// opaque). Canvas art is cropped, placement-sized art copied; art of another size is scaled to the placement
-/// when `scale` is true (INTER_AREA down, INTER_CUBIC up) and refused with coart::Error otherwise, as is an empty
-/// or non-8-bit image. `what` names the art in errors ("smile.png").
+/// when `scale` is true (premultiplied: core/render/AlphaResize.h) and refused with coart::Error otherwise, as is
+/// an empty or non-8-bit image. `what` names the art in errors ("smile.png").
 cv::Mat sampleFromArt(const cv::Mat& art, cv::Size canvas, const cv::Rect& placement, bool scale,
                       const std::string& what);
 

@@ -40,6 +40,13 @@ struct ScriptedPrompts {
                 unexpected << title + ": \"" + a + "\" is not among " + items.join(", ");
             return a;
         };
+        p.choose = [this](const QString& title, const QString&, const QStringList& choices) {
+            asked = choices;
+            const QString a = answer(title);
+            if (!a.isEmpty() && !choices.contains(a))
+                unexpected << title + ": \"" + a + "\" is not among " + choices.join(", ");
+            return a;
+        };
         p.confirm = [this](const QString& title, const QString&) {
             const QString a = answer(title);
             if (a != "yes" && a != "no")

@@ -14,18 +14,31 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 
 // --- MoveRegionCommand
 
+namespace {
+
+QString moveText(const CharacterRegion& before, const cv::Rect& placement, PlacementArt art)
+{
+    if (placement.size() == before.placement.size())
+        return QObject::tr("Move region %1").arg(q(before.name));
+    return art == PlacementArt::Scale ? QObject::tr("Scale region %1 and its art").arg(q(before.name))
+                                      : QObject::tr("Resize region %1").arg(q(before.name));
+}
+
+} // namespace
+
 MoveRegionCommand::MoveRegionCommand(ProjectDocument& document, long long character, CharacterRegion before,
-                                     const cv::Rect& placement, int gesture)
-    : DocumentCommand(document, QObject::tr("Move region %1").arg(q(before.name))), character_(character),
-      before_(std::move(before)), placement_(placement), gesture_(gesture)
+                                     const cv::Rect& placement, PlacementArt art, int gesture)
+    : DocumentCommand(document, moveText(before, placement, art)), character_(character), before_(std::move(before)),
+      placement_(placement), art_(art), gesture_(gesture)
 {
 }
 
 void MoveRegionCommand::apply()
 {
-    // From the region as it was before the drag, so a resize scales the original art once, not step by step.
+    // From the region as it was before the drag, so a resize cuts or scales the original art once, not step by
+    // step (each step of a drag would otherwise resample the previous step's result).
     CharacterRegion after = before_;
-    setRegionPlacement(after, placement_);
+    setRegionPlacement(document_.character(character_), after, placement_, art_);
     document_.characterStored(character_, db::setCharacterRegion(project(), character_, after), q(before_.name));
 }
 
@@ -41,6 +54,8 @@ bool MoveRegionCommand::mergeWith(const QUndoCommand* other)
     if (!o || o->character_ != character_ || o->before_.name != before_.name || o->gesture_ != gesture_)
         return false;
     placement_ = o->placement_;
+    art_ = o->art_;
+    setText(o->text());
     return true;
 }
 

@@ -4,6 +4,7 @@
 // vertex, a paint stroke, the feather slider) merge into the command before them while the same thing is
 // being edited, so a drag is one step of the undo history.
 #include "core/render/Character.h"
+#include "core/render/CharacterEditing.h"
 #include "ui/commands/DocumentCommand.h"
 
 #include <QString>
@@ -13,13 +14,14 @@
 
 namespace coart::ui {
 
-/// Moves or resizes a region's placement (a resize scales its mask and samples; undo restores them exactly).
+/// Moves or resizes a region's placement; a resize keeps the art where it is on the canvas or scales it with
+/// the box, as `art` says (core setRegionPlacement). Undo restores the region exactly.
 class MoveRegionCommand : public DocumentCommand {
 public:
     /// `gesture` identifies one drag: moves of the same region and gesture merge.
-    /// `before` is the region as it was when the drag began, so every step scales the original art once.
+    /// `before` is the region as it was when the drag began, so every step cuts or scales the original art once.
     MoveRegionCommand(ProjectDocument& document, long long character, CharacterRegion before, const cv::Rect& placement,
-                      int gesture);
+                      PlacementArt art, int gesture);
     void apply() override;
     void revert() override;
     int id() const override { return int(MergeId::MoveRegion); }
@@ -29,6 +31,7 @@ private:
     long long character_;
     CharacterRegion before_;
     cv::Rect placement_;
+    PlacementArt art_;
     int gesture_;
 };
 

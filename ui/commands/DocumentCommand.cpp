@@ -25,6 +25,7 @@ void DocumentCommand::redo()
         skipRedo_ = false;
         return;
     }
+    const ProjectDocument::Replay replay(document_);
     try {
         apply();
     } catch (const std::exception& e) {
@@ -35,6 +36,7 @@ void DocumentCommand::redo()
 
 void DocumentCommand::undo()
 {
+    const ProjectDocument::Replay replay(document_);
     try {
         revert();
     } catch (const std::exception& e) {
