@@ -21,6 +21,7 @@
 #include "ui/RegionEditor.h"
 #include "ui/RegionView.h"
 #include "ui/StateSlot.h"
+#include "ui/UnmatchedLayersPanel.h"
 #include "ui/commands/CharacterCommands.h"
 
 #include <QComboBox>
@@ -674,6 +675,25 @@ private slots:
         QVERIFY(samePixels(r.sample(kSmileLeft, 2)->image, smile(r.placement)));
         QVERIFY(w->logView()->toPlainText().contains("unmatched layer \"doodle\""));
         QCOMPARE(w->characterEditor()->character(), w->project()->characters().find("layered")->id);
+        // The unmatched layer is in a panel, shown, as a thumbnail that drags as a file onto a state slot.
+        ui::UnmatchedLayersPanel* panel = w->unmatchedLayers();
+        QVERIFY(panel->isVisible());
+        QCOMPARE(panel->list()->count(), 1);
+        QCOMPARE(panel->list()->item(0)->text(), QString("doodle"));
+        QVERIFY(!panel->list()->item(0)->icon().isNull());
+        std::unique_ptr<QMimeData> dragged(panel->list()->model()->mimeData({panel->list()->model()->index(0, 0)}));
+        QVERIFY(dragged && dragged->hasUrls());
+        const QStringList layerFiles{dragged->urls().front().toLocalFile()};
+        selectRegion(*w, "mouth-left");
+        QVERIFY(dropFiles(states(*w)->slot(kSmileLeft, 1), layerFiles));
+        const Character afterDrop = stored(file, "layered");
+        const CharacterRegion& withDoodle = regionNamed(afterDrop, "mouth-left");
+        cv::Mat doodle(256, 256, CV_8UC4, cv::Scalar::all(0)); // the 23x37 layer on the transparent canvas, at 0,0
+        cv::Mat green;
+        cv::cvtColor(cv::imread(oddPng_.toStdString()), green, cv::COLOR_BGR2BGRA);
+        green.copyTo(doodle(cv::Rect(0, 0, green.cols, green.rows)));
+        QVERIFY(samePixels(withDoodle.sample(kSmileLeft, 1)->image, doodle(withDoodle.placement)));
+        w->document()->undoStack()->undo();
         w->document()->undoStack()->undo();
         QVERIFY(!db::Project::open(file.toStdString(), db::Project::Access::ReadOnly).characters().find("layered"));
         // A truncated file is refused with a message naming it; nothing changes.

@@ -10,6 +10,7 @@ target_sources(coart_ui PRIVATE
   StudioPrompts.h StudioPrompts.cpp
   NameOnlyIconProvider.h NameOnlyIconProvider.cpp
   NoticeBar.h NoticeBar.cpp
+  UnmatchedLayersPanel.h UnmatchedLayersPanel.cpp
   WheelGuard.h WheelGuard.cpp
   RecentProjects.h RecentProjects.cpp
   StartPage.h StartPage.cpp

@@ -95,8 +95,9 @@ void importLayeredArt(MainWindow& w)
                   .arg(name)
                   .arg(imported.unmatched.size()));
         for (const auto& u : imported.unmatched)
-            w.log(QObject::tr("  unmatched layer \"%1\": %2 — assign it by dropping it on a state slot")
+            w.log(QObject::tr("  unmatched layer \"%1\": %2 — drag it from the Unmatched Layers panel onto a state slot")
                       .arg(q(u.layer), q(u.reason)));
+        w.showUnmatchedLayers(*art, imported.unmatched);
     } catch (const std::exception& e) {
         w.reportError(QObject::tr("Cannot import layered art"), file, q(e.what()));
     }

@@ -20,6 +20,7 @@
 #include "ui/RecentProjects.h"
 #include "ui/StartPage.h"
 #include "ui/TakePlayer.h"
+#include "ui/UnmatchedLayersPanel.h"
 #include "core/svg/SvgRasterizer.h"
 #include "ui/commands/EntityCommands.h"
 
@@ -105,12 +106,15 @@ MainWindow::MainWindow(QWidget* parent)
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(2000);
     QDockWidget* logDock = dock(this, "logDock", tr("Log"), log_, Qt::BottomDockWidgetArea);
+    unmatched_ = new UnmatchedLayersPanel(this);
+    unmatchedDock_ = dock(this, "unmatchedDock", tr("Unmatched Layers"), unmatched_, Qt::RightDockWidgetArea);
     splitDockWidget(projectDock, undoDock, Qt::Vertical);
     tabifyDockWidget(projectDock, templateDock);
     projectDock->raise();
     resizeDocks({projectDock}, {300}, Qt::Horizontal);
     resizeDocks({projectDock, undoDock}, {520, 180}, Qt::Vertical);
     logDock->hide();
+    unmatchedDock_->hide();
     connect(projectTree_, &ProjectTree::entitySelected, this, [this] { showSelection(); });
 
     fileMenu_ = new FileMenu(*this, menuBar()->addMenu(tr("&File")));
@@ -122,7 +126,7 @@ MainWindow::MainWindow(QWidget* parent)
     livePreviewAction_->setObjectName("actionLivePreview");
     livePreviewAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
     viewMenu_->addSeparator();
-    for (QDockWidget* d : {projectDock, templateDock, undoDock, logDock})
+    for (QDockWidget* d : {projectDock, templateDock, undoDock, logDock, unmatchedDock_})
         viewMenu_->addAction(d->toggleViewAction());
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&User Guide"), this, [this] { openUserGuide(*this); })->setObjectName("actionUserGuide");
@@ -152,6 +156,7 @@ MainWindow::~MainWindow()
 void MainWindow::releaseDocument()
 {
     notice_->hide();
+    unmatched_->clear(); // its layers were another project's art
     closeViews();
     projectTree_->setDocument(nullptr);
     if (document_) {
@@ -448,6 +453,14 @@ void MainWindow::showRevisited(db::EntityKind kind, long long id, const QString&
     if (kind == db::EntityKind::Character && !region.isEmpty() && characterEditor_ &&
         characterEditor_->character() == id)
         characterEditor_->regionEditor()->view()->selectRegion(region);
+}
+
+void MainWindow::showUnmatchedLayers(const LayeredImage& art, const std::vector<UnmatchedLayer>& unmatched)
+{
+    if (unmatched_->showLayers(art, unmatched) == 0)
+        return;
+    unmatchedDock_->show();
+    unmatchedDock_->raise();
 }
 
 void MainWindow::playTake(long long id)

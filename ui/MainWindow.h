@@ -8,6 +8,8 @@
 //
 // One project is open at a time, read-write (every change is one transaction in the file, db/Project.h), or
 // read-only when the file cannot be written. A project that fails to open never replaces the one shown.
+#include "core/art/LayerMapping.h"
+#include "core/art/LayeredImage.h"
 #include "core/model/FaceTemplate.h"
 #include "db/Project.h"
 #include "db/ProjectEntities.h"
@@ -18,6 +20,7 @@
 
 #include <memory>
 
+class QDockWidget;
 class QPlainTextEdit;
 class QStackedWidget;
 class QTreeWidget;
@@ -28,6 +31,7 @@ namespace coart::ui {
 class CharacterEditor;
 class LivePreview;
 class NoticeBar;
+class UnmatchedLayersPanel;
 class TakePlayer;
 class FileMenu;
 class ProjectDocument;
@@ -76,6 +80,10 @@ public:
     /// The strip above the editors that shows what changed the project outside the studio.
     NoticeBar* noticeBar() const { return notice_; }
 
+    /// After a layered import: its unmatched layers in the Unmatched Layers panel, shown, to drag onto slots.
+    void showUnmatchedLayers(const LayeredImage& art, const std::vector<UnmatchedLayer>& unmatched);
+    UnmatchedLayersPanel* unmatchedLayers() const { return unmatched_; }
+
     /// Opens the character in the central editor (and selects it in the tree).
     void editCharacter(long long id);
     /// Plays the take in the centre (and selects it in the tree).
@@ -122,6 +130,8 @@ private:
     FileMenu* fileMenu_ = nullptr;
     QStackedWidget* central_ = nullptr;
     NoticeBar* notice_ = nullptr;
+    UnmatchedLayersPanel* unmatched_ = nullptr;
+    QDockWidget* unmatchedDock_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
     QMenu* viewMenu_ = nullptr;

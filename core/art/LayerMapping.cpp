@@ -57,16 +57,6 @@ std::string muscleNames(const FaceTemplate& t, const Region& r)
     return s;
 }
 
-// The layer on a transparent canvas at its offset (the parts outside the canvas cut away).
-cv::Mat onCanvas(const Layer& layer, cv::Size canvas)
-{
-    cv::Mat out(canvas, CV_8UC4, cv::Scalar::all(0));
-    const cv::Rect where = cv::Rect(layer.offset, layer.image.size()) & cv::Rect({0, 0}, canvas);
-    if (!where.empty())
-        layer.image(where - layer.offset).copyTo(out(where));
-    return out;
-}
-
 std::string fileName(const LayeredImage& art) { return std::filesystem::path(art.file).filename().string(); }
 
 // Sorts the layers into the neutral one, the state ones (first of each target wins) and the unmatched ones.
@@ -141,7 +131,7 @@ void mapStates(const LayeredImage& art, const Sorted& s, LayeredImport& out)
             StateSample sample;
             sample.muscle = muscle;
             sample.state = k;
-            sample.image = sampleFromArt(onCanvas(*it->second, art.canvas), c.canvas(), region.placement, false,
+            sample.image = sampleFromArt(layerOnCanvas(*it->second, art.canvas), c.canvas(), region.placement, false,
                                          art.file + ": layer " + inQuotes(path));
             sample.provenance.kind = SampleProvenance::Kind::File;
             sample.provenance.file = fileName(art) + "#" + path;
@@ -216,7 +206,7 @@ LayeredImport importLayeredAsNew(const LayeredImage& art, const std::string& nam
         throw Error(art.file + ": no layer named \"neutral\" (the neutral face a new character needs)");
     LayeredImport out;
     out.created = true;
-    out.character = newCharacter(name, onCanvas(*s.neutral, art.canvas), art.canvas, t);
+    out.character = newCharacter(name, layerOnCanvas(*s.neutral, art.canvas), art.canvas, t);
     out.mapped = s.mapped;
     out.unmatched = s.unmatched;
     mapStates(art, s, out);
@@ -239,7 +229,7 @@ LayeredImport importLayeredInto(const LayeredImage& art, const Character& existi
     if (s.neutral) {
         // The placeholders showed the old neutral face: they follow the new one.
         Character& c = out.character;
-        c.neutral = onCanvas(*s.neutral, art.canvas);
+        c.neutral = layerOnCanvas(*s.neutral, art.canvas);
         for (auto& region : c.regions)
             for (auto& sample : region.samples)
                 if (isPlaceholder(existing, region, sample))

@@ -17,6 +17,15 @@ std::string Layer::path() const
     return p + name;
 }
 
+cv::Mat layerOnCanvas(const Layer& layer, cv::Size canvas)
+{
+    cv::Mat out(canvas, CV_8UC4, cv::Scalar::all(0));
+    const cv::Rect where = cv::Rect(layer.offset, layer.image.size()) & cv::Rect({0, 0}, canvas);
+    if (!where.empty())
+        layer.image(where - layer.offset).copyTo(out(where));
+    return out;
+}
+
 std::string layerSizeProblem(cv::Size size, const LayeredLimits& limits)
 {
     const std::string dims = std::to_string(size.width) + "x" + std::to_string(size.height);

@@ -31,6 +31,10 @@ struct LayeredImage {
     std::vector<Layer> layers; ///< in the file's order, top of the stack first
 };
 
+/// The layer on a transparent canvas of `canvas` size at its offset (the parts outside the canvas cut away):
+/// art of the canvas size, as a state slot takes it.
+cv::Mat layerOnCanvas(const Layer& layer, cv::Size canvas);
+
 /// What a layered file may declare before it is refused, checked before anything is decoded. The defaults take
 /// any real drawing of a character (Krita's 8K canvas is 8192x8192) and refuse a bomb.
 struct LayeredLimits {
