@@ -111,10 +111,24 @@ Connection::Lock Connection::lock() const
     if (!l.try_lock_for(kBusyTimeout))
         throw Error(name() + ": the project is busy with another step (waited " +
                     std::to_string(kBusyTimeout.count() / 1000) + " s): try again when it has finished");
+    checkOpen();
     return l;
 }
 
-Connection::Lock Connection::tryLock() const { return Lock(mutex_, std::try_to_lock); }
+Connection::Lock Connection::tryLock() const
+{
+    Lock l(mutex_, std::try_to_lock);
+    if (l.owns_lock())
+        checkOpen();
+    return l;
+}
+
+void Connection::checkOpen() const
+{
+    if (!db_)
+        throw Error(name() + ": the file could not be opened again (" + lost_ +
+                    "); everything written before is in the file: close the project and open it again");
+}
 
 bool Connection::readFile(void* out, int bytes, long long offset) const
 {
@@ -140,9 +154,19 @@ bool Connection::reopen()
     sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
     sqlite3_close(db_);
     db_ = nullptr;
-    open();
-    for (const std::string& pragma : configuration_)
-        Statement(*this, pragma).run();
+    try {
+        open();
+        for (const std::string& pragma : configuration_)
+            Statement(*this, pragma).run();
+    } catch (const Error& e) {
+        // No handle, and every later use says why (checkOpen) instead of reaching a null handle. Nothing is lost:
+        // the close wrote nothing, and what was committed is in the file and its log.
+        lost_ = e.what();
+        if (db_)
+            sqlite3_close(db_);
+        db_ = nullptr;
+        throw;
+    }
     return true;
 }
 

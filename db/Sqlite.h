@@ -52,7 +52,8 @@ public:
     bool readFile(void* out, int bytes, long long offset) const;
     /// Closes and opens the connection again, configured as before. SQLite's locks are taken anew, so this is how a
     /// process whose locks were cancelled behind SQLite's back (db/FileLocks.h) gets them back. Refused (false)
-    /// while a statement or a transaction is open on it.
+    /// while a statement or a transaction is open on it. When the file cannot be opened again (coart::Error),
+    /// the connection is left closed: every later use throws coart::Error saying so, never touching a null handle.
     bool reopen();
     /// False for a connection that takes no locks by design: an in-memory database, or a file opened immutable
     /// (read-only in a folder it may not write, with no writer: see the constructor).
@@ -76,12 +77,15 @@ public:
 
 private:
     void open();
+    /// Throws coart::Error once a failed reopen() left the connection closed.
+    void checkOpen() const;
 
     std::filesystem::path path_;
     Mode mode_;
     std::vector<std::string> configuration_; ///< configure()'s pragmas, in order
     bool takesLocks_ = true;
     sqlite3* db_ = nullptr;
+    std::string lost_; ///< why the last reopen() failed
     mutable std::recursive_timed_mutex mutex_;
 };
 

@@ -918,6 +918,35 @@ private slots:
         QCOMPARE(p.connection().scalar("PRAGMA foreign_keys"), 1LL);
         QCOMPARE(p.setting("a").value_or(""), std::string("1"));
     }
+
+    // A reopen that cannot open the file again (here its name now names a folder) leaves a closed connection
+    // that says so on every use, instead of a null handle the next statement would crash on; what was committed
+    // is still in the file.
+    void aReopenThatFailsLeavesAConnectionThatSaysSo()
+    {
+        QTemporaryDir dir;
+        const fs::path file = in(dir, "r.coart");
+        {
+            Project p = Project::create(file);
+            p.setSetting("kept", "yes");
+            db::Connection& c = p.connection();
+            const fs::path moved = in(dir, "moved.coart");
+            fs::rename(file, moved);
+            fs::create_directory(file);
+            QVERIFY_THROWS_EXCEPTION(Error, c.reopen());
+            try {
+                p.setting("kept");
+                QFAIL("a closed connection was used");
+            } catch (const Error& e) {
+                QVERIFY2(QString(e.what()).contains("could not be opened again"), e.what());
+                QVERIFY2(QString(e.what()).contains("r.coart"), e.what());
+            }
+            QVERIFY_THROWS_EXCEPTION(Error, c.tryLock());
+            fs::remove(file);
+            fs::rename(moved, file);
+        } // closing the closed connection is harmless
+        QCOMPARE(Project::open(file, Project::Access::ReadOnly).setting("kept").value_or(""), std::string("yes"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestDb)

@@ -31,10 +31,11 @@ CharacterEditor::CharacterEditor(ProjectDocument& document, const StudioPrompts*
     split_->addWidget(regions_);
     split_->addWidget(statesPane);
     split_->addWidget(preview_);
-    split_->setStretchFactor(0, 5);
+    // The canvas gets the most room: at 480 of 980 pixels the face was drawn at a third of its size.
+    split_->setStretchFactor(0, 6);
     split_->setStretchFactor(1, 4);
     split_->setStretchFactor(2, 3);
-    split_->setSizes({480, 440, 300});
+    split_->setSizes({560, 380, 280});
     layout->addWidget(split_, 1);
     statesTitle_->setText(tr("<b>States</b> — select a region"));
     connect(regions_, &RegionEditor::regionSelected, this, [this](const QString& region) {

@@ -34,6 +34,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QScreen>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -138,7 +139,10 @@ MainWindow::MainWindow(QWidget* parent)
                                .arg(QString::fromUtf8(kFullVersion), QString::fromStdString(db::sqliteVersion()), qVersion()));
     });
     setTemplate(defaultTemplate());
-    resize(1280, 800);
+    // 1280x800, or the screen's free area less room for the window manager's frame: at 1280x800 the frame pushed
+    // the status bar off a 1280x800 screen.
+    const QSize frameRoom(16, 48);
+    resize(QSize(1280, 800).boundedTo(screen()->availableGeometry().size() - frameRoom));
     const QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());

@@ -49,6 +49,8 @@ PosePreview::PosePreview(ProjectDocument& document, QWidget* parent)
     layout->addLayout(row);
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
+    // The controls follow the panel's width (no sideways scrolling to reach a state box).
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setWidget(controls_);
     layout->addWidget(scroll, 2);
     levels_.assign(document_.faceTemplate().muscles.size(), 0.0);
@@ -103,9 +105,12 @@ void PosePreview::rebuildControls()
         auto* box = new QGroupBox(q(r.name), controls_);
         auto* form = new QFormLayout(box);
         form->setContentsMargins(6, 2, 6, 2);
+        form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a narrow panel puts a control under its label
         auto* picker = new QComboBox(box);
         picker->setObjectName(QString("state-%1").arg(q(r.name)));
         WheelGuard::install(picker);
+        picker->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        picker->setMinimumContentsLength(6);
         picker->addItem(tr("from the sliders"), QVariant::fromValue(QPoint(-1, -1)));
         picker->addItem(tr("neutral"), QVariant::fromValue(QPoint(-1, 0)));
         for (std::size_t i = 0; i < r.muscles.size(); ++i)

@@ -41,6 +41,22 @@ const Character& ProjectDocument::character(long long id)
 
 ProjectDocument::FileCheck ProjectDocument::checkFile()
 {
+    // Called from a timer: nothing may escape. An Error here is a connection that could not be opened again.
+    try {
+        return checkFileNow();
+    } catch (const std::exception& e) {
+        if (!lostSaid_) {
+            lostSaid_ = true;
+            const QString text = QString::fromStdString(e.what());
+            emit failed(tr("Project file lost"), text);
+            emit changedOutside(text);
+        }
+        return FileCheck::Lost;
+    }
+}
+
+ProjectDocument::FileCheck ProjectDocument::checkFileNow()
+{
     // Never wait for a worker's step on the GUI thread: the worker may itself be waiting for the GUI (progress).
     const db::Connection::Lock lock = project_->connection().tryLock();
     if (!lock.owns_lock())

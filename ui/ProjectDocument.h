@@ -62,7 +62,9 @@ public:
     /// What checkFile() found.
     /// Gone: the file was deleted or moved while open (said once; the work stays in the open file, and File ▸
     /// Save a Copy… writes it out).
-    enum class FileCheck { Unchanged, LocksRestored, ChangedElsewhere, Busy, Gone };
+    /// Lost: the connection could not be opened again after its locks were lost (said once; every later step
+    /// fails with that message; what was written before is in the file).
+    enum class FileCheck { Unchanged, LocksRestored, ChangedElsewhere, Busy, Gone, Lost };
     /// Checks the file's locks and whether another program changed it (see the header comment); the timer calls
     /// it once a second. Busy: another thread is using the connection (checked again on the next tick).
     FileCheck checkFile();
@@ -95,6 +97,7 @@ signals:
     void changedOutside(const QString& text);
 
 private:
+    FileCheck checkFileNow();
     /// The project, to write: for the commands, and for the steps that store media as it comes and then put
     /// themselves on the stack (a take recorded frame by frame, the wizard's clips and model, an actor pack read
     /// and stored on a worker). Nothing else in the studio can reach it.
@@ -119,6 +122,7 @@ private:
     QTimer* watch_;
     long long dataVersion_ = 0;
     bool goneSaid_ = false;
+    bool lostSaid_ = false;
     bool replaying_ = false;
 };
 

@@ -50,25 +50,31 @@ RegionEditor::RegionEditor(ProjectDocument& document, QWidget* parent)
     connect(brush, &QSpinBox::valueChanged, view_, &RegionView::setBrushRadius);
     tools->addWidget(new QLabel(tr(" brush "), this));
     tools->addWidget(brush);
-    tools->addSeparator();
-    QAction* scaleArt = tools->addAction(tr("Scale art"));
+    layout->addWidget(tools);
+    // A second row for the view and the resize rule: in one row, Fit and the zoom buttons were cut off behind
+    // the tool bar's extension arrow in a pane of ordinary width.
+    auto* viewTools = new QToolBar(this);
+    viewTools->setObjectName("regionViewTools");
+    QAction* scaleArt = viewTools->addAction(tr("Scale art"));
     scaleArt->setObjectName("scaleArt");
     scaleArt->setCheckable(true);
     scaleArt->setToolTip(tr("Resizing a region's box scales its mask and drawings with it (Shift while dragging does "
                             "the opposite). Off: they stay where they are on the canvas."));
     connect(scaleArt, &QAction::toggled, view_, &RegionView::setScaleArt);
-    tools->addSeparator();
-    tools->addAction(tr("Fit"), view_, &RegionView::zoomToFit)->setObjectName("zoomFit");
-    tools->addAction(tr("+"), view_, [this] { view_->zoomBy(1.25); })->setToolTip(tr("Zoom in"));
-    tools->addAction(tr("−"), view_, [this] { view_->zoomBy(0.8); })->setToolTip(tr("Zoom out"));
-    layout->addWidget(tools);
+    viewTools->addSeparator();
+    viewTools->addAction(tr("Fit"), view_, &RegionView::zoomToFit)->setObjectName("zoomFit");
+    viewTools->addAction(tr("+"), view_, [this] { view_->zoomBy(1.25); })->setToolTip(tr("Zoom in"));
+    viewTools->addAction(tr("−"), view_, [this] { view_->zoomBy(0.8); })->setToolTip(tr("Zoom out"));
+    layout->addWidget(viewTools);
 
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(view_);
     auto* side = new QWidget(split);
     auto* sl = new QVBoxLayout(side);
     sl->setContentsMargins(4, 0, 0, 0);
-    sl->addWidget(new QLabel(tr("Compositing order\n(bottom first; drag to reorder)"), side));
+    auto* orderTitle = new QLabel(tr("Compositing order (bottom first; drag to reorder)"), side);
+    orderTitle->setWordWrap(true);
+    sl->addWidget(orderTitle);
     order_->setObjectName("regionOrder");
     order_->setDragDropMode(QAbstractItemView::InternalMove);
     order_->setDefaultDropAction(Qt::MoveAction);
@@ -84,8 +90,8 @@ RegionEditor::RegionEditor(ProjectDocument& document, QWidget* parent)
     split->addWidget(side);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 0);
-    side->setMaximumWidth(190);
-    split->setSizes({600, 170});
+    side->setMaximumWidth(160);
+    split->setSizes({600, 140});
     layout->addWidget(split, 1);
 
     connect(view_, &RegionView::regionSelected, this, [this](const QString& region) {
