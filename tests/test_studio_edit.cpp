@@ -192,6 +192,17 @@ private slots:
         QCOMPARE(prompts_.errors.size(), 1);
         QVERIFY(prompts_.errors.first().contains("exists already"));
         QCOMPARE(projectBytes(file), before);
+
+        // A neutral face that cannot be read is said at once, before the canvas size is asked.
+        QFile junk(path("junk.png"));
+        QVERIFY(junk.open(QIODevice::WriteOnly));
+        junk.write("not a png");
+        junk.close();
+        prompts_.errors.clear();
+        prompts_.trigger(*w, "actionNewCharacter", {"kat", path("junk.png")});
+        QCOMPARE(prompts_.errors.size(), 1);
+        QVERIFY2(prompts_.errors.first().contains("junk.png"), qPrintable(prompts_.errors.first()));
+        QCOMPARE(projectBytes(file), before);
     }
 
     void pngAndSvgDroppedOnSlots()
@@ -704,7 +715,9 @@ private slots:
         cut.write(bytes);
         cut.close();
         const QByteArray before = projectBytes(file);
-        prompts_.trigger(*w, "actionImportLayered", {path("cut.ora"), "kit"});
+        // The file is read before the target is asked: "Into which character?" is not asked of a file that
+        // cannot be imported.
+        prompts_.trigger(*w, "actionImportLayered", {path("cut.ora")});
         QCOMPARE(prompts_.errors.size(), 1);
         QVERIFY2(prompts_.errors.first().contains("cut.ora"), qPrintable(prompts_.errors.first()));
         QCOMPARE(projectBytes(file), before);

@@ -61,16 +61,7 @@ void importLayeredArt(MainWindow& w)
                                               QObject::tr("Layered art (*.ora *.psd);;All files (*)"));
     if (file.isEmpty())
         return;
-    long long existing = 0;
-    const auto target = chooseTarget(w, QObject::tr("Import %1").arg(QFileInfo(file).fileName()), existing);
-    if (!target)
-        return;
-    QString name = *target;
-    if (existing == 0) {
-        name = w.prompts().askText(QObject::tr("New character"), QObject::tr("Name:"), QFileInfo(file).baseName());
-        if (name.isEmpty())
-            return;
-    }
+    // The file is read first: one that cannot be read is said before any question about where it goes.
     std::optional<LayeredImage> art;
     ProgressTask task(&w, QObject::tr("Reading %1…").arg(QFileInfo(file).fileName()));
     const ProgressTask::Result r = task.run([&](const StepProgress& progress) {
@@ -81,6 +72,16 @@ void importLayeredArt(MainWindow& w)
     if (r.outcome == ProgressTask::Outcome::Failed) {
         w.reportError(QObject::tr("Cannot import layered art"), file, r.error);
         return;
+    }
+    long long existing = 0;
+    const auto target = chooseTarget(w, QObject::tr("Import %1").arg(QFileInfo(file).fileName()), existing);
+    if (!target)
+        return;
+    QString name = *target;
+    if (existing == 0) {
+        name = w.prompts().askText(QObject::tr("New character"), QObject::tr("Name:"), QFileInfo(file).baseName());
+        if (name.isEmpty())
+            return;
     }
     try {
         ProjectDocument& doc = *w.document();

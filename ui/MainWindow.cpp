@@ -512,9 +512,22 @@ void MainWindow::newCharacter()
     const QString file = prompts_.openFile(tr("Neutral face of %1").arg(name), tr("Art (*.png *.svg)"));
     if (file.isEmpty())
         return;
+    // The file is read before anything else is asked: a file that cannot be used is said at once.
+    cv::Mat probe;
+    try {
+        probe = loadArt(file.toStdString(), cv::Size(512, 512), svgRasterizer(),
+                        "the neutral face of \"" + name.toStdString() + "\"");
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot create the character"), file, q(e.what()));
+        return;
+    }
     // Empty by default: the art's own size (a pre-filled 512x512 stretched a 400x480 face).
+    const bool svg = QFileInfo(file).suffix().compare("svg", Qt::CaseInsensitive) == 0;
     const QString canvasText = prompts_.askText(
-        tr("Canvas size"), tr("Width x height in pixels (empty: the PNG's own size, 512x512 for an SVG):"), QString());
+        tr("Canvas size"),
+        svg ? tr("Width x height in pixels (empty: 512x512 for an SVG):")
+            : tr("Width x height in pixels (empty: the image's own size, %1x%2):").arg(probe.cols).arg(probe.rows),
+        QString());
     try {
         const cv::Size canvas =
             canvasText.isEmpty() ? cv::Size() : parseSizeText(canvasText.toStdString(), "canvas", 1, int(kMaxArtSide));
