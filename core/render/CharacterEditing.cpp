@@ -29,6 +29,15 @@ std::size_t muscleSlot(const CharacterRegion& region, int muscle)
     return static_cast<std::size_t>(it - region.muscles.begin());
 }
 
+bool samePixels(const cv::Mat& a, const cv::Mat& b)
+{
+    if (a.size() != b.size() || a.type() != b.type())
+        return false;
+    cv::Mat diff;
+    cv::absdiff(a, b, diff);
+    return cv::countNonZero(diff.reshape(1)) == 0;
+}
+
 void sortSamples(CharacterRegion& region)
 {
     std::sort(region.samples.begin(), region.samples.end(), [](const StateSample& a, const StateSample& b) {
@@ -64,11 +73,8 @@ StateSample placeholderSample(const Character& character, const CharacterRegion&
 
 bool isPlaceholder(const Character& character, const CharacterRegion& region, const StateSample& sample)
 {
-    if (sample.provenance.kind != SampleProvenance::Kind::Generated || sample.image.size() != region.placement.size())
-        return false;
-    cv::Mat diff;
-    cv::absdiff(sample.image, character.neutral(region.placement), diff);
-    return cv::countNonZero(diff.reshape(1)) == 0;
+    return sample.provenance.kind == SampleProvenance::Kind::Generated &&
+           samePixels(sample.image, character.neutral(region.placement));
 }
 
 Character newCharacter(const std::string& name, const cv::Mat& neutral, cv::Size canvas, const FaceTemplate& t)
@@ -223,15 +229,6 @@ const CharacterRegion* findRegion(const Character& c, const std::string& name)
         if (r.name == name)
             return &r;
     return nullptr;
-}
-
-bool samePixels(const cv::Mat& a, const cv::Mat& b)
-{
-    if (a.size() != b.size() || a.type() != b.type())
-        return false;
-    cv::Mat diff;
-    cv::absdiff(a, b, diff);
-    return cv::countNonZero(diff.reshape(1)) == 0;
 }
 
 } // namespace
