@@ -137,6 +137,9 @@ private slots:
 
         prompts_.trigger(w, "actionNewCharacter", {"kit", pipFolder() + "/neutral.svg", ""});
         checkAgainstProject(w, "new character");
+        // An empty canvas is the art's own size: the SVG's declared 400x480, not a stretched 512x512.
+        const Character kitNew = w.project()->characters().load(w.project()->characters().find("kit")->id);
+        QCOMPARE(kitNew.canvas(), cv::Size(400, 480));
         stack.undo();
         checkAgainstProject(w, "new character undone");
         stack.redo();

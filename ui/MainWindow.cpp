@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/SizeText.h"
+#include "core/io/TextFile.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterFolder.h"
 #include "core/Version.h"
@@ -512,27 +513,29 @@ void MainWindow::newCharacter()
     const QString file = prompts_.openFile(tr("Neutral face of %1").arg(name), tr("Art (*.png *.svg)"));
     if (file.isEmpty())
         return;
-    // The file is read before anything else is asked: a file that cannot be used is said at once.
-    cv::Mat probe;
+    // The file is read before anything else is asked: a file that cannot be used is said at once. Its own size
+    // is the default canvas (a pre-filled 512x512 stretched a 400x480 face): a PNG's pixels, an SVG's declared
+    // width and height (512x512 when it declares none).
+    const std::string what = "the neutral face of \"" + name.toStdString() + "\"";
+    cv::Size own(512, 512);
     try {
-        probe = loadArt(file.toStdString(), cv::Size(512, 512), svgRasterizer(),
-                        "the neutral face of \"" + name.toStdString() + "\"");
+        if (QFileInfo(file).suffix().compare("svg", Qt::CaseInsensitive) == 0) {
+            const cv::Size declared = svgDeclaredSize(readTextFile(file.toStdString(), what));
+            if (!declared.empty() && declared.width <= int(kMaxArtSide) && declared.height <= int(kMaxArtSide))
+                own = declared;
+        }
+        own = loadArt(file.toStdString(), own, svgRasterizer(), what).size();
     } catch (const std::exception& e) {
         reportError(tr("Cannot create the character"), file, q(e.what()));
         return;
     }
-    // Empty by default: the art's own size (a pre-filled 512x512 stretched a 400x480 face).
-    const bool svg = QFileInfo(file).suffix().compare("svg", Qt::CaseInsensitive) == 0;
     const QString canvasText = prompts_.askText(
-        tr("Canvas size"),
-        svg ? tr("Width x height in pixels (empty: 512x512 for an SVG):")
-            : tr("Width x height in pixels (empty: the image's own size, %1x%2):").arg(probe.cols).arg(probe.rows),
+        tr("Canvas size"), tr("Width x height in pixels (empty: the art's own size, %1x%2):").arg(own.width).arg(own.height),
         QString());
     try {
         const cv::Size canvas =
-            canvasText.isEmpty() ? cv::Size() : parseSizeText(canvasText.toStdString(), "canvas", 1, int(kMaxArtSide));
-        const cv::Mat art = loadArt(file.toStdString(), canvas.empty() ? cv::Size(512, 512) : canvas, svgRasterizer(),
-                                    "the neutral face of \"" + name.toStdString() + "\"");
+            canvasText.isEmpty() ? own : parseSizeText(canvasText.toStdString(), "canvas", 1, int(kMaxArtSide));
+        const cv::Mat art = loadArt(file.toStdString(), canvas, svgRasterizer(), what);
         auto* command = new AddCharacterCommand(
             *document_, coart::newCharacter(name.toStdString(), art, canvas, document_->faceTemplate()),
             tr("New character %1").arg(name));

@@ -2,11 +2,16 @@
 
 #include "ui/NameOnlyIconProvider.h"
 
+#include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
+#include <QTreeView>
 
 namespace coart::ui {
 
@@ -17,15 +22,32 @@ namespace {
 QString runFileDialog(QWidget* parent, const QString& title, const QString& start, const QString& filter,
                       QFileDialog::FileMode mode, QFileDialog::AcceptMode accept)
 {
-    QFileDialog dialog(parent, title, start, filter);
+    // Every dialog starts where the last one was left (the art, the footage and the projects of one job sit
+    // together), at first in the home folder — not in whatever folder the program was started from.
+    QSettings settings;
+    const QString last = settings.value("dialogs/folder", QDir::homePath()).toString();
+    // A suggested name without a folder ("untitled.coart") is suggested in that folder.
+    const QString folder = start.isEmpty()                      ? last
+                           : QFileInfo(start).path() == "." ? QDir(last).filePath(start)
+                                                                : start;
+    QFileDialog dialog(parent, title, folder, filter);
     makeFileDialogSafe(dialog);
     dialog.setFileMode(mode);
     dialog.setAcceptMode(accept);
     if (mode == QFileDialog::Directory)
         dialog.setOption(QFileDialog::ShowDirsOnly);
+    // Wide enough, and columns wide enough, that sizes, types and dates are not cut to "39....KiB", "PN...ge".
+    dialog.resize(900, 540);
+    if (auto* details = dialog.findChild<QTreeView*>("treeView")) {
+        details->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+        for (const auto& [column, width] : {std::pair(1, 90), std::pair(2, 140), std::pair(3, 150)})
+            details->header()->resizeSection(column, width);
+    }
     if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
         return {};
-    return dialog.selectedFiles().first();
+    const QString chosen = dialog.selectedFiles().first();
+    settings.setValue("dialogs/folder", mode == QFileDialog::Directory ? chosen : QFileInfo(chosen).absolutePath());
+    return chosen;
 }
 
 } // namespace

@@ -7,6 +7,15 @@
 
 namespace coart::ui {
 
+cv::Size svgDeclaredSize(const std::string& svg)
+{
+    QSvgRenderer renderer(QByteArray(svg.data(), static_cast<qsizetype>(svg.size())));
+    if (!renderer.isValid())
+        return {};
+    const QSize s = renderer.defaultSize();
+    return s.isEmpty() ? cv::Size() : cv::Size(s.width(), s.height());
+}
+
 cv::Mat rasterizeSvg(const std::string& svg, cv::Size size)
 {
     if (size.width <= 0 || size.height <= 0)

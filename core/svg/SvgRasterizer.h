@@ -14,6 +14,10 @@ namespace coart::ui {
 /// Needs no QGuiApplication (text in SVGs is rendered with Qt's fallback font handling).
 cv::Mat rasterizeSvg(const std::string& svg, cv::Size size);
 
+/// The size the SVG document `svg` declares (its width and height, else its viewBox's), rounded to pixels; empty
+/// when `svg` is not a valid SVG or declares none. A new character drawn as SVG gets its canvas from it.
+cv::Size svgDeclaredSize(const std::string& svg);
+
 /// rasterizeSvg as the callback core's loaders take.
 SvgRasteriser svgRasterizer();
 
