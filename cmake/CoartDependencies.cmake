@@ -18,7 +18,8 @@ add_library(libzip::zip ALIAS PkgConfig::LIBZIP)
 # liblo (OSC live output, core/live), as liblo::lo. Debian 12's liblo-dev ships only a pkg-config file.
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET GLOBAL liblo>=0.29)
 add_library(liblo::lo ALIAS PkgConfig::LIBLO)
-# Layered art (core/art): expat parses OpenRaster's stack.xml; ImageMagick's Magick++ reads PSD layers.
+# Layered art (core/art): expat parses OpenRaster's stack.xml (PSD is read by core/art itself). ImageMagick's
+# Magick++ is only the independent PSD writer of tests/test_art and of the fuzz seeds.
 find_package(EXPAT REQUIRED)                           # EXPAT::EXPAT
 pkg_check_modules(MAGICKXX REQUIRED IMPORTED_TARGET GLOBAL Magick++)
 add_library(ImageMagick::Magick++ ALIAS PkgConfig::MAGICKXX)

@@ -121,6 +121,15 @@ add_dependencies(test_realclip coart)
 # Layered art (core/art): ORA written with libzip, PSD with ImageMagick's writer; the CLI's import-layered.
 coart_add_test(test_art LABEL app SOURCES test_art.cpp LIBS coart::core coart::db libzip::zip ImageMagick::Magick++ Qt6::Core)
 add_dependencies(test_art coart)
+# The studio's own PSD/PSB reader: files written byte by byte (support/PsdWriter, also the fuzz seeds' writer) in
+# every compression x depth x colour mode, ImageMagick's writer as a second source, malformed files, the neutral
+# stand-in through `coart character import-layered`.
+add_library(coart_psdwriter STATIC support/PsdWriter.h support/PsdWriter.cpp)
+target_include_directories(coart_psdwriter PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(coart_psdwriter PUBLIC opencv_core PRIVATE ZLIB::ZLIB)
+coart_target_warnings(coart_psdwriter)
+coart_add_test(test_psd LABEL core SOURCES test_psd.cpp LIBS coart::core coart::db coart_psdwriter ImageMagick::Magick++ Qt6::Core)
+add_dependencies(test_psd coart)
 # Samples from video: Suggest on the synthetic actor's clips against its truth; `coart character extract`; demo.
 coart_add_test(test_extract LABEL app SOURCES test_extract.cpp LIBS coart::core coart::db coart::synth libzip::zip Qt6::Core)
 add_dependencies(test_extract coart)

@@ -401,11 +401,9 @@ private slots:
                                  b[i] = uchar(i * 7);
                          }),
                          {"layer \"mouth-left/zygomaticus-major-left/1\"", "corrupt PNG"}});
-        cases.push_back({"no neutral", ora([&](ZipEntries& e) {
-                             std::vector<ArtLayer> some(layers.begin(), layers.end() - 1);
-                             stack(e, stackXml(some, kCanvas, layerSrc));
-                         }),
-                         {"no layer named \"neutral\""}});
+        // Without a neutral layer the bottom layer stands in (test_psd); without any layer nothing can.
+        cases.push_back({"no layer at all", ora([&](ZipEntries& e) { stack(e, stackXml({}, kCanvas, layerSrc)); }),
+                         {"no layer named \"neutral\", and no merged image or layer to stand in"}});
         cases.push_back({"truncated psd", {goodPsd.begin(), goodPsd.begin() + goodPsd.size() * 2 / 3}, {"PSD"}});
         // Cut inside the merged image that closes the file: ImageMagick alone reads this without a warning.
         cases.push_back({"psd cut in the merged image", {goodPsd.begin(), goodPsd.end() - 100},

@@ -11,6 +11,7 @@
 #include "ui/commands/EntityCommands.h"
 
 #include <QFileInfo>
+#include <QStatusBar>
 
 #include <optional>
 
@@ -93,6 +94,11 @@ void importLayeredArt(MainWindow& w)
                   .arg(imported.mapped.size())
                   .arg(name)
                   .arg(imported.unmatched.size()));
+        if (!imported.neutralStandIn.empty()) {
+            // Not a refusal: a Photoshop file drawn without the naming convention still makes a character.
+            w.log(QObject::tr("  %1").arg(q(imported.neutralStandIn)));
+            w.statusBar()->showMessage(q(imported.neutralStandIn));
+        }
         for (const auto& u : imported.unmatched)
             w.log(QObject::tr("  unmatched layer \"%1\": %2 — assign it by dropping it on a state slot")
                       .arg(q(u.layer), q(u.reason)));

@@ -44,12 +44,15 @@ void addCharacterImportLayered(CLI::App* cmd)
         const LayeredImport result = existing ? importLayeredInto(art, p.characters().load(existing->id), t)
                                               : importLayeredAsNew(art, name, t);
         const db::StoredCharacter stored = db::storeCharacter(p, result.character);
+        if (!result.neutralStandIn.empty()) // not a refusal, but the artist should know
+            std::cerr << "coart character import-layered: " << result.neutralStandIn << "\n";
         if (asJson) {
             nlohmann::json j = {{"project", project},      {"file", file},
                                 {"character", stored.name}, {"id", stored.id},
                                 {"created", result.created}, {"canvas", {art.canvas.width, art.canvas.height}},
                                 {"layers", art.layers.size()}, {"regions", stored.regions},
                                 {"states", stored.states}};
+            j["neutral_stand_in"] = result.neutralStandIn.empty() ? nlohmann::json() : nlohmann::json(result.neutralStandIn);
             j["mapped"] = nlohmann::json::array();
             for (const auto& m : result.mapped)
                 j["mapped"].push_back({{"layer", m.layer}, {"target", targetText(m.target, t)}});

@@ -160,6 +160,39 @@ void finish(const LayeredImage& art, LayeredImport& out)
     }
 }
 
+// The neutral face of a new character from a file without a neutral layer (see importLayeredAsNew), noted in
+// `out`; the bottom layer that stands in is taken out of the unmatched ones.
+cv::Mat standInNeutral(const LayeredImage& art, const Sorted& s, LayeredImport& out)
+{
+    const std::string none = art.file + ": no layer named \"neutral\": ";
+    if (!art.merged.empty() && art.merged.size() == art.canvas) {
+        out.neutralStandIn = none + "the file's merged image is the neutral face (name a layer neutral to choose it)";
+        return art.merged.clone();
+    }
+    if (art.layers.empty())
+        throw Error(art.file + ": no layer named \"neutral\", and no merged image or layer to stand in for the "
+                               "neutral face a new character needs");
+    const auto namesState = [&](const Layer& layer) {
+        for (const auto& [key, byState] : s.states)
+            for (const auto& [k, l] : byState)
+                if (l == &layer)
+                    return true;
+        return false;
+    };
+    auto bottom = std::find_if(art.layers.rbegin(), art.layers.rend(), [&](const Layer& l) { return !namesState(l); });
+    const Layer& chosen = bottom != art.layers.rend() ? *bottom : art.layers.back();
+    const std::string path = chosen.path();
+    const auto unmatched = std::find_if(out.unmatched.begin(), out.unmatched.end(),
+                                        [&](const UnmatchedLayer& u) { return u.layer == path; });
+    if (unmatched != out.unmatched.end()) {
+        out.unmatched.erase(unmatched);
+        out.mapped.push_back({path, LayerTarget{LayerTarget::Kind::Neutral, {}, -1, 0}});
+    }
+    out.neutralStandIn = none + "the bottom layer " + inQuotes(path) +
+                         " is the neutral face (the file has no merged image; name a layer neutral to choose it)";
+    return onCanvas(chosen, art.canvas);
+}
+
 } // namespace
 
 std::optional<LayerTarget> layerTarget(const std::string& path, const FaceTemplate& t, std::string& why)
@@ -212,13 +245,12 @@ LayeredImport importLayeredAsNew(const LayeredImage& art, const std::string& nam
 {
     checkCanvas(art);
     const Sorted s = sortLayers(art, t, nullptr);
-    if (!s.neutral)
-        throw Error(art.file + ": no layer named \"neutral\" (the neutral face a new character needs)");
     LayeredImport out;
     out.created = true;
-    out.character = newCharacter(name, onCanvas(*s.neutral, art.canvas), art.canvas, t);
     out.mapped = s.mapped;
     out.unmatched = s.unmatched;
+    const cv::Mat neutral = s.neutral ? onCanvas(*s.neutral, art.canvas) : standInNeutral(art, s, out);
+    out.character = newCharacter(name, neutral, art.canvas, t);
     mapStates(art, s, out);
     finish(art, out);
     return out;

@@ -52,11 +52,16 @@ struct LayeredImport {
     std::vector<MappedLayer> mapped;     ///< in the file's order
     std::vector<UnmatchedLayer> unmatched;
     std::vector<LayerTarget> placeholders; ///< states below a muscle's highest K that no layer filled
+    /// Set when a new character's neutral face is not a layer named "neutral" but what stood in for it (the
+    /// file's merged image, else its bottom layer): "FILE: no layer named "neutral": …", for the import's report.
+    std::string neutralStandIn;
 };
 
-/// A new character `name` on the file's canvas: the neutral layer is its neutral face (required), the template's
-/// regions placed on it (placeTemplateRegion), then every state layer mapped. Throws coart::Error naming the
-/// file when there is no neutral layer or the result does not validate.
+/// A new character `name` on the file's canvas: the neutral layer is its neutral face, the template's regions
+/// placed on it (placeTemplateRegion), then every state layer mapped. A file without a layer named neutral (a
+/// Photoshop file drawn without the convention in mind) is not refused: its merged image stands in, or, when it
+/// has none, its bottom layer that names no state (the bottom layer when all do), and `neutralStandIn` says so.
+/// Throws coart::Error naming the file when it has no layer at all or the result does not validate.
 LayeredImport importLayeredAsNew(const LayeredImage& art, const std::string& name, const FaceTemplate& faceTemplate);
 
 /// `existing` with the file's layers mapped onto its regions (its placements and masks kept); a neutral layer
