@@ -13,7 +13,7 @@ if(COART_FUZZ)
   target_link_libraries(coart_zipmutator PUBLIC libzip::zip)
   coart_target_warnings(coart_zipmutator)
   set(COART_FUZZ_TARGETS session-manifest template-json character-folder character-pack actor-pack curves-csv
-      truth-csv osc-mapping project-file layered-art)
+      truth-csv osc-mapping project-file layered-art layered-psd)
   # The readers without db, for the targets that need no project: they build and run before db does.
   add_library(coart_fuzzreaders_nodb STATIC FuzzReaders.h FuzzReaders.cpp)
   target_link_libraries(coart_fuzzreaders_nodb PUBLIC coart::render coart::live coart::art)
@@ -39,9 +39,11 @@ if(COART_FUZZ)
 endif()
 
 if(COART_FUZZ)
-  # The layered-art seeds (the program has no ORA/PSD writer of its own).
-  add_executable(coart-fuzz-layered-seeds LayeredSeeds.cpp)
-  target_link_libraries(coart-fuzz-layered-seeds PRIVATE coart::render coart::io ImageMagick::Magick++)
+  # The layered-art and layered-psd seeds (the program has no ORA/PSD writer of its own): ImageMagick's PSD, and
+  # the tests' byte-by-byte PSD writer for every compression, depth and colour mode the reader knows.
+  add_executable(coart-fuzz-layered-seeds LayeredSeeds.cpp "${PROJECT_SOURCE_DIR}/tests/support/PsdWriter.cpp")
+  target_include_directories(coart-fuzz-layered-seeds PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(coart-fuzz-layered-seeds PRIVATE coart::render coart::io ImageMagick::Magick++ ZLIB::ZLIB)
   set_target_properties(coart-fuzz-layered-seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/fuzz")
   coart_target_warnings(coart-fuzz-layered-seeds)
   add_dependencies(coart_fuzzers coart-fuzz-layered-seeds)

@@ -131,6 +131,13 @@ void loadEverything(const db::Project& p)
 
 #endif
 
+// A layered drawing read and made a character, as `coart character import-layered` does.
+void readLayeredDrawing(const fs::path& f)
+{
+    const LayeredImage art = readLayeredFile(f);
+    (void)importLayeredAsNew(art, "drawn", faceTemplate());
+}
+
 struct Target {
     const char* file; // the name of the input file in the scratch folder
     bool zip;
@@ -153,10 +160,9 @@ const std::map<std::string, Target>& targets()
              const BlendshapeEvaluator e(m, faceTemplate(), f.string());
              (void)e.evaluate(std::vector<double>(faceTemplate().muscles.size(), 0.5));
          }}},
-        {"layered-art", {"drawing.ora", true, [](const fs::path& f) {
-             const LayeredImage art = readLayeredFile(f);
-             (void)importLayeredAsNew(art, "drawn", faceTemplate());
-         }}},
+        {"layered-art", {"drawing.ora", true, readLayeredDrawing}},
+        // PSD/PSB alone, mutated byte-wise (core/art's own reader: headers, lengths, compressed channels).
+        {"layered-psd", {"drawing.psd", false, readLayeredDrawing}},
 #ifndef COART_FUZZ_NO_DB
         {"actor-pack", {"actor.zip", true, [](const fs::path& f) {
              const fs::path project = scratch() / "import.coart";

@@ -19,7 +19,7 @@ namespace coart::fuzz {
 
 /// The targets, by the names `make fuzz` and tests/data/fuzz use: "session-manifest", "template-json",
 /// "character-folder", "character-pack", "actor-pack", "curves-csv", "truth-csv", "osc-mapping", "project-file",
-/// "layered-art".
+/// "layered-art", "layered-psd".
 const std::vector<std::string>& targetNames();
 
 /// True for the targets whose input is a zip (the structure-aware mutator applies to them).

@@ -10,7 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 run() { "$coart" "$@" > /dev/null; }
 for t in session-manifest template-json character-folder character-pack actor-pack curves-csv truth-csv \
-         osc-mapping project-file layered-art; do
+         osc-mapping project-file layered-art layered-psd; do
   mkdir -p "$out/$t"
 done
 
@@ -42,5 +42,5 @@ run export "$work/small.coart" --character pip --out "$out/character-pack/pip.zi
 run analyze "$work/small.coart" "$work/perf/performance.mkv" --actor ann --take t1
 run export "$work/small.coart" --copy "$out/project-file/small.coart"
 
-"$layered" "$out/layered-art" > /dev/null
+"$layered" "$out/layered-art" "$out/layered-psd" > /dev/null
 echo "$out: seeds for $(ls "$out" | wc -l) targets, $(find "$out" -type f | wc -l) files"

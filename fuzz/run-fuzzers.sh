@@ -7,7 +7,7 @@
 set -u
 build=$1 seconds=$2
 shift 2
-targets=${*:-session-manifest template-json character-folder character-pack actor-pack curves-csv truth-csv osc-mapping project-file layered-art}
+targets=${*:-session-manifest template-json character-folder character-pack actor-pack curves-csv truth-csv osc-mapping project-file layered-art layered-psd}
 src=$(cd "$(dirname "$0")/.." && pwd)
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
