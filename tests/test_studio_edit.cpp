@@ -32,6 +32,7 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QUrl>
+#include <QStatusBar>
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
@@ -539,9 +540,9 @@ private slots:
     {
         const QString file = path("layered.coart");
         auto w = windowWithCharacter(file);
-        // An OpenRaster file as Krita writes one: mimetype, stack.xml, PNG layers (docs/layered-art.md's names).
-        const QString ora = path("face.ora");
-        {
+        // An OpenRaster file as Krita writes one: mimetype, stack.xml, PNG layers (docs/layered-art.md's names),
+        // the bottom one named `bottom`.
+        const auto writeOra = [&](const QString& ora, const std::string& bottom) {
             const auto png = [](const std::string& f) {
                 std::vector<std::uint8_t> out;
                 cv::imencode(".png", cv::imread(f, cv::IMREAD_UNCHANGED), out);
@@ -554,13 +555,15 @@ private slots:
                 "<?xml version='1.0' encoding='UTF-8'?><image w='256' h='256'><stack>"
                 "<layer name='doodle' src='data/doodle.png' x='0' y='0'/>"
                 "<layer name='mouth-left/zygomaticus-major-left/2' src='data/smile.png' x='0' y='0'/>"
-                "<layer name='neutral' src='data/neutral.png' x='0' y='0'/></stack></image>";
+                "<layer name='" + bottom + "' src='data/neutral.png' x='0' y='0'/></stack></image>";
             zip.add("stack.xml", {stack.begin(), stack.end()}, true);
             zip.add("data/neutral.png", png(neutralPng_.toStdString()), false);
             zip.add("data/smile.png", png(smilePng_.toStdString()), false);
             zip.add("data/doodle.png", png(oddPng_.toStdString()), false);
             zip.close();
-        }
+        };
+        const QString ora = path("face.ora");
+        writeOra(ora, "neutral");
         prompts_.trigger(*w, "actionImportLayered", {ora, "New character", "layered"});
         QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));
         const Character c = stored(file, "layered");
@@ -574,6 +577,19 @@ private slots:
         QCOMPARE(w->characterEditor()->character(), w->project()->characters().find("layered")->id);
         w->document()->undoStack()->undo();
         QVERIFY(!db::Project::open(file.toStdString(), db::Project::Access::ReadOnly).characters().find("layered"));
+        // Without a layer named neutral the bottom layer is the neutral face (an ORA is read without its merged
+        // image), and the log and the status bar say so.
+        const QString paper = path("paper.ora");
+        writeOra(paper, "paper");
+        prompts_.trigger(*w, "actionImportLayered", {paper, "New character", "drawn"});
+        QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));
+        const QString said = "no layer named \"neutral\": the bottom layer \"paper\" is the neutral face";
+        QVERIFY(w->logView()->toPlainText().contains(said));
+        QVERIFY2(w->statusBar()->currentMessage().contains(said), qPrintable(w->statusBar()->currentMessage()));
+        cv::Mat neutral;
+        cv::cvtColor(cv::imread(neutralPng_.toStdString()), neutral, cv::COLOR_BGR2BGRA);
+        QVERIFY(samePixels(stored(file, "drawn").neutral, neutral));
+        w->document()->undoStack()->undo();
         // A truncated file is refused with a message naming it; nothing changes.
         QByteArray bytes = fileBytes(ora);
         bytes.truncate(bytes.size() / 2);
