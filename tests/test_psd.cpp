@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <list>
@@ -172,6 +173,17 @@ std::string modeName(int mode)
     case 4: return "cmyk";
     default: return "rgb";
     }
+}
+
+// The message of the coart::Error that `read` throws; "" when it reads.
+std::string refusal(const std::function<void()>& read)
+{
+    try {
+        read();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return {};
 }
 
 bool samePixels(const cv::Mat& a, const cv::Mat& b)
@@ -449,6 +461,35 @@ private slots:
         QVERIFY(named.neutralStandIn.empty());
     }
 
+    // The caller's limits (the studio's are LayeredLimits' defaults) refuse before decoding.
+    void limitsAreChecked()
+    {
+        const std::string file = path("limits.psd");
+        coart::test::writePsdFile(file, drawing(1, 3, 8, 1));
+        const auto contains = [](const std::string& what, const std::string& part) {
+            return what.find(part) != std::string::npos;
+        };
+        LayeredLimits small;
+        small.maxSide = 8;
+        std::string why = refusal([&] { (void)readPsd(file, small); });
+        QVERIFY2(contains(why, "the canvas is 9x5, larger than the 8 pixels a side"), why.c_str());
+        LayeredLimits few;
+        few.maxLayers = 3;
+        why = refusal([&] { (void)readPsd(file, few); });
+        QVERIFY2(contains(why, "10 layers, more than the 3 allowed"), why.c_str());
+        LayeredLimits sized;
+        sized.maxFileBytes = 100;
+        why = refusal([&] { (void)readPsd(file, sized); });
+        QVERIFY2(contains(why, "bytes, larger than the 100 allowed"), why.c_str());
+        std::vector<long long> seen;
+        (void)readPsd(file, {}, [&](long long done, long long total) {
+            seen.push_back(done);
+            return total == 10;
+        });
+        QCOMPARE(seen.back(), 10LL);
+        QVERIFY_THROWS_EXCEPTION(StepCancelled, readPsd(file, {}, [](long long done, long long) { return done < 4; }));
+    }
+
     // Every cut of a small file is refused with a message naming it, never a crash or a partial image.
     void everyPrefixIsRefused()
     {
@@ -456,12 +497,9 @@ private slots:
             const std::vector<std::uint8_t> good = coart::test::psdBytes(s);
             for (std::size_t n = 0; n < good.size(); ++n) {
                 const std::string file = written("prefix.psd", {good.begin(), good.begin() + std::ptrdiff_t(n)});
-                try {
-                    (void)readPsd(file);
-                    QFAIL(("a cut at byte " + std::to_string(n) + " of " + std::to_string(good.size()) + " read").c_str());
-                } catch (const Error& e) {
-                    QVERIFY2(std::string(e.what()).starts_with(file + ": "), e.what());
-                }
+                const std::string why = refusal([&] { (void)readPsd(file); });
+                QVERIFY2(why.starts_with(file + ": "),
+                         ("a cut at byte " + std::to_string(n) + " of " + std::to_string(good.size()) + ": " + why).c_str());
             }
         }
     }
@@ -560,14 +598,9 @@ private slots:
         QFETCH(QByteArray, bytes);
         QFETCH(QString, expected);
         const std::string file = written("bad.psd", {bytes.begin(), bytes.end()});
-        try {
-            (void)readPsd(file);
-            QFAIL("read");
-        } catch (const Error& e) {
-            const std::string what = e.what();
-            QVERIFY2(what.starts_with(file + ": "), what.c_str());
-            QVERIFY2(what.find(expected.toStdString()) != std::string::npos, what.c_str());
-        }
+        const std::string why = refusal([&] { (void)readPsd(file); });
+        QVERIFY2(why.starts_with(file + ": "), why.c_str());
+        QVERIFY2(why.find(expected.toStdString()) != std::string::npos, why.c_str());
     }
 };
 

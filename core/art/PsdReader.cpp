@@ -53,7 +53,7 @@ struct Record {
     int maskDefault = 0;
 };
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
 
 // A Pascal name's bytes (Photoshop's legacy, local encoding) as UTF-8, read as Latin-1: 'luni' holds the real
 // name in every file Photoshop has written since version 5.
@@ -252,7 +252,7 @@ Record readRecord(PsdCursor& c, const Header& h, int index)
     for (std::size_t i = 0; i < lengths.size(); ++i)
         r.channels[i].size = static_cast<std::size_t>(std::min<std::uint64_t>(lengths[i], c.remaining() + 1));
     if (const std::string sig = c.tag("layer record"); sig != "8BIM")
-        throw Error(what + ": blend mode signature " + quoted(sig) + ", not \"8BIM\"");
+        throw Error(what + ": blend mode signature " + inQuotes(sig) + ", not \"8BIM\"");
     c.skip(4, "layer record"); // the blend mode
     r.opacity = c.u8("layer record");
     c.skip(1, "layer record"); // clipping
@@ -317,7 +317,7 @@ std::vector<Record> readLayerInfo(PsdCursor c, const Header& h, const LayeredLim
 
 std::string layerWhat(const std::string& file, const Record& r)
 {
-    return file + ": layer " + quoted(r.name);
+    return file + ": layer " + inQuotes(r.name);
 }
 
 // One channel's 8-bit plane of `size`, or an error naming it.
@@ -353,9 +353,12 @@ void applyAlpha(cv::Mat& bgra, const Record& r, const cv::Mat& transparency, con
             a = (a * std::min(unsigned(o[x][3]), 255u) + 127) / 255; // the indexed transparent entry
             unsigned m = 255;
             if (!mask.empty()) {
-                const cv::Point at(x + r.rect.x - r.maskRect.x, y + r.rect.y - r.maskRect.y);
-                m = at.x >= 0 && at.y >= 0 && at.x < mask.cols && at.y < mask.rows ? mask.at<std::uint8_t>(at)
-                                                                                   : unsigned(r.maskDefault) & 255u;
+                // 64-bit: a layer and its mask may lie 2^30 pixels apart on either side of the canvas.
+                const std::int64_t mx = std::int64_t(x) + r.rect.x - r.maskRect.x,
+                                   my = std::int64_t(y) + r.rect.y - r.maskRect.y;
+                m = mx >= 0 && my >= 0 && mx < mask.cols && my < mask.rows
+                        ? mask.at<std::uint8_t>(static_cast<int>(my), static_cast<int>(mx))
+                        : unsigned(r.maskDefault) & 255u;
                 if (r.maskInverted)
                     m = 255 - m;
             }
@@ -368,7 +371,6 @@ Layer decodeLayer(const Record& r, const Header& h, const psd::Palette& palette,
                   const std::string& file)
 {
     const std::string what = layerWhat(file, r);
-    checkLayerSize(r.rect.size(), limits, file, "layer " + quoted(r.name));
     // ImageMagick writes a file whose merged image is grey as grayscale with RGB layers (channels 0, 1, 2), and
     // reads them back as RGB: so does this reader. Photoshop never writes such a layer.
     const int mode = h.mode == psd::Grayscale && channel(r, 1) && channel(r, 2) ? int(psd::Rgb) : h.mode;
@@ -388,7 +390,7 @@ Layer decodeLayer(const Record& r, const Header& h, const psd::Palette& palette,
     if (const ChannelData* ch = channel(r, -1))
         transparency = channelPlane(*ch, r.rect.size(), h, psd::SampleKind::Linear, what);
     if (const ChannelData* ch = channel(r, -2); ch && r.mask && !r.maskDisabled && !r.maskRect.empty()) {
-        checkLayerSize(r.maskRect.size(), limits, file, "layer " + quoted(r.name) + "'s mask");
+        checkLayerSize(r.maskRect.size(), limits, file, "layer " + inQuotes(r.name) + "'s mask");
         mask = channelPlane(*ch, r.maskRect.size(), h, psd::SampleKind::Linear, what + "'s mask");
     }
     applyAlpha(l.image, r, transparency, mask);
@@ -503,16 +505,18 @@ LayeredImage readPsd(const fs::path& path, const LayeredLimits& limits, const St
         }
         if (r->rect.empty())
             continue; // an empty layer, or an adjustment layer's record
+        // Checked before decoding, so that the layers' pixels never exceed the limit even for a moment.
+        checkLayerSize(r->rect.size(), limits, file, "layer " + inQuotes(r->name));
+        pixelBytes += std::int64_t(r->rect.width) * r->rect.height * 4;
+        if (pixelBytes > limits.maxFileBytes)
+            throw Error(file + ": the layers hold more than " + std::to_string(limits.maxFileBytes) +
+                        " bytes of pixels");
         Layer l = decodeLayer(*r, h, palette, limits, file);
         l.visible = !r->hidden;
         for (const auto& [name, visible] : groups) {
             l.groups.push_back(name);
             l.visible = l.visible && visible;
         }
-        pixelBytes += static_cast<std::int64_t>(l.image.total() * 4);
-        if (pixelBytes > limits.maxFileBytes)
-            throw Error(file + ": the layers hold more than " + std::to_string(limits.maxFileBytes) +
-                        " bytes of pixels");
         out.layers.push_back(std::move(l));
     }
     reportStep(progress, static_cast<long long>(records.size()), static_cast<long long>(records.size()), file);
