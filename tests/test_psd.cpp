@@ -298,6 +298,28 @@ private slots:
         QCOMPARE(cv::countNonZero(alpha != 51), 0);
     }
 
+    // A layer with a vector mask and a pixel mask: the pixel mask is the "real" one (-3, its own rectangle and
+    // default colour after the user mask's parameters), and it is the one applied.
+    void realMaskIsApplied()
+    {
+        PsdSpec s = drawing(1, 3, 8, 3);
+        PsdLayerSpec& one = s.layers[3];
+        one.channels[0] = coart::test::flatPlane(-1, kState.size(), 255);
+        one.opacity = 255;
+        one.maskParameters = true;
+        const cv::Rect real(2, 1, 2, 3);
+        one.realMaskRect = real;
+        one.realMaskDefault = 0;
+        one.channels.push_back(coart::test::flatPlane(-3, real.size(), 100));
+        const std::string file = path("real.psd");
+        coart::test::writePsdFile(file, s);
+        const LayeredImage art = readLayeredFile(file);
+        const Layer& layer = art.layers[2];
+        for (int y = 0; y < kState.height; ++y)
+            for (int x = 0; x < kState.width; ++x)
+                QCOMPARE(int(layer.image.at<cv::Vec4b>(y, x)[3]), real.contains(kState.tl() + cv::Point(x, y)) ? 100 : 0);
+    }
+
     void eightBitLayersInAnLayrBlockAndNegativeCount()
     {
         PsdSpec s = drawing(1, 3, 8, 2);

@@ -41,6 +41,14 @@ struct ChannelData {
 // Section divider types of 'lsct' / 'lsdk' (the specification's "Section divider setting").
 enum Section { Pixels = 0, OpenGroup = 1, ClosedGroup = 2, GroupEnd = 3 };
 
+// A layer mask: a rectangle of its own on the canvas, the colour it has outside it, and its flags.
+struct LayerMask {
+    bool present = false, disabled = false, inverted = false;
+    bool parameters = false; ///< flag bit 4: mask parameters follow (the user mask only)
+    cv::Rect rect;
+    int outside = 0;
+};
+
 struct Record {
     cv::Rect rect;
     std::vector<ChannelData> channels;
@@ -48,9 +56,8 @@ struct Record {
     bool hidden = false;
     std::string name;
     int section = Pixels;
-    bool mask = false, maskDisabled = false, maskInverted = false;
-    cv::Rect maskRect;
-    int maskDefault = 0;
+    LayerMask user; ///< channel -2
+    LayerMask real; ///< channel -3: the pixel mask of a layer that also has a vector mask
 };
 
 std::string inQuotes(const std::string& s) { return "\"" + s + "\""; }
@@ -225,6 +232,33 @@ Resources readResources(PsdCursor& c)
     return r;
 }
 
+// A mask's rectangle, default colour and flags: in that order for the user mask; the "real" one stores flags
+// and default colour first. A mask whose rectangle makes no sense is ignored (present false).
+LayerMask readMask(PsdCursor& c, bool real)
+{
+    LayerMask m;
+    int flags = 0;
+    if (real) {
+        flags = c.u8("layer mask");
+        m.outside = c.u8("layer mask");
+    }
+    const std::int64_t top = c.i32("layer mask"), left = c.i32("layer mask"), bottom = c.i32("layer mask"),
+                       right = c.i32("layer mask");
+    if (!real) {
+        m.outside = c.u8("layer mask");
+        flags = c.u8("layer mask");
+    }
+    m.present = bottom >= top && right >= left && bottom - top <= (1 << 30) && right - left <= (1 << 30) &&
+                std::abs(left) <= (1 << 30) && std::abs(top) <= (1 << 30);
+    if (m.present)
+        m.rect = {static_cast<int>(left), static_cast<int>(top), static_cast<int>(right - left),
+                  static_cast<int>(bottom - top)};
+    m.disabled = (flags & 0x02) != 0;
+    m.inverted = (flags & 0x04) != 0;
+    m.parameters = !real && (flags & 0x10) != 0;
+    return m;
+}
+
 Record readRecord(PsdCursor& c, const Header& h, int index)
 {
     const std::string& file = c.file();
@@ -242,15 +276,14 @@ Record readRecord(PsdCursor& c, const Header& h, int index)
     const auto channels = c.u16("layer record");
     if (channels > 56)
         throw Error(what + ": " + std::to_string(channels) + " channels, more than a PSD may have (56)");
-    std::vector<std::uint64_t> lengths;
     for (int i = 0; i < channels; ++i) {
         ChannelData ch;
         ch.id = c.i16("layer record");
-        lengths.push_back(c.length(h.psb, "layer record"));
+        // Held as a size_t: a length past what remains is cut to one byte more, which still runs past the
+        // section when the channel data is read (and says so), without a 64-bit length overflowing size_t.
+        ch.size = static_cast<std::size_t>(std::min<std::uint64_t>(c.length(h.psb, "layer record"), c.remaining() + 1));
         r.channels.push_back(ch);
     }
-    for (std::size_t i = 0; i < lengths.size(); ++i)
-        r.channels[i].size = static_cast<std::size_t>(std::min<std::uint64_t>(lengths[i], c.remaining() + 1));
     if (const std::string sig = c.tag("layer record"); sig != "8BIM")
         throw Error(what + ": blend mode signature " + inQuotes(sig) + ", not \"8BIM\"");
     c.skip(4, "layer record"); // the blend mode
@@ -261,17 +294,15 @@ Record readRecord(PsdCursor& c, const Header& h, int index)
     PsdCursor extra = c.section(c.u32("layer record"), "layer record's extra data");
     PsdCursor mask = extra.section(extra.u32("layer mask data"), "layer mask data");
     if (mask.remaining() >= 18) {
-        const std::int64_t mt = mask.i32("layer mask"), ml = mask.i32("layer mask"), mb = mask.i32("layer mask"),
-                           mr = mask.i32("layer mask");
-        r.maskDefault = mask.u8("layer mask");
-        const auto flags = mask.u8("layer mask");
-        if (mb >= mt && mr >= ml && mb - mt <= (1 << 30) && mr - ml <= (1 << 30) && std::abs(ml) <= (1 << 30) &&
-            std::abs(mt) <= (1 << 30)) {
-            r.mask = true;
-            r.maskRect = {static_cast<int>(ml), static_cast<int>(mt), static_cast<int>(mr - ml), static_cast<int>(mb - mt)};
+        r.user = readMask(mask, false);
+        if (r.user.parameters) {
+            const auto parameters = mask.u8("layer mask parameters");
+            for (int bit = 0; bit < 4; ++bit) // densities (1 byte) and feathers (8 bytes), user then vector
+                if (parameters & (1 << bit))
+                    mask.skip(bit % 2 ? 8 : 1, "layer mask parameters");
         }
-        r.maskDisabled = (flags & 0x02) != 0;
-        r.maskInverted = (flags & 0x04) != 0;
+        if (mask.remaining() >= 18)
+            r.real = readMask(mask, true);
     }
     extra.skip(extra.u32("layer blending ranges"), "layer blending ranges");
     const auto nameLength = extra.u8("layer name");
@@ -343,7 +374,8 @@ const ChannelData* channel(const Record& r, int id)
 }
 
 // alpha x mask x opacity x fill, each in 0..255, rounded once.
-void applyAlpha(cv::Mat& bgra, const Record& r, const cv::Mat& transparency, const cv::Mat& mask)
+void applyAlpha(cv::Mat& bgra, const Record& r, const cv::Mat& transparency, const LayerMask& maskInfo,
+                const cv::Mat& mask)
 {
     const unsigned opacity = static_cast<unsigned>(r.opacity) * static_cast<unsigned>(r.fill);
     for (int y = 0; y < bgra.rows; ++y) {
@@ -354,12 +386,12 @@ void applyAlpha(cv::Mat& bgra, const Record& r, const cv::Mat& transparency, con
             unsigned m = 255;
             if (!mask.empty()) {
                 // 64-bit: a layer and its mask may lie 2^30 pixels apart on either side of the canvas.
-                const std::int64_t mx = std::int64_t(x) + r.rect.x - r.maskRect.x,
-                                   my = std::int64_t(y) + r.rect.y - r.maskRect.y;
+                const std::int64_t mx = std::int64_t(x) + r.rect.x - maskInfo.rect.x,
+                                   my = std::int64_t(y) + r.rect.y - maskInfo.rect.y;
                 m = mx >= 0 && my >= 0 && mx < mask.cols && my < mask.rows
                         ? mask.at<std::uint8_t>(static_cast<int>(my), static_cast<int>(mx))
-                        : unsigned(r.maskDefault) & 255u;
-                if (r.maskInverted)
+                        : unsigned(maskInfo.outside) & 255u;
+                if (maskInfo.inverted)
                     m = 255 - m;
             }
             o[x][3] = static_cast<std::uint8_t>((std::uint64_t(a) * m * opacity + 8290687) / 16581375);
@@ -389,11 +421,15 @@ Layer decodeLayer(const Record& r, const Header& h, const psd::Palette& palette,
     cv::Mat transparency, mask;
     if (const ChannelData* ch = channel(r, -1))
         transparency = channelPlane(*ch, r.rect.size(), h, psd::SampleKind::Linear, what);
-    if (const ChannelData* ch = channel(r, -2); ch && r.mask && !r.maskDisabled && !r.maskRect.empty()) {
-        checkLayerSize(r.maskRect.size(), limits, file, "layer " + inQuotes(r.name) + "'s mask");
-        mask = channelPlane(*ch, r.maskRect.size(), h, psd::SampleKind::Linear, what + "'s mask");
+    // A layer with a vector mask and a pixel mask keeps the pixel one as the "real" mask (-3); the vector mask
+    // itself is not drawn.
+    const bool real = channel(r, -3) && r.real.present;
+    const LayerMask& info = real ? r.real : r.user;
+    if (const ChannelData* ch = channel(r, real ? -3 : -2); ch && info.present && !info.disabled && !info.rect.empty()) {
+        checkLayerSize(info.rect.size(), limits, file, "layer " + inQuotes(r.name) + "'s mask");
+        mask = channelPlane(*ch, info.rect.size(), h, psd::SampleKind::Linear, what + "'s mask");
     }
-    applyAlpha(l.image, r, transparency, mask);
+    applyAlpha(l.image, r, transparency, info, mask);
     return l;
 }
 

@@ -221,7 +221,9 @@ Bytes layerInfo(const PsdSpec& s)
             planes = {PsdPlane{-1, {}}, PsdPlane{0, {}}, PsdPlane{1, {}}, PsdPlane{2, {}}};
         put(records, planes.size(), 2);
         for (const PsdPlane& p : planes) {
-            const cv::Size size = p.id == -2 && l.maskRect ? l.maskRect->size() : rect.size();
+            const cv::Size size = p.id == -2 && l.maskRect       ? l.maskRect->size()
+                                  : p.id == -3 && l.realMaskRect ? l.realMaskRect->size()
+                                                                 : rect.size();
             const Bytes c = compressed(stored(p, size, s.depth), size.width, std::size_t(size.height), s.depth,
                                        s.compression, psb);
             put(records, std::uint64_t(std::uint16_t(p.id)), 2);
@@ -234,14 +236,28 @@ Bytes layerInfo(const PsdSpec& s)
         records.push_back(l.hidden ? 0x02 : 0x00);
         records.push_back(0);
         Bytes extra;
-        if (l.maskRect) {
-            put(extra, 20, 4);
-            const cv::Rect m = *l.maskRect;
-            for (int v : {m.y, m.x, m.y + m.height, m.x + m.width})
-                put(extra, std::uint64_t(std::uint32_t(v)), 4);
-            extra.push_back(static_cast<std::uint8_t>(l.maskDefault));
-            extra.push_back(l.maskDisabled ? 0x02 : 0x00);
-            put(extra, 0, 2);
+        if (l.maskRect || l.realMaskRect) {
+            const auto rectangle = [](Bytes& b, cv::Rect m) {
+                for (int v : {m.y, m.x, m.y + m.height, m.x + m.width})
+                    put(b, std::uint64_t(std::uint32_t(v)), 4);
+            };
+            Bytes m;
+            rectangle(m, l.maskRect.value_or(cv::Rect()));
+            m.push_back(static_cast<std::uint8_t>(l.maskDefault));
+            m.push_back(static_cast<std::uint8_t>((l.maskDisabled ? 0x02 : 0x00) | (l.maskParameters ? 0x10 : 0x00)));
+            if (l.maskParameters) {
+                m.push_back(0x02); // a user mask feather: an 8-byte double
+                put(m, 0x4010000000000000ull, 8); // 4.0
+            }
+            if (l.realMaskRect) {
+                m.push_back(0); // the real mask's flags
+                m.push_back(static_cast<std::uint8_t>(l.realMaskDefault));
+                rectangle(m, *l.realMaskRect);
+            } else if (m.size() == 18) {
+                put(m, 0, 2); // the 20-byte form's padding
+            }
+            put(extra, m.size(), 4);
+            put(extra, m);
         } else {
             put(extra, 0, 4);
         }

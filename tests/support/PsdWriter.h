@@ -33,6 +33,9 @@ struct PsdLayerSpec {
     std::optional<cv::Rect> maskRect; ///< with a -2 plane
     int maskDefault = 0;
     bool maskDisabled = false;
+    bool maskParameters = false;          ///< a user mask feather among the mask data, for the reader to skip
+    std::optional<cv::Rect> realMaskRect; ///< with a -3 plane: the "real" mask beside a vector mask
+    int realMaskDefault = 0;
 };
 
 struct PsdSpec {
