@@ -8,7 +8,8 @@
 // 32 bits; PsdColour.h turns RGB, grayscale, duotone, bitmap, indexed and CMYK into BGRA.
 //
 // Each layer's alpha is its transparency channel (-1) x its layer mask (-2, the mask's default colour outside
-// the mask's rectangle; a disabled mask is ignored) x its opacity x its fill opacity. Groups ('lsct' / 'lsdk'
+// the mask's rectangle; a disabled mask is ignored; -3, the "real" mask, instead when the layer also has a vector
+// mask) x its opacity x its fill opacity. Groups ('lsct' / 'lsdk'
 // section dividers) become the layer's groups, so a layer's path is "group/sub/name"; a hidden group hides what
 // is inside it (Layer::visible) but hidden layers are read like the others. Empty layers (no pixels) are left
 // out, as are adjustment layers' and groups' own records.
