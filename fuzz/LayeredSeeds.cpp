@@ -144,6 +144,10 @@ int main(int argc, char** argv)
     }
     stack += "</stack>\n</image>\n";
     ora.add("stack.xml", {stack.begin(), stack.end()}, true);
+    // The composite Krita writes beside the layers (the neutral stand-in when no layer is named neutral).
+    std::vector<std::uint8_t> merged;
+    cv::imencode(".png", cv::Mat(canvas, CV_8UC4, cv::Scalar(128, 128, 128, 255)), merged);
+    ora.add("mergedimage.png", merged, false);
     ora.close();
 
     // PSD stores the merged image first, then the layers bottom first.

@@ -262,6 +262,32 @@ private slots:
         checkDrawingImport(importLayeredAsNew(art, "drawn", defaultTemplate()), "drawing.psd");
     }
 
+    // Without a neutral layer, OpenRaster's mergedimage.png is a new character's neutral face, as a PSD's merged
+    // image is (tests/test_psd.cpp); a merged image of another size is not offered.
+    void openRasterMergedImageStandsInForNeutral()
+    {
+        std::vector<ArtLayer> layers = drawing();
+        layers.pop_back(); // no neutral
+        ZipEntries e = oraEntries(layers);
+        cv::Mat merged(kCanvas, CV_8UC3, cv::Scalar(40, 50, 60));
+        std::vector<uchar> bytes;
+        cv::imencode(".png", merged, bytes);
+        e.emplace_back("mergedimage.png", bytes);
+        const QString file = path("merged.ora");
+        coart::test::writeZip(file.toStdString(), e);
+        const LayeredImport r = importLayeredAsNew(readLayeredFile(file.toStdString()), "drawn", defaultTemplate());
+        QVERIFY2(r.neutralStandIn.find("the file's merged image is the neutral face") != std::string::npos,
+                 r.neutralStandIn.c_str());
+        QVERIFY(allPixels(r.character.neutral, {40, 50, 60, 255}));
+
+        cv::imencode(".png", cv::Mat(10, 10, CV_8UC3, cv::Scalar(1, 2, 3)), bytes);
+        coart::test::zipEntry(e, "mergedimage.png") = bytes;
+        coart::test::writeZip(file.toStdString(), e);
+        const LayeredImport bottom = importLayeredAsNew(readLayeredFile(file.toStdString()), "drawn", defaultTemplate());
+        QVERIFY2(bottom.neutralStandIn.find("the bottom layer \"nose/smile/1\"") != std::string::npos,
+                 bottom.neutralStandIn.c_str());
+    }
+
     void progressAndCancel()
     {
         const QString file = path("progress.ora");

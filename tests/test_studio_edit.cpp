@@ -577,8 +577,8 @@ private slots:
         QCOMPARE(w->characterEditor()->character(), w->project()->characters().find("layered")->id);
         w->document()->undoStack()->undo();
         QVERIFY(!db::Project::open(file.toStdString(), db::Project::Access::ReadOnly).characters().find("layered"));
-        // Without a layer named neutral the bottom layer is the neutral face (an ORA is read without its merged
-        // image), and the log and the status bar say so.
+        // Without a layer named neutral the bottom layer is the neutral face (this ORA has no mergedimage.png),
+        // and the log and the status bar say so.
         const QString paper = path("paper.ora");
         writeOra(paper, "paper");
         prompts_.trigger(*w, "actionImportLayered", {paper, "New character", "drawn"});

@@ -29,8 +29,9 @@ struct LayeredImage {
     std::string file;          ///< where it was read from, for messages
     cv::Size canvas;           ///< the document's size
     std::vector<Layer> layers; ///< in the file's order, top of the stack first
-    /// The composite the file stores beside its layers (a PSD's merged image data), CV_8UC4 of the canvas
-    /// size; empty when the file has none (OpenRaster here, a PSD saved without "Maximize Compatibility").
+    /// The composite the file stores beside its layers (a PSD's merged image data, an OpenRaster file's
+    /// mergedimage.png), CV_8UC4 of the canvas size; empty when the file has none (a PSD saved without
+    /// "Maximize Compatibility", an OpenRaster file without it or with one of another size).
     cv::Mat merged;
 };
 

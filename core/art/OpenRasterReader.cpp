@@ -20,6 +20,7 @@ namespace {
 
 constexpr const char* kMimetype = "mimetype";
 constexpr const char* kStack = "stack.xml";
+constexpr const char* kMerged = "mergedimage.png";
 constexpr std::int64_t kMaxStackBytes = 4 << 20;
 constexpr int kMaxDepth = 64;
 
@@ -270,6 +271,19 @@ LayeredImage readOpenRaster(const std::filesystem::path& path, const LayeredLimi
                         " bytes of pixels");
         out.layers.push_back(std::move(e.layer));
         reportStep(progress, static_cast<long long>(out.layers.size()), total, file);
+    }
+    // The composite (OpenRaster requires it since 0.0.5) stands in for a missing neutral layer (LayerMapping.h).
+    // It is optional here: a broken one is no reason to refuse the layers, it is just not offered.
+    if (zip.has(kMerged)) {
+        LayerEntry merged;
+        merged.src = kMerged;
+        merged.layer.name = kMerged;
+        try {
+            cv::Mat image = readLayerPng(zip, merged, limits);
+            if (image.size() == out.canvas)
+                out.merged = std::move(image);
+        } catch (const Error&) {
+        }
     }
     return out;
 }
