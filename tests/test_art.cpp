@@ -262,6 +262,32 @@ private slots:
         checkDrawingImport(importLayeredAsNew(art, "drawn", defaultTemplate()), "drawing.psd");
     }
 
+    // Without a neutral layer, OpenRaster's mergedimage.png is a new character's neutral face, as a PSD's merged
+    // image is (tests/test_psd.cpp); a merged image of another size is not offered.
+    void openRasterMergedImageStandsInForNeutral()
+    {
+        std::vector<ArtLayer> layers = drawing();
+        layers.pop_back(); // no neutral
+        ZipEntries e = oraEntries(layers);
+        cv::Mat merged(kCanvas, CV_8UC3, cv::Scalar(40, 50, 60));
+        std::vector<uchar> bytes;
+        cv::imencode(".png", merged, bytes);
+        e.emplace_back("mergedimage.png", bytes);
+        const QString file = path("merged.ora");
+        coart::test::writeZip(file.toStdString(), e);
+        const LayeredImport r = importLayeredAsNew(readLayeredFile(file.toStdString()), "drawn", defaultTemplate());
+        QVERIFY2(r.neutralStandIn.find("the file's merged image is the neutral face") != std::string::npos,
+                 r.neutralStandIn.c_str());
+        QVERIFY(allPixels(r.character.neutral, {40, 50, 60, 255}));
+
+        cv::imencode(".png", cv::Mat(10, 10, CV_8UC3, cv::Scalar(1, 2, 3)), bytes);
+        coart::test::zipEntry(e, "mergedimage.png") = bytes;
+        coart::test::writeZip(file.toStdString(), e);
+        const LayeredImport bottom = importLayeredAsNew(readLayeredFile(file.toStdString()), "drawn", defaultTemplate());
+        QVERIFY2(bottom.neutralStandIn.find("the bottom layer \"nose/smile/1\"") != std::string::npos,
+                 bottom.neutralStandIn.c_str());
+    }
+
     void progressAndCancel()
     {
         const QString file = path("progress.ora");
@@ -401,11 +427,9 @@ private slots:
                                  b[i] = uchar(i * 7);
                          }),
                          {"layer \"mouth-left/zygomaticus-major-left/1\"", "corrupt PNG"}});
-        cases.push_back({"no neutral", ora([&](ZipEntries& e) {
-                             std::vector<ArtLayer> some(layers.begin(), layers.end() - 1);
-                             stack(e, stackXml(some, kCanvas, layerSrc));
-                         }),
-                         {"no layer named \"neutral\""}});
+        // Without a neutral layer the bottom layer stands in (test_psd); without any layer nothing can.
+        cases.push_back({"no layer at all", ora([&](ZipEntries& e) { stack(e, stackXml({}, kCanvas, layerSrc)); }),
+                         {"no layer named \"neutral\", and no merged image or layer to stand in"}});
         cases.push_back({"truncated psd", {goodPsd.begin(), goodPsd.begin() + goodPsd.size() * 2 / 3}, {"PSD"}});
         // Cut inside the merged image that closes the file: ImageMagick alone reads this without a warning.
         cases.push_back({"psd cut in the merged image", {goodPsd.begin(), goodPsd.end() - 100},
