@@ -31,9 +31,13 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDir>
 #include <QFile>
+#include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
 #include <QSignalSpy>
@@ -42,6 +46,8 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <future>
+#include <thread>
 
 namespace {
 
@@ -55,6 +61,15 @@ QByteArray readAll(const QString& path)
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
+
+/// Takes the URLs QDesktopServices would open (the test registers it for file: URLs).
+class UrlCatcher : public QObject {
+    Q_OBJECT
+public:
+    QList<QUrl> urls;
+public slots:
+    void open(const QUrl& url) { urls << url; }
+};
 
 } // namespace
 
@@ -276,6 +291,11 @@ private slots:
         QVERIFY(player && player->isVisibleTo(&w));
         QCOMPARE(player->take(), info->id);
         QCOMPARE(player->frameCount(), kFrames);
+        // It opens with the project's character chosen and shown (issue 27: it said "(no character)").
+        auto* character = player->findChild<QComboBox*>("takeCharacter");
+        QVERIFY(character);
+        QCOMPARE(character->currentText(), QString("pip"));
+        QVERIFY(!player->characterImage().isNull());
         QVERIFY(player->setCharacter("pip"));
         // Each frame shown is the compositor's picture of the take's stored levels, as `coart take render` draws it.
         const db::Take take = w.project()->takes().load(info->id);
@@ -306,22 +326,171 @@ private slots:
         render->click();
         QVERIFY2(prompts.errors.isEmpty(), qPrintable(prompts.errors.join("; ")));
         QCOMPARE(QDir(path("take-frames")).entryList({"*.png"}).size(), kFrames);
+        // … and says so, naming the folder (the studio's message offers to open it).
+        QCOMPARE(prompts.written.size(), 1);
+        QVERIFY2(prompts.written.first().contains(path("take-frames")), qPrintable(prompts.written.first()));
         // A bad output name: a message naming it, nothing written.
         prompts.answers = {path("take.txt")};
         render->click();
         QCOMPARE(prompts.errors.size(), 1);
         QVERIFY2(prompts.errors.first().contains("take.txt"), qPrintable(prompts.errors.first()));
         QVERIFY(!QFile::exists(path("take.txt")));
+        QCOMPARE(prompts.written.size(), 1); // nothing written, nothing announced
         // Export: the coart columns are `coart analyze --out`'s file, byte for byte; OpenFace names its AUs.
         auto* exportButton = player->findChild<QPushButton*>("exportCurves");
         prompts.answers = {"coart (one column per muscle)", path("take.csv")};
         exportButton->click();
         QCOMPARE(readAll(path("take.csv")), readAll(path("curves.csv")));
+        QCOMPARE(prompts.written.size(), 2);
+        QVERIFY2(prompts.written.last().contains(path("take.csv")), qPrintable(prompts.written.last()));
         prompts.answers = {"OpenFace 2.x (AUxx_r, AUxx_c)", path("take-openface.csv")};
         exportButton->click();
         const QByteArray openFace = readAll(path("take-openface.csv"));
         QVERIFY(openFace.contains("AU12_r") && openFace.count('\n') == kFrames + 1);
         QVERIFY(prompts.unexpected.isEmpty());
+    }
+
+    // Issue 27: Browse… fills the source through the studio's prompts; Record before Start starts the preview; a
+    // video is recorded whole, every frame at its own time, whether Record comes before the first frame or after
+    // frames went by in real time; "● recording" goes when the recording does.
+    void recordingAFileKeepsEveryFrameAndBrowseChoosesIt()
+    {
+        auto document = openDocument();
+        ui::StudioPrompts prompts;
+        QStringList asked;
+        prompts.openFile = [&](const QString& title, const QString&) {
+            asked << title;
+            return performance();
+        };
+        ui::LivePreview preview(*document, nullptr, &prompts);
+        preview.show();
+        QVERIFY(preview.setModel("ann/default"));
+        auto* browse = preview.findChild<QPushButton*>("browseSource");
+        QVERIFY(browse && browse->isVisible());
+        browse->click();
+        QCOMPARE(asked.size(), 1);
+        QCOMPARE(preview.findChild<QLineEdit*>("sourceEdit")->text(), performance());
+        auto* record = preview.findChild<QPushButton*>("recordButton");
+        auto* name = preview.findChild<QLineEdit*>("takeName");
+        auto* readout = preview.findChild<QLabel*>("readout");
+        QVERIFY(record && name && readout);
+        const ActorModel model = db::loadActorModel(document->project(), "ann");
+        const auto takeCsv = [&](const QString& take) {
+            const auto info = document->project().takes().find(take.toStdString());
+            return info ? QByteArray::fromStdString(curvesToCsv(model.faceTemplate, entryNames(model),
+                                                                 db::takeCurves(document->project().takes().load(info->id))))
+                        : QByteArray();
+        };
+        QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        // Record, the preview not started: it starts and records.
+        QVERIFY(!preview.isRunning());
+        name->setText("first");
+        record->click();
+        QVERIFY(preview.isRunning() && preview.isRecording());
+        QVERIFY(stopped.wait(120000));
+        QCOMPARE(recorded.size(), 1);
+        QVERIFY2(!readout->text().contains("recording"), qPrintable(readout->text()));
+        // Every frame, at the file's times (the CSV's time column), with `coart analyze`'s levels.
+        QCOMPARE(takeCsv("first"), readAll(path("curves.csv")));
+        // In real time, Record after the first frames went by: the file starts again and is recorded whole.
+        preview.setRealTime(true);
+        QVERIFY(preview.start());
+        QTRY_VERIFY_WITH_TIMEOUT(preview.shownFrame() >= 10, 60000);
+        name->setText("second");
+        record->click();
+        QVERIFY(preview.isRecording());
+        QVERIFY(readout->text().contains("● recording"));
+        stopped.clear();
+        QVERIFY(stopped.wait(120000));
+        QCOMPARE(recorded.size(), 2);
+        QCOMPARE(takeCsv("second"), readAll(path("curves.csv")));
+        QVERIFY2(!readout->text().contains("recording"), qPrintable(readout->text()));
+        // Stopped by hand, the mark goes too.
+        preview.setRealTime(false);
+        QVERIFY(preview.start());
+        name->setText("third");
+        record->click();
+        QVERIFY(preview.isRecording());
+        record->click();
+        QVERIFY(!preview.isRecording());
+        QVERIFY2(!readout->text().contains("recording"), qPrintable(readout->text()));
+        preview.stop();
+        QCOMPARE(recorded.size(), 3);
+        for (int i = 0; i < 3; ++i)
+            document->undoStack()->undo(); // leave the project as the other cases expect it
+        QVERIFY(document->project().takes().list().size() == 1); // recordedTakeIsTheAnalysisAfterReopening's
+    }
+
+    // Issue 24: the recorder never waits for the connection on the GUI thread. Another thread holds it (the
+    // studio's worker in a long import) for the whole performance: the preview plays to the end, the frames wait
+    // in the take's queue, nothing fails; once the connection is free every frame is written and the take is a step.
+    void aBusyConnectionNeitherBlocksNorLosesTheTake()
+    {
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource(performance());
+        QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        QSignalSpy failed(&preview, &ui::LivePreview::failed);
+        QVERIFY(preview.startRecording("busy"));
+        std::promise<void> held, release;
+        std::thread worker([&] {
+            const db::Connection::Lock lock = document->project().connection().lock();
+            held.set_value();
+            release.get_future().wait();
+        });
+        held.get_future().wait();
+        QVERIFY(stopped.wait(120000));
+        const bool blocked = !failed.isEmpty();
+        const std::size_t waiting = preview.unwrittenTakeFrames();
+        const int recordedWhileHeld = int(recorded.size());
+        const QString readout = preview.findChild<QLabel*>("readout")->text();
+        release.set_value();
+        worker.join();
+        QVERIFY2(!blocked, qPrintable(failed.isEmpty() ? QString() : failed.first().at(1).toString()));
+        QCOMPARE(static_cast<int>(preview.analysedFrames().size()), kFrames);
+        QVERIFY(waiting > 0);
+        QCOMPARE(recordedWhileHeld, 0);
+        QVERIFY2(readout.contains("writing the take"), qPrintable(readout));
+        QVERIFY(recorded.wait(30000));
+        QCOMPARE(preview.unwrittenTakeFrames(), std::size_t(0));
+        const auto info = document->project().takes().find("busy");
+        QVERIFY(info);
+        QCOMPARE(info->frames, static_cast<long long>(kFrames));
+        QCOMPARE(document->undoStack()->count(), 1);
+        document->undoStack()->undo();
+        QVERIFY(!document->project().takes().find("busy"));
+    }
+
+    // Render… and Export Curves… say what they wrote; the studio's message offers to open it or its folder.
+    void theWrittenMessageOpensTheFileOrItsFolder()
+    {
+        QWidget parent;
+        parent.show();
+        const ui::StudioPrompts prompts = ui::StudioPrompts::dialogs(&parent);
+        UrlCatcher catcher;
+        QDesktopServices::setUrlHandler("file", &catcher, "open");
+        const QString video = path("written.mp4");
+        QFile f(video);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        prompts.showWritten("Take rendered", "Rendered take \"t\" to " + video, video);
+        // It does not block: this line runs while it is shown.
+        auto* box = parent.findChild<QMessageBox*>("writtenMessage");
+        QVERIFY(box && box->isVisible());
+        QVERIFY(box->text().contains(video));
+        box->findChild<QPushButton*>("showWrittenFolder")->click();
+        QCOMPARE(catcher.urls, QList<QUrl>{QUrl::fromLocalFile(dir_.path())});
+        QDir().mkpath(path("take-frames"));
+        prompts.showWritten("Take rendered", "frames", path("take-frames"));
+        QTRY_VERIFY(parent.findChildren<QMessageBox*>("writtenMessage").size() == 1);
+        box = parent.findChild<QMessageBox*>("writtenMessage");
+        QVERIFY(!box->findChild<QPushButton*>("showWrittenFolder")); // a folder opens as itself
+        box->findChild<QPushButton*>("openWritten")->click();
+        QCOMPARE(catcher.urls.last(), QUrl::fromLocalFile(path("take-frames")));
+        QDesktopServices::unsetUrlHandler("file");
     }
 
     void pausedVideoStepsAndScrubs()

@@ -10,6 +10,7 @@
 #include "ui/ImageConvert.h"
 #include "ui/LivePlot.h"
 #include "ui/ProjectDocument.h"
+#include "ui/StudioPrompts.h"
 #include "ui/commands/EntityCommands.h"
 
 #include <opencv2/imgproc.hpp>
@@ -28,10 +29,12 @@
 #include <QPainterPath>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -96,10 +99,20 @@ QLabel* pictureLabel(const QString& placeholder)
 
 } // namespace
 
-LivePreview::LivePreview(ProjectDocument& document, QWidget* parent) : QWidget(parent), document_(document)
+LivePreview::LivePreview(ProjectDocument& document, QWidget* parent, const StudioPrompts* prompts)
+    : QWidget(parent), document_(document), prompts_(prompts)
 {
+    if (!prompts_) {
+        ownPrompts_ = std::make_unique<StudioPrompts>(StudioPrompts::dialogs(this));
+        prompts_ = ownPrompts_.get();
+    }
     setWindowTitle(tr("Live Preview — %1").arg(document.path()));
     buildUi();
+    // While another thread holds the connection, a take's frames wait in its queue; this writes them once it is
+    // free (flushTakes stops it when nothing is left).
+    flushTimer_ = new QTimer(this);
+    flushTimer_->setInterval(50);
+    connect(flushTimer_, &QTimer::timeout, this, &LivePreview::flushTakes);
     // A model trained (the wizard) or a character added or renamed while the preview is open joins the lists.
     connect(&document_, &ProjectDocument::added, this, &LivePreview::refreshLists);
     connect(&document_, &ProjectDocument::renamed, this, &LivePreview::refreshLists);
@@ -118,7 +131,18 @@ LivePreview::~LivePreview()
     if (pipeline_)
         pipeline_->stop();
     if (recorder_)
-        stopRecording();
+        endRecording();
+    // Closing loses nothing: the stopped takes' last frames are written, waiting for the connection if need be.
+    for (auto& take : finishing_) {
+        try {
+            take->flush(db::TakeRecorder::Wait::Yes);
+        } catch (const Error&) {
+            // A full disk or a busy connection: the frames written so far stay, and the take is a step as usual.
+        }
+        if (take->id())
+            takeDone(*take);
+    }
+    finishing_.clear();
     // ~QWidget closes the window after this: the source field losing focus then emitted editingFinished into a
     // lambda of this preview, already destroyed (UBSan). No child's signal reaches it from here on.
     for (QObject* child : findChildren<QObject*>())
@@ -130,8 +154,23 @@ void LivePreview::buildUi()
     auto* controls = new QGroupBox(tr("Source and analysis"));
     auto* form = new QGridLayout(controls);
     sourceEdit_ = new QLineEdit;
+    sourceEdit_->setObjectName("sourceEdit");
     sourceEdit_->setPlaceholderText(tr("video file, image folder, camera:N[@WxH[@FPS]] or gst:PIPELINE"));
     connect(sourceEdit_, &QLineEdit::editingFinished, this, [this] { source_ = sourceEdit_->text(); });
+    // The studio's file dialog (StudioPrompts): a native one would read the project's folder behind SQLite and drop
+    // its locks (issue 24).
+    browseButton_ = new QPushButton(tr("Browse…"));
+    browseButton_->setObjectName("browseSource");
+    browseButton_->setToolTip(tr("Choose a video file to preview"));
+    connect(browseButton_, &QPushButton::clicked, this, [this] {
+        if (!prompts_->openFile)
+            return;
+        const QString file = prompts_->openFile(
+            tr("Video for the live preview"),
+            tr("Videos (*.mp4 *.mkv *.avi *.mov *.webm *.m4v *.mpg *.mpeg);;All files (*)"));
+        if (!file.isEmpty())
+            setSource(file);
+    });
     realTimeBox_ = new QCheckBox(tr("Real time"));
     connect(realTimeBox_, &QCheckBox::toggled, this, [this](bool on) { realTime_ = on; });
     // The cameras present when the menu opens (one plugged in later shows up), each at the device's own size or
@@ -240,7 +279,10 @@ void LivePreview::buildUi()
     auto* reset = new QPushButton(tr("Reset to neutral"));
     connect(reset, &QPushButton::clicked, this, &LivePreview::resetTracking);
     takeEdit_ = new QLineEdit(tr("take-1"));
+    takeEdit_->setObjectName("takeName");
     recordButton_ = new QPushButton(tr("Record"));
+    recordButton_->setObjectName("recordButton");
+    recordButton_->setToolTip(tr("Record a take (starts the preview; a video is recorded whole, from its first frame)"));
     connect(recordButton_, &QPushButton::clicked, this, [this] {
         if (isRecording())
             stopRecording();
@@ -248,7 +290,10 @@ void LivePreview::buildUi()
             startRecording(takeEdit_->text());
     });
     form->addWidget(new QLabel(tr("Source")), 0, 0);
-    form->addWidget(sourceEdit_, 0, 1, 1, 3);
+    auto* sourceRow = new QHBoxLayout;
+    sourceRow->addWidget(sourceEdit_, 1);
+    sourceRow->addWidget(browseButton_);
+    form->addLayout(sourceRow, 0, 1, 1, 3);
     form->addWidget(realTimeBox_, 0, 4);
     form->addWidget(camera, 0, 5);
     form->addWidget(test, 0, 6);
@@ -341,6 +386,7 @@ void LivePreview::buildUi()
     views->setStretchFactor(1, 2);
     views->setSizes({600, 400}); // the same proportion before the first resize
     readoutLabel_ = new QLabel;
+    readoutLabel_->setObjectName("readout");
     statusLabel_ = new QLabel;
     statusLabel_->setWordWrap(true);
     auto* layout = new QVBoxLayout(this);
@@ -444,7 +490,9 @@ void LivePreview::setCharacters(const QStringList& names)
     characterView_[1]->setVisible(characterNames_.size() > 1);
 }
 
-bool LivePreview::start()
+bool LivePreview::start() { return startRun(false); }
+
+bool LivePreview::startRun(bool everyFrame)
 {
     stop();
     try {
@@ -467,7 +515,7 @@ bool LivePreview::start()
         auto pipeline = std::make_unique<LivePipeline>(*loadedModel_, o);
         const std::string spec = source_.toStdString();
         std::unique_ptr<FrameSource> source;
-        if (isLiveSpec(spec) || realTime_)
+        if (isLiveSpec(spec) || (realTime_ && !everyFrame))
             source = openLiveSource(spec);
         else
             source = openFrameSource(spec);
@@ -570,22 +618,68 @@ void LivePreview::drain()
             analysed_.pop_front();
         plot_->append(c);
         if (recorder_) {
-            try {
-                // A take's times count from its own first frame.
-                if (!recordFrom_)
-                    recordFrom_ = c.time;
-                CurveFrame shifted = c;
-                shifted.time -= *recordFrom_;
-                recorder_->append(shifted);
-            } catch (const Error& e) {
-                // What is recorded so far stays in the file, and is a step on the stack like any other take.
-                stopRecording();
-                reportFailure(tr("Recording stopped"), q(e.what()));
-            }
+            // A take's times count from its own first frame.
+            if (!recordFrom_)
+                recordFrom_ = c.time;
+            CurveFrame shifted = c;
+            shifted.time -= *recordFrom_;
+            recorder_->queue(shifted);
         }
     }
+    flushTakes();
     if (latest)
         showFrame(*latest);
+}
+
+void LivePreview::flushTakes()
+{
+    if (recorder_) {
+        try {
+            recorder_->flush(db::TakeRecorder::Wait::No);
+        } catch (const Error& e) {
+            // What is recorded so far stays in the file, and is a step on the stack like any other take.
+            endRecording();
+            reportFailure(tr("Recording stopped"), q(e.what()));
+        }
+    }
+    // The stopped takes in the order they stopped, each a step once its last frame is written.
+    while (!finishing_.empty()) {
+        db::TakeRecorder& take = *finishing_.front();
+        try {
+            if (!take.flush(db::TakeRecorder::Wait::No))
+                break;
+        } catch (const Error& e) {
+            reportFailure(tr("Recording stopped"), q(e.what()));
+        }
+        if (take.id())
+            takeDone(take);
+        finishing_.erase(finishing_.begin());
+    }
+    if (unwrittenTakeFrames() > 0 || !finishing_.empty()) {
+        if (!flushTimer_->isActive())
+            flushTimer_->start();
+    } else {
+        flushTimer_->stop();
+    }
+    updateReadout();
+}
+
+std::size_t LivePreview::unwrittenTakeFrames() const
+{
+    std::size_t n = recorder_ ? recorder_->pending() : 0;
+    for (const auto& take : finishing_)
+        n += take->pending();
+    return n;
+}
+
+void LivePreview::updateReadout()
+{
+    QString text = readout_;
+    if (isRecording())
+        text += tr(" · ● recording");
+    if (!finishing_.empty())
+        text += tr(" · writing the take (%1 frames wait for the project file)").arg(unwrittenTakeFrames());
+    readoutLabel_->setText(text);
 }
 
 void LivePreview::showFrame(const LiveFrame& f)
@@ -638,7 +732,7 @@ void LivePreview::showFrame(const LiveFrame& f)
                    .arg(f.times.align, 0, 'f', 1)
                    .arg(f.times.classify, 0, 'f', 1)
                    .arg(f.times.compose, 0, 'f', 1);
-    readoutLabel_->setText(readout_ + (isRecording() ? tr(" · ● recording") : QString()));
+    updateReadout();
     emit frameShown(shownFrame_);
 }
 
@@ -734,11 +828,27 @@ void LivePreview::resetTracking()
 
 bool LivePreview::startRecording(const QString& name)
 {
+    if (isRecording())
+        return false;
     try {
         if (document_.isReadOnly())
             throw Error(document_.path().toStdString() + ": the project is read-only; takes cannot be recorded");
-        if (!isRunning() || !loadedModel_)
-            throw Error("start the preview before recording");
+        db::TakeRecorder::checkName(document_.project(), name.toStdString());
+    } catch (const Error& e) {
+        reportFailure(tr("Cannot record"), q(e.what()));
+        return false;
+    }
+    // A video file is recorded whole, from its first frame, every frame (see the header): it starts again even
+    // when it runs. A live source is recorded from now; it starts when it does not run yet.
+    const std::string spec = source_.toStdString();
+    const bool file = !spec.empty() && !isLiveSpec(spec);
+    if (file || !isRunning()) {
+        if (file)
+            setPaused(false);
+        if (!startRun(file))
+            return false; // the reason is reported
+    }
+    try {
         recorder_ = std::make_unique<db::TakeRecorder>(document_.writable(), name.toStdString(),
                                                        static_cast<int>(loadedModel_->faceTemplate.muscles.size()),
                                                        sourceFps_ > 0 ? sourceFps_ : 30.0, model_);
@@ -749,26 +859,56 @@ bool LivePreview::startRecording(const QString& name)
     }
     recordButton_->setText(tr("Stop recording"));
     scrub_->setEnabled(false);
+    updateReadout();
     return true;
+}
+
+void LivePreview::endRecording()
+{
+    if (!recorder_)
+        return;
+    finishing_.push_back(std::move(recorder_));
+    recordButton_->setText(tr("Record"));
+    scrub_->setEnabled(isRunning() && sourceFrames_ > 1);
+    updateReadout();
 }
 
 long long LivePreview::stopRecording()
 {
     if (!recorder_)
         return 0;
-    const long long id = recorder_->id();
-    const long long frames = recorder_->frames();
-    const QString name = q(recorder_->name());
-    recorder_.reset();
-    recordButton_->setText(tr("Record"));
-    scrub_->setEnabled(isRunning() && sourceFrames_ > 1);
-    // The take's frames are in the file already (appended as they came, so a crash keeps them); the step that
+    db::TakeRecorder* take = recorder_.get();
+    endRecording();
+    flushTakes();
+    const bool written = std::none_of(finishing_.begin(), finishing_.end(), [&](const auto& t) { return t.get() == take; });
+    if (!written) {
+        status_ = tr("Take \"%1\": writing its last frames as soon as the project file is free").arg(q(take->name()));
+        statusLabel_->setText(status_);
+    }
+    return written ? lastTake_ : 0;
+}
+
+void LivePreview::takeDone(const db::TakeRecorder& take)
+{
+    // The take's frames are in the file already (written as they came, so a crash keeps them); the step that
     // recorded it goes on the stack now: undo removes the take, redo restores it.
-    document_.push(new AddedEntityCommand(document_, db::EntityKind::Take, id, tr("Record take %1").arg(name)));
-    status_ = tr("Take \"%1\": %2 frames recorded").arg(name).arg(frames);
+    const QString name = q(take.name());
+    document_.push(new AddedEntityCommand(document_, db::EntityKind::Take, take.id(), tr("Record take %1").arg(name)));
+    lastTake_ = take.id();
+    status_ = tr("Take \"%1\": %2 frames recorded").arg(name).arg(take.frames());
     statusLabel_->setText(status_);
-    emit takeRecorded(id);
-    return id;
+    // The next take gets the next free name ("take-1" → "take-2"), so Record works again at once.
+    if (takeEdit_->text() == name) {
+        static const QRegularExpression numbered("^(.*?)(\\d+)$");
+        const QRegularExpressionMatch m = numbered.match(name);
+        const QString stem = m.hasMatch() ? m.captured(1) : name + "-";
+        for (int n = m.hasMatch() ? m.captured(2).toInt() + 1 : 2;; ++n)
+            if (!document_.project().takes().find((stem + QString::number(n)).toStdString())) {
+                takeEdit_->setText(stem + QString::number(n));
+                break;
+            }
+    }
+    emit takeRecorded(take.id());
 }
 
 } // namespace coart::ui

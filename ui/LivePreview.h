@@ -10,9 +10,15 @@
 // frame (the plot, analysedFrames() and a recording get each one, in order). So the meters show exactly what
 // `coart analyze` writes for the same video and model, and a recorded take's curves are that analysis.
 //
-// The project is read through the ProjectDocument; recording appends frames to the file as they come
-// (db/TakeRecorder: a crash keeps them) and, when it stops, puts one undoable "Record take" step on the
-// document's undo stack (ui/commands/EntityCommands.h, AddedEntityCommand), which tells every view that the take is there.
+// The project is read through the ProjectDocument. Recording queues every analysed frame and writes the queue as
+// soon as the connection is free (db/TakeRecorder, flush without waiting: a worker importing or training over the
+// same connection never freezes this window, and a crash keeps every frame written); when it stops and the last
+// frames are written, one undoable "Record take" step goes on the document's undo stack
+// (ui/commands/EntityCommands.h, AddedEntityCommand), which tells every view that the take is there.
+//
+// A video file is recorded whole: Record plays it again from its first frame, every frame analysed whatever
+// "Real time" says, so the take has the file's frames at the file's timestamps (issue 27). A take is data, not a
+// screen capture: the take player and Render play it at its own rate however fast it was analysed.
 #include "core/pipeline/LivePipeline.h"
 
 #include <QImage>
@@ -35,6 +41,7 @@ class QProgressBar;
 class QPushButton;
 class QSlider;
 class QSpinBox;
+class QTimer;
 
 namespace coart::db {
 class TakeRecorder;
@@ -44,11 +51,13 @@ namespace coart::ui {
 
 class LivePlot;
 class ProjectDocument;
+struct StudioPrompts;
 
 class LivePreview : public QWidget {
     Q_OBJECT
 public:
-    explicit LivePreview(ProjectDocument& document, QWidget* parent = nullptr);
+    /// `prompts` asks which file Browse… opens (null: the studio's own dialogs, StudioPrompts::dialogs).
+    explicit LivePreview(ProjectDocument& document, QWidget* parent = nullptr, const StudioPrompts* prompts = nullptr);
     ~LivePreview() override;
 
     // ---- set-up (the controls call these; so do the tests) -------------------------------------------------
@@ -92,12 +101,17 @@ public:
     int sourceFrames() const { return sourceFrames_; }
 
     // ---- takes ----------------------------------------------------------------------------------------------------
-    /// Starts recording the frames as they are analysed into a new take `name`; false when the name is taken,
-    /// the project is read-only or nothing runs.
+    /// Starts recording the frames as they are analysed into a new take `name`, starting the preview when it does
+    /// not run; a video file starts again from its first frame (see the header comment). False, with the reason,
+    /// when the name is taken, the project is read-only or the preview cannot start.
     bool startRecording(const QString& name);
-    /// Ends the recording; the take becomes one undoable step. Returns its id (0 when none was recording).
+    /// Ends the recording; once its last frames are written, the take becomes one undoable step and takeRecorded
+    /// says so. Returns the take's id when that happened at once, 0 when none was recording or the connection is
+    /// busy with another thread (the frames are then written, and the step pushed, as soon as it is free).
     long long stopRecording();
     bool isRecording() const { return recorder_ != nullptr; }
+    /// Frames analysed for a take and not yet in the file (the recording's and those of takes being finished).
+    std::size_t unwrittenTakeFrames() const;
 
     // ---- what the window shows --------------------------------------------------------------------------------
     const std::vector<double>& meterLevels() const { return shownLevels_; } ///< of the frame shown
@@ -129,6 +143,15 @@ private:
     /// Adds the project's characters to `box`, each with its name as data and its id (see refreshLists).
     void fillCharacters(QComboBox* box) const;
     void reportFailure(const QString& title, const QString& text);
+    /// start(), with a video file read frame by frame even when "Real time" is on (a recording).
+    bool startRun(bool everyFrame);
+    /// Writes what the takes have queued, if the connection is free (else the timer tries again); a take whose
+    /// frames are all written after it stopped becomes its undo step.
+    void flushTakes();
+    /// The recording ends (its frames may still be queued); the UI says so.
+    void endRecording();
+    void takeDone(const db::TakeRecorder& take);
+    void updateReadout();
     void onFrame(LiveFrame&& frame);   // worker thread
     void drain();                      // GUI thread: the pending frames into plot, recording and views
     void showFrame(const LiveFrame& frame);
@@ -136,6 +159,8 @@ private:
     void applyFilter();
 
     ProjectDocument& document_;
+    std::unique_ptr<StudioPrompts> ownPrompts_; // when the caller gave none
+    const StudioPrompts* prompts_ = nullptr;
     QString source_;
     bool realTime_ = false;
     long long model_ = 0;
@@ -157,7 +182,10 @@ private:
     std::deque<CurveFrame> analysed_; // bounded: kKeptFrames
     int run_ = 0;                     // which start() the pipeline running now came from
     std::unique_ptr<db::TakeRecorder> recorder_;
+    std::vector<std::unique_ptr<db::TakeRecorder>> finishing_; // stopped, frames still queued: oldest first
+    QTimer* flushTimer_ = nullptr;
     std::optional<double> recordFrom_; // the stream time of the take's first frame
+    long long lastTake_ = 0;           // the take takeDone() pushed last
     double sourceFps_ = 0;
     int sourceFrames_ = 0;
     bool paused_ = false;
@@ -169,6 +197,7 @@ private:
 
     // widgets
     QLineEdit* sourceEdit_ = nullptr;
+    QPushButton* browseButton_ = nullptr;
     QCheckBox* realTimeBox_ = nullptr;
     QComboBox* modelBox_ = nullptr;
     QComboBox* characterBox_[2] = {nullptr, nullptr};

@@ -2,7 +2,11 @@
 
 #include "ui/NameOnlyIconProvider.h"
 
+#include <QDesktopServices>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QPushButton>
+#include <QUrl>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -58,6 +62,26 @@ StudioPrompts StudioPrompts::dialogs(QWidget* parent)
     p.showError = [parent](const QString& title, const QString& text) {
         auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, parent);
         box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    };
+    p.showWritten = [parent](const QString& title, const QString& text, const QString& path) {
+        auto* box = new QMessageBox(QMessageBox::Information, title, text, QMessageBox::Close, parent);
+        box->setObjectName("writtenMessage");
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        const QFileInfo written(path);
+        // A folder (PNG frames) opens as itself; a file opens in its program, and its folder shows it.
+        auto* open = box->addButton(written.isDir() ? QObject::tr("Open Folder") : QObject::tr("Open"),
+                                    QMessageBox::AcceptRole);
+        open->setObjectName("openWritten");
+        QObject::connect(open, &QPushButton::clicked, box,
+                         [path] { QDesktopServices::openUrl(QUrl::fromLocalFile(path)); });
+        if (!written.isDir()) {
+            auto* folder = box->addButton(QObject::tr("Show in Folder"), QMessageBox::ActionRole);
+            folder->setObjectName("showWrittenFolder");
+            QObject::connect(folder, &QPushButton::clicked, box, [written] {
+                QDesktopServices::openUrl(QUrl::fromLocalFile(written.absolutePath()));
+            });
+        }
         box->open();
     };
     return p;

@@ -26,9 +26,13 @@ struct StudioPrompts {
     std::function<QString(const QString& title, const QString& label, const QString& initial)> askText;
     /// Tells the user that a step failed; `text` names the file and what is wrong. Must not block.
     std::function<void(const QString& title, const QString& text)> showError;
+    /// Tells the user that a step wrote `path` (a file or a folder), offering to open it or show it in its folder.
+    /// Must not block.
+    std::function<void(const QString& title, const QString& text, const QString& path)> showWritten;
 
     /// The real dialogs, parented to `parent`. Errors show in a window-modal message box that does not block the
-    /// caller (QMessageBox::open), so a failed step returns at once and leaves the window as it was.
+    /// caller (QMessageBox::open), so a failed step returns at once and leaves the window as it was; so does the
+    /// message that a file was written, whose Open and Show in Folder buttons go through QDesktopServices.
     static StudioPrompts dialogs(QWidget* parent);
 };
 

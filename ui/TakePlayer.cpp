@@ -11,6 +11,8 @@
 #include "ui/ProjectDocument.h"
 
 #include <QComboBox>
+#include <QDir>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -65,6 +67,7 @@ void TakePlayer::buildUi()
     title_ = new QLabel;
     title_->setWordWrap(true);
     characterBox_ = new QComboBox;
+    characterBox_->setObjectName("takeCharacter");
     connect(characterBox_, &QComboBox::currentIndexChanged, this, [this] {
         character_ = characterBox_->currentData().toLongLong();
         compositor_.reset();
@@ -156,9 +159,12 @@ void TakePlayer::reloadCharacters()
     characterBox_->addItem(tr("(no character)"), 0LL);
     for (const auto& c : document_.project().characters().list())
         characterBox_->addItem(q(c.name), c.id);
-    int index = characterBox_->findData(keep);
-    if (index < 0 && characterBox_->count() > 1)
-        index = 1; // the first character, as the live preview picks
+    // The character shown stays; with none yet (the player is made when the project opens, before any take is
+    // chosen) or when it was removed, the first character, as the live preview picks: "(no character)" found by
+    // its id 0 would leave a player that shows nothing although the project has characters (issue 27).
+    int index = keep ? characterBox_->findData(keep) : -1;
+    if (index < 0)
+        index = characterBox_->count() > 1 ? 1 : 0;
     characterBox_->setCurrentIndex(std::max(0, index));
     if (characterBox_->currentData().toLongLong() != keep) {
         character_ = characterBox_->currentData().toLongLong();
@@ -301,7 +307,15 @@ bool TakePlayer::renderTo(const QString& out)
         });
         if (result.outcome == ProgressTask::Outcome::Failed)
             throw Error(result.error.toStdString());
-        return result.outcome == ProgressTask::Outcome::Done;
+        if (result.outcome != ProgressTask::Outcome::Done)
+            return false;
+        written(tr("Take rendered"), tr("Rendered take \"%1\" (%2 frames) with %3 to\n%4")
+                                         .arg(q(loaded_.name))
+                                         .arg(frameCount())
+                                         .arg(q(character.name))
+                                         .arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())),
+                out);
+        return true;
     } catch (const Error& e) {
         fail(tr("Cannot render the take"), q(e.what()));
         return false;
@@ -319,11 +333,23 @@ bool TakePlayer::exportTo(const QString& out, bool openFace)
             writeOpenFaceCsvFile(out.toStdString(), context.faceTemplate, frames);
         else
             writeCurvesFile(out.toStdString(), context.faceTemplate, context.entries, frames);
+        written(tr("Curves exported"), tr("Wrote the curves of take \"%1\" (%2 frames, %3 columns) to\n%4")
+                                           .arg(q(loaded_.name))
+                                           .arg(frames.size())
+                                           .arg(openFace ? tr("OpenFace") : tr("coart"))
+                                           .arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())),
+                out);
         return true;
     } catch (const Error& e) {
         fail(tr("Cannot export the curves"), q(e.what()));
         return false;
     }
+}
+
+void TakePlayer::written(const QString& title, const QString& text, const QString& path)
+{
+    if (prompts_ && prompts_->showWritten)
+        prompts_->showWritten(title, text, QFileInfo(path).absoluteFilePath());
 }
 
 void TakePlayer::fail(const QString& title, const QString& text)

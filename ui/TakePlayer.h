@@ -57,9 +57,11 @@ public:
     LivePlot* plot() const { return plot_; }
 
     /// Renders the take with the current character and blend to `out` (.mp4 or a folder), behind a progress
-    /// dialog; false (and the reason through the prompts) on failure or cancel, the output left as it was.
+    /// dialog; false (and the reason through the prompts) on failure or cancel, the output left as it was. Done,
+    /// the prompts say where it went and offer to open it.
     bool renderTo(const QString& out);
-    /// Writes the take's curves to `out` (.csv or .json); `openFace` writes OpenFace 2.x columns (CSV only).
+    /// Writes the take's curves to `out` (.csv or .json); `openFace` writes OpenFace 2.x columns (CSV only). Done,
+    /// the prompts say where it went.
     bool exportTo(const QString& out, bool openFace);
 
 signals:
@@ -70,6 +72,8 @@ private:
     void reloadCharacters();
     void showFrame();
     void fail(const QString& title, const QString& text);
+    /// Says what was written where (StudioPrompts::showWritten: Open, Show in Folder).
+    void written(const QString& title, const QString& text, const QString& path);
 
     ProjectDocument& document_;
     const StudioPrompts* prompts_;

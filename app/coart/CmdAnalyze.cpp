@@ -149,13 +149,15 @@ void addAnalyzeCommand(CLI::App& app)
                 return true;
             });
         } catch (const Error& e) {
-            if (recorder && recorder->frames() == 0)
+            if (recorder && recorder->frames() == 0 && recorder->id())
                 project->takes().remove(recorder->id()); // nothing recorded: no empty take left behind
             if (recorder && recorder->frames() > 0)
                 throw Error(std::string(e.what()) + "; take \"" + take + "\" keeps the " +
                             std::to_string(recorder->frames()) + " frames analysed before");
             throw;
         }
+        if (recorder)
+            recorder->flush(db::TakeRecorder::Wait::Yes); // a video without frames still leaves its (empty) take
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (voice.enabled)
             applyMouthCues(model.faceTemplate, cues, fps, frames);

@@ -15,6 +15,7 @@ struct ScriptedPrompts {
     QStringList unexpected; ///< prompts that found no answer
     QStringList errors;     ///< errors the window reported, as "title: text"
     QStringList asked;      ///< the items the last chooseItem offered
+    QStringList written;    ///< what the window said it wrote, as "title: text | path"
 
     QString answer(const QString& title)
     {
@@ -48,6 +49,9 @@ struct ScriptedPrompts {
         };
         p.askText = [this](const QString& title, const QString&, const QString&) { return answer(title); };
         p.showError = [this](const QString& title, const QString& text) { errors << title + ": " + text; };
+        p.showWritten = [this](const QString& title, const QString& text, const QString& path) {
+            written << title + ": " + text + " | " + path;
+        };
         w.setPrompts(p);
     }
 
