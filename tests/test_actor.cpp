@@ -178,9 +178,8 @@ private slots:
         const double cvAccuracy = model.report["summary"]["cross_validation"]["accuracy"].get<double>();
         qInfo("cross-validated accuracy %.3f, actuation MAE %.3f", cvAccuracy,
               model.report["summary"]["cross_validation"]["actuation_mae"].get<double>());
-        // Each fold holds out a contiguous block of every gesture (core/train/ActorTrainer.cpp): measured 0.917 (ICA)
-        // and 0.922 (PCA), actuation MAE 0.154 / 0.152. Holding out every 4th state instead gave 0.976 / 0.085 — its
-        // neighbours on both sides were in training.
+        // Each fold holds out every 4th frame of every gesture and of the neutral clip, scored as `coart eval` scores
+        // a performance (core/train/CrossValidation.h). The held-out performance below is what it predicts.
         QVERIFY(cvAccuracy > 0.88);
         QVERIFY(model.report["summary"]["cross_validation"]["actuation_mae"].get<double>() < 0.2);
         // Every bounded range found lies inside the true rise [4, 17] of its clip.
@@ -198,6 +197,8 @@ private slots:
         QVERIFY(m.activeMuscleAccuracy >= 0.9);
         QVERIFY(m.neutralAccuracy >= 0.95);
         QVERIFY(m.actuationMae <= 0.08);
+        QVERIFY(std::abs(cvAccuracy - m.activeMuscleAccuracy) <= 0.08);
+        QVERIFY(model.report["summary"]["cross_validation"]["neutral_accuracy"].get<double>() >= 0.95);
     }
 
     void separationBeatsTheSingleRuleOnCoarticulation()

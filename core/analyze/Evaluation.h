@@ -1,6 +1,7 @@
 #pragma once
 // Evaluation — predicted muscle curves against ground truth (the synthetic actor's), with the metrics
 // `coart eval` reports.
+#include "core/model/ActivityLevels.h"
 #include "core/model/FaceTemplate.h"
 
 #include <nlohmann/json.hpp>
@@ -33,10 +34,6 @@ struct EvaluationMetrics {
     std::vector<RegionMetrics> perRegion;
     CoarticulationMetrics coarticulated;
 };
-
-inline constexpr double kActiveLevel = 0.2;
-inline constexpr double kTrueNeutralLevel = 0.05;
-inline constexpr double kPredictedNeutralLevel = 0.1;
 
 /// `predicted` and `truth`: one vector of template-muscle levels per frame, the same number of frames and
 /// muscles. Throws coart::Error when they differ or are empty.

@@ -6,6 +6,7 @@
 #include "core/model/RegionMask.h"
 #include "core/model/RegionSampler.h"
 #include "core/model/SpeechGesture.h"
+#include "core/train/CrossValidation.h"
 #include "core/train/IncidentalMotion.h"
 #include "core/train/SpeechSamples.h"
 
@@ -192,73 +193,6 @@ std::vector<int> intersect(const std::vector<int>& a, const std::vector<int>& b)
         if (std::find(b.begin(), b.end(), m) != b.end())
             out.push_back(m);
     return out;
-}
-
-// Cross-validation over the frames of the bounded gestures: fold f holds out one contiguous block of each entry's
-// states, [f·n/F, (f+1)·n/F). A gesture is a smooth ramp, so holding out every F-th state instead would leave both
-// neighbours of each held-out state in training and flatter the figure.
-json crossValidate(const RegionTrainingSet& set, const BasisOptions& basis, int folds)
-{
-    std::map<std::string, std::pair<int, int>> right; // entry → (right muscle, tried)
-    std::map<std::string, double> levelError;
-    int tried = 0, correct = 0;
-    double error = 0;
-    for (int f = 0; f < folds; ++f) {
-        RegionTrainingSet train = set;
-        struct HeldOut {
-            std::size_t entry;
-            Eigen::VectorXd x;
-            double level;
-        };
-        std::vector<HeldOut> held;
-        for (std::size_t e = 0; e < set.entries.size(); ++e) {
-            const auto& src = set.entries[e];
-            const Eigen::Index n = src.samples.cols();
-            std::vector<Eigen::Index> keep;
-            for (Eigen::Index t = 0; t < n; ++t) {
-                const double level = src.levels.size() ? src.levels[t] : (t + 1.0) / double(n);
-                if (n >= 3 && t * folds / n == f)
-                    held.push_back({e, src.samples.col(t), level});
-                else
-                    keep.push_back(t);
-            }
-            auto& dst = train.entries[e];
-            dst.samples.resize(src.samples.rows(), static_cast<Eigen::Index>(keep.size()));
-            dst.levels.resize(static_cast<Eigen::Index>(keep.size()));
-            for (std::size_t i = 0; i < keep.size(); ++i) {
-                dst.samples.col(static_cast<Eigen::Index>(i)) = src.samples.col(keep[i]);
-                dst.levels[static_cast<Eigen::Index>(i)] =
-                    src.levels.size() ? src.levels[keep[i]] : (keep[i] + 1.0) / double(n);
-            }
-        }
-        if (held.empty())
-            continue;
-        const RegionModel model = trainRegion(train, basis);
-        for (const auto& h : held) {
-            const RegionState s = classifyRegion(model, h.x);
-            const auto& name = set.entries[h.entry].name;
-            const bool ok = s.entry >= 0 && model.entries[static_cast<std::size_t>(s.entry)].muscles ==
-                                                set.entries[h.entry].muscles;
-            const double err = std::abs((ok ? s.level : 0.0) - h.level);
-            right[name].first += ok;
-            right[name].second += 1;
-            levelError[name] += err;
-            correct += ok;
-            error += err;
-            ++tried;
-        }
-    }
-    json j;
-    j["held_out"] = tried;
-    j["accuracy"] = tried ? double(correct) / tried : 0.0;
-    j["actuation_mae"] = tried ? error / tried : 0.0;
-    json per = json::object();
-    for (const auto& [name, counts] : right)
-        per[name] = {{"accuracy", double(counts.first) / counts.second},
-                     {"actuation_mae", levelError[name] / counts.second},
-                     {"held_out", counts.second}};
-    j["per_entry"] = per;
-    return j;
 }
 
 // The speech pseudo-muscle of a region (SpeechSamples.h): an entry "speech" from each speech clip, driving the
@@ -562,20 +496,11 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
         regionsReport.push_back(r);
     }
 
-    // Summary over regions, weighted by held-out samples.
-    json summary;
-    for (const char* key : {"cross_validation", "cross_validation_ica", "cross_validation_pca"}) {
-        double n = 0, acc = 0, mae = 0;
-        for (const auto& r : regionsReport)
-            if (r.contains(key)) {
-                const double h = r[key]["held_out"].get<double>();
-                n += h;
-                acc += h * r[key]["accuracy"].get<double>();
-                mae += h * r[key]["actuation_mae"].get<double>();
-            }
-        if (n > 0)
-            summary[key] = {{"held_out", n}, {"accuracy", acc / n}, {"actuation_mae", mae / n}};
-    }
+    // Summary over regions, each figure weighted by the frames it counts.
+    json summary = json::object();
+    for (const char* key : {"cross_validation", "cross_validation_ica", "cross_validation_pca"})
+        if (json cv = summariseCrossValidation(regionsReport, key); !cv.is_null())
+            summary[key] = cv;
     model.report = {{"actor", actor},
                     {"regions", regionsReport},
                     {"summary", summary},

@@ -48,7 +48,7 @@ TrainPage::TrainPage(TrainingWizard& wizard) : wizard_(wizard)
     folds_->setObjectName("folds");
     folds_->setRange(0, 10);
     folds_->setValue(ActorTrainingOptions{}.crossValidationFolds);
-    folds_->setToolTip(tr("Cross-validation folds for the report (contiguous blocks of each gesture; 0: none)"));
+    folds_->setToolTip(tr("Cross-validation folds for the report (every n-th frame of each gesture and of the neutral clip held out in turn; 0: none)"));
     modelName_ = new QLineEdit("default");
     modelName_->setObjectName("modelName");
     variance_ = new QDoubleSpinBox;
