@@ -7,6 +7,7 @@
 #include "core/train/ActorTrainer.h"
 #include "core/analyze/TemporalFilter.h"
 #include "core/train/BoundedGesture.h"
+#include "core/train/GestureCheck.h"
 #include "core/train/RoiProposal.h"
 #include "core/train/SessionLoader.h"
 #include "core/synth/SessionGenerator.h"
@@ -150,6 +151,72 @@ private slots:
         // 3 % of the peak 3 frames before it, and a squint's appearance saturates before its level does.
         QVERIFY(double(sumFirst) / n <= 3.0 && worstFirst <= 8);
         QVERIFY(double(sumLast) / n <= 4.0 && worstLast <= 8);
+    }
+
+    // The wizard's check of a recorded gesture (core/train/GestureCheck.h) on the synthetic actor: a correct
+    // gesture never warns, on several identities and seeds, markers and landmarks-free; the snarl in particular
+    // (issue 27: "moved the mouth-right more than the nose" on a correct snarl). A wrong gesture still warns.
+    void gestureChecksPassCorrectGesturesAndCatchWrongOnes_data()
+    {
+        QTest::addColumn<int>("identity");
+        QTest::addColumn<int>("seed");
+        QTest::addColumn<bool>("markers");
+        QTest::newRow("identity 3, seed 1") << 3 << 1 << true;
+        QTest::newRow("identity 1, seed 2") << 1 << 2 << true;
+        QTest::newRow("identity 5, seed 3") << 5 << 3 << true;
+        QTest::newRow("identity 3, seed 1, landmarks") << 3 << 1 << false;
+        QTest::newRow("identity 5, seed 3, landmarks") << 5 << 3 << false;
+    }
+    void gestureChecksPassCorrectGesturesAndCatchWrongOnes()
+    {
+        QFETCH(int, identity);
+        QFETCH(int, seed);
+        QFETCH(bool, markers);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        SessionOptions so;
+        so.identity = identity;
+        so.seed = std::uint64_t(seed);
+        so.markers = markers;
+        so.fps = 15; // the wizard test's footage
+        const SessionManifest manifest = generateSession(so, dir.path().toStdString());
+        SessionLoadOptions lo;
+        lo.aligner = markers ? "markers" : "landmarks"; // the wizard's two aligners
+        const FaceTemplate t = defaultTemplate();
+        cv::Mat reference; // the neutral face the landmarks register onto, as the wizard keeps it
+        const std::vector<TrainingClip> clips = loadSession(manifest, t, lo, nullptr, {}, &reference);
+        const auto clipOf = [&](const std::string& gesture) -> const TrainingClip& {
+            return *std::find_if(clips.begin(), clips.end(), [&](const TrainingClip& c) { return c.gesture == gesture; });
+        };
+        const TrainingClip& neutral = clipOf("neutral");
+        const auto describe = [&](const GestureCheckResult& r) {
+            QString s;
+            for (std::size_t j = 0; j < r.motion.size(); ++j)
+                s += QString(" %1 %2").arg(QString::fromStdString(t.regions[j].name)).arg(r.motion[j], 0, 'f', 1);
+            return s;
+        };
+        int checked = 0;
+        for (const TrainingClip& c : clips) {
+            if (c.gesture == "neutral" || c.muscles.empty())
+                continue;
+            const GestureCheckResult r = checkGesture(t, neutral, c, c.gesture);
+            qInfo("%s:%s", c.gesture.c_str(), qPrintable(describe(r)));
+            QVERIFY2(r.ok(), qPrintable(QString::fromStdString(c.gesture + ": " + r.warning) + describe(r)));
+            ++checked;
+        }
+        QVERIFY(checked >= 9);
+        // Wrong gestures: a smile recorded for the snarl, a chin crinkle for the forehead raise (both barely move
+        // the expected region), a blink for the smile (which moves the mouth a little, the eyes 14-19 times more).
+        for (const auto& [recorded, asked] : std::vector<std::pair<std::string, std::string>>{
+                 {"smile", "snarl"}, {"chin-crinkle", "forehead-raise"}, {"eye-blink", "smile"}}) {
+            TrainingClip wrong = clipOf(recorded);
+            wrong.gesture = asked;
+            wrong.muscles = clipOf(asked).muscles;
+            const GestureCheckResult r = checkGesture(t, neutral, wrong, asked);
+            qInfo("%s recorded as the %s:%s", recorded.c_str(), asked.c_str(), qPrintable(describe(r)));
+            QVERIFY2(r.wrongRegions || r.weak, qPrintable(QString::fromStdString(recorded + " as " + asked) + describe(r)));
+            QVERIFY(!r.ok());
+        }
     }
 
     void trainAndAnalyseASession_data()

@@ -90,8 +90,9 @@ GestureCheckResult checkGesture(const FaceTemplate& t, const TrainingClip& neutr
         r.warning = "the " + gestureName + " barely moved the " + expected + " — record again, and make it bigger?";
         return r;
     }
-    if (!r.faceLost && std::find(r.expectedRegions.begin(), r.expectedRegions.end(), r.mostMoved) ==
-                           r.expectedRegions.end()) {
+    if (!r.faceLost &&
+        std::find(r.expectedRegions.begin(), r.expectedRegions.end(), r.mostMoved) == r.expectedRegions.end() &&
+        r.motion[std::size_t(r.mostMoved)] > o.wrongRegionRatio * r.motion[std::size_t(best)]) {
         r.wrongRegions = true;
         r.warning = "the " + gestureName + " moved the " + t.regions[std::size_t(r.mostMoved)].name + " more than the " +
                     expected + " — was it the right gesture? Record again?";

@@ -20,6 +20,14 @@ namespace coart {
 struct GestureCheckOptions {
     double minFoundFraction = 0.9; ///< the face must be found in at least this fraction of the frames
     double minMotion = 8.0;        ///< an expected region must move by at least this many neutral deviations
+    /// A gesture is taken for the wrong one when a region it does not act on moved more than this many times as
+    /// much as the expected region that moved most. Not 1: a gesture's neighbours move with it, and with dlib's
+    /// landmarks the fit of a snarl's raised lip moves the whole alignment — measured on the synthetic actor
+    /// (test_actor, identities 1, 3 and 5, markers and landmarks): correct gestures reach 1.8 (the snarl's
+    /// mouth-left against its nose, landmarks; "moved the mouth-right more than the nose", issue 27), a blink
+    /// recorded for the smile 14-19. A wrong gesture that moves the expected region hard too is beyond this check:
+    /// a mouth opening recorded for the chin crinkle moves the chin as well, 1.3-2.3 times less than the mouth.
+    double wrongRegionRatio = 2.5;
     BoundedGestureOptions bounded;
 };
 
