@@ -18,6 +18,8 @@
 #include "tests/support/CoartProcess.h"
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/MainWindow.h"
+#include "ui/ProjectDocument.h"
+#include "ui/wizard/ActuationPlot.h"
 #include "ui/wizard/ClipCapture.h"
 #include "ui/wizard/ClipPage.h"
 #include "ui/wizard/FramingView.h"
@@ -305,6 +307,10 @@ private slots:
         auto* report = qobject_cast<ui::ReportPage*>(z->currentPage());
         QVERIFY2(report->weakGestures().isEmpty(), qPrintable(report->weakGestures().join("; ")));
         QVERIFY(report->table()->rowCount() >= 9);
+        // The columns are explained on the page; the figures are what `coart eval` finds below.
+        QVERIFY(report->legend()->isVisible() && report->legend()->text().contains("held out"));
+        const nlohmann::json cv = z->session().model()->report["summary"]["cross_validation"];
+        const double reportedAccuracy = cv["accuracy"].get<double>(), reportedNeutral = cv["neutral_accuracy"].get<double>();
         long long previewed = 0;
         connect(z, &TrainingWizard::openLivePreview, this, [&](long long id) { previewed = id; });
         click(report, "openLivePreview");
@@ -317,7 +323,13 @@ private slots:
             QCOMPARE(p.models().find(actor->id, "default")->id, previewed);
         }
         const Eval e = evaluate(project, "ann");
-        qInfo("wizard, a clip per gesture: active-muscle accuracy %.3f, actuation MAE %.3f", e.active, e.mae);
+        qInfo("wizard, a clip per gesture: active-muscle accuracy %.3f, actuation MAE %.3f; the report said %.3f, "
+              "neutral %.3f", e.active, e.mae, reportedAccuracy, reportedNeutral);
+        // The report predicts the model's accuracy on an unseen performance (issue 27: it said 0.5 where eval
+        // found 0.8-0.9, as frames too weak to count as acting were counted as misses).
+        QVERIFY2(std::abs(reportedAccuracy - e.active) <= 0.08,
+                 qPrintable(QString("report %1, coart eval %2").arg(reportedAccuracy).arg(e.active)));
+        QVERIFY(reportedNeutral >= 0.95);
         QVERIFY(e.active >= reference_.active - 0.02);
         QVERIFY(e.mae <= reference_.mae + 0.01);
     }
@@ -362,6 +374,23 @@ private slots:
         auto* report = qobject_cast<ui::ReportPage*>(z->currentPage());
         QCOMPARE(report->weakGestures().size(), 1);
         QVERIFY(report->weakGestures().first().startsWith(weak + ":"));
+        // At the wizard's default (smallest) size the warning and every gesture's curve get their full height, one
+        // beside the other, never drawn over each other (issue 27); a scroll bar reaches what does not fit.
+        z->resize(z->minimumSize());
+        QTest::qWait(0);
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        const QRect plotRect(report->plot()->mapTo(report, QPoint()), report->plot()->size());
+        QVERIFY2(report->plot()->height() >= report->plot()->minimumHeight(),
+                 qPrintable(QString("the curves squeezed to %1 of %2 px").arg(report->plot()->height()).arg(report->plot()->minimumHeight())));
+        int warnings = 0;
+        for (QLabel* label : report->findChildren<QLabel*>())
+            if (label->text().contains("⚠")) {
+                ++warnings;
+                const QRect r(label->mapTo(report, QPoint()), label->size());
+                QVERIFY2(!r.intersects(plotRect), qPrintable(label->text()));
+                QVERIFY(label->height() >= label->heightForWidth(label->width()));
+            }
+        QCOMPARE(warnings, 1);
         // Redo it from the report: back to its page, marked right this time, and trained again.
         click(report, qPrintable("redo_" + weak));
         QCOMPARE(z->currentId(), z->clipPageId(weak.toStdString()));

@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -23,8 +24,8 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 ReportPage::ReportPage(TrainingWizard& wizard) : wizard_(wizard)
 {
     setTitle(tr("Report"));
-    setSubTitle(tr("Held-out accuracy (the right muscle found) and level error per muscle, and each gesture's "
-                   "actuation under the new model."));
+    setSubTitle(tr("How well the new model reads each muscle on frames it was not trained on, and each gesture's "
+                   "actuation under it."));
     setFinalPage(true);
     summary_ = new QLabel;
     summary_->setObjectName("reportSummary");
@@ -32,6 +33,23 @@ ReportPage::ReportPage(TrainingWizard& wizard) : wizard_(wizard)
     table_ = new QTableWidget(0, 5);
     table_->setObjectName("reportTable");
     table_->setHorizontalHeaderLabels({tr("region"), tr("muscle"), tr("accuracy"), tr("level error"), tr("held out")});
+    const QStringList tips{
+        tr("The face region the muscle acts on"), tr("The muscle (or a pseudo-muscle such as lips-apart)"),
+        tr("Of the held-out frames where this muscle acts (level 0.2 or more), the share read as this muscle"),
+        tr("Mean difference between the level read and the frame's true level on its gesture (0 to 1)"),
+        tr("How many of the gesture's frames were held out and tested (of them, where the muscle acts)")};
+    for (int c = 0; c < tips.size(); ++c)
+        table_->horizontalHeaderItem(c)->setToolTip(tips[c]);
+    table_->setMinimumHeight(120);
+    legend_ = new QLabel(
+        tr("<small><b>held out</b>: training was repeated without every n-th frame of each gesture and of the neutral "
+           "face, and those frames were read by the model that never saw them, as a new performance would be. "
+           "<b>accuracy</b>: of those where the muscle acts (level ≥ 0.2), the share read as the right muscle "
+           "(<i>coart eval</i>'s active-muscle accuracy). <b>level error</b>: how far the level read is from the "
+           "frame's level on its gesture, 0 to 1. <b>held out</b> column: frames tested (acting ones in "
+           "brackets).</small>"));
+    legend_->setObjectName("reportLegend");
+    legend_->setWordWrap(true);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->verticalHeader()->hide();
@@ -48,11 +66,25 @@ ReportPage::ReportPage(TrainingWizard& wizard) : wizard_(wizard)
     auto* top = new QHBoxLayout;
     top->addWidget(summary_, 1);
     top->addWidget(preview, 0, Qt::AlignTop);
+    // The warnings (what to do) above the curves, both in a scroll area: the plot is as tall as its lanes, and in a
+    // page too small for all of it a layout squeezed below its widgets' minimum sizes drew the warning rows over
+    // the curves (issue 27).
+    auto* lower = new QWidget;
+    auto* lowerLayout = new QVBoxLayout(lower);
+    lowerLayout->setContentsMargins(0, 0, 0, 0);
+    lowerLayout->addLayout(redo_);
+    lowerLayout->addWidget(plot_);
+    lowerLayout->addStretch(1);
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName("reportScroll");
+    scroll->setWidget(lower);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(table_, 2);
-    layout->addWidget(plot_, 1);
-    layout->addLayout(redo_);
+    layout->addWidget(legend_);
+    layout->addWidget(scroll, 3);
 }
 
 void ReportPage::initializePage()
@@ -85,7 +117,7 @@ void ReportPage::initializePage()
             const double accuracy = cv["accuracy"].get<double>();
             const QStringList cells{q(r["region"].get<std::string>()), q(entry), QString::number(accuracy, 'f', 2),
                                     QString::number(cv["actuation_mae"].get<double>(), 'f', 3),
-                                    QString::number(cv["held_out"].get<int>())};
+                                    tr("%1 (%2)").arg(cv["held_out"].get<int>()).arg(cv.value("active", 0))};
             for (int c = 0; c < cells.size(); ++c) {
                 auto* item = new QTableWidgetItem(cells[c]);
                 if (accuracy < kWeakAccuracy)
@@ -132,12 +164,16 @@ void ReportPage::initializePage()
     }
     plot_->setLanes(std::move(lanes));
     const auto& summary = report["summary"];
-    QString text = summary.contains("cross_validation")
-                       ? tr("<b>%1</b>, model \"%2\": held-out accuracy %3, actuation error %4 over %5 frames.")
+    const nlohmann::json& cv = summary.value("cross_validation", nlohmann::json::object());
+    QString text = !cv.empty()
+                       ? tr("<b>%1</b>, model \"%2\", on %3 held-out frames (below): the right muscle on %4 of those "
+                            "where one acts, rest read as rest on %5 of the neutral ones, level error %6 — what to "
+                            "expect on a new performance of yours.")
                              .arg(q(s.actor), q(s.modelName))
-                             .arg(summary["cross_validation"]["accuracy"].get<double>(), 0, 'f', 2)
-                             .arg(summary["cross_validation"]["actuation_mae"].get<double>(), 0, 'f', 3)
-                             .arg(summary["cross_validation"]["held_out"].get<double>(), 0, 'f', 0)
+                             .arg(cv["held_out"].get<double>() + cv.value("neutral_held_out", 0.0), 0, 'f', 0)
+                             .arg(cv["accuracy"].get<double>(), 0, 'f', 2)
+                             .arg(cv.value("neutral_accuracy", 1.0), 0, 'f', 2)
+                             .arg(cv["actuation_mae"].get<double>(), 0, 'f', 3)
                        : tr("<b>%1</b>, model \"%2\" (no cross-validation).").arg(q(s.actor), q(s.modelName));
     if (!report["untrained_regions"].empty())
         text += tr(" Untrained regions (no gesture recorded for them): %1.")
