@@ -65,6 +65,53 @@ long long storeWizardClip(Project& project, long long session, const std::string
     return id;
 }
 
+WizardClipStep storeWizardClipStep(Project& project, long long session, const std::string& actor,
+                                   const nlohmann::json& state, const std::string& name, const std::string& gesture,
+                                   const std::filesystem::path& file, const VideoInfo& info)
+{
+    Transaction t(project.connection());
+    WizardClipStep step;
+    if (session) {
+        const Session s = project.actors().getSession(session);
+        step.session = {s.actor, session, s.name, state};
+    } else {
+        step.createdActor = !project.actors().find(actor);
+        step.session = beginWizardSession(project, actor, state);
+        step.begunSession = true;
+    }
+    if (const auto old = project.clips().find(step.session.session, name))
+        step.replaced = removeEntity(project, EntityKind::Clip, old->id);
+    step.clip = storeWizardClip(project, step.session.session, name, gesture, file, info);
+    t.commit();
+    return step;
+}
+
+void undoWizardClipStep(Project& project, WizardClipStep& step)
+{
+    Transaction t(project.connection());
+    // The actor it created owns the session, which owns the clip: removing the outermost removes the rest.
+    if (step.createdActor)
+        step.removed = removeEntity(project, EntityKind::Actor, step.session.actor);
+    else if (step.begunSession)
+        step.removed = removeEntity(project, EntityKind::Session, step.session.session);
+    else
+        step.removed = removeEntity(project, EntityKind::Clip, step.clip);
+    if (step.replaced)
+        restoreEntity(project, *step.replaced);
+    t.commit();
+}
+
+void redoWizardClipStep(Project& project, WizardClipStep& step)
+{
+    Transaction t(project.connection());
+    if (step.replaced)
+        step.replaced = removeEntity(project, EntityKind::Clip, step.replaced->id);
+    if (step.removed)
+        restoreEntity(project, *step.removed);
+    step.removed.reset();
+    t.commit();
+}
+
 long long finishWizardSession(Project& project, long long session, const ActorModel& model,
                               const std::string& modelName)
 {

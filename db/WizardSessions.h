@@ -7,6 +7,7 @@
 #include "core/io/VideoProbe.h"
 #include "core/model/ActorModel.h"
 #include "db/Project.h"
+#include "db/ProjectEntities.h"
 
 #include <nlohmann/json.hpp>
 
@@ -37,6 +38,28 @@ void setWizardState(Project& project, long long session, const nlohmann::json& s
 /// transaction: a failure (an unreadable file, a full disk) leaves the session as it was. Returns the clip id.
 long long storeWizardClip(Project& project, long long session, const std::string& name, const std::string& gesture,
                           const std::filesystem::path& file, const VideoInfo& info);
+
+/// One stored wizard clip as an undoable step (ui/commands/WizardCommands.h): what storeWizardClipStep did, and
+/// what its undo removed, so redo can put it back with the same ids.
+struct WizardClipStep {
+    WizardSession session;          ///< the session the clip went into
+    long long clip = 0;
+    bool begunSession = false;      ///< this step began the session (its first clip) …
+    bool createdActor = false;      ///< … and created the actor
+    std::optional<EntitySnapshot> replaced; ///< the session's clip of that name it replaced, while applied
+    std::optional<EntitySnapshot> removed;  ///< while undone: the clip, or the session or actor it began
+};
+
+/// In one transaction: the session begun when `session` is 0 (beginWizardSession with `actor` and `state`), the
+/// session's clip `name` removed (kept in the step) and `file` stored as storeWizardClip does.
+WizardClipStep storeWizardClipStep(Project& project, long long session, const std::string& actor,
+                                   const nlohmann::json& state, const std::string& name, const std::string& gesture,
+                                   const std::filesystem::path& file, const VideoInfo& info);
+/// Undo, in one transaction: the clip removed (and the session, or the actor, the step began), the clip it replaced
+/// restored.
+void undoWizardClipStep(Project& project, WizardClipStep& step);
+/// Redo, in one transaction: what undo removed restored with its ids, the replaced clip removed again.
+void redoWizardClipStep(Project& project, WizardClipStep& step);
 
 /// In one transaction: `model` saved as the actor's model `modelName` (replacing one of that name) and the
 /// session's wizard state cleared. Returns the model id.

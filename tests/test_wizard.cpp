@@ -38,6 +38,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -51,6 +52,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QUndoStack>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -406,6 +408,57 @@ private slots:
         qInfo("wizard, one long video: active-muscle accuracy %.3f, actuation MAE %.3f", e.active, e.mae);
         QVERIFY(e.active >= reference_.active - 0.02);
         QVERIFY(e.mae <= reference_.mae + 0.01);
+    }
+
+    // Issue 24: the wizard's clips are steps on the document's undo stack. After a wizard that stored a neutral
+    // face and a gesture twice (the second replacing the first) and was quit, each undo takes back one store — the
+    // replaced clip comes back, then the gesture's clip goes, then the session and the actor the first clip began —
+    // and redo restores each with its ids; nothing is overwritten or left behind.
+    void wizardClipsAreUndoSteps()
+    {
+        const QString project = path("undo.coart");
+        auto w = window(project);
+        QUndoStack* stack = w->document()->undoStack();
+        QCOMPARE(stack->count(), 0);
+        TrainingWizard* z = openWizard(*w);
+        start(z, "dee", "source_videos");
+        QVERIFY(storeVideo(z, path("session/neutral.mkv")));
+        z->next();
+        const QString gesture = gestures_[1];
+        QVERIFY(storeVideo(z, path("session/" + gestures_[2] + ".mkv"))); // the wrong video first …
+        QVERIFY(storeVideo(z, path("session/" + gesture + ".mkv")));      // … replaced by the right one
+        const long long session = z->session().sessionId();
+        z->reject();
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        QCOMPARE(stack->count(), 3);
+        QVERIFY(stack->text(2).contains(gesture));
+        const auto clipSource = [&](const QString& g) {
+            const auto c = w->project()->clips().find(session, g.toStdString());
+            return c ? QFileInfo(QString::fromStdString(c->sourceFile)).fileName() : QString();
+        };
+        const long long actor = w->project()->actors().find("dee")->id;
+        const long long neutral = w->project()->clips().find(session, "neutral")->id;
+        const long long right = w->project()->clips().find(session, gesture.toStdString())->id;
+        QCOMPARE(clipSource(gesture), gesture + ".mkv");
+        stack->undo(); // the replacement undone: the first video is back, with its id
+        QCOMPARE(clipSource(gesture), gestures_[2] + ".mkv");
+        stack->undo(); // the gesture's clip gone; the neutral one stays
+        QVERIFY(!w->project()->clips().find(session, gesture.toStdString()));
+        QCOMPARE(w->project()->clips().find(session, "neutral")->id, neutral);
+        stack->undo(); // the first clip's step began the session and made the actor: all gone
+        QVERIFY(!w->project()->actors().find("dee"));
+        QVERIFY(w->project()->clips().list(session).empty());
+        for (int i = 0; i < 3; ++i)
+            stack->redo();
+        QCOMPARE(w->project()->actors().find("dee")->id, actor);
+        QCOMPARE(w->project()->clips().find(session, "neutral")->id, neutral);
+        QCOMPARE(w->project()->clips().find(session, gesture.toStdString())->id, right);
+        QCOMPARE(clipSource(gesture), gesture + ".mkv");
+        // The session is still resumable with its state (saved outside the stack, restored with its session).
+        const auto open = db::unfinishedWizardSession(*w->project(), actor);
+        QVERIFY(open && open->session == session);
+        QVERIFY(open->state.value("markers", false));
+        QCOMPARE(QString::fromStdString(w->project()->integrityCheck()), QString("ok"));
     }
 
     void quitMidwayAndResume()

@@ -30,6 +30,7 @@ target_sources(coart_ui PRIVATE
   commands/DocumentCommand.h commands/DocumentCommand.cpp
   commands/CharacterCommands.h commands/CharacterCommands.cpp
   commands/EntityCommands.h commands/EntityCommands.cpp
+  commands/WizardCommands.h commands/WizardCommands.cpp
   LivePlot.h LivePlot.cpp
   LivePreview.h LivePreview.cpp
   TakePlayer.h TakePlayer.cpp

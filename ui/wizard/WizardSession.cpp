@@ -6,6 +6,7 @@
 #include "core/train/SignatureBasis.h"
 #include "ui/ProjectDocument.h"
 #include "ui/commands/EntityCommands.h"
+#include "ui/commands/WizardCommands.h"
 
 #include <algorithm>
 
@@ -59,32 +60,34 @@ void WizardSession::resume(const db::WizardSession& stored)
     markers = s.value("markers", false);
 }
 
+nlohmann::json WizardSession::state() const
+{
+    return {{"source", sourceName(source)}, {"long_video", longVideo}, {"live", liveSpec}, {"markers", markers}};
+}
+
 void WizardSession::saveState()
 {
     if (!stored_)
         return;
-    stored_->state = {{"source", sourceName(source)}, {"long_video", longVideo}, {"live", liveSpec}, {"markers", markers}};
+    // Outside the undo stack on purpose (ui/commands/WizardCommands.h says why it cannot meet an undo).
+    stored_->state = state();
     db::setWizardState(document_.writable(), stored_->session, stored_->state);
-}
-
-void WizardSession::ensureStarted()
-{
-    if (stored_)
-        return;
-    stored_ = db::beginWizardSession(document_.writable(), actor, nlohmann::json::object());
-    saveState();
 }
 
 long long WizardSession::storeClip(const std::string& gesture, const fs::path& file)
 {
     sessionGestureMuscles(faceTemplate(), gesture); // an unknown gesture is refused before anything is stored
     const VideoInfo info = probeVideo(file);
-    ensureStarted();
-    const long long id = db::storeWizardClip(document_.writable(), stored_->session, gesture, gesture, file, info);
-    document_.contentsChanged();
+    // One undoable step; the first clip also begins the session (and the actor), in the same step.
+    auto* command = new StoreWizardClipCommand(document_, stored_ ? stored_->session : 0, actor, state(), gesture, file, info);
+    if (!document_.push(command))
+        throw Error(document_.lastError().toStdString());
+    const db::WizardClipStep& step = command->step();
+    if (!stored_)
+        stored_ = step.session;
     loadedClips_.clear(); // the review must load the session again
     model_.reset();
-    return id;
+    return step.clip;
 }
 
 std::map<std::string, long long> WizardSession::clips() const
@@ -211,8 +214,10 @@ void WizardSession::setManualRange(std::size_t i, const FrameRange& range)
     if (!range.valid() || range.last >= static_cast<int>(clip.frames.size()))
         throw Error("clip \"" + clip.name + "\": the range " + std::to_string(range.first) + ":" +
                     std::to_string(range.last) + " is outside its " + std::to_string(clip.frames.size()) + " frames");
-    document_.writable().clips().setRange(
-        {loadedClipIds_.at(i), clip.gesture, db::GestureRange::Kind::Manual, range.first, range.last});
+    if (!document_.push(new SetClipRangeCommand(
+            document_, {loadedClipIds_.at(i), clip.gesture, db::GestureRange::Kind::Manual, range.first, range.last},
+            QObject::tr("Set the range of the %1").arg(QString::fromStdString(clip.gesture)))))
+        throw Error(document_.lastError().toStdString());
     clip.range = range;
     model_.reset();
 }

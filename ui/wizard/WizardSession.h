@@ -3,9 +3,10 @@
 // from its widgets: the actor, the source, the clips stored in the project as they were recorded or marked, the
 // session loaded for review (every clip aligned and normalised), the regions chosen and the trained model.
 //
-// Every step that changes the project is one db/ call (one transaction): a clip stored (db::storeWizardClip, the
-// first one also creating the actor and the session), the wizard state saved (for resume), a range dragged on
-// the review, the model stored with the state cleared (db::finishWizardSession). Training and review read only
+// Every step that changes the project is one db/ call (one transaction) and, but for the wizard state, one step on
+// the document's undo stack (ui/commands/WizardCommands.h): a clip stored (the first one also creating the actor
+// and the session), a range dragged on the review, the model stored with the state cleared
+// (db::finishWizardSession, then AddedEntityCommand). The wizard state (for resume) is saved outside the stack. Training and review read only
 // what is stored: the clips are exported into a session folder built by core/model/SessionBuilder — the same code
 // as `coart session` — and loaded by loadSession, as `coart train` loads it.
 #include "core/model/ActorModel.h"
@@ -51,6 +52,8 @@ public:
     long long sessionId() const { return stored_ ? stored_->session : 0; }
     /// Saves the wizard state when the session exists (it is created with the first clip).
     void saveState();
+    /// The wizard state as saveState() stores it (the source and its settings, for resume).
+    nlohmann::json state() const;
 
     /// Stores `file` as the clip of `gesture` ("neutral", a template gesture or a co-articulation gesture "a+b"),
     /// replacing the one it had; creates the actor and session first when needed. Throws coart::Error.
@@ -97,7 +100,6 @@ public:
     long long modelId() const { return modelId_; }
 
 private:
-    void ensureStarted();
     SessionLoadOptions loadOptions() const;
 
     ProjectDocument& document_;
