@@ -572,11 +572,14 @@ void LivePreview::finish(const QString& error)
         return;
     pipeline_->stop(); // joins the worker, which has already left its loop
     drain();
-    if (recorder_)
+    QString take; // what stopping the recording said ("Take "x": 300 frames recorded"), kept in the status
+    if (recorder_) {
         stopRecording();
+        take = " · " + status_;
+    }
     startButton_->setText(tr("Start"));
     if (error.isEmpty())
-        status_ = tr("%1: the source ended after %2 frames").arg(source_).arg(analysed_.size());
+        status_ = tr("%1: the source ended after %2 frames").arg(source_).arg(analysed_.size()) + take;
     else
         reportFailure(tr("The live source failed"), error);
     statusLabel_->setText(status_);

@@ -56,7 +56,8 @@ struct StudioPrompts;
 class LivePreview : public QWidget {
     Q_OBJECT
 public:
-    /// `prompts` asks which file Browse… opens (null: the studio's own dialogs, StudioPrompts::dialogs).
+    /// `prompts` asks which file Browse… opens (null: the studio's own dialogs parented to this window, so the
+    /// dialog comes up over the preview and not over the main window, which a window manager would raise with it).
     explicit LivePreview(ProjectDocument& document, QWidget* parent = nullptr, const StudioPrompts* prompts = nullptr);
     ~LivePreview() override;
 

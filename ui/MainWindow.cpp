@@ -441,7 +441,7 @@ LivePreview* MainWindow::openLivePreview()
     if (!document_)
         return nullptr;
     if (!livePreview_) {
-        livePreview_ = new LivePreview(*document_, this, &prompts_);
+        livePreview_ = new LivePreview(*document_, this);
         livePreview_->setWindowFlag(Qt::Window); // a window of its own, over the main one, closed with the project
         livePreview_->setAttribute(Qt::WA_DeleteOnClose);
         connect(livePreview_, &LivePreview::failed, this,
