@@ -863,6 +863,10 @@ bool LivePreview::startRecording(const QString& name)
     recordButton_->setText(tr("Stop recording"));
     scrub_->setEnabled(false);
     updateReadout();
+    // Said, since a video that was running starts again: the take is the whole file.
+    status_ = file ? tr("Recording take \"%1\": every frame of %2, from its first").arg(name, source_)
+                   : tr("Recording take \"%1\" from %2").arg(name, source_);
+    statusLabel_->setText(status_);
     return true;
 }
 
