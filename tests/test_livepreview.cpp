@@ -81,6 +81,13 @@ private:
     QString performance() const { return path("perf/performance.mkv"); }
     static constexpr int kFrames = 60; // two seconds at 30 fps
 
+    /// The preview set to analyse the performance with ann's model.
+    bool onPerformance(ui::LivePreview& preview) const
+    {
+        preview.setSource(performance());
+        return preview.setModel("ann/default");
+    }
+
     std::unique_ptr<ui::ProjectDocument> openDocument() const
     {
         return std::make_unique<ui::ProjectDocument>(
@@ -214,8 +221,7 @@ private slots:
         {
             auto document = openDocument();
             ui::LivePreview preview(*document);
-            QVERIFY(preview.setModel("ann/default"));
-            preview.setSource(performance());
+            QVERIFY(onPerformance(preview));
             QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
             QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
             QVERIFY(preview.start());
@@ -429,8 +435,7 @@ private slots:
     {
         auto document = openDocument();
         ui::LivePreview preview(*document);
-        QVERIFY(preview.setModel("ann/default"));
-        preview.setSource(performance());
+        QVERIFY(onPerformance(preview));
         QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
         QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
         QSignalSpy failed(&preview, &ui::LivePreview::failed);
