@@ -18,6 +18,8 @@
 #include "tests/support/CoartProcess.h"
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/MainWindow.h"
+#include "ui/ProjectDocument.h"
+#include "ui/wizard/ActuationPlot.h"
 #include "ui/wizard/ClipCapture.h"
 #include "ui/wizard/ClipPage.h"
 #include "ui/wizard/FramingView.h"
@@ -36,6 +38,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -49,6 +52,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QUndoStack>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -305,6 +309,10 @@ private slots:
         auto* report = qobject_cast<ui::ReportPage*>(z->currentPage());
         QVERIFY2(report->weakGestures().isEmpty(), qPrintable(report->weakGestures().join("; ")));
         QVERIFY(report->table()->rowCount() >= 9);
+        // The columns are explained on the page; the figures are what `coart eval` finds below.
+        QVERIFY(report->legend()->isVisible() && report->legend()->text().contains("held out"));
+        const nlohmann::json cv = z->session().model()->report["summary"]["cross_validation"];
+        const double reportedAccuracy = cv["accuracy"].get<double>(), reportedNeutral = cv["neutral_accuracy"].get<double>();
         long long previewed = 0;
         connect(z, &TrainingWizard::openLivePreview, this, [&](long long id) { previewed = id; });
         click(report, "openLivePreview");
@@ -317,7 +325,13 @@ private slots:
             QCOMPARE(p.models().find(actor->id, "default")->id, previewed);
         }
         const Eval e = evaluate(project, "ann");
-        qInfo("wizard, a clip per gesture: active-muscle accuracy %.3f, actuation MAE %.3f", e.active, e.mae);
+        qInfo("wizard, a clip per gesture: active-muscle accuracy %.3f, actuation MAE %.3f; the report said %.3f, "
+              "neutral %.3f", e.active, e.mae, reportedAccuracy, reportedNeutral);
+        // The report predicts the model's accuracy on an unseen performance (issue 27: it said 0.5 where eval
+        // found 0.8-0.9, as frames too weak to count as acting were counted as misses).
+        QVERIFY2(std::abs(reportedAccuracy - e.active) <= 0.08,
+                 qPrintable(QString("report %1, coart eval %2").arg(reportedAccuracy).arg(e.active)));
+        QVERIFY(reportedNeutral >= 0.95);
         QVERIFY(e.active >= reference_.active - 0.02);
         QVERIFY(e.mae <= reference_.mae + 0.01);
     }
@@ -362,6 +376,23 @@ private slots:
         auto* report = qobject_cast<ui::ReportPage*>(z->currentPage());
         QCOMPARE(report->weakGestures().size(), 1);
         QVERIFY(report->weakGestures().first().startsWith(weak + ":"));
+        // At the wizard's default (smallest) size the warning and every gesture's curve get their full height, one
+        // beside the other, never drawn over each other (issue 27); a scroll bar reaches what does not fit.
+        z->resize(z->minimumSize());
+        QTest::qWait(0);
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        const QRect plotRect(report->plot()->mapTo(report, QPoint()), report->plot()->size());
+        QVERIFY2(report->plot()->height() >= report->plot()->minimumHeight(),
+                 qPrintable(QString("the curves squeezed to %1 of %2 px").arg(report->plot()->height()).arg(report->plot()->minimumHeight())));
+        int warnings = 0;
+        for (QLabel* label : report->findChildren<QLabel*>())
+            if (label->text().contains("⚠")) {
+                ++warnings;
+                const QRect r(label->mapTo(report, QPoint()), label->size());
+                QVERIFY2(!r.intersects(plotRect), qPrintable(label->text()));
+                QVERIFY(label->height() >= label->heightForWidth(label->width()));
+            }
+        QCOMPARE(warnings, 1);
         // Redo it from the report: back to its page, marked right this time, and trained again.
         click(report, qPrintable("redo_" + weak));
         QCOMPARE(z->currentId(), z->clipPageId(weak.toStdString()));
@@ -377,6 +408,57 @@ private slots:
         qInfo("wizard, one long video: active-muscle accuracy %.3f, actuation MAE %.3f", e.active, e.mae);
         QVERIFY(e.active >= reference_.active - 0.02);
         QVERIFY(e.mae <= reference_.mae + 0.01);
+    }
+
+    // Issue 24: the wizard's clips are steps on the document's undo stack. After a wizard that stored a neutral
+    // face and a gesture twice (the second replacing the first) and was quit, each undo takes back one store — the
+    // replaced clip comes back, then the gesture's clip goes, then the session and the actor the first clip began —
+    // and redo restores each with its ids; nothing is overwritten or left behind.
+    void wizardClipsAreUndoSteps()
+    {
+        const QString project = path("undo.coart");
+        auto w = window(project);
+        QUndoStack* stack = w->document()->undoStack();
+        QCOMPARE(stack->count(), 0);
+        TrainingWizard* z = openWizard(*w);
+        start(z, "dee", "source_videos");
+        QVERIFY(storeVideo(z, path("session/neutral.mkv")));
+        z->next();
+        const QString gesture = gestures_[1];
+        QVERIFY(storeVideo(z, path("session/" + gestures_[2] + ".mkv"))); // the wrong video first …
+        QVERIFY(storeVideo(z, path("session/" + gesture + ".mkv")));      // … replaced by the right one
+        const long long session = z->session().sessionId();
+        z->reject();
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        QCOMPARE(stack->count(), 3);
+        QVERIFY(stack->text(2).contains(gesture));
+        const auto clipSource = [&](const QString& g) {
+            const auto c = w->project()->clips().find(session, g.toStdString());
+            return c ? QFileInfo(QString::fromStdString(c->sourceFile)).fileName() : QString();
+        };
+        const long long actor = w->project()->actors().find("dee")->id;
+        const long long neutral = w->project()->clips().find(session, "neutral")->id;
+        const long long right = w->project()->clips().find(session, gesture.toStdString())->id;
+        QCOMPARE(clipSource(gesture), gesture + ".mkv");
+        stack->undo(); // the replacement undone: the first video is back, with its id
+        QCOMPARE(clipSource(gesture), gestures_[2] + ".mkv");
+        stack->undo(); // the gesture's clip gone; the neutral one stays
+        QVERIFY(!w->project()->clips().find(session, gesture.toStdString()));
+        QCOMPARE(w->project()->clips().find(session, "neutral")->id, neutral);
+        stack->undo(); // the first clip's step began the session and made the actor: all gone
+        QVERIFY(!w->project()->actors().find("dee"));
+        QVERIFY(w->project()->clips().list(session).empty());
+        for (int i = 0; i < 3; ++i)
+            stack->redo();
+        QCOMPARE(w->project()->actors().find("dee")->id, actor);
+        QCOMPARE(w->project()->clips().find(session, "neutral")->id, neutral);
+        QCOMPARE(w->project()->clips().find(session, gesture.toStdString())->id, right);
+        QCOMPARE(clipSource(gesture), gesture + ".mkv");
+        // The session is still resumable with its state (saved outside the stack, restored with its session).
+        const auto open = db::unfinishedWizardSession(*w->project(), actor);
+        QVERIFY(open && open->session == session);
+        QVERIFY(open->state.value("markers", false));
+        QCOMPARE(QString::fromStdString(w->project()->integrityCheck()), QString("ok"));
     }
 
     void quitMidwayAndResume()

@@ -99,8 +99,8 @@ signals:
 private:
     FileCheck checkFileNow();
     /// The project, to write: for the commands, and for the steps that store media as it comes and then put
-    /// themselves on the stack (a take recorded frame by frame, the wizard's clips and model, an actor pack read
-    /// and stored on a worker). Nothing else in the studio can reach it.
+    /// themselves on the stack (a take recorded frame by frame, the wizard's trained model and resume state, an
+    /// actor pack read and stored on a worker). Nothing else in the studio can reach it.
     db::Project& writable() const { return *project_; }
     friend class DocumentCommand;
     /// DocumentCommand's undo() and redo() hold one while they run: the changes they report are revisits.
@@ -110,7 +110,7 @@ private:
         ProjectDocument& document;
     };
     friend class LivePreview;   // db::TakeRecorder, then AddedEntityCommand
-    friend class WizardSession; // clips as recorded, then the model as AddedEntityCommand
+    friend class WizardSession; // its resume state (outside the stack on purpose), the model, then AddedEntityCommand
     friend class FileMenu;      // an actor pack on the worker, then AddedEntityCommand
 
     std::unique_ptr<db::Project> project_;
