@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterCodec.h"
+#include "core/render/MouthShapes.h"
 #include "db/Sqlite.h"
 
 #include <functional>
@@ -124,6 +125,21 @@ Character clearStateSample(Project& project, long long character, const std::str
         CharacterRegion& r = regionNamed(ch, region);
         coart::setStateSample(r, placeholderSample(ch, r, muscle, state));
     });
+}
+
+Character setMouthDrawing(Project& project, long long character, MouthShape shape, const MouthDrawing& drawing)
+{
+    // The drawing and, for the first one, the mouth area's mask.
+    return edit(
+        project, character, [&](Character& ch) { setMouthDrawing(ch, shape, drawing); },
+        [image = characterMouthBlob(shape)](const std::string& blob) {
+            return blob == image || blob == characterMouthMaskBlob();
+        });
+}
+
+Character clearMouthDrawing(Project& project, long long character, MouthShape shape)
+{
+    return edit(project, character, [&](Character& ch) { clearMouthDrawing(ch, shape); }, kNoImage);
 }
 
 } // namespace coart::db

@@ -35,5 +35,10 @@ Character setMuscleSamples(Project& project, long long character, const std::str
 Character setStateSample(Project& project, long long character, const std::string& region, const StateSample& sample);
 /// Puts the placeholder (the neutral face under the placement) back into one state's slot.
 Character clearStateSample(Project& project, long long character, const std::string& region, int muscle, int state);
+/// One mouth shape's drawing (of the mouth area's size; the first one gives the character its default mouth area:
+/// core setMouthDrawing).
+Character setMouthDrawing(Project& project, long long character, MouthShape shape, const MouthDrawing& drawing);
+/// Removes one mouth shape's drawing (the slot is empty again).
+Character clearMouthDrawing(Project& project, long long character, MouthShape shape);
 
 } // namespace coart::db

@@ -46,6 +46,12 @@ std::set<std::string> blobNames(const json& doc)
             for (const json& s : m.at("samples"))
                 names.insert(s.at("image").get<std::string>());
     }
+    if (doc.contains("mouth")) {
+        const json& mouth = doc.at("mouth");
+        names.insert(mouth.at("mask").get<std::string>());
+        for (const json& s : mouth.at("shapes"))
+            names.insert(s.at("image").get<std::string>());
+    }
     return names;
 }
 
@@ -121,13 +127,18 @@ Character CharacterStore::load(long long id, const FaceTemplate& t) const
     ch.name = s.getText(0);
     // A sample outlives the clip it was extracted from: the reference is provenance only.
     Statement clip(c_, "SELECT 1 FROM clips WHERE id = ?1");
+    const auto forgetGoneClip = [&](SampleProvenance& p) {
+        if (p.clip <= 0)
+            return;
+        clip.reset();
+        if (!clip.bind(1, p.clip).step())
+            p.clip = 0;
+    };
     for (CharacterRegion& r : ch.regions)
         for (StateSample& sample : r.samples)
-            if (sample.provenance.clip > 0) {
-                clip.reset();
-                if (!clip.bind(1, sample.provenance.clip).step())
-                    sample.provenance.clip = 0;
-            }
+            forgetGoneClip(sample.provenance);
+    for (MouthDrawing& d : ch.mouth.drawings)
+        forgetGoneClip(d.provenance);
     return ch;
 }
 

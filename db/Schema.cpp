@@ -372,17 +372,25 @@ DROP TABLE character_blobs;
 ALTER TABLE character_blobs_v6 RENAME TO character_blobs;
 )sql";
 
+// Version 7: a character may carry mouth shapes (issue 25): the drawings the voice shows, `"mouth"` in
+// `characters.document` and the blobs `mouth/mask.png`, `mouth/A.png` … `mouth/X.png` in `character_blobs`. No
+// table changes and no row is rewritten (a character without mouth shapes has the same document as before); the
+// version exists so that an older build refuses the file instead of opening it: it would read a character without
+// its mouth and, on the next edit of that character, delete the blobs its document no longer names.
+void version7(Connection&) {}
+
 using Migration = void (*)(Connection&);
 
 // Migration N takes a file from version N-1 to N. Append only: a released version is never edited (the
 // fixtures of tests/data/schema/ and test_db's migration tests hold every version to that).
-const std::array<Migration, 6> kMigrations = {
+const std::array<Migration, 7> kMigrations = {
     [](Connection& c) { runSql(c, kVersion1); },
     version2,
     [](Connection& c) { runSql(c, kVersion3); },
     [](Connection& c) { runSql(c, kVersion4); },
     version5,
     [](Connection& c) { runSql(c, kVersion6); },
+    version7,
 };
 
 } // namespace

@@ -64,7 +64,7 @@ coart_add_test(test_actor LABEL core SOURCES test_actor.cpp LIBS coart_testsuppo
 coart_add_test(test_face LABEL core SOURCES test_face.cpp LIBS coart::core coart::synth Qt6::Core)
 add_dependencies(test_face coart)
 target_compile_definitions(test_face PRIVATE COART_DLIB_MODEL_PATH="${COART_DLIB_MODEL_PATH}") # DataPaths' fallback
-coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::svg)
+coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::svg libzip::zip)
 add_dependencies(test_render coart)
 # Characters in projects and character packs, through the CLI; the hostile zips are built with libzip.
 coart_add_test(test_pack LABEL app SOURCES test_pack.cpp LIBS coart::core coart::db libzip::zip Qt6::Core)

@@ -4,17 +4,20 @@
 #include "core/model/FaceTemplate.h"
 #include "core/model/RegionMask.h"
 #include "core/render/CharacterFolder.h"
+#include "core/render/CharacterPack.h"
 #include "core/render/CharacterSheet.h"
 #include "core/render/Compositor.h"
 #include "core/render/CurvesCsv.h"
 #include "core/render/FeatherMask.h"
 #include "core/render/FrameWriter.h"
+#include "core/render/MouthShapes.h"
 #include "core/render/RenderCurves.h"
 #include "core/render/StateCrossFade.h"
 #include "core/render/StateMapping.h"
 #include "core/render/VideoCharacter.h"
 #include "core/svg/SvgRasterizer.h"
 #include "tests/support/CoartProcess.h"
+#include "tests/support/ZipEntries.h"
 
 #include <QDir>
 #include <QProcess>
@@ -69,6 +72,25 @@ std::string errorOf(const std::function<void()>& f)
     }
     return "(no error)";
 }
+
+// A flat character with two mouth regions (mouth-left, mouth-right: green states), a chin on top of them (blue) and
+// mouth shapes A-F (and G when `withG`) over the mouth regions' union, each drawing one colour: shape k is (10k, 0,
+// 200, 255). The mouth regions' muscles are the default template's zygomaticus left/right (9, 10), the chin's
+// mentalis (15).
+Character talkingCharacter(bool withG)
+{
+    Character c = flatCharacter({60, 40}, {100, 100, 100, 255}, 2);
+    c.regions.push_back(flatRegion("mouth-left", {4, 10, 26, 20}, 9, {{0, 255, 0, 255}}));
+    c.regions.push_back(flatRegion("mouth-right", {30, 10, 26, 20}, 10, {{0, 200, 0, 255}}));
+    c.regions.push_back(flatRegion("chin", {20, 24, 20, 14}, 15, {{255, 0, 0, 255}}));
+    c.mouth = defaultMouthArea(c);
+    for (const char letter : std::string(withG ? "ABCDEFG" : "ABCDEF"))
+        c.mouth.drawings[static_cast<std::size_t>(shapeFromLetter(letter))].image =
+            cv::Mat(c.mouth.area.size(), CV_8UC4, cv::Scalar(10.0 * (letter - 'A'), 0, 200, 255));
+    return c;
+}
+
+cv::Vec4b shapeColour(char letter) { return {static_cast<uchar>(10 * (letter - 'A')), 0, 200, 255}; }
 
 void writeText(const fs::path& file, const std::string& text)
 {
@@ -205,6 +227,129 @@ private slots:
         QVERIFY(errorOf([&] { swapped.compose({{{15, 2, 1.0}}, {}}); }).find("no state 2") != std::string::npos);
     }
 
+    // The voice's mouth (issue 25): while a cue other than X is given, the cue's drawing replaces the mouth regions'
+    // blend (whatever the face says there), at the mouth regions' place in the order — the chin drawn after them
+    // stays on top; G falls back to B when not drawn; X, no cue, or an unfinished set (no F) leave the frame as the
+    // face alone makes it; a character without mouth shapes is untouched.
+    void voiceShowsTheMouthDrawings()
+    {
+        const Character c = talkingCharacter(false);
+        QCOMPARE(c.mouth.area, cv::Rect(4, 10, 52, 20));
+        QVERIFY(c.mouth.talks());
+        QCOMPARE(c.mouth.letters(), std::string("ABCDEF"));
+        const Compositor k(c);
+        const std::vector<RegionMix> smile{{{9, 1, 1.0}}, {{10, 1, 1.0}}, {{15, 1, 1.0}}};
+        const cv::Mat face = k.compose(smile);
+        QCOMPARE(face.at<cv::Vec4b>(15, 15), cv::Vec4b(0, 255, 0, 255));
+        const cv::Mat d = k.compose(smile, MouthShape::D);
+        QCOMPARE(d.at<cv::Vec4b>(15, 15), shapeColour('D')); // the drawing, not the smile
+        QCOMPARE(d.at<cv::Vec4b>(15, 45), shapeColour('D'));
+        QCOMPARE(d.at<cv::Vec4b>(28, 30), cv::Vec4b(255, 0, 0, 255)); // the chin on top
+        QCOMPARE(d.at<cv::Vec4b>(2, 2), face.at<cv::Vec4b>(2, 2));     // outside the mouth: the face
+        // Feathered like the regions: 2 pixels, so the area's edge pixel is half the drawing, half the frame.
+        QCOMPARE(d.at<cv::Vec4b>(15, 4), cv::Vec4b((100 + 30) / 2, 50, 150, 255));
+        QCOMPARE(k.compose(smile, MouthShape::G).at<cv::Vec4b>(15, 15), shapeColour('B'));
+        QCOMPARE(k.compose(smile, MouthShape::H).at<cv::Vec4b>(15, 15), shapeColour('C'));
+        QCOMPARE(cv::norm(k.compose(smile, MouthShape::X), face, cv::NORM_INF), 0.0);
+        // With G drawn, G is its own drawing.
+        const Character withG = talkingCharacter(true);
+        QCOMPARE(Compositor(withG).compose(smile, MouthShape::G).at<cv::Vec4b>(15, 15), shapeColour('G'));
+        // Without F the character does not talk with drawings.
+        Character unfinished = talkingCharacter(false);
+        unfinished.mouth.drawings[static_cast<std::size_t>(MouthShape::F)].image.release();
+        QVERIFY(!unfinished.mouth.talks() && !unfinished.mouth.empty());
+        QCOMPARE(cv::norm(Compositor(unfinished).compose(smile, MouthShape::D), face, cv::NORM_INF), 0.0);
+        Character none = talkingCharacter(false);
+        none.mouth = {};
+        QCOMPARE(cv::norm(Compositor(none).compose(smile, MouthShape::D), face, cv::NORM_INF), 0.0);
+    }
+
+    // What validateCharacter refuses of mouth shapes, each error naming the character and the shape.
+    void badMouthShapesAreNamed()
+    {
+        Character c = talkingCharacter(false);
+        c.mouth.drawings[static_cast<std::size_t>(MouthShape::C)].image = cv::Mat(3, 3, CV_8UC4);
+        QVERIFY(errorOf([&] { validateCharacter(c); }).find("character \"flat\", mouth shapes, shape C: the drawing must be") == 0);
+        c = talkingCharacter(false);
+        c.mouth.area = cv::Rect(50, 30, 20, 20);
+        QVERIFY(errorOf([&] { validateCharacter(c); }).find("is outside the 60x40 image") != std::string::npos);
+        c = talkingCharacter(false);
+        c.mouth.area = {};
+        QVERIFY(errorOf([&] { validateCharacter(c); }).find("drawings without a mouth area") != std::string::npos);
+        Character noMouth = flatCharacter({30, 30}, {1, 2, 3, 255}, 0);
+        noMouth.regions.push_back(flatRegion("nose", {0, 0, 20, 20}, 8, {{0, 0, 255, 255}}));
+        QVERIFY(errorOf([&] { defaultMouthArea(noMouth); }).find("has no mouth region") != std::string::npos);
+    }
+
+    // The pack carries the mouth shapes as mouth/A.png … with the area's mask, pixel for pixel; a pack written
+    // before mouth shapes (no "mouth") reads as a character without; a drawing of the wrong size or an unknown
+    // shape is refused naming the pack and the entry.
+    void packCarriesMouthShapes()
+    {
+        QTemporaryDir tmp;
+        FaceTemplate t = defaultTemplate();
+        const Character c = talkingCharacter(true);
+        const std::string pack = tmp.filePath("talk.zip").toStdString();
+        writeCharacterPack(c, t, pack);
+        test::ZipEntries entries = test::readZip(pack);
+        const auto has = [&](const std::string& name) {
+            return std::any_of(entries.begin(), entries.end(), [&](const auto& e) { return e.first == name; });
+        };
+        for (const char* name : {"mouth/A.png", "mouth/F.png", "mouth/G.png", "mouth/mask.png"})
+            QVERIFY2(has(name), name);
+        QVERIFY(!has("mouth/H.png") && !has("mouth/X.png"));
+        const Character back = readCharacterPack(pack, t);
+        QCOMPARE(back.mouth.area, c.mouth.area);
+        QCOMPARE(back.mouth.letters(), std::string("ABCDEFG"));
+        QCOMPARE(cv::norm(back.mouth.mask, c.mouth.mask, cv::NORM_INF), 0.0);
+        for (const MouthShape s : kMouthShapes)
+            if (c.mouth.has(s))
+                QCOMPARE(cv::norm(back.mouth.drawings[static_cast<std::size_t>(s)].image,
+                                  c.mouth.drawings[static_cast<std::size_t>(s)].image, cv::NORM_INF), 0.0);
+        // An older pack: no "mouth" in the manifest.
+        Character plain = talkingCharacter(false);
+        plain.mouth = {};
+        writeCharacterPack(plain, t, tmp.filePath("plain.zip").toStdString());
+        QVERIFY(readCharacterPack(tmp.filePath("plain.zip").toStdString(), t).mouth.area.empty());
+        // A drawing of another size.
+        test::ZipEntries bad = entries;
+        std::vector<uchar> small;
+        cv::imencode(".png", cv::Mat(4, 4, CV_8UC4, cv::Scalar::all(9)), small);
+        test::zipEntry(bad, "mouth/B.png") = small;
+        test::writeZip(tmp.filePath("bad.zip").toStdString(), bad);
+        std::string e = errorOf([&] { readCharacterPack(tmp.filePath("bad.zip").toStdString(), t); });
+        QVERIFY2(e.find("bad.zip: entry \"mouth/B.png\" (mouth shape B): the PNG is 4x4, expected 52x20") !=
+                     std::string::npos, e.c_str());
+        // An unknown shape letter.
+        bad = entries;
+        std::string manifest(test::zipEntry(bad, "manifest.json").begin(), test::zipEntry(bad, "manifest.json").end());
+        manifest.replace(manifest.find("\"G\""), 3, "\"Q\"");
+        test::zipEntry(bad, "manifest.json") = test::bytesOf(manifest);
+        test::writeZip(tmp.filePath("q.zip").toStdString(), bad);
+        e = errorOf([&] { readCharacterPack(tmp.filePath("q.zip").toStdString(), t); });
+        QVERIFY2(e.find("mouth shapes: \"Q\" is not a mouth shape") != std::string::npos, e.c_str());
+    }
+
+    // A character folder's "mouth": the shapes' files at the area's size (by default the mouth regions' union),
+    // written back by saveCharacterFolder and read again pixel for pixel.
+    void folderCarriesMouthShapes()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = fs::path(tmp.path().toStdString()) / "talk";
+        const Character c = talkingCharacter(false);
+        saveCharacterFolder(c, defaultTemplate(), dir);
+        const Character back = loadCharacterFolder(dir, {});
+        QCOMPARE(back.mouth.area, c.mouth.area);
+        QCOMPARE(back.mouth.letters(), std::string("ABCDEF"));
+        QCOMPARE(cv::norm(back.mouth.drawings[3].image, c.mouth.drawings[3].image, cv::NORM_INF), 0.0);
+        // Without "area" and "mask", the default area; a missing shape file names the shape and the file.
+        replaceInFile(dir / "manifest.json", "\"area\"", "\"unused\"");
+        QCOMPARE(loadCharacterFolder(dir, {}).mouth.area, c.mouth.area);
+        replaceInFile(dir / "manifest.json", "mouth/C.png", "mouth/none.png");
+        const std::string e = errorOf([&] { loadCharacterFolder(dir, {}); });
+        QVERIFY2(e.find("mouth shapes, shape C") != std::string::npos && e.find("none.png") != std::string::npos, e.c_str());
+    }
+
     void mappingForSeveralDiscretisations_data()
     {
         QTest::addColumn<int>("states");
@@ -332,6 +477,39 @@ private slots:
                     }
                 }
             }
+        }
+    }
+
+    // pip talks (issue 25): all nine mouth shapes over its mouth area; each voiced shape changes the mouth visibly
+    // and only inside the area, no two shapes look alike, and X (silence) leaves the face as it is.
+    void pipHasItsMouthShapes()
+    {
+        const Character c = loadCharacterFolder(sourceDir() / "characters/pip", ui::svgRasterizer());
+        QCOMPARE(c.mouth.letters(), std::string("ABCDEFGHX"));
+        QVERIFY(c.mouth.talks());
+        QCOMPARE(c.mouth.area, cv::Rect(80, 318, 240, 100));
+        const Compositor k(c);
+        const std::vector<RegionMix> still(c.regions.size());
+        const cv::Mat neutral = k.compose(still);
+        cv::Mat1b inside(c.canvas(), uchar(0));
+        inside(c.mouth.area).setTo(255);
+        std::vector<cv::Mat> shown;
+        for (const MouthShape s : kMouthShapes) {
+            const cv::Mat frame = k.compose(still, s);
+            cv::Mat diff, changed;
+            cv::absdiff(frame, neutral, diff);
+            cv::transform(diff, changed, cv::Matx14f(1, 1, 1, 1));
+            const cv::Mat1b differs = changed > 24;
+            const std::string what = std::string("shape ") + shapeLetter(s);
+            QVERIFY2(cv::countNonZero(differs & ~inside) == 0, what.c_str());
+            if (s == MouthShape::X) {
+                QCOMPARE(cv::norm(frame, neutral, cv::NORM_INF), 0.0);
+                continue;
+            }
+            QVERIFY2(cv::countNonZero(differs) >= 150, what.c_str());
+            for (std::size_t i = 0; i < shown.size(); ++i)
+                QVERIFY2(cv::norm(frame, shown[i], cv::NORM_L1) > 0, (what + " looks like an earlier shape").c_str());
+            shown.push_back(frame);
         }
     }
 

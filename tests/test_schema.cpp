@@ -68,6 +68,17 @@ std::vector<std::string> characterLines(const Character& ch)
                           " " + provenanceKindName(s.provenance.kind) + " '" + s.provenance.file + "' clip " +
                           std::to_string(s.provenance.clip) + " frame " + std::to_string(s.provenance.frame));
     }
+    const MouthShapes& m = ch.mouth;
+    if (!m.area.empty())
+        out.push_back(" mouth " + std::to_string(m.area.x) + "," + std::to_string(m.area.y) + "," +
+                      std::to_string(m.area.width) + "," + std::to_string(m.area.height) + " mask " + digest(m.mask));
+    for (const MouthShape shape : kMouthShapes)
+        if (m.has(shape)) {
+            const MouthDrawing& d = m.drawings[static_cast<std::size_t>(shape)];
+            out.push_back("  shape " + std::string(1, shapeLetter(shape)) + " " + digest(d.image) + " " +
+                          provenanceKindName(d.provenance.kind) + " '" + d.provenance.file + "' clip " +
+                          std::to_string(d.provenance.clip) + " frame " + std::to_string(d.provenance.frame));
+        }
     return out;
 }
 
@@ -236,7 +247,7 @@ private slots:
         // The character, pixel for pixel, with the clip it was extracted from.
         const auto characters = p.characters().list();
         QCOMPARE(characters.size(), std::size_t(1));
-        const auto expectedCharacter = characterLines(test::schemaFixtureCharacter(t, clips[0].id));
+        const auto expectedCharacter = characterLines(test::schemaFixtureCharacter(t, clips[0].id, version));
         QString why = difference(characterLines(p.characters().load(characters[0].id)), expectedCharacter);
         QVERIFY2(why.isEmpty(), qPrintable(why));
         // The take, with its analysis states from version 3 on.
@@ -338,8 +349,8 @@ private slots:
             QCOMPARE(blobRows(readOnly.connection(), "model_blobs", "model_id"), models);
             QCOMPARE(blobRows(readOnly.connection(), "character_blobs", "character_id"), characters);
         }
-        Project p = Project::open(file);
-        QCOMPARE(p.schemaVersion(), 6);
+        Project p = Project::open(file); // migrated through version 6 to this build's
+        QCOMPARE(p.schemaVersion(), currentSchemaVersion());
         Connection& c = p.connection();
         for (const auto& [table, owner] : {std::pair<std::string, std::string>{"model_blobs", "model_id"},
                                            {"character_blobs", "character_id"}}) {
@@ -358,6 +369,49 @@ private slots:
             why = e.what();
         }
         QVERIFY2(why.contains("UNIQUE"), qPrintable(why));
+    }
+
+    // Version 7 lets a character carry mouth shapes (issue 25) and rewrites nothing: a version-6 file's documents
+    // and blobs stay byte for byte. The migrated character then gains mouth shapes, which survive an edit that
+    // rewrites only one state's image (the blobs its document names are kept) and a reopen.
+    void version7KeepsTheDataAndCarriesMouthShapes()
+    {
+        QTemporaryDir dir;
+        const fs::path file = fs::path(dir.path().toStdString()) / "v6.coart";
+        fs::copy_file(fixture(6), file);
+        std::vector<std::string> documents, characters;
+        {
+            Connection c(file, Connection::Mode::ReadOnly);
+            QCOMPARE(c.scalar("PRAGMA user_version"), 6LL);
+            Statement s(c, "SELECT document FROM characters ORDER BY id");
+            while (s.step())
+                documents.push_back(s.getText(0));
+            characters = blobRows(c, "character_blobs", "character_id");
+        }
+        Project p = Project::open(file);
+        QCOMPARE(p.schemaVersion(), 7);
+        {
+            Statement s(p.connection(), "SELECT document FROM characters ORDER BY id");
+            std::vector<std::string> after;
+            while (s.step())
+                after.push_back(s.getText(0));
+            QCOMPARE(after, documents);
+        }
+        QCOMPARE(blobRows(p.connection(), "character_blobs", "character_id"), characters);
+        const CharacterInfo fox = p.characters().list().at(0);
+        Character c = p.characters().load(fox.id);
+        QVERIFY(c.mouth.area.empty());
+        // Give it the mouth shapes of a version-7 fixture's fox, then edit one state only.
+        const FaceTemplate t = test::schemaFixtureTemplate(7, sourceDir());
+        c.mouth = test::schemaFixtureCharacter(t, 0, 7).mouth;
+        p.characters().save(c);
+        c.regions[0].samples[0].image.setTo(cv::Scalar(1, 2, 3, 255));
+        const std::string edited = c.regions[0].name;
+        p.characters().save(c, [&](const std::string& blob) { return blob.starts_with("states/" + edited + "/"); });
+        const auto lines = characterLines(c);
+        QCOMPARE(characterLines(p.characters().load(fox.id)), lines);
+        QCOMPARE(p.connection().scalar("SELECT count(*) FROM character_blobs WHERE name LIKE 'mouth/%'"), 8LL);
+        QCOMPARE(characterLines(Project::open(file).characters().load(fox.id)), lines);
     }
 };
 

@@ -19,6 +19,8 @@ std::string targetText(const LayerTarget& t, const FaceTemplate& ft)
 {
     if (t.kind == LayerTarget::Kind::Neutral)
         return "neutral";
+    if (t.kind == LayerTarget::Kind::Mouth)
+        return std::string("mouth/") + shapeLetter(t.shape);
     return t.region + "/" + ft.muscles[static_cast<std::size_t>(t.muscle)].name + "/" + std::to_string(t.state);
 }
 

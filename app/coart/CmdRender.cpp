@@ -5,8 +5,8 @@
 #include "app/coart/RenderOutput.h"
 #include "app/coart/VoiceOptions.h"
 #include "core/Error.h"
-#include "core/analyze/VoiceMouth.h"
 #include "core/pipeline/CharacterVideo.h"
+#include "core/pipeline/VoicedCurves.h"
 #include "core/render/CurvesCsv.h"
 
 #include "db/ActorModels.h"
@@ -30,8 +30,8 @@ void addRenderCommand(CLI::App& app)
     cmd->add_option("INPUT", input, "With --actor: the video, image or image folder to analyse");
     cmd->add_flag("--side-by-side", sideBySide, "With --actor: the input frame beside the character");
     output.addOptions(cmd);
-    voice.addOptions(cmd, "With --curves and --audio: the voice opens the character's mouth (lips-apart, jaw-drop) "
-                          "in time with the sound (docs/lipsync.md)");
+    voice.addOptions(cmd, "With --curves and --audio: the voice drives the character's mouth in time with the sound: "
+                          "its mouth shapes' drawings, or else lips-apart and jaw-drop (docs/lipsync.md)");
     cmd->callback([] {
         CharacterVideoOptions v = output.options();
         v.sideBySide = sideBySide;
@@ -51,12 +51,8 @@ void addRenderCommand(CLI::App& app)
         MuscleCurves curves;
         if (actor.empty())
             curves = readCurvesCsv(curvesFile, l.faceTemplate);
-        if (voice.enabled) {
-            const double fps = curves.framesPerSecond();
-            const MouthCueTrack cues = voice.cues(output.audio, fps);
-            for (size_t i = 0; i < curves.levels.size(); ++i)
-                openMouthWithVoice(l.faceTemplate, shapeForFrame(cues, curves.times[i], 1 / fps), curves.levels[i]);
-        }
+        if (voice.enabled)
+            voiceTheCurves(c, l.faceTemplate, voice.cues(output.audio, curves.framesPerSecond()), curves);
         const CharacterVideoResult r =
             actor.empty()
                 ? renderCharacterVideo(c, curves, out, v)

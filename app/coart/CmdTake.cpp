@@ -4,8 +4,10 @@
 #include "app/coart/Commands.h"
 #include "app/coart/CurvesOutput.h"
 #include "app/coart/RenderOutput.h"
+#include "app/coart/VoiceOptions.h"
 #include "core/Error.h"
 #include "core/pipeline/CharacterVideo.h"
+#include "core/pipeline/VoicedCurves.h"
 #include "db/ActorModels.h"
 #include "db/CharacterTransfer.h"
 #include "db/Project.h"
@@ -157,9 +159,14 @@ void addTakeCommand(CLI::App& app)
     projectAndName(render);
     static std::string character;
     static RenderOutput output;
+    static VoiceOptions voice;
     render->add_option("--character", character, "Character NAME in the project")->required();
     output.addOptions(render);
+    voice.addOptions(render, "With --audio: the voice drives the character's mouth in time with the sound: its mouth "
+                             "shapes' drawings, or else lips-apart and jaw-drop (docs/lipsync.md)");
     render->callback([] {
+        if (voice.enabled && output.audio.empty())
+            throw Error("--lipsync needs the voice in --audio FILE");
         const db::Project p = db::Project::open(project, db::Project::Access::ReadOnly);
         const db::TakeInfo info = findTake(p, name);
         const db::Take t = p.takes().load(info.id);
@@ -170,6 +177,8 @@ void addTakeCommand(CLI::App& app)
         } catch (const Error& e) {
             throw Error(project + ": " + e.what());
         }
+        if (voice.enabled)
+            voiceTheCurves(c, db::takeContext(p, info).faceTemplate, voice.cues(output.audio, m.framesPerSecond()), m);
         const CharacterVideoResult r = renderCharacterVideo(c, m, output.out, output.options());
         std::cout << output.out << ": " << r.frames << " frames of character \"" << c.name << "\" driven by take \""
                   << name << "\", " << r.size.width << "x" << r.size.height << ", " << r.codec << ", blend "

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/render/CharacterEditing.h"
+#include "core/render/MouthShapes.h"
 #include "core/render/SampleArt.h"
 
 #include <algorithm>
@@ -73,6 +74,7 @@ std::string fileName(const LayeredImage& art) { return std::filesystem::path(art
 struct Sorted {
     const Layer* neutral = nullptr;
     std::map<std::pair<std::string, int>, std::map<int, const Layer*>> states; // (region, muscle) → K → layer
+    std::map<MouthShape, const Layer*> mouth;
     std::vector<MappedLayer> mapped;
     std::vector<UnmatchedLayer> unmatched;
 };
@@ -95,6 +97,14 @@ Sorted sortLayers(const LayeredImage& art, const FaceTemplate& t, const Characte
                 continue;
             }
             s.neutral = &layer;
+        } else if (target->kind == LayerTarget::Kind::Mouth) {
+            const Layer*& slot = s.mouth[target->shape];
+            if (slot) {
+                s.unmatched.push_back({path, "a second layer for that mouth shape (the first is " +
+                                                 inQuotes(slot->path()) + ")"});
+                continue;
+            }
+            slot = &layer;
         } else {
             if (existing && std::none_of(existing->regions.begin(), existing->regions.end(),
                                          [&](const CharacterRegion& r) { return r.name == target->region; })) {
@@ -151,6 +161,25 @@ void mapStates(const LayeredImage& art, const Sorted& s, LayeredImport& out)
     }
 }
 
+// Every mouth layer into its drawing over the character's mouth area (the default one when it has none yet).
+void mapMouth(const LayeredImage& art, const Sorted& s, LayeredImport& out)
+{
+    if (s.mouth.empty())
+        return;
+    Character& c = out.character;
+    try {
+        ensureMouthArea(c);
+    } catch (const Error& e) {
+        throw Error(art.file + ": " + e.what());
+    }
+    for (const auto& [shape, layer] : s.mouth) {
+        MouthDrawing d = mouthDrawingFromArt(onCanvas(*layer, art.canvas), c, c.mouth, false,
+                                             art.file + ": layer " + inQuotes(layer->path()));
+        d.provenance.file = fileName(art) + "#" + layer->path();
+        c.mouth.drawings[static_cast<std::size_t>(shape)] = std::move(d);
+    }
+}
+
 void finish(const LayeredImage& art, LayeredImport& out)
 {
     try {
@@ -171,12 +200,22 @@ std::optional<LayerTarget> layerTarget(const std::string& path, const FaceTempla
     }
     if (p.back() == "neutral")
         return LayerTarget{LayerTarget::Kind::Neutral, {}, -1, 0};
+    if (p.size() >= 2 && p[p.size() - 2] == "mouth") {
+        const std::string& letter = p.back();
+        if (letter.size() != 1 || !((letter[0] >= 'a' && letter[0] <= 'h') || letter[0] == 'x')) {
+            why = "mouth shape " + inQuotes(letter) + " is not one of A-H or X";
+            return std::nullopt;
+        }
+        LayerTarget mouth{LayerTarget::Kind::Mouth, {}, -1, 0};
+        mouth.shape = shapeFromLetter(static_cast<char>(std::toupper(static_cast<unsigned char>(letter[0]))));
+        return mouth;
+    }
     int k = 0;
     const std::string& last = p.back();
     const auto r = std::from_chars(last.data(), last.data() + last.size(), k);
     const bool number = r.ec == std::errc() && r.ptr == last.data() + last.size();
     if (!number || p.size() < 2) {
-        why = "not named neutral, REGION/MUSCLE/K or MUSCLE/K";
+        why = "not named neutral, REGION/MUSCLE/K, MUSCLE/K or mouth/A-H, X";
         return std::nullopt;
     }
     if (k < 1 || k > kMaxState) {
@@ -220,6 +259,7 @@ LayeredImport importLayeredAsNew(const LayeredImage& art, const std::string& nam
     out.mapped = s.mapped;
     out.unmatched = s.unmatched;
     mapStates(art, s, out);
+    mapMouth(art, s, out);
     finish(art, out);
     return out;
 }
@@ -246,6 +286,7 @@ LayeredImport importLayeredInto(const LayeredImage& art, const Character& existi
                     sample = placeholderSample(c, region, sample.muscle, sample.state);
     }
     mapStates(art, s, out);
+    mapMouth(art, s, out);
     finish(art, out);
     return out;
 }

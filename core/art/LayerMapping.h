@@ -4,6 +4,7 @@
 //
 //   neutral                         the neutral face (state 0 of every muscle)
 //   REGION/MUSCLE/K  or  MUSCLE/K   state K (1, 2, …) of template muscle MUSCLE in region REGION
+//   mouth/A … mouth/H, mouth/X      the drawing of that mouth shape (issue 25; core/render/MouthShapes.h)
 //
 // A layer's path is its groups and its name joined by '/', so a group "mouth-left" holding a group
 // "zygomaticus-major-left" holding layers "1", "2", "3" names three states, as does one layer named
@@ -13,9 +14,12 @@
 //
 // Each layer is placed on the canvas at its offset and the result cropped to the region's placement
 // (core/render/SampleArt.h: art of the canvas size). A muscle with layers gets as many states as its highest K;
-// a K without a layer keeps the neutral placeholder (and is listed). Layers that fit no rule are returned with
+// a K without a layer keeps the neutral placeholder (and is listed). A mouth shape's layer is cropped to the
+// character's mouth area (its default, the mouth regions' union, when it has none yet). Layers that fit no rule
+// are returned with
 // the reason, for the artist to assign by hand; they never make the import fail.
 #include "core/art/LayeredImage.h"
+#include "core/lipsync/MouthShape.h"
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
 
@@ -27,10 +31,11 @@ namespace coart {
 
 /// What a layer's path names under the convention, or why it names nothing.
 struct LayerTarget {
-    enum class Kind { Neutral, State } kind = Kind::State;
+    enum class Kind { Neutral, State, Mouth } kind = Kind::State;
     std::string region; ///< State: the template region
     int muscle = -1;    ///< State: template muscle index
     int state = 0;      ///< State: 1..
+    MouthShape shape = MouthShape::X; ///< Mouth: the shape drawn
 };
 
 /// The target of layer path `path` in `faceTemplate`; nullopt with `why` set when it names none.

@@ -2,8 +2,9 @@
 # analysing a video first (`coart render`, the studio's File ▸ Export ▸ Character Video), frames of clips, and the
 # live pipeline (capture → analysis → characters → OSC on a worker thread: the studio's live preview). The top of
 # the order. With sound, a character video's MP4 gets the audio muxed in (core/audio).
-coart_core_module(pipeline DEPS io audio model face analyze render live SOURCES
+coart_core_module(pipeline DEPS io audio lipsync model face analyze render live SOURCES
   CharacterVideo.h CharacterVideo.cpp
+  VoicedCurves.h VoicedCurves.cpp
   ClipFrames.h ClipFrames.cpp
   LivePipeline.h LivePipeline.cpp
   ClipWriter.h ClipWriter.cpp

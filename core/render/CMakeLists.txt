@@ -1,7 +1,8 @@
 # core/render — characters and compositing (paper §6). Reads PNG art (imgcodecs), writes video (videoio) and
 # reads and writes character packs (zip via core/io/ZipArchive).
-coart_core_module(render DEPS io model SOURCES
+coart_core_module(render DEPS io lipsync model SOURCES
   Character.h Character.cpp
+  MouthShapes.h MouthShapes.cpp
   FeatherMask.h FeatherMask.cpp
   StateMapping.h StateMapping.cpp
   StateCrossFade.h StateCrossFade.cpp

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/io/EnumNames.h"
 #include "core/model/RegionMask.h"
+#include "core/render/MouthShapes.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -88,6 +89,7 @@ void validateCharacter(const Character& c)
             }
         }
     }
+    validateMouthShapes(c);
 }
 
 namespace {

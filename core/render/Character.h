@@ -5,10 +5,12 @@
 //
 // Regions are composited in the order of `regions` (later ones on top where placements overlap); a character
 // loaded from a folder keeps its manifest's order, a character built from video keeps the template's.
+#include "core/lipsync/MouthShape.h"
 #include "core/model/FaceTemplate.h"
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,11 +50,35 @@ struct CharacterRegion {
     const StateSample* sample(int muscle, int state) const;
 };
 
+/// One mouth shape's drawing (core/render/MouthShapes.h).
+struct MouthDrawing {
+    cv::Mat image; ///< CV_8UC4 (BGRA), the mouth area's size; empty = not drawn
+    SampleProvenance provenance;
+};
+
+/// The mouth drawings the voice shows while the performer speaks, one per mouth shape over one mouth area
+/// (what they mean and how they are used: core/render/MouthShapes.h, which implements these).
+struct MouthShapes {
+    cv::Rect area;  ///< on the neutral image; empty when the character has no mouth shapes
+    cv::Mat1b mask; ///< area-sized, 255 inside
+    std::array<MouthDrawing, 9> drawings; ///< indexed by MouthShape
+
+    bool empty() const; ///< no drawing at all
+    bool has(MouthShape s) const { return !drawings[static_cast<std::size_t>(s)].image.empty(); }
+    /// All of Ⓐ–Ⓕ are drawn: the voice shows the drawings.
+    bool talks() const;
+    /// The drawing shown for `s` (its fallback when not drawn); nullptr when the character does not talk.
+    const cv::Mat* drawingFor(MouthShape s) const;
+    /// The drawn shapes' letters in order ("ABCDEFX").
+    std::string letters() const;
+};
+
 struct Character {
     std::string name;
     cv::Mat neutral;              ///< CV_8UC4 (BGRA) neutral face
     int featherPixels = 10;       ///< alpha ramp width at mask boundaries (§6: 10 pixels)
     std::vector<CharacterRegion> regions;
+    MouthShapes mouth;            ///< none by default
 
     cv::Size canvas() const { return neutral.size(); }
 };
@@ -64,7 +90,8 @@ CharacterRegion placeTemplateRegion(const Region& region, cv::Size canvas);
 
 /// Throws coart::Error naming the character, region, muscle and state of the first problem: a neutral image
 /// that is not BGRA, a placement outside the neutral image, a mask of the wrong size or empty, muscles and
-/// states not parallel, fewer than one state, a missing, duplicate or wrongly sized sample, a negative feather.
+/// states not parallel, fewer than one state, a missing, duplicate or wrongly sized sample, a negative feather,
+/// and what validateMouthShapes refuses.
 void validateCharacter(const Character& c);
 
 } // namespace coart

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/io/JsonFields.h"
 #include "core/io/PngHeader.h"
+#include "core/render/MouthShapes.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -89,6 +90,8 @@ cv::Mat readPng(const BlobSource& blobs, const std::string& name, cv::Size expec
 } // namespace
 
 std::string characterMaskBlob(const std::string& region) { return "masks/" + region + ".png"; }
+std::string characterMouthBlob(MouthShape shape) { return std::string("mouth/") + shapeLetter(shape) + ".png"; }
+std::string characterMouthMaskBlob() { return "mouth/mask.png"; }
 std::string characterStatesPrefix(const std::string& region) { return "states/" + region + "/"; }
 std::string characterSampleBlob(const std::string& region, const std::string& muscle, int state)
 {
@@ -140,6 +143,21 @@ EncodedCharacter encodeCharacter(const Character& c, const FaceTemplate& t,
                     {"feather", c.featherPixels},
                     {"neutral", neutral},
                     {"regions", regions}};
+    // Mouth shapes (issue 25) only when the character has them, so a character without keeps its old document.
+    const MouthShapes& mouth = c.mouth;
+    if (!mouth.area.empty()) {
+        json shapes = json::array();
+        for (const MouthShape s : kMouthShapes)
+            if (mouth.has(s)) {
+                const MouthDrawing& d = mouth.drawings[static_cast<std::size_t>(s)];
+                shapes.push_back({{"shape", std::string(1, shapeLetter(s))},
+                                  {"image", put(characterMouthBlob(s), d.image)},
+                                  {"provenance", provenanceJson(d.provenance)}});
+            }
+        out.document["mouth"] = {{"area", {mouth.area.x, mouth.area.y, mouth.area.width, mouth.area.height}},
+                                 {"mask", put(characterMouthMaskBlob(), mouth.mask)},
+                                 {"shapes", shapes}};
+    }
     return out;
 }
 
@@ -194,6 +212,35 @@ Character decodeCharacter(const nlohmann::json& m, const BlobSource& blobs, cons
             }
         }
         c.regions.push_back(std::move(r));
+    }
+    if (m.contains("mouth") && !m.at("mouth").is_null()) {
+        const json& mj = m.at("mouth");
+        const std::string mwho = who + ", mouth shapes";
+        const auto a = jsonField<std::vector<int>>(mj, "area", mwho);
+        if (a.size() != 4 || a[2] <= 0 || a[3] <= 0 ||
+            (cv::Rect(a[0], a[1], a[2], a[3]) & cv::Rect({}, canvas)) != cv::Rect(a[0], a[1], a[2], a[3]))
+            throw Error(mwho + ": \"area\" must be [x, y, width, height] inside the " + sizeText(canvas) + " canvas");
+        c.mouth.area = cv::Rect(a[0], a[1], a[2], a[3]);
+        c.mouth.mask = readPng(blobs, jsonField<std::string>(mj, "mask", mwho), c.mouth.area.size(), true,
+                               "the mouth area's mask");
+        for (const json& sj : jsonArray(mj, "shapes", mwho)) {
+            const std::string letter = jsonField<std::string>(sj, "shape", mwho + ", a shape");
+            MouthShape shape = MouthShape::X;
+            try {
+                if (letter.size() != 1)
+                    throw Error(inQuotes(letter) + " is not a mouth shape (A-H or X)");
+                shape = shapeFromLetter(letter[0]);
+            } catch (const Error& e) {
+                throw Error(mwho + ": " + e.what());
+            }
+            const std::string swho = mwho + ", shape " + letter;
+            MouthDrawing& d = c.mouth.drawings[static_cast<std::size_t>(shape)];
+            if (!d.image.empty())
+                throw Error(swho + ": drawn twice");
+            d.provenance = readProvenance(sj.value("provenance", json()), swho, keepClips);
+            d.image = readPng(blobs, jsonField<std::string>(sj, "image", swho), c.mouth.area.size(), false,
+                              "mouth shape " + letter);
+        }
     }
     try {
         validateCharacter(c);

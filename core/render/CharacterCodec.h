@@ -5,8 +5,10 @@
 //
 // A character is a JSON document — name, canvas, feather, the neutral face's image, and per region its name,
 // placement, mask image and per muscle (by its name in the face template) the number of states and per state the
-// sample's image and provenance — plus the PNG blobs the document names: `neutral.png`, `masks/REGION.png`,
-// `states/REGION/MUSCLE-K.png` (docs/character-pack.md, docs/project-format.md).
+// sample's image and provenance, and the mouth shapes when it has them (area, mask, per drawn shape its image and
+// provenance) — plus the PNG blobs the document names: `neutral.png`, `masks/REGION.png`,
+// `states/REGION/MUSCLE-K.png`, `mouth/mask.png`, `mouth/A.png` … `mouth/X.png` (docs/character-pack.md,
+// docs/project-format.md).
 //
 // Decoding treats the document and the blobs as untrusted: every size is checked before an image is decoded
 // (the PNG header against the placement), muscles against the template, and the result with validateCharacter;
@@ -37,6 +39,9 @@ EncodedCharacter encodeCharacter(const Character& character, const FaceTemplate&
 /// The blob names of region `region`'s mask and of its samples begin with these (for a partial encode).
 std::string characterMaskBlob(const std::string& region);
 std::string characterStatesPrefix(const std::string& region);
+/// The blobs of a mouth shape's drawing and of the mouth area's mask.
+std::string characterMouthBlob(MouthShape shape);
+std::string characterMouthMaskBlob();
 /// The blob of muscle `muscle`'s state `state` in region `region`.
 std::string characterSampleBlob(const std::string& region, const std::string& muscle, int state);
 

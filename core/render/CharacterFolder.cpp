@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/io/JsonFields.h"
 #include "core/render/CharacterCodec.h"
+#include "core/render/MouthShapes.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -135,6 +136,56 @@ cv::Mat1b pngMask(const fs::path& file, cv::Size size, const std::string& where)
     cv::Mat1b mask;
     cv::compare(channel, 0, mask, cv::CMP_GT);
     return mask;
+}
+
+// The manifest's "mouth": {"area": [x, y, w, h] (default: the mouth regions' union), "mask": {"polygon": …} or
+// {"png": FILE} (default: that union's), "shapes": {"A": FILE, …}}, each drawing at the area's size.
+void readFolderMouth(const fs::path& dir, const json& mj, const SvgRasteriser& svg, Character& c, const std::string& who)
+{
+    const std::string where = who + ", mouth shapes";
+    if (!mj.is_object())
+        throw Error(where + ": \"mouth\" must be an object");
+    const cv::Size canvas = c.canvas();
+    if (mj.contains("area")) {
+        const std::vector<int> a = intArray(mj, "area", 4, where);
+        c.mouth.area = cv::Rect(a[0], a[1], a[2], a[3]);
+        if (a[2] <= 0 || a[3] <= 0 || (c.mouth.area & cv::Rect({0, 0}, canvas)) != c.mouth.area)
+            throw Error(where + ": area [" + std::to_string(a[0]) + ", " + std::to_string(a[1]) + ", " +
+                        std::to_string(a[2]) + ", " + std::to_string(a[3]) + "] is outside the " + sizeText(canvas) +
+                        " image");
+        c.mouth.mask = cv::Mat1b(c.mouth.area.size(), 255);
+    } else {
+        c.mouth = defaultMouthArea(c);
+    }
+    if (mj.contains("mask")) {
+        const json& mask = mj["mask"];
+        if (mask.is_object() && mask.contains("polygon"))
+            c.mouth.mask = polygonMask(mask["polygon"], c.mouth.area, canvas, where);
+        else if (mask.is_object() && mask.contains("png"))
+            c.mouth.mask = pngMask(dir / stringField(mask, "png", where + ", mask"), c.mouth.area.size(), where);
+        else
+            throw Error(where + ": \"mask\" must be {\"polygon\": [...]} or {\"png\": FILE}");
+    }
+    const json& shapes = field(mj, "shapes", where);
+    if (!shapes.is_object())
+        throw Error(where + ": \"shapes\" must map shape letters to files ({\"A\": \"mouth/A.svg\", …})");
+    for (const auto& [letter, file] : shapes.items()) {
+        if (letter.size() != 1)
+            throw Error(where + ": \"" + letter + "\" is not a mouth shape (A-H or X)");
+        MouthShape shape = MouthShape::X;
+        try {
+            shape = shapeFromLetter(letter[0]);
+        } catch (const Error& e) {
+            throw Error(where + ": " + e.what());
+        }
+        const std::string swhere = where + ", shape " + letter;
+        if (!file.is_string() || file.get<std::string>().empty())
+            throw Error(swhere + ": the shape's file name is missing");
+        MouthDrawing& d = c.mouth.drawings[static_cast<std::size_t>(shape)];
+        d.provenance.kind = SampleProvenance::Kind::File;
+        d.provenance.file = file.get<std::string>();
+        d.image = loadArtImage(dir / d.provenance.file, c.mouth.area.size(), svg, swhere);
+    }
 }
 
 } // namespace
@@ -281,6 +332,8 @@ Character loadCharacterFolder(const fs::path& dir, const SvgRasteriser& svg, con
         }
         c.regions.push_back(std::move(r));
     }
+    if (m.contains("mouth"))
+        readFolderMouth(dir, m["mouth"], svg, c, who);
     validateCharacter(c);
     return c;
 }
@@ -313,9 +366,17 @@ void saveCharacterFolder(const Character& c, const FaceTemplate& t, const fs::pa
                            {"mask", {{"png", r.at("mask")}}},
                            {"muscles", muscles}});
     }
-    const json manifest = {{"format", "coart-character"}, {"version", 1},         {"name", c.name},
-                           {"canvas", doc.at("canvas")},   {"neutral", doc.at("neutral")}, {"feather", c.featherPixels},
-                           {"regions", regions}};
+    json manifest = {{"format", "coart-character"}, {"version", 1},         {"name", c.name},
+                     {"canvas", doc.at("canvas")},   {"neutral", doc.at("neutral")}, {"feather", c.featherPixels},
+                     {"regions", regions}};
+    if (doc.contains("mouth")) {
+        json shapes = json::object();
+        for (const json& sh : doc.at("mouth").at("shapes"))
+            shapes[sh.at("shape").get<std::string>()] = sh.at("image");
+        manifest["mouth"] = {{"area", doc.at("mouth").at("area")},
+                             {"mask", {{"png", doc.at("mouth").at("mask")}}},
+                             {"shapes", shapes}};
+    }
     std::ofstream f(dir / "manifest.json", std::ios::binary);
     if (!(f << manifest.dump(1) << "\n"))
         throw Error("character \"" + c.name + "\": cannot write " + (dir / "manifest.json").string());

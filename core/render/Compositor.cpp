@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/render/FeatherMask.h"
+#include "core/render/MouthShapes.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -18,6 +19,34 @@ struct Part {
     float weight;
 };
 
+// Lays one element over `dst` (the frame under the element's rectangle) with its feathered mask: the equation of
+// the header, for region elements and the mouth's drawing alike.
+void layElement(cv::Mat dst, const cv::Mat1f& feather, const std::vector<Part>& parts)
+{
+    for (int y = 0; y < dst.rows; ++y) {
+        const float* f = feather.ptr<float>(y);
+        auto* d = dst.ptr<cv::Vec4b>(y);
+        for (int x = 0; x < dst.cols; ++x) {
+            if (f[x] <= 0.0f)
+                continue;
+            float p[3] = {0, 0, 0};
+            float a = 0;
+            for (const Part& part : parts) {
+                const cv::Vec4b& s = part.image->ptr<cv::Vec4b>(y)[x];
+                const float wa = part.weight * s[3] * (1.0f / 255.0f);
+                p[0] += wa * s[0];
+                p[1] += wa * s[1];
+                p[2] += wa * s[2];
+                a += wa;
+            }
+            const float fa = f[x] * a;
+            for (int ch = 0; ch < 3; ++ch)
+                d[x][ch] = cv::saturate_cast<uchar>((1.0f - fa) * d[x][ch] + f[x] * p[ch]);
+            d[x][3] = cv::saturate_cast<uchar>(d[x][3] + fa * (255.0f - d[x][3]));
+        }
+    }
+}
+
 } // namespace
 
 Compositor::Compositor(const Character& character) : character_(character)
@@ -26,19 +55,34 @@ Compositor::Compositor(const Character& character) : character_(character)
     alpha_.reserve(character.regions.size());
     for (const auto& r : character.regions)
         alpha_.push_back(featherMask(r.mask, character.featherPixels));
+    if (character.mouth.talks())
+        mouthAlpha_ = featherMask(character.mouth.mask, character.featherPixels);
 }
 
-cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes) const
+cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, std::optional<MouthShape> voice) const
 {
     const Character& c = character_;
     if (mixes.size() != c.regions.size())
         throw Error("character \"" + c.name + "\": " + std::to_string(mixes.size()) + " region states for " +
                     std::to_string(c.regions.size()) + " regions");
     cv::Mat frame = c.neutral.clone();
+    // The voice speaks (a cue other than rest) and the character has its drawings: the drawing takes the place of
+    // the mouth regions, at the first one's place in the order, so regions drawn after them still lie on top.
+    const cv::Mat* drawing = voice && *voice != MouthShape::X ? c.mouth.drawingFor(*voice) : nullptr;
+    bool mouthLaid = false;
+    const auto layMouth = [&] {
+        layElement(frame(c.mouth.area), mouthAlpha_, {{drawing, 1.0f}});
+        mouthLaid = true;
+    };
     std::vector<cv::Mat> neutralCrops(c.regions.size());
     for (std::size_t r = 0; r < c.regions.size(); ++r) {
         const CharacterRegion& region = c.regions[r];
         const RegionMix& mix = mixes[r];
+        if (drawing && isMouthRegion(region.name)) {
+            if (!mouthLaid)
+                layMouth();
+            continue;
+        }
         if (mix.empty() || (mix.size() == 1 && mix.front().state == 0))
             continue;
         neutralCrops[r] = c.neutral(region.placement);
@@ -56,37 +100,16 @@ cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes) const
                             std::to_string(s.state) + " for muscle " + std::to_string(s.muscle));
             parts.push_back({&sample->image, static_cast<float>(s.weight)});
         }
-        const cv::Mat1f& feather = alpha_[r];
-        cv::Mat dst = frame(region.placement);
-        for (int y = 0; y < dst.rows; ++y) {
-            const float* f = feather.ptr<float>(y);
-            auto* d = dst.ptr<cv::Vec4b>(y);
-            for (int x = 0; x < dst.cols; ++x) {
-                if (f[x] <= 0.0f)
-                    continue;
-                float p[3] = {0, 0, 0};
-                float a = 0;
-                for (const Part& part : parts) {
-                    const cv::Vec4b& s = part.image->ptr<cv::Vec4b>(y)[x];
-                    const float wa = part.weight * s[3] * (1.0f / 255.0f);
-                    p[0] += wa * s[0];
-                    p[1] += wa * s[1];
-                    p[2] += wa * s[2];
-                    a += wa;
-                }
-                const float fa = f[x] * a;
-                for (int ch = 0; ch < 3; ++ch)
-                    d[x][ch] = cv::saturate_cast<uchar>((1.0f - fa) * d[x][ch] + f[x] * p[ch]);
-                d[x][3] = cv::saturate_cast<uchar>(d[x][3] + fa * (255.0f - d[x][3]));
-            }
-        }
+        layElement(frame(region.placement), alpha_[r], parts);
     }
+    if (drawing && !mouthLaid)
+        layMouth(); // a mouth area over no mouth region: on top
     return frame;
 }
 
-cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, cv::Size size) const
+cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, cv::Size size, std::optional<MouthShape> voice) const
 {
-    return fitInto(compose(mixes), size);
+    return fitInto(compose(mixes, voice), size);
 }
 
 cv::Mat fitInto(const cv::Mat& image, cv::Size size)

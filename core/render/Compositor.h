@@ -8,9 +8,15 @@
 // and the frame's alpha becomes dst_α + F·A·(1 − dst_α). With an opaque hard-switched sample this is plain alpha
 // blending dst + F·(c − dst). A region whose mix is pure neutral is skipped: its element equals the base, and
 // drawing it would erase an earlier overlapping region.
+//
+// The voice (issue 25): while a mouth cue other than Ⓧ is given and the character talks (MouthShapes::talks), the
+// cue's drawing, feathered by the mouth area's mask, replaces the blend of the mouth regions (isMouthRegion); the
+// other regions follow their mixes. Without a cue, in silence (Ⓧ), or for a character without its drawings, the
+// frame is exactly what the mixes alone give.
 #include "core/render/Character.h"
 #include "core/render/StateMapping.h"
 
+#include <optional>
 #include <vector>
 
 namespace coart {
@@ -22,12 +28,13 @@ public:
     explicit Compositor(const Character& character);
 
     /// The frame at the character's canvas size, CV_8UC4. `mixes` has one entry per region (coart::Error
-    /// otherwise); an unknown (muscle, state) names the region and state.
-    cv::Mat compose(const std::vector<RegionMix>& mixes) const;
+    /// otherwise); an unknown (muscle, state) names the region and state. `voice`: the mouth cue of the frame, if
+    /// the voice drives the mouth (see above).
+    cv::Mat compose(const std::vector<RegionMix>& mixes, std::optional<MouthShape> voice = {}) const;
 
     /// The frame at `size`: composed at the canvas size, then scaled to fit inside `size` keeping the aspect
     /// ratio (INTER_AREA down, INTER_CUBIC up) and centred on transparent pixels.
-    cv::Mat compose(const std::vector<RegionMix>& mixes, cv::Size size) const;
+    cv::Mat compose(const std::vector<RegionMix>& mixes, cv::Size size, std::optional<MouthShape> voice = {}) const;
 
     const Character& character() const { return character_; }
     const cv::Mat1f& alpha(std::size_t region) const { return alpha_[region]; }
@@ -35,6 +42,7 @@ public:
 private:
     const Character& character_;
     std::vector<cv::Mat1f> alpha_;
+    cv::Mat1f mouthAlpha_; ///< the mouth area's feathered mask, for a character that talks
 };
 
 /// Scale a BGRA image to fit inside `size`, keeping its aspect ratio, centred on transparent pixels.

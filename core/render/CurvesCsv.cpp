@@ -55,6 +55,11 @@ MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate
     std::vector<int> muscleColumns;
     for (const auto& m : t.muscles)
         muscleColumns.push_back(column(m.name));
+    // `coart analyze --lipsync` adds the voice's mouth cue of each frame.
+    int cueColumn = -1;
+    for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == "mouth_cue")
+            cueColumn = static_cast<int>(i);
 
     MuscleCurves c;
     for (int lineNo = 2; std::getline(f, line); ++lineNo) {
@@ -86,6 +91,16 @@ MuscleCurves readCurvesCsv(const std::filesystem::path& file, const FaceTemplate
             levels.push_back(v);
         }
         c.levels.push_back(std::move(levels));
+        if (cueColumn >= 0) {
+            const std::string& cue = cells[static_cast<std::size_t>(cueColumn)];
+            if (cue.size() != 1)
+                throw Error(where + ", mouth_cue: \"" + cue + "\" is not a mouth shape (A-H or X)");
+            try {
+                c.mouth.push_back(shapeFromLetter(cue[0]));
+            } catch (const Error& e) {
+                throw Error(where + ", mouth_cue: " + e.what());
+            }
+        }
     }
     if (c.levels.empty())
         throw Error(file.string() + ": no rows after the header");

@@ -1,5 +1,7 @@
 #include "core/render/RenderCurves.h"
 
+#include "core/Error.h"
+
 namespace coart {
 
 CharacterRenderer::CharacterRenderer(const Character& character, const RenderOptions& options)
@@ -7,10 +9,10 @@ CharacterRenderer::CharacterRenderer(const Character& character, const RenderOpt
 {
 }
 
-cv::Mat CharacterRenderer::render(const std::vector<double>& levels)
+cv::Mat CharacterRenderer::render(const std::vector<double>& levels, std::optional<MouthShape> voice)
 {
     const cv::Size size = options_.size.empty() ? character_.canvas() : options_.size;
-    return compositor_.compose(fade_.step(characterMix(character_, levels, options_.blend)), size);
+    return compositor_.compose(fade_.step(characterMix(character_, levels, options_.blend)), size, voice);
 }
 
 void CharacterRenderer::setOptions(const RenderOptions& options)
@@ -23,8 +25,12 @@ void renderCurves(const Character& character, const MuscleCurves& curves, const 
                   const std::function<void(int, const cv::Mat&)>& sink)
 {
     CharacterRenderer renderer(character, options);
+    const bool voiced = !curves.mouth.empty();
+    if (voiced && curves.mouth.size() != curves.levels.size())
+        throw Error("muscle curves: " + std::to_string(curves.mouth.size()) + " mouth cues for " +
+                    std::to_string(curves.levels.size()) + " frames");
     for (std::size_t i = 0; i < curves.levels.size(); ++i)
-        sink(static_cast<int>(i), renderer.render(curves.levels[i]));
+        sink(static_cast<int>(i), renderer.render(curves.levels[i], voiced ? std::optional(curves.mouth[i]) : std::nullopt));
 }
 
 } // namespace coart

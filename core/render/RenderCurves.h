@@ -25,8 +25,9 @@ class CharacterRenderer {
 public:
     /// Validates the character (Compositor); it must outlive the renderer.
     CharacterRenderer(const Character& character, const RenderOptions& options);
-    /// The next frame (CV_8UC4) for one frame's muscle levels.
-    cv::Mat render(const std::vector<double>& levels);
+    /// The next frame (CV_8UC4) for one frame's muscle levels, and the voice's mouth cue when it drives the
+    /// mouth (Compositor::compose).
+    cv::Mat render(const std::vector<double>& levels, std::optional<MouthShape> voice = {});
     /// Blend mode and cross-fade changed between frames; the cross-fade restarts.
     void setOptions(const RenderOptions& options);
     const RenderOptions& options() const { return options_; }
@@ -38,7 +39,8 @@ private:
     StateCrossFade fade_;
 };
 
-/// Calls `sink(frameIndex, bgra)` once per row of `curves`, in order. Throws coart::Error from the parts.
+/// Calls `sink(frameIndex, bgra)` once per row of `curves`, in order; `curves.mouth` (when not empty, one per row)
+/// is the voice's mouth. Throws coart::Error from the parts.
 void renderCurves(const Character& character, const MuscleCurves& curves, const RenderOptions& options,
                   const std::function<void(int, const cv::Mat&)>& sink);
 

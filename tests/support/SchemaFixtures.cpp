@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 
@@ -194,7 +195,7 @@ ActorModel schemaFixtureModel(const FaceTemplate& t)
     return m;
 }
 
-Character schemaFixtureCharacter(const FaceTemplate& t, long long clip)
+Character schemaFixtureCharacter(const FaceTemplate& t, long long clip, int version)
 {
     Character c;
     c.name = "fox";
@@ -219,6 +220,18 @@ Character schemaFixtureCharacter(const FaceTemplate& t, long long clip)
                 r.samples.push_back(std::move(s));
             }
         c.regions.push_back(std::move(r));
+    }
+    if (version >= 7) {
+        c.mouth.area = cv::Rect(8, 18, 16, 8);
+        c.mouth.mask = cv::Mat1b(c.mouth.area.size(), 0);
+        cv::ellipse(c.mouth.mask, cv::Point(8, 4), cv::Size(7, 3), 0, 0, 360, 255, cv::FILLED);
+        for (const char letter : std::string("ABCDEFX")) {
+            const auto k = static_cast<double>(letter - 'A');
+            MouthDrawing& d = c.mouth.drawings[static_cast<std::size_t>(shapeFromLetter(letter))];
+            d.image = cv::Mat(c.mouth.area.size(), CV_8UC4, cv::Scalar(20.0 * k, 200 - 7.0 * k, 60, 255));
+            d.provenance = letter == 'B' ? SampleProvenance{SampleProvenance::Kind::Clip, "", clip, 5}
+                                         : SampleProvenance{SampleProvenance::Kind::File, std::string("mouth-") + letter + ".png", 0, 0};
+        }
     }
     return c;
 }
@@ -265,7 +278,7 @@ void writeSchemaFixture(const fs::path& file, int version, const fs::path& sourc
             insertModelV1to4(c, version, actor, "default", model);
             modelId = c.scalar("SELECT max(id) FROM models");
         }
-        const Character fox = schemaFixtureCharacter(t, clip);
+        const Character fox = schemaFixtureCharacter(t, clip, version);
         const long long character = version >= 5 ? db::CharacterStore(c).save(fox) : insertCharacterV1to4(c, fox);
         const db::Take take = schemaFixtureTake(t, modelId, character, version >= 3);
         if (version >= 3)

@@ -22,8 +22,9 @@ FaceTemplate schemaFixtureTemplate(int version, const std::filesystem::path& sou
 /// Actor "ann"'s model: every region of `t` trained on an 8x8 toy region (PCA, testing::toyActorModel), landmarks with a reference face.
 ActorModel schemaFixtureModel(const FaceTemplate& t);
 /// Character "fox" on a 32x32 canvas: two regions of `t`, two states per muscle; state 1 of the first muscle
-/// was extracted from clip `clip`, frame 3.
-Character schemaFixtureCharacter(const FaceTemplate& t, long long clip);
+/// was extracted from clip `clip`, frame 3. From schema `version` 7 on it has mouth shapes A-F and X over an area
+/// of its own (fox has no mouth region), shape B extracted from the clip, frame 5.
+Character schemaFixtureCharacter(const FaceTemplate& t, long long clip, int version);
 /// Take "performance": 12 frames at 30 fps of `t`'s muscles; with region states when `analysed`.
 db::Take schemaFixtureTake(const FaceTemplate& t, long long model, long long character, bool analysed);
 
