@@ -159,7 +159,7 @@ target_compile_definitions(test_install PRIVATE COART_CMAKE_COMMAND="${CMAKE_COM
 add_library(coart_speech STATIC support/EspeakSpeech.h support/EspeakSpeech.cpp)
 target_link_libraries(coart_speech PUBLIC coart::lipsync PRIVATE espeak-ng::espeak-ng)
 coart_target_warnings(coart_speech)
-coart_add_test(test_voice LABEL core SOURCES test_voice.cpp LIBS coart::core coart_speech Qt6::Core TIMEOUT 300)
+coart_add_test(test_voice LABEL core SOURCES test_voice.cpp LIBS coart::core coart::svg coart_speech Qt6::Core TIMEOUT 300)
 add_dependencies(test_voice coart)
 # The accuracy and speed figures of docs/lipsync.md (run by hand: build/tests/lipsync_eval).
 add_executable(lipsync_eval lipsync_eval.cpp)

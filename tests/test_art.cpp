@@ -10,6 +10,7 @@
 #include "core/art/OpenRasterReader.h"
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
+#include "core/render/MouthShapes.h"
 #include "db/Project.h"
 
 #include <Magick++.h>
@@ -247,6 +248,45 @@ private slots:
         QCOMPARE(art.layers[1].offset, drawing()[1].rect.tl());
         QVERIFY(!art.layers[5].visible && art.layers[4].visible);
         checkDrawingImport(importLayeredAsNew(art, "drawn", defaultTemplate()), "drawing.ora");
+    }
+
+    // Layers named mouth/A … mouth/X (in a group "mouth" or as one name, any case) are the mouth shapes' drawings,
+    // cropped to the default mouth area (the mouth regions' union); a second layer for a shape and an unknown letter
+    // are listed as unmatched, and importing into the character again replaces the drawings it names only.
+    void mouthLayersAreMouthShapes()
+    {
+        const FaceTemplate t = defaultTemplate();
+        std::string why;
+        const auto a = layerTarget("Mouth/a", t, why);
+        QVERIFY2(a && a->kind == LayerTarget::Kind::Mouth && a->shape == MouthShape::A, why.c_str());
+        QVERIFY(layerTarget("face/mouth/X.png", t, why)->shape == MouthShape::X);
+        QVERIFY(!layerTarget("mouth/Q", t, why));
+        QVERIFY2(why.find("\"q\" is not one of A-H or X") != std::string::npos, why.c_str());
+        const cv::Rect left = placed("mouth-left").placement, right = placed("mouth-right").placement;
+        const cv::Rect mouth = left | right;
+        std::vector<ArtLayer> layers{{{}, "neutral", {0, 0, kCanvas.width, kCanvas.height}, {128, 128, 128, 255}}};
+        for (const char letter : std::string("ABCDEF"))
+            layers.push_back({{"mouth"}, std::string(1, letter), mouth, {10.0 * (letter - 'A'), 40, 200, 255}});
+        layers.push_back({{}, "mouth/h", mouth, {1, 2, 3, 255}});
+        layers.push_back({{}, "mouth/A", mouth, {9, 9, 9, 255}}); // a second A
+        layers.push_back({{}, "mouth/z", mouth, {9, 9, 9, 255}});
+        const QString file = path("mouths.ora");
+        coart::test::writeZip(file.toStdString(), oraEntries(layers));
+        const LayeredImport r = importLayeredAsNew(readLayeredFile(file.toStdString()), "talker", t);
+        const MouthShapes& m = r.character.mouth;
+        QCOMPARE(m.letters(), std::string("ABCDEFH"));
+        QVERIFY(m.talks());
+        QCOMPARE(m.area, mouth);
+        QCOMPARE(m.drawings[3].image.at<cv::Vec4b>(5, 5), cv::Vec4b(30, 40, 200, 255));
+        QCOMPARE(m.drawings[0].provenance.file, std::string("mouths.ora#mouth/A"));
+        QCOMPARE(r.unmatched.size(), std::size_t(2));
+        QVERIFY(r.unmatched[0].reason.find("a second layer for that mouth shape") != std::string::npos);
+        // Into the existing character: only D changes.
+        const QString update = path("mouth-d.ora");
+        coart::test::writeZip(update.toStdString(), oraEntries({{{}, "mouth/D", mouth, {7, 7, 7, 255}}}));
+        const LayeredImport again = importLayeredInto(readLayeredFile(update.toStdString()), r.character, t);
+        QCOMPARE(again.character.mouth.drawings[3].image.at<cv::Vec4b>(5, 5), cv::Vec4b(7, 7, 7, 255));
+        QCOMPARE(cv::norm(again.character.mouth.drawings[2].image, m.drawings[2].image, cv::NORM_INF), 0.0);
     }
 
     void psdImports()

@@ -13,6 +13,7 @@
 #include "ui/CharacterEditor.h"
 #include "ui/DiscretisationEditor.h"
 #include "ui/MainWindow.h"
+#include "ui/MouthShapesPane.h"
 #include "ui/PosePreview.h"
 #include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
@@ -24,6 +25,7 @@
 
 #include <QDropEvent>
 #include <QFile>
+#include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
@@ -256,6 +258,65 @@ private slots:
         const StateSample* s = nose.sample(snarl, 1);
         QCOMPARE(s->image.size(), nose.placement.size()); // scaled to the placement
         QCOMPARE(int(s->image.at<cv::Vec4b>(nose.placement.height / 2, nose.placement.width / 2)[1]), 255);
+    }
+
+    // The Mouth shapes pane (issue 25): a drop on a shape's slot stores the drawing cropped to the mouth area (the
+    // mouth regions' union), each drop one undoable step; the title names the basic shapes still missing and says
+    // when the character talks; undoing the first drop leaves no mouth shapes at all; clearing is a step too; art of
+    // another size asks to scale; a file that is not art is refused naming it, the project unchanged.
+    void mouthShapesAreDroppedAndUndone()
+    {
+        const QString file = path("mouth.coart");
+        auto w = windowWithCharacter(file);
+        ui::MouthShapesPane* pane = w->characterEditor()->mouthShapesPane();
+        QVERIFY(pane->isVisible() && pane->isEnabled());
+        QVERIFY(pane->title()->text().contains("missing: A, B, C, D, E, F"));
+        QVERIFY(stored(file, "kit").mouth.area.empty());
+        QVERIFY(dropFiles(pane->slot(MouthShape::A), {smilePng_}));
+        QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));
+        Character c = stored(file, "kit");
+        const cv::Rect area = (regionNamed(c, "mouth-left").placement | regionNamed(c, "mouth-right").placement);
+        QCOMPARE(c.mouth.area, area);
+        cv::Mat smile;
+        cv::cvtColor(cv::imread(smilePng_.toStdString()), smile, cv::COLOR_BGR2BGRA);
+        QVERIFY(samePixels(c.mouth.drawings[0].image, smile(area)));
+        QCOMPARE(QString::fromStdString(c.mouth.drawings[0].provenance.file), QString("smile.png"));
+        QVERIFY(pane->slot(MouthShape::A)->source().contains("smile.png"));
+        QVERIFY(pane->title()->text().contains("missing: B, C, D, E, F"));
+        for (const MouthShape s : {MouthShape::B, MouthShape::C, MouthShape::D, MouthShape::E, MouthShape::F})
+            QVERIFY(dropFiles(pane->slot(s), {smileSvg_}));
+        QVERIFY(stored(file, "kit").mouth.talks());
+        QVERIFY(pane->title()->text().contains("while the performer speaks"));
+        QUndoStack* stack = w->document()->undoStack();
+        QCOMPARE(stack->undoText(), QString("Set mouth shape F from smile.svg"));
+        // Clear D, then undo it; undo every drop: no mouth shapes, as before the first.
+        QVERIFY(pane->clear(MouthShape::D));
+        QVERIFY(!stored(file, "kit").mouth.has(MouthShape::D));
+        QVERIFY(!pane->clear(MouthShape::D)); // already empty: no step
+        stack->undo();
+        QVERIFY(stored(file, "kit").mouth.has(MouthShape::D));
+        for (int i = 0; i < 6; ++i)
+            stack->undo();
+        c = stored(file, "kit");
+        QVERIFY(c.mouth.area.empty() && c.mouth.empty());
+        QVERIFY(pane->title()->text().contains("missing: A, B"));
+        stack->redo();
+        QVERIFY(samePixels(stored(file, "kit").mouth.drawings[0].image, smile(area)));
+        // Another size asks; "no" stores nothing. Not art: refused, naming the file.
+        QByteArray before = projectBytes(file);
+        prompts_.answers = {"no"};
+        QVERIFY(!pane->dropFiles(MouthShape::G, {oddPng_}));
+        QVERIFY(prompts_.answers.isEmpty());
+        QCOMPARE(projectBytes(file), before);
+        const QString text = path("words.png");
+        QFile f(text);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("not a picture");
+        f.close();
+        QVERIFY(!pane->dropFiles(MouthShape::G, {text}));
+        QCOMPARE(prompts_.errors.size(), 1);
+        QVERIFY2(prompts_.errors.first().contains("words.png"), qPrintable(prompts_.errors.first()));
+        QCOMPARE(projectBytes(file), before);
     }
 
     void badFilesAreRefusedAndChangeNothing()

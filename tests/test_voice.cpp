@@ -10,6 +10,11 @@
 #include "core/lipsync/MouthCueFile.h"
 #include "core/lipsync/PhoneShapes.h"
 #include "core/model/FaceTemplate.h"
+#include "core/pipeline/VoicedCurves.h"
+#include "core/render/CharacterFolder.h"
+#include "core/render/FeatherMask.h"
+#include "core/render/RenderCurves.h"
+#include "core/svg/SvgRasterizer.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/CsvTable.h"
 #include "tests/support/EspeakSpeech.h"
@@ -27,6 +32,7 @@
 #include <memory>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 using namespace coart;
@@ -477,6 +483,100 @@ private slots:
         run = coart::test::runCoart(render + QStringList{"--lipsync", "--out", path("x.mp4")});
         QCOMPARE(run.code, 1);
         QCOMPARE(run.err.count('\n'), 1);
+    }
+
+    // A character with mouth drawings (pip) talks with them (issue 25). Driven by a smiling face and the spoken WAV's
+    // cues, rendered in process: every frame whose cue is voiced shows that cue's drawing in the mouth area, pixel
+    // for pixel where the area's feathered mask is full, instead of the smile; every silent (X) frame is exactly the
+    // face's own blend; the face's levels are not raised by the voice (the drawing opens the mouth). Then `coart
+    // render --lipsync` writes the same as an MP4 with sound: its voiced frames' mouths are nearer the cue's drawing
+    // than the face's smile.
+    void talkingCharacterShowsItsDrawings()
+    {
+        const Character pip = loadCharacterFolder(QString(qgetenv("COART_SOURCE_DIR")).toStdString() + "/characters/pip",
+                                                  ui::svgRasterizer());
+        QVERIFY(pip.mouth.talks());
+        const FaceTemplate t = defaultTemplate();
+        constexpr double fps = 24;
+        const int frames = static_cast<int>(speech_.duration * fps);
+        MuscleCurves face;
+        for (int i = 0; i < frames; ++i) {
+            face.frames.push_back(i);
+            face.times.push_back(i / fps);
+            std::vector<double> levels(t.muscles.size(), 0.0);
+            levels[static_cast<std::size_t>(t.muscleIndex("zygomaticus-major-left"))] = 0.7;
+            levels[static_cast<std::size_t>(t.muscleIndex("zygomaticus-major-right"))] = 0.7;
+            face.levels.push_back(levels);
+        }
+        LipSyncOptions o;
+        o.recognizer = "phonetic";
+        o.cues.fps = fps;
+        const LipSyncResult heard = lipSync(decodeAudio(wav_.toStdString()), o);
+        MuscleCurves voiced = face;
+        voiceTheCurves(pip, t, heard.cues, voiced);
+        QVERIFY(voiced.levels == face.levels);
+        QCOMPARE(static_cast<int>(voiced.mouth.size()), frames);
+        std::vector<cv::Mat> talking, smiling;
+        renderCurves(pip, voiced, {}, [&](int, const cv::Mat& f) { talking.push_back(f.clone()); });
+        renderCurves(pip, face, {}, [&](int, const cv::Mat& f) { smiling.push_back(f.clone()); });
+        const cv::Mat1b full = featherMask(pip.mouth.mask, pip.featherPixels) >= 1.0f;
+        int spoken = 0, silent = 0;
+        for (int i = 0; i < frames; ++i) {
+            const MouthShape cue = voiced.mouth[static_cast<std::size_t>(i)];
+            QCOMPARE(cue, shapeForFrame(heard.cues, i / fps, 1 / fps));
+            const std::string what = "frame " + std::to_string(i) + " (" + shapeLetter(cue) + ")";
+            if (cue == MouthShape::X) {
+                ++silent;
+                QVERIFY2(cv::norm(talking[static_cast<std::size_t>(i)], smiling[static_cast<std::size_t>(i)], cv::NORM_INF) == 0,
+                         what.c_str());
+                continue;
+            }
+            ++spoken;
+            const cv::Mat mouth = talking[static_cast<std::size_t>(i)](pip.mouth.area);
+            const cv::Mat& drawing = *pip.mouth.drawingFor(cue);
+            QVERIFY2(cv::norm(mouth, drawing, cv::NORM_INF, full) == 0, what.c_str());
+            QVERIFY2(cv::norm(smiling[static_cast<std::size_t>(i)](pip.mouth.area), drawing, cv::NORM_L1, full) > 0,
+                     what.c_str());
+        }
+        QVERIFY2(spoken > 20 && silent > 5, qPrintable(QString("%1 spoken, %2 silent").arg(spoken).arg(silent)));
+
+        // The same through the CLI, into an MP4 with the sound.
+        QFile csv(path("smile.csv"));
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        QByteArray header = "frame,time";
+        for (const auto& m : t.muscles)
+            header += "," + QByteArray::fromStdString(m.name);
+        csv.write(header + "\n");
+        for (int i = 0; i < frames; ++i) {
+            QByteArray row = QByteArray::number(i) + "," + QByteArray::number(i / fps, 'f', 5);
+            for (const double v : face.levels[static_cast<std::size_t>(i)])
+                row += "," + QByteArray::number(v);
+            csv.write(row + "\n");
+        }
+        csv.close();
+        const QString mp4 = path("pip-talks.mp4");
+        const coart::test::CliRun run = coart::test::runCoart(
+            {"render", "--folder", QString(qgetenv("COART_SOURCE_DIR")) + "/characters/pip", "--curves", csv.fileName(),
+             "--audio", wav_, "--lipsync", "--out", mp4});
+        QVERIFY2(run.code == 0, run.err.constData());
+        QVERIFY2(run.out.contains("sound from"), run.out.constData());
+        cv::VideoCapture in(mp4.toStdString(), cv::CAP_FFMPEG);
+        int compared = 0;
+        for (int i = 0; i < frames; ++i) {
+            cv::Mat f;
+            QVERIFY(in.read(f));
+            const MouthShape cue = voiced.mouth[static_cast<std::size_t>(i)];
+            if (cue == MouthShape::X)
+                continue;
+            cv::Mat drawn, smiled, shown = f(pip.mouth.area);
+            cv::cvtColor(*pip.mouth.drawingFor(cue), drawn, cv::COLOR_BGRA2BGR);
+            cv::cvtColor(smiling[static_cast<std::size_t>(i)](pip.mouth.area), smiled, cv::COLOR_BGRA2BGR);
+            const double toDrawing = cv::norm(shown, drawn, cv::NORM_L1, full), toSmile = cv::norm(shown, smiled, cv::NORM_L1, full);
+            QVERIFY2(toDrawing < toSmile, qPrintable(QString("frame %1 (%2): %3 from the drawing, %4 from the smile")
+                                                         .arg(i).arg(shapeLetter(cue)).arg(toDrawing).arg(toSmile)));
+            ++compared;
+        }
+        QCOMPARE(compared, spoken);
     }
 
     // `coart analyze --lipsync`: the cues join the face's curves, frame by frame, from the video's own track or from

@@ -21,6 +21,7 @@ target_sources(coart_ui PRIVATE
   ImageConvert.h ImageConvert.cpp
   AlignedPoints.h
   StateSlot.h StateSlot.cpp
+  MouthShapesPane.h MouthShapesPane.cpp
   DiscretisationEditor.h DiscretisationEditor.cpp
   PosePreview.h PosePreview.cpp
   RegionView.h RegionView.cpp
@@ -29,6 +30,7 @@ target_sources(coart_ui PRIVATE
   CharacterImports.h CharacterImports.cpp
   commands/DocumentCommand.h commands/DocumentCommand.cpp
   commands/CharacterCommands.h commands/CharacterCommands.cpp
+  commands/MouthShapeCommand.h commands/MouthShapeCommand.cpp
   commands/EntityCommands.h commands/EntityCommands.cpp
   LivePlot.h LivePlot.cpp
   LivePreview.h LivePreview.cpp

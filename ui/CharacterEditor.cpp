@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "ui/DiscretisationEditor.h"
+#include "ui/MouthShapesPane.h"
 #include "ui/PosePreview.h"
 #include "ui/ProjectDocument.h"
 #include "ui/RegionEditor.h"
@@ -16,7 +17,8 @@ namespace coart::ui {
 CharacterEditor::CharacterEditor(ProjectDocument& document, const StudioPrompts* prompts, QWidget* parent)
     : QWidget(parent), document_(document), title_(new QLabel(this)), split_(new QSplitter(Qt::Horizontal, this)),
       regions_(new RegionEditor(document, split_)), states_(new DiscretisationEditor(document, prompts)),
-      preview_(new PosePreview(document, split_)), statesTitle_(new QLabel)
+      mouth_(new MouthShapesPane(document, prompts)), preview_(new PosePreview(document, split_)),
+      statesTitle_(new QLabel)
 {
     setObjectName("characterEditor");
     auto* layout = new QVBoxLayout(this);
@@ -28,6 +30,7 @@ CharacterEditor::CharacterEditor(ProjectDocument& document, const StudioPrompts*
     sl->setContentsMargins(0, 0, 0, 0);
     sl->addWidget(statesTitle_);
     sl->addWidget(states_, 1);
+    sl->addWidget(mouth_); // the voice's drawings, below the region's states (issue 25)
     split_->addWidget(regions_);
     split_->addWidget(statesPane);
     split_->addWidget(preview_);
@@ -54,6 +57,7 @@ void CharacterEditor::setCharacter(long long id)
     regions_->setCharacter(id);
     states_->setCharacter(id);
     states_->setRegion({});
+    mouth_->setCharacter(id);
     preview_->setCharacter(id);
     updateTitle();
 }

@@ -11,6 +11,7 @@ class QSplitter;
 namespace coart::ui {
 
 class DiscretisationEditor;
+class MouthShapesPane;
 class PosePreview;
 class ProjectDocument;
 class RegionEditor;
@@ -26,6 +27,7 @@ public:
 
     RegionEditor* regionEditor() const { return regions_; }
     DiscretisationEditor* discretisationEditor() const { return states_; }
+    MouthShapesPane* mouthShapesPane() const { return mouth_; }
     PosePreview* posePreview() const { return preview_; }
     QSplitter* splitter() const { return split_; }
 
@@ -38,6 +40,7 @@ private:
     QSplitter* split_;
     RegionEditor* regions_;
     DiscretisationEditor* states_;
+    MouthShapesPane* mouth_;
     PosePreview* preview_;
     QLabel* statesTitle_;
 };

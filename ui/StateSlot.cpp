@@ -21,7 +21,8 @@ constexpr int kThumb = 76;
 } // namespace
 
 StateSlot::StateSlot(int muscle, int state, QWidget* parent)
-    : QFrame(parent), muscle_(muscle), state_(state), picture_(new QLabel(this)), caption_(new QLabel(this))
+    : QFrame(parent), muscle_(muscle), state_(state), label_(QString::number(state)),
+      clearText_(tr("Clear (back to neutral)")), picture_(new QLabel(this)), caption_(new QLabel(this))
 {
     setObjectName(QString("slot-%1-%2").arg(muscle).arg(state));
     setFrameShape(QFrame::StyledPanel);
@@ -46,12 +47,18 @@ StateSlot::StateSlot(int muscle, int state, QWidget* parent)
 void StateSlot::setPicture(const QImage& image, const QString& source)
 {
     picture_->setPixmap(QPixmap::fromImage(image.scaled(kThumb, kThumb, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
-    const QString text = QString("%1 · %2").arg(state_).arg(source);
+    const QString text = QString("%1 · %2").arg(label_, source);
     caption_->setText(caption_->fontMetrics().elidedText(text, Qt::ElideMiddle, kThumb));
     caption_->setToolTip(text);
 }
 
 QString StateSlot::source() const { return caption_->toolTip(); }
+
+void StateSlot::setLabel(const QString& label, const QString& clearText)
+{
+    label_ = label;
+    clearText_ = clearText;
+}
 
 QStringList StateSlot::artFiles(const QMimeData* mime)
 {
@@ -99,8 +106,9 @@ void StateSlot::contextMenuEvent(QContextMenuEvent* event)
         return;
     QMenu menu(this);
     menu.addAction(tr("Choose File…"), this, &StateSlot::chooseRequested);
-    menu.addAction(tr("From a Clip Frame…"), this, &StateSlot::clipFrameRequested);
-    menu.addAction(tr("Clear (back to neutral)"), this, &StateSlot::clearRequested);
+    if (clipFrames_)
+        menu.addAction(tr("From a Clip Frame…"), this, &StateSlot::clipFrameRequested);
+    menu.addAction(clearText_, this, &StateSlot::clearRequested);
     menu.exec(event->globalPos());
 }
 

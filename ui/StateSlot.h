@@ -3,6 +3,7 @@
 // number and where the sample came from (a file's name, a clip and frame, or "neutral" for a placeholder). It
 // accepts PNG and SVG files dropped from a file manager (real file URLs); a click asks for a file; its context
 // menu also takes a frame of a training clip (ClipFramePicker) or clears it. State 0 is the neutral face and takes no drops.
+// The mouth shapes pane (MouthShapesPane) reuses it with a shape's letter for the state's number and without clip frames.
 #include <QFrame>
 #include <QStringList>
 
@@ -20,6 +21,10 @@ public:
     int state() const { return state_; }
     void setPicture(const QImage& image, const QString& source);
     QString source() const;
+    /// What the caption shows before the source (the state's number unless set), and the clear action's text.
+    void setLabel(const QString& label, const QString& clearText);
+    /// Whether the context menu offers a frame of a training clip (default true).
+    void setClipFramesOffered(bool offered) { clipFrames_ = offered; }
 
     /// The local files of a drop that the studio reads as art (PNG, SVG), in name order.
     static QStringList artFiles(const QMimeData* mime);
@@ -39,6 +44,8 @@ protected:
 
 private:
     int muscle_, state_;
+    QString label_, clearText_;
+    bool clipFrames_ = true;
     QLabel* picture_;
     QLabel* caption_;
 };

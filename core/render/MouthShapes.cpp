@@ -86,7 +86,12 @@ void setMouthDrawing(Character& c, MouthShape shape, MouthDrawing drawing)
     c.mouth.drawings[static_cast<std::size_t>(shape)] = std::move(drawing);
 }
 
-void clearMouthDrawing(Character& c, MouthShape shape) { c.mouth.drawings[static_cast<std::size_t>(shape)] = {}; }
+void clearMouthDrawing(Character& c, MouthShape shape)
+{
+    c.mouth.drawings[static_cast<std::size_t>(shape)] = {};
+    if (c.mouth.empty())
+        c.mouth = {}; // the last one: the character is again one without mouth shapes (undoing the first set)
+}
 
 MouthDrawing mouthDrawingFromArt(const cv::Mat& art, const Character& c, const MouthShapes& mouth, bool scale,
                                  const std::string& file)

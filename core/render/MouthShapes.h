@@ -43,7 +43,8 @@ MouthDrawing mouthDrawingFromArt(const cv::Mat& art, const Character& character,
 void ensureMouthArea(Character& character);
 /// Puts `drawing` in the slot of `shape` (ensureMouthArea first). Does not validate (the store does).
 void setMouthDrawing(Character& character, MouthShape shape, MouthDrawing drawing);
-/// Empties the slot of `shape`; the area stays, so the other drawings keep their size.
+/// Empties the slot of `shape`; the area stays while other drawings use it (they keep their size), and goes with
+/// the last one.
 void clearMouthDrawing(Character& character, MouthShape shape);
 
 /// Throws coart::Error naming the character and the shape: drawings without an area, an area outside the canvas, a
