@@ -801,6 +801,21 @@ private slots:
         const Run bad = coartCli({"render", "--folder", folder, "--curves", csv.fileName(), "--out", tmp.filePath("x"), "--blend", "cubic"});
         QCOMPARE(bad.code, 1);
         QVERIFY2(bad.err.startsWith("coart render: blend mode \"cubic\""), bad.err.constData());
+        // Mouth shapes (issue 25): check lists them; set-mouth is the Mouth shapes pane's twin.
+        const Run check = coartCli({"character", "check", folder});
+        QVERIFY2(check.out.contains("mouth shapes ABCDEFGHX"), check.out.constData());
+        const QString project = tmp.filePath("p.coart");
+        QCOMPARE(coartCli({"new", project}).code, 0);
+        QCOMPARE(coartCli({"character", "import", project, folder}).code, 0);
+        const Run cleared = coartCli({"character", "set-mouth", project, "pip", "--shape", "d", "--clear"});
+        QVERIFY2(cleared.code == 0 && cleared.out.contains("mouth shapes ABCEFGHX"), cleared.out.constData());
+        QVERIFY(cv::imwrite(tmp.filePath("open.png").toStdString(), cv::Mat(480, 400, CV_8UC3, cv::Scalar(40, 40, 120))));
+        const Run set = coartCli({"character", "set-mouth", project, "pip", "--shape", "D", tmp.filePath("open.png")});
+        QVERIFY2(set.code == 0 && set.out.contains("(mouth shapes ABCDEFGHX: talks)"), set.out.constData());
+        const Run badShape = coartCli({"character", "set-mouth", project, "pip", "--shape", "Q", "--clear"});
+        QCOMPARE(badShape.code, 1);
+        QVERIFY2(badShape.err.contains("\"Q\" is not a mouth shape") && badShape.err.count('\n') == 1,
+                 badShape.err.constData());
         const Run missing = coartCli({"character", "sheet", "--folder", tmp.filePath("none"), "--out", tmp.filePath("s.png")});
         QCOMPARE(missing.code, 1);
         QCOMPARE(missing.err.count('\n'), 1);

@@ -59,6 +59,7 @@ MouthShapesPane::MouthShapesPane(ProjectDocument& document, const StudioPrompts*
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setWidgetResizable(true);
+    scroll->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed); // its width is the column's, not the strip's
     auto* strip = new QWidget(scroll);
     auto* row = new QHBoxLayout(strip);
     row->setContentsMargins(0, 0, 0, 0);

@@ -6,6 +6,7 @@
 #include "core/io/SizeText.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterSheet.h"
+#include "core/render/MouthShapes.h"
 #include "core/render/SampleArt.h"
 #include "db/CharacterEdits.h"
 #include "db/ProjectEntities.h"
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cctype>
 #include <iostream>
 
 namespace coart::cli {
@@ -45,7 +47,10 @@ void addCheck(CLI::App* cmd)
         const Character c = loadCharacterFromFolder(folder);
         std::cout << folder << ": character \"" << c.name << "\", " << c.neutral.cols << "x" << c.neutral.rows
                   << ", " << c.regions.size() << " regions, " << db::characterStateCount(c) << " states, feather "
-                  << c.featherPixels << " px\n";
+                  << c.featherPixels << " px";
+        if (!c.mouth.empty())
+            std::cout << ", mouth shapes " << c.mouth.letters() << (c.mouth.talks() ? "" : " (A-F needed to talk)");
+        std::cout << "\n";
     });
 }
 
@@ -239,6 +244,42 @@ void addSetSample(CLI::App* cmd)
     });
 }
 
+// The twin of a drop on (or a clear of) the studio's Mouth shapes pane.
+void addSetMouth(CLI::App* cmd)
+{
+    auto* sub = cmd->add_subcommand("set-mouth", "Set one mouth shape's drawing from a PNG or SVG file (or clear it)");
+    static std::string project, name, shape, file;
+    static bool scale = false, clear = false;
+    sub->add_option("PROJECT", project, "The project file (*.coart)")->required();
+    sub->add_option("NAME", name, "The character")->required();
+    sub->add_option("--shape", shape, "The mouth shape: A-H or X (docs/lipsync.md)")->required();
+    auto* f = sub->add_option("FILE", file, "Art at the canvas size (cropped to the mouth area) or at the area's size");
+    sub->add_flag("--scale", scale, "Scale art of any other size to the mouth area");
+    sub->add_flag("--clear", clear, "Remove the drawing instead")->excludes(f);
+    sub->callback([] {
+        if (shape.size() != 1)
+            throw Error("--shape \"" + shape + "\" is not a mouth shape (A-H or X)");
+        const MouthShape s = shapeFromLetter(static_cast<char>(std::toupper(static_cast<unsigned char>(shape[0]))));
+        db::Project p = db::Project::open(project);
+        const long long id = characterId(p, name);
+        if (clear) {
+            const Character c = db::clearMouthDrawing(p, id, s);
+            std::cout << project << ": character \"" << name << "\" mouth shape " << shapeLetter(s)
+                      << " cleared (mouth shapes " << (c.mouth.empty() ? std::string("none") : c.mouth.letters()) << ")\n";
+            return;
+        }
+        if (file.empty())
+            throw Error("set-mouth: give FILE, or --clear");
+        Character c = p.characters().load(id);
+        ensureMouthArea(c);
+        const cv::Mat art = loadArt(file, c.canvas(), ui::svgRasterizer(), file);
+        c = db::setMouthDrawing(p, id, s, mouthDrawingFromArt(art, c, c.mouth, scale, file));
+        std::cout << project << ": character \"" << name << "\" mouth shape " << shapeLetter(s) << " <- " << file
+                  << " (mouth shapes " << c.mouth.letters() << (c.mouth.talks() ? ": talks" : ": A-F needed to talk")
+                  << ")\n";
+    });
+}
+
 } // namespace
 
 void addCharacterCommand(CLI::App& app)
@@ -255,6 +296,7 @@ void addCharacterCommand(CLI::App& app)
     addCopy(cmd);
     addSetStates(cmd);
     addSetSample(cmd);
+    addSetMouth(cmd);
     addCharacterImportLayered(cmd);
     addCharacterExtract(cmd);
 }
