@@ -73,6 +73,15 @@ void compareCharacters(const coart::Character& a, const coart::Character& b)
             QCOMPARE(s.provenance.file, t->provenance.file);
         }
     }
+    // The mouth shapes (issue 25), pixel for pixel.
+    QCOMPARE(a.mouth.area, b.mouth.area);
+    QCOMPARE(a.mouth.letters(), b.mouth.letters());
+    if (!a.mouth.area.empty())
+        QVERIFY(samePixels(a.mouth.mask, b.mouth.mask));
+    for (std::size_t i = 0; i < a.mouth.drawings.size(); ++i) {
+        QVERIFY(samePixels(a.mouth.drawings[i].image, b.mouth.drawings[i].image));
+        QCOMPARE(a.mouth.drawings[i].provenance.file, b.mouth.drawings[i].provenance.file);
+    }
 }
 
 } // namespace
@@ -218,6 +227,19 @@ private slots:
                     ++images;
                 }
             }
+        }
+        // pip's nine mouth shapes and the mouth area's mask (docs/character-pack.md).
+        QCOMPARE(a.mouth.letters(), std::string("ABCDEFGHX"));
+        const auto& mouth = m["mouth"];
+        QVERIFY(samePixels(cv::imdecode(byName.at(mouth["mask"]), cv::IMREAD_UNCHANGED), a.mouth.mask));
+        ++images;
+        QCOMPARE(mouth["shapes"].size(), std::size_t(9));
+        for (const auto& sj : mouth["shapes"]) {
+            const coart::MouthShape shape = coart::shapeFromLetter(sj["shape"].get<std::string>().at(0));
+            QCOMPARE(sj["image"].get<std::string>(), "mouth/" + sj["shape"].get<std::string>() + ".png");
+            QVERIFY(samePixels(cv::imdecode(byName.at(sj["image"]), cv::IMREAD_UNCHANGED),
+                               a.mouth.drawings[static_cast<std::size_t>(shape)].image));
+            ++images;
         }
         QCOMPARE(entries.size(), images + 1); // + the manifest: nothing else in the pack
 

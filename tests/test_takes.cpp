@@ -12,8 +12,11 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <opencv2/videoio.hpp>
 
 #include <filesystem>
 
@@ -148,6 +151,71 @@ private slots:
             same += readAll(path("take-frames/" + png)) == readAll(path("render-frames/" + png));
         QVERIFY2(same >= kFrames - 1, qPrintable(QString("%1 of %2 frames identical").arg(same).arg(kFrames)));
         QVERIFY(readAll(path("take-frames/frame_00000.png")) != readAll(path("take-frames/frame_00029.png")));
+    }
+
+    // `coart take render --audio F --lipsync` (issue 25): the voice in F drives pip's mouth with its drawings. Against
+    // the same take rendered with the sound but without --lipsync: the frames whose cue (`coart lipsync`, Rhubarb's
+    // TSV) is voiced differ in pip's mouth area (80,318 240x100), the silent ones match; --lipsync without --audio
+    // is refused in one line.
+    void takeRenderTalksWithTheVoice()
+    {
+        // The words after 0.5 s of silence (ffmpeg's adelay): the take's first frames are silent, the rest voiced.
+        QProcess espeak;
+        espeak.start("espeak-ng", {"-w", path("words.wav"), "Hello, Bob. Maybe a big pie?"});
+        QVERIFY2(espeak.waitForFinished(30000) && espeak.exitCode() == 0, espeak.readAllStandardError().constData());
+        QProcess delay;
+        delay.start("ffmpeg", {"-hide_banner", "-loglevel", "error", "-y", "-i", path("words.wav"), "-af", "adelay=500",
+                               path("hello.wav")});
+        QVERIFY2(delay.waitForFinished(30000) && delay.exitCode() == 0, delay.readAllStandardError().constData());
+        const Run talk = runCli({"take", "render", project(), "first", "--character", "pip", "--audio", path("hello.wav"),
+                                 "--lipsync", "--out", path("talk.mp4")});
+        QVERIFY2(talk.code == 0, talk.err.constData());
+        QVERIFY2(talk.out.contains("sound from"), talk.out.constData());
+        QCOMPARE(runCli({"take", "render", project(), "first", "--character", "pip", "--audio", path("hello.wav"),
+                         "--out", path("quiet.mp4")}).code, 0);
+        QCOMPARE(runCli({"lipsync", path("hello.wav"), "--out", path("hello.tsv"), "--recognizer", "phonetic", "--fps",
+                         "30"}).code, 0);
+        std::vector<std::pair<double, char>> cues; // start, shape
+        for (const QByteArray& line : readAll(path("hello.tsv")).trimmed().split('\n')) {
+            const QList<QByteArray> cells = line.split('\t');
+            QCOMPARE(cells.size(), 2);
+            cues.emplace_back(cells[0].toDouble(), cells[1].at(0));
+        }
+        cv::VideoCapture a(path("talk.mp4").toStdString(), cv::CAP_FFMPEG), b(path("quiet.mp4").toStdString(), cv::CAP_FFMPEG);
+        const cv::Rect mouth(80, 318, 240, 100);
+        int voiced = 0, silent = 0;
+        for (int i = 0; i < kFrames; ++i) {
+            cv::Mat fa, fb;
+            QVERIFY(a.read(fa) && b.read(fb));
+            const double t = i / 30.0;
+            char shape = 'X';
+            for (const auto& [start, s] : cues)
+                if (start <= t + 1e-9)
+                    shape = s;
+            cv::Mat diff;
+            cv::absdiff(fa(mouth), fb(mouth), diff);
+            const double change = cv::mean(diff)[0];
+            // A closure between two other shapes can fall inside a frame (the frame then shows it): test the
+            // frames whose cue is the same at their start and end.
+            char atEnd = 'X';
+            for (const auto& [start, s] : cues)
+                if (start <= t + 1 / 30.0 - 1e-9)
+                    atEnd = s;
+            if (shape != atEnd)
+                continue;
+            if (shape == 'X') {
+                ++silent;
+                QVERIFY2(change < 1.0, qPrintable(QString("silent frame %1 changed: %2").arg(i).arg(change)));
+            } else {
+                ++voiced;
+                // Ⓐ, closed, differs least from pip's resting mouth (measured: 2.5 of 255 on average over the area).
+                QVERIFY2(change > 1.5, qPrintable(QString("frame %1 (%2) barely changed: %3").arg(i).arg(shape).arg(change)));
+            }
+        }
+        QVERIFY2(voiced >= 6 && silent >= 6, qPrintable(QString("%1 voiced, %2 silent frames").arg(voiced).arg(silent)));
+        QVERIFY_FAILS(runCli({"take", "render", project(), "first", "--character", "pip", "--lipsync", "--out",
+                              path("x.mp4")}),
+                      "--lipsync needs the voice in --audio FILE");
     }
 
     void truncatedVideoKeepsTheTakeSoFar()
