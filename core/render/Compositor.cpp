@@ -68,7 +68,9 @@ cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, std::optional<M
     cv::Mat frame = c.neutral.clone();
     // The voice speaks (a cue other than rest) and the character has its drawings: the drawing takes the place of
     // the mouth regions, at the first one's place in the order, so regions drawn after them still lie on top.
-    const cv::Mat* drawing = voice && *voice != MouthShape::X ? c.mouth.drawingFor(*voice) : nullptr;
+    // (mouthAlpha_ is empty when the character did not talk when this compositor was made.)
+    const cv::Mat* drawing =
+        voice && *voice != MouthShape::X && !mouthAlpha_.empty() ? c.mouth.drawingFor(*voice) : nullptr;
     bool mouthLaid = false;
     const auto layMouth = [&] {
         layElement(frame(c.mouth.area), mouthAlpha_, {{drawing, 1.0f}});
