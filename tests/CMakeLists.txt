@@ -64,7 +64,7 @@ coart_add_test(test_actor LABEL core SOURCES test_actor.cpp LIBS coart_testsuppo
 coart_add_test(test_face LABEL core SOURCES test_face.cpp LIBS coart::core coart::synth Qt6::Core)
 add_dependencies(test_face coart)
 target_compile_definitions(test_face PRIVATE COART_DLIB_MODEL_PATH="${COART_DLIB_MODEL_PATH}") # DataPaths' fallback
-coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::svg)
+coart_add_test(test_render LABEL core SOURCES test_render.cpp LIBS coart::core coart::svg libzip::zip)
 add_dependencies(test_render coart)
 # Characters in projects and character packs, through the CLI; the hostile zips are built with libzip.
 coart_add_test(test_pack LABEL app SOURCES test_pack.cpp LIBS coart::core coart::db libzip::zip Qt6::Core)
@@ -170,7 +170,7 @@ target_compile_definitions(test_install PRIVATE COART_CMAKE_COMMAND="${CMAKE_COM
 add_library(coart_speech STATIC support/EspeakSpeech.h support/EspeakSpeech.cpp)
 target_link_libraries(coart_speech PUBLIC coart::lipsync PRIVATE espeak-ng::espeak-ng)
 coart_target_warnings(coart_speech)
-coart_add_test(test_voice LABEL core SOURCES test_voice.cpp LIBS coart::core coart_speech Qt6::Core TIMEOUT 300)
+coart_add_test(test_voice LABEL core SOURCES test_voice.cpp LIBS coart::core coart::svg coart_speech Qt6::Core TIMEOUT 300)
 add_dependencies(test_voice coart)
 # The accuracy and speed figures of docs/lipsync.md (run by hand: build/tests/lipsync_eval).
 add_executable(lipsync_eval lipsync_eval.cpp)
