@@ -163,7 +163,7 @@ void mapMouth(const LayeredImage& art, const Sorted& s, LayeredImport& out)
         throw Error(art.file + ": " + e.what());
     }
     for (const auto& [shape, layer] : s.mouth) {
-        MouthDrawing d = mouthDrawingFromArt(onCanvas(*layer, art.canvas), c, c.mouth, false,
+        MouthDrawing d = mouthDrawingFromArt(layerOnCanvas(*layer, art.canvas), c, c.mouth, false,
                                              art.file + ": layer " + inQuotes(layer->path()));
         d.provenance.file = fileName(art) + "#" + layer->path();
         c.mouth.drawings[static_cast<std::size_t>(shape)] = std::move(d);
