@@ -25,6 +25,7 @@
 #include "ui/commands/CharacterCommands.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileSystemModel>
 #include <QProcess>
@@ -32,6 +33,8 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <functional>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -61,8 +64,9 @@ void readBehindSqlite(const QString& file)
 }
 
 // Lists `folder` in `dialog` as a user who opens it sees it, and waits until the dialog has looked up the icon
-// and the type of every file there (its model gathers them on a thread), then closes it.
-void browse(QFileDialog& dialog, const QString& folder, int expectedFiles)
+// and the type of every file there (its model gathers them on a thread), then closes it. With `until`, it goes
+// on asking (up to 20 s) until `until()` holds: on a loaded machine the gatherer thread takes its time.
+void browse(QFileDialog& dialog, const QString& folder, int expectedFiles, const std::function<bool()>& until = {})
 {
     dialog.setDirectory(folder);
     dialog.setViewMode(QFileDialog::Detail); // the Type column too
@@ -71,7 +75,9 @@ void browse(QFileDialog& dialog, const QString& folder, int expectedFiles)
     QVERIFY(model);
     const QModelIndex root = model->index(folder);
     QTRY_VERIFY_WITH_TIMEOUT(model->rowCount(root) >= expectedFiles, 10000);
-    for (int pass = 0; pass < 3; ++pass) {
+    QElapsedTimer waited;
+    waited.start();
+    for (int pass = 0; until ? !until() && waited.elapsed() < 20000 : pass < 3; ++pass) {
         for (int row = 0; row < model->rowCount(root); ++row) {
             model->data(model->index(row, 0, root), Qt::DecorationRole);
             model->data(model->index(row, 2, root), Qt::DisplayRole);
@@ -126,7 +132,7 @@ private slots:
         {
             QFileDialog stock(&w, "stock");
             stock.setOption(QFileDialog::DontUseNativeDialog);
-            browse(stock, folder, 3);
+            browse(stock, folder, 3, [&] { return !studioHoldsLocks(path); });
         }
         QVERIFY2(!studioHoldsLocks(path), "Qt's default dialog no longer cancels the locks: the hazard is gone?");
         // The document notices (its timer does this once a second) and takes them again.
