@@ -6,9 +6,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <thread>
 
 namespace coart::db {
 
@@ -107,10 +109,22 @@ void Connection::open()
 
 Connection::Lock Connection::lock() const
 {
-    Lock l(mutex_, std::defer_lock);
-    if (!l.try_lock_for(kBusyTimeout))
-        throw Error(name() + ": the project is busy with another step (waited " +
-                    std::to_string(kBusyTimeout.count() / 1000) + " s): try again when it has finished");
+    // Not try_lock_for: libstdc++ implements it with pthread_mutex_clocklock, which ThreadSanitizer does not
+    // intercept (google/sanitizers#1620), so `make tsan` saw every unlock of this mutex as an unlock of an unlocked
+    // mutex and none of the order it gives. A try_lock loop is what TSan sees, and what ships: waiting here is
+    // rare (another thread's step), and polling at 0.2–2 ms costs nothing measurable.
+    Lock l(mutex_, std::try_to_lock);
+    if (!l.owns_lock()) {
+        const auto deadline = std::chrono::steady_clock::now() + kBusyTimeout;
+        std::chrono::microseconds pause{200};
+        while (!l.try_lock()) {
+            if (std::chrono::steady_clock::now() >= deadline)
+                throw Error(name() + ": the project is busy with another step (waited " +
+                            std::to_string(kBusyTimeout.count() / 1000) + " s): try again when it has finished");
+            std::this_thread::sleep_for(pause);
+            pause = std::min(pause * 2, std::chrono::microseconds{2000});
+        }
+    }
     checkOpen();
     return l;
 }

@@ -43,7 +43,7 @@ public:
 
     /// The connection's thread lock (see the class comment). lock() waits up to the busy timeout, then throws;
     /// tryLock() never waits (the GUI thread's periodic checks and the take recorder use it).
-    using Lock = std::unique_lock<std::recursive_timed_mutex>;
+    using Lock = std::unique_lock<std::recursive_mutex>;
     Lock lock() const;
     Lock tryLock() const;
 
@@ -86,7 +86,7 @@ private:
     bool takesLocks_ = true;
     sqlite3* db_ = nullptr;
     std::string lost_; ///< why the last reopen() failed
-    mutable std::recursive_timed_mutex mutex_;
+    mutable std::recursive_mutex mutex_;
 };
 
 /// A prepared statement. Bind by 1-based index, step, read columns by 0-based index.
