@@ -32,11 +32,13 @@ function(coart_add_test name)
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
   elseif(COART_TSAN)
     # `make tsan`: a data race ends the process (exit code 66) and is logged to tsan-logs/, which the Makefile
-    # prints. Qt, OpenCV and dlib are not instrumented: what their own synchronisation hides from TSan is in
-    # tests/sanitizers/tsan.supp, each entry with its reason.
+    # prints. Qt, OpenCV (with TBB) and dlib are not instrumented: the memory calls they make themselves
+    # (memmove, new/delete inside Qt's and TBB's thread pools, QtTest's watchdog) are not judged
+    # (ignore_noninstrumented_modules), so TSan reports what the project's code does; what remains of their own
+    # synchronisation is in tests/sanitizers/tsan.supp, each entry with its reason.
     set(logs "${PROJECT_BINARY_DIR}/tsan-logs")
     list(APPEND env
-      "TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:log_path=${logs}/tsan:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp"
+      "TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:ignore_noninstrumented_modules=1:log_path=${logs}/tsan:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp"
       "QTEST_FUNCTION_TIMEOUT=1800000")
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
   endif()
