@@ -35,10 +35,12 @@ function(coart_add_test name)
     # prints. Qt, OpenCV (with TBB) and dlib are not instrumented: the memory calls they make themselves
     # (memmove, new/delete inside Qt's and TBB's thread pools, QtTest's watchdog) are not judged
     # (ignore_noninstrumented_modules), so TSan reports what the project's code does; what remains of their own
-    # synchronisation is in tests/sanitizers/tsan.supp, each entry with its reason.
+    # synchronisation is in tests/sanitizers/tsan.supp, each entry with its reason. die_after_fork=0: the tests
+    # start other programs (coart, a second writer) with QProcess, whose child starts a thread before its exec;
+    # TSan would end that child, and the test with it.
     set(logs "${PROJECT_BINARY_DIR}/tsan-logs")
     list(APPEND env
-      "TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:ignore_noninstrumented_modules=1:log_path=${logs}/tsan:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp"
+      "TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:ignore_noninstrumented_modules=1:die_after_fork=0:log_path=${logs}/tsan:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp"
       "QTEST_FUNCTION_TIMEOUT=1800000")
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
   endif()
