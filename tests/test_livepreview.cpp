@@ -302,6 +302,10 @@ private slots:
         QVERIFY(character);
         QCOMPARE(character->currentText(), QString("pip"));
         QVERIFY(!player->characterImage().isNull());
+        // "(no character)" chosen on purpose survives the list's reload (a change anywhere in the project).
+        character->setCurrentIndex(0);
+        w.document()->contentsChanged();
+        QCOMPARE(character->currentText(), QString("(no character)"));
         QVERIFY(player->setCharacter("pip"));
         // Each frame shown is the compositor's picture of the take's stored levels, as `coart take render` draws it.
         const db::Take take = w.project()->takes().load(info->id);

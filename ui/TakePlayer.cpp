@@ -70,6 +70,7 @@ void TakePlayer::buildUi()
     characterBox_->setObjectName("takeCharacter");
     connect(characterBox_, &QComboBox::currentIndexChanged, this, [this] {
         character_ = characterBox_->currentData().toLongLong();
+        noneChosen_ = character_ == 0; // (reloadCharacters blocks this signal: only a choice gets here)
         compositor_.reset();
         showFrame();
     });
@@ -162,7 +163,8 @@ void TakePlayer::reloadCharacters()
     // The character shown stays; with none yet (the player is made when the project opens, before any take is
     // chosen) or when it was removed, the first character, as the live preview picks: "(no character)" found by
     // its id 0 would leave a player that shows nothing although the project has characters (issue 27).
-    int index = keep ? characterBox_->findData(keep) : -1;
+    // "(no character)" chosen on purpose stays chosen.
+    int index = keep ? characterBox_->findData(keep) : (noneChosen_ ? 0 : -1);
     if (index < 0)
         index = characterBox_->count() > 1 ? 1 : 0;
     characterBox_->setCurrentIndex(std::max(0, index));

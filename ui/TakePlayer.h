@@ -80,6 +80,7 @@ private:
     long long take_ = 0;
     db::Take loaded_;
     long long character_ = 0;
+    bool noneChosen_ = false; ///< the user chose "(no character)": a reload keeps it
     BlendMode blend_ = BlendMode::Hard;
     std::unique_ptr<Character> characterCopy_; // the compositor keeps a reference: a copy the document cannot replace
     std::unique_ptr<Compositor> compositor_;
