@@ -34,12 +34,6 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 
 QString pipFolder() { return qEnvironmentVariable("COART_SOURCE_DIR") + "/characters/pip"; }
 
-QByteArray fileBytes(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 } // namespace
 
 class TestStudioSteps : public QObject {
