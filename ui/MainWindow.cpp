@@ -518,13 +518,15 @@ void MainWindow::newCharacter()
     // width and height (512x512 when it declares none).
     const std::string what = "the neutral face of \"" + name.toStdString() + "\"";
     cv::Size own(512, 512);
+    cv::Mat neutral;
     try {
         if (QFileInfo(file).suffix().compare("svg", Qt::CaseInsensitive) == 0) {
             const cv::Size declared = svgDeclaredSize(readTextFile(file.toStdString(), what));
             if (!declared.empty() && declared.width <= int(kMaxArtSide) && declared.height <= int(kMaxArtSide))
                 own = declared;
         }
-        own = loadArt(file.toStdString(), own, svgRasterizer(), what).size();
+        neutral = loadArt(file.toStdString(), own, svgRasterizer(), what);
+        own = neutral.size();
     } catch (const std::exception& e) {
         reportError(tr("Cannot create the character"), file, q(e.what()));
         return;
@@ -535,9 +537,11 @@ void MainWindow::newCharacter()
     try {
         const cv::Size canvas =
             canvasText.isEmpty() ? own : parseSizeText(canvasText.toStdString(), "canvas", 1, int(kMaxArtSide));
-        const cv::Mat art = loadArt(file.toStdString(), canvas, svgRasterizer(), what);
+        // Read again only for another canvas (an SVG is drawn anew at that size rather than scaled).
+        if (canvas != own)
+            neutral = loadArt(file.toStdString(), canvas, svgRasterizer(), what);
         auto* command = new AddCharacterCommand(
-            *document_, coart::newCharacter(name.toStdString(), art, canvas, document_->faceTemplate()),
+            *document_, coart::newCharacter(name.toStdString(), neutral, canvas, document_->faceTemplate()),
             tr("New character %1").arg(name));
         if (document_->push(command))
             editCharacter(command->characterId());
