@@ -148,6 +148,8 @@ add_dependencies(test_takes coart)
 # The studio's live preview and take player: a synthetic actor trained through the CLI previews, records, renders.
 coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio)
 add_dependencies(test_livepreview coart)
+coart_add_test(test_studio_crash LABEL ui SOURCES test_studio_crash.cpp support/ScriptedPrompts.h LIBS coart::ui)
+add_dependencies(test_studio_crash coart)
 # The training-session wizard (issue 15) driven through its pages on the synthetic actor's footage, against
 # `coart train` + `coart eval` on the same clips.
 coart_add_test(test_wizard LABEL ui SOURCES test_wizard.cpp support/ScriptedPrompts.h support/CoartProcess.h LIBS coart::ui)
