@@ -245,6 +245,8 @@ bool Project::pathStillNamesTheFile() const
            static_cast<unsigned long long>(st.st_ino) == inode_;
 }
 
+bool Project::fileIsWritable() const { return ::access(conn_->path().c_str(), W_OK) == 0; }
+
 bool Project::reacquireLocks() { return olderFileVersion_ < 0 && pathStillNamesTheFile() && conn_->reopen(); }
 
 long long Project::dataVersion() const { return conn_->scalar("PRAGMA data_version"); }

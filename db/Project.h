@@ -110,6 +110,10 @@ public:
     /// another file put in its place): the work is still in the open file (saveCopy() writes it out), but the
     /// locks must not be taken anew at that path.
     bool pathStillNamesTheFile() const;
+    /// Whether this process may write the file by its permissions now (access(2)): false once someone made it
+    /// read-only while it is open. SQLite would go on writing through the descriptor it opened before, so the
+    /// studio asks this itself (ui/ProjectDocument). Always true for root, whom permissions do not stop.
+    bool fileIsWritable() const;
     /// SQLite's PRAGMA data_version: changes when another connection (another program) commits to the file, not
     /// when this one does. Comparable only between two reads on the same connection (a reopen starts anew).
     long long dataVersion() const;

@@ -1,13 +1,17 @@
 // ui: the studio's File menu driven as a user would — its actions triggered, with the files they ask for supplied
 // through the window's prompts (native dialogs cannot be driven) — on real projects, the bundled pip character
 // and a small synthetic actor trained with the CLI. Cancel is pressed on the real progress dialog.
+#include "db/CharacterStore.h"
 #include "db/Project.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/FileMenu.h"
 #include "ui/MainWindow.h"
+#include "ui/NoticeBar.h"
+#include "ui/ProjectDocument.h"
 #include "ui/ProjectTree.h"
 #include "ui/ProjectTreeModel.h"
+#include "ui/commands/CharacterCommands.h"
 
 #include <QAction>
 #include <QDir>
@@ -23,6 +27,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
@@ -31,6 +36,8 @@
 #include <unistd.h>
 
 #include <utility>
+
+using FileCheck = coart::ui::ProjectDocument::FileCheck;
 
 using coart::ui::MainWindow;
 
@@ -89,8 +96,8 @@ private slots:
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, path("settings"));
         QCoreApplication::setOrganizationName("CoArtTest");
         QCoreApplication::setApplicationName("test_studio_file");
-        if (qEnvironmentVariableIsSet("COART_RO_DIR"))
-            return; // the read-only child (readOnlyFileOpensReadOnly) needs none of the fixtures below
+        if (qEnvironmentVariableIsSet("COART_RO_DIR") || qEnvironmentVariableIsSet("COART_RO_WHILE_OPEN"))
+            return; // the read-only children (readOnlyFileOpensReadOnly, …) need none of the fixtures below
         // The fixtures every slot may use, made here so that each slot runs alone (`-functions` lists them): a
         // project holding pip and pip's pack, and a small synthetic actor — all made by the CLI as a user would
         // (tests/test_workflow.cpp trains the same actor).
@@ -414,6 +421,87 @@ private slots:
         QVERIFY(!w.findChild<QAction*>("actionImportCharacterPack")->isEnabled());
         QVERIFY(w.findChild<QAction*>("actionExportCharacterPack")->isEnabled());
         QVERIFY(!QFile::exists(file + "-wal")); // nothing written beside it
+    }
+
+    void aFileMadeReadOnlyWhileOpenRefusesStepsAndKeepsTheWork()
+    {
+        // Someone makes the open project read-only (chmod a-w). SQLite would go on writing through the descriptor
+        // it opened before, so the studio must stop by itself: every step refused with the file named, no undo or
+        // redo, the window saying so — and everything done before still in the file; writable again, it goes on.
+        // Root writes through any permission bits, so as root the slot runs again as the user nobody, on a copy of
+        // the project nobody owns.
+        const QString childFile = qEnvironmentVariable("COART_RO_WHILE_OPEN");
+        if (childFile.isEmpty() && geteuid() == 0) {
+            const QString folder = path("ro-while-open");
+            QVERIFY(QDir().mkpath(folder));
+            QVERIFY(QFile::copy(path("fixture-pip.coart"), folder + "/p.coart"));
+            for (const QString& f : {folder, folder + "/p.coart"})
+                QVERIFY(::chown(f.toLocal8Bit().constData(), 65534, 65534) == 0);
+            QVERIFY(QFile::setPermissions(dir_.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner |
+                                                           QFile::ExeGroup | QFile::ExeOther));
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert("COART_RO_WHILE_OPEN", folder + "/p.coart");
+            QProcess child;
+            child.setProcessEnvironment(env);
+            child.start("setpriv", {"--reuid=65534", "--regid=65534", "--clear-groups", "--",
+                                    QCoreApplication::applicationFilePath(),
+                                    "aFileMadeReadOnlyWhileOpenRefusesStepsAndKeepsTheWork"});
+            QVERIFY(child.waitForFinished(120000));
+            const QByteArray out = child.readAllStandardOutput() + child.readAllStandardError();
+            QVERIFY2(child.exitStatus() == QProcess::NormalExit && child.exitCode() == 0 &&
+                         out.contains("PASS   : TestStudioFile::aFileMadeReadOnlyWhileOpenRefusesStepsAndKeepsTheWork()"),
+                     out.constData());
+            return;
+        }
+        QString file = childFile;
+        if (file.isEmpty()) { // not root: the test's own copy
+            file = path("ro-while-open.coart");
+            QVERIFY(QFile::copy(path("fixture-pip.coart"), file));
+        }
+        const auto setWritable = [&](bool writable) {
+            QFile::Permissions p = QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther;
+            if (writable)
+                p |= QFile::WriteOwner;
+            QVERIFY(QFile::setPermissions(file, p));
+        };
+        MainWindow w;
+        install(w);
+        QVERIFY2(w.openProject(file), qPrintable(errors_.join("\n")));
+        QVERIFY(!w.isReadOnly());
+        coart::ui::ProjectDocument& doc = *w.document();
+        const long long pip = w.project()->characters().find("pip")->id;
+        const int before = w.project()->characters().load(pip).featherPixels;
+        const int edited = before + 5;
+        QVERIFY(doc.push(new coart::ui::SetFeatherCommand(doc, pip, edited)));
+        QAction* undo = w.findChild<QAction*>("actionUndo");
+        QAction* importPack = w.findChild<QAction*>("actionImportCharacterPack");
+        QVERIFY(undo->isEnabled() && importPack->isEnabled());
+
+        setWritable(false);
+        errors_.clear();
+        QVERIFY(!doc.push(new coart::ui::SetFeatherCommand(doc, pip, edited + 1))); // the push looks first
+        QVERIFY2(doc.lastError().contains(file) && doc.lastError().contains("read-only"), qPrintable(doc.lastError()));
+        QVERIFY2(errors_.size() == 2 && errors_.join("\n").contains("Save a Copy"), qPrintable(errors_.join("\n")));
+        QCOMPARE(w.project()->characters().load(pip).featherPixels, edited); // nothing written, nothing lost
+        QVERIFY(!undo->isEnabled());            // an undo would write the file too
+        QVERIFY(!importPack->isEnabled());      // and so would every import
+        QVERIFY(w.windowTitle().contains("[read-only]"));
+        QVERIFY(!w.noticeBar()->isHidden() && w.noticeBar()->text().contains("read-only"));
+        QCOMPARE(doc.checkFile(), FileCheck::Unchanged); // said once
+        QCOMPARE(errors_.size(), 2);
+
+        setWritable(true);
+        QCOMPARE(doc.checkFile(), FileCheck::Unchanged);
+        QVERIFY(undo->isEnabled() && importPack->isEnabled());
+        QVERIFY(!w.windowTitle().contains("[read-only]"));
+        QVERIFY(doc.push(new coart::ui::SetFeatherCommand(doc, pip, edited + 2)));
+        QCOMPARE(w.project()->characters().load(pip).featherPixels, edited + 2);
+        doc.undoStack()->undo(); // the merged feather step, back to before both edits
+        QCOMPARE(w.project()->characters().load(pip).featherPixels, before);
+        w.closeProject();
+        coart::db::Project reopened = coart::db::Project::open(file.toStdString());
+        QCOMPARE(reopened.characters().load(pip).featherPixels, before);
+        QCOMPARE(QString::fromStdString(reopened.integrityCheck()), QString("ok"));
     }
 
     void screenshotCommand()

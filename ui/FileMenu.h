@@ -29,6 +29,9 @@ public:
     QMenu* recentMenu() const { return recent_; }
     /// Rebuilds Open Recent from the settings (done whenever the open project changes).
     void rebuildRecentMenu();
+    /// Enables the menu's actions for the open project, whether it may be written and whether a step runs
+    /// (done whenever the project changes, or its file was made read-only or writable again).
+    void updateActions();
 
 signals:
     /// Forwarded from the running step's ProgressTask (see ProgressTask::progressed).
@@ -36,7 +39,6 @@ signals:
 
 private:
     QAction* add(QMenu* menu, const char* objectName, const QString& text, void (FileMenu::*slot)());
-    void updateActions();
 
     void newProject();
     void openProject();

@@ -267,7 +267,7 @@ TrainingWizard* MainWindow::openTrainingWizard(const QString& actor)
 
 void MainWindow::updateActions()
 {
-    const bool writable = document_ && !document_->isReadOnly();
+    const bool writable = document_ && !isReadOnly();
     for (QAction* a : needWritable_)
         a->setEnabled(writable);
     const auto e = projectTree_->currentEntity();
@@ -349,6 +349,13 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
         notice_->showNotice(text);
     });
     connect(document_.get(), &ProjectDocument::revisited, this, &MainWindow::showRevisited);
+    // A file made read-only while open: no undo or redo either (each would write it), and the title says so.
+    connect(document_.get(), &ProjectDocument::writableChanged, this, [this](bool writable) {
+        undoGroup_->setActiveStack(writable ? document_->undoStack() : nullptr);
+        setWindowTitle(tr("%1%2 — CoArt Studio").arg(document_->path(), writable ? QString() : tr(" [read-only]")));
+        updateActions();
+        fileMenu_->updateActions();
+    });
     characterEditor_ = new CharacterEditor(*document_, &prompts_, central_);
     central_->addWidget(characterEditor_);
     takePlayer_ = new TakePlayer(*document_, &prompts_, central_);
@@ -378,7 +385,7 @@ void MainWindow::closeProject()
 
 const db::Project* MainWindow::project() const { return document_ ? &document_->project() : nullptr; }
 
-bool MainWindow::isReadOnly() const { return document_ && document_->isReadOnly(); }
+bool MainWindow::isReadOnly() const { return document_ && (document_->isReadOnly() || !document_->isFileWritable()); }
 
 void MainWindow::refreshProject()
 {

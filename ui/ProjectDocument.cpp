@@ -57,6 +57,21 @@ ProjectDocument::FileCheck ProjectDocument::checkFile()
 
 ProjectDocument::FileCheck ProjectDocument::checkFileNow()
 {
+    // Made read-only while open: SQLite would go on writing through the descriptor it opened before (permissions
+    // are checked when a file is opened), so the studio itself stops, and says so once each way.
+    if (const bool writable = readOnly_ || project_->fileIsWritable(); writable != fileWritable_) {
+        fileWritable_ = writable;
+        const QString text =
+            writable ? tr("%1 is writable again: the studio saves your changes into it as before").arg(path())
+                     : tr("%1 was made read-only while open: the studio makes no more changes to it, and everything "
+                          "done before is in the file. Make it writable again to go on, or use File ▸ Save a Copy… "
+                          "to go on in a copy.")
+                           .arg(path());
+        if (!writable)
+            emit failed(tr("Project made read-only"), text);
+        emit changedOutside(text);
+        emit writableChanged(writable);
+    }
     // Never wait for a worker's step on the GUI thread: the worker may itself be waiting for the GUI (progress).
     const db::Connection::Lock lock = project_->connection().tryLock();
     if (!lock.owns_lock())
@@ -110,6 +125,11 @@ bool ProjectDocument::push(DocumentCommand* command)
     }
     if (readOnly_) {
         lastError_ = tr("%1 is open read-only: \"%2\" was not done").arg(path(), command->text());
+        emit failed(tr("Read-only project"), lastError_);
+        return false;
+    }
+    if (!fileWritable_) {
+        lastError_ = tr("%1 was made read-only while open: \"%2\" was not done").arg(path(), command->text());
         emit failed(tr("Read-only project"), lastError_);
         return false;
     }

@@ -46,6 +46,9 @@ public:
     const db::Project& project() const { return *project_; }
     QString path() const;
     bool isReadOnly() const { return readOnly_; }
+    /// False while the file, opened for writing, has been made read-only by its permissions (checkFile() looks):
+    /// every push is then refused, and the window stops offering undo and redo, until it is writable again.
+    bool isFileWritable() const { return fileWritable_; }
     QUndoStack* undoStack() const { return undoStack_; }
     /// The project's template, read once (it changes only through setFaceTemplate in a later issue).
     const FaceTemplate& faceTemplate() const { return template_; }
@@ -95,6 +98,8 @@ signals:
     /// was moved or deleted):
     /// `text` says what happened and what the studio did, for the status bar and the log.
     void changedOutside(const QString& text);
+    /// The file was made read-only while open (false), or writable again (true): see isFileWritable().
+    void writableChanged(bool writable);
 
 private:
     FileCheck checkFileNow();
@@ -123,6 +128,7 @@ private:
     long long dataVersion_ = 0;
     bool goneSaid_ = false;
     bool lostSaid_ = false;
+    bool fileWritable_ = true;
     bool replaying_ = false;
 };
 
