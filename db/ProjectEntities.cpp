@@ -209,15 +209,21 @@ long long EntitySnapshot::bytes() const
     return n;
 }
 
-EntitySnapshot removeEntity(Project& project, EntityKind kind, long long id)
+EntitySnapshot snapshotEntity(const Project& project, EntityKind kind, long long id)
 {
-    Connection& c = project.connection();
     EntitySnapshot snap;
     snap.kind = kind;
     snap.id = id;
-    Transaction t(c);
     snap.name = entityName(project, kind, id);
-    Snapshotter(c, snap).capture(tableOf(kind), "id", id);
+    Snapshotter(project.connection(), snap).capture(tableOf(kind), "id", id);
+    return snap;
+}
+
+EntitySnapshot removeEntity(Project& project, EntityKind kind, long long id)
+{
+    Connection& c = project.connection();
+    Transaction t(c);
+    EntitySnapshot snap = snapshotEntity(project, kind, id);
     Statement(c, std::string("DELETE FROM ") + tableOf(kind) + " WHERE id = ?1").bind(1, id).run();
     t.commit();
     return snap;

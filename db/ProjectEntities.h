@@ -50,6 +50,9 @@ struct EntitySnapshot {
 
 /// Deletes the entity and everything it owns; returns what restoreEntity() needs to undo it.
 EntitySnapshot removeEntity(Project& project, EntityKind kind, long long id);
+/// The rows removeEntity would take, without removing them: the state to put back after a step that rewrites the
+/// entity in place (a model trained again under its name keeps its id and every take's reference to it).
+EntitySnapshot snapshotEntity(const Project& project, EntityKind kind, long long id);
 /// Restores a removed entity with its ids (fails, changing nothing, when a row of those ids exists again).
 void restoreEntity(Project& project, const EntitySnapshot& snapshot);
 

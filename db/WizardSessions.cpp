@@ -46,10 +46,12 @@ void setWizardState(Project& project, long long session, const nlohmann::json& s
 {
     Transaction t(project.connection());
     project.actors().getSession(session); // throws naming the project when there is no such session
-    Statement(project.connection(), "UPDATE sessions SET wizard_state = ?1 WHERE id = ?2")
-        .bind(1, state.dump())
-        .bind(2, session)
-        .run();
+    Statement up(project.connection(), "UPDATE sessions SET wizard_state = ?1 WHERE id = ?2");
+    if (state.is_null())
+        up.bindNull(1);
+    else
+        up.bind(1, state.dump());
+    up.bind(2, session).run();
     t.commit();
 }
 
@@ -112,15 +114,62 @@ void redoWizardClipStep(Project& project, WizardClipStep& step)
     t.commit();
 }
 
-long long finishWizardSession(Project& project, long long session, const ActorModel& model,
-                              const std::string& modelName)
+namespace {
+
+nlohmann::json storedWizardState(const Project& project, long long session)
+{
+    Statement s(project.connection(), "SELECT wizard_state FROM sessions WHERE id = ?1");
+    s.bind(1, session);
+    if (!s.step() || s.isNull(0))
+        return nullptr;
+    try {
+        return nlohmann::json::parse(s.getText(0));
+    } catch (const nlohmann::json::exception&) {
+        throw Error(project.path().string() + ": session #" + std::to_string(session) +
+                    ": its wizard state is not JSON");
+    }
+}
+
+} // namespace
+
+WizardTrainStep finishWizardSession(Project& project, long long session, const ActorModel& model,
+                                    const std::string& modelName)
 {
     Transaction t(project.connection());
+    WizardTrainStep step;
+    step.session = session;
+    step.state = storedWizardState(project, session);
     const Session s = project.actors().getSession(session);
-    const long long id = project.models().save(s.actor, modelName, model);
-    Statement(project.connection(), "UPDATE sessions SET wizard_state = NULL WHERE id = ?1").bind(1, session).run();
+    if (const auto old = project.models().find(s.actor, modelName))
+        step.replaced = snapshotEntity(project, EntityKind::Model, old->id);
+    step.model = project.models().save(s.actor, modelName, model);
+    setWizardState(project, session, nullptr);
     t.commit();
-    return id;
+    return step;
+}
+
+void undoWizardTrainStep(Project& project, WizardTrainStep& step)
+{
+    Transaction t(project.connection());
+    EntitySnapshot trained = removeEntity(project, EntityKind::Model, step.model);
+    if (step.replaced)
+        restoreEntity(project, *step.replaced);
+    setWizardState(project, step.session, step.state);
+    t.commit();
+    step.trained = std::move(trained);
+}
+
+void redoWizardTrainStep(Project& project, WizardTrainStep& step)
+{
+    if (!step.trained)
+        throw Error(project.path().string() + ": the trained model's step was not undone");
+    Transaction t(project.connection());
+    if (step.replaced)
+        removeEntity(project, EntityKind::Model, step.model);
+    restoreEntity(project, *step.trained);
+    setWizardState(project, step.session, nullptr);
+    t.commit();
+    step.trained.reset();
 }
 
 } // namespace coart::db

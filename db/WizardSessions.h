@@ -31,7 +31,7 @@ std::optional<WizardSession> unfinishedWizardSession(const Project& project, lon
 /// `state`. Throws coart::Error for an empty actor name.
 WizardSession beginWizardSession(Project& project, const std::string& actor, const nlohmann::json& state);
 
-/// Replaces the session's wizard state (one transaction).
+/// Replaces the session's wizard state (one transaction); null clears it, as a finished session has none.
 void setWizardState(Project& project, long long session, const nlohmann::json& state);
 
 /// Stores `file` as the session's clip `name` (recording `gesture`), replacing a clip of that name, in one
@@ -61,9 +61,24 @@ void undoWizardClipStep(Project& project, WizardClipStep& step);
 /// Redo, in one transaction: what undo removed restored with its ids, the replaced clip removed again.
 void redoWizardClipStep(Project& project, WizardClipStep& step);
 
-/// In one transaction: `model` saved as the actor's model `modelName` (replacing one of that name) and the
-/// session's wizard state cleared. Returns the model id.
-long long finishWizardSession(Project& project, long long session, const ActorModel& model,
-                              const std::string& modelName);
+/// The trained model stored by the wizard as an undoable step (ui/commands/WizardCommands.h). Undo must give back
+/// what the step replaced: the actor's model of that name as it was (a model trained again keeps its id, and the
+/// takes that refer to it) or none, and the session's state, so the wizard can resume the session again.
+struct WizardTrainStep {
+    long long session = 0;
+    long long model = 0;                    ///< the stored model's id
+    nlohmann::json state;                   ///< the session's wizard state before the step
+    std::optional<EntitySnapshot> replaced; ///< the model of that name the step rewrote, if there was one
+    std::optional<EntitySnapshot> trained;  ///< while undone: the trained model's rows
+};
+
+/// In one transaction: `model` saved as the actor's model `modelName` (replacing one of that name in place, kept in
+/// the step) and the session's wizard state cleared.
+WizardTrainStep finishWizardSession(Project& project, long long session, const ActorModel& model,
+                                    const std::string& modelName);
+/// Undo, in one transaction: the trained model removed, the model it replaced restored, the session's state back.
+void undoWizardTrainStep(Project& project, WizardTrainStep& step);
+/// Redo, in one transaction: the trained model back with its id (over the replaced one), the state cleared again.
+void redoWizardTrainStep(Project& project, WizardTrainStep& step);
 
 } // namespace coart::db

@@ -317,6 +317,7 @@ private slots:
         connect(z, &TrainingWizard::openLivePreview, this, [&](long long id) { previewed = id; });
         click(report, "openLivePreview");
         QCOMPARE(previewed, z->session().modelId());
+        const long long wizardSession = z->session().sessionId();
         z->accept();
         {
             const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
@@ -334,6 +335,41 @@ private slots:
         QVERIFY(reportedNeutral >= 0.95);
         QVERIFY(e.active >= reference_.active - 0.02);
         QVERIFY(e.mae <= reference_.mae + 0.01);
+
+        // Undo "Train actor" (issue 24): the model goes and the session can be resumed and trained again; redo
+        // puts back both with their ids.
+        QUndoStack* stack = w->document()->undoStack();
+        QVERIFY2(stack->undoText().contains("Train actor"), qPrintable(stack->undoText()));
+        const long long actorId = w->project()->actors().find("ann")->id;
+        stack->undo();
+        QVERIFY(!w->project()->models().find(actorId, "default"));
+        const auto resumable = db::unfinishedWizardSession(*w->project(), actorId);
+        QVERIFY(resumable);
+        QCOMPARE(resumable->session, wizardSession);
+        QVERIFY(!resumable->state.empty());
+        stack->redo();
+        QVERIFY(!db::unfinishedWizardSession(*w->project(), actorId));
+        QCOMPARE(w->project()->models().find(actorId, "default")->id, previewed);
+        const std::string firstReport = w->project()->models().load(previewed).report.dump();
+        w.reset();
+
+        // Trained again under the same name, the model is rewritten in place (its id, and the takes that refer to
+        // it, stay); undoing that gives back the first model, not nothing.
+        db::Project p = db::Project::open(project.toStdString());
+        ActorModel second = p.models().load(previewed);
+        second.report["trained_again"] = true;
+        const db::WizardSession again = db::beginWizardSession(p, "ann", {{"page", "train"}});
+        db::WizardTrainStep step = db::finishWizardSession(p, again.session, second, "default");
+        QCOMPARE(step.model, previewed);
+        QVERIFY(step.replaced);
+        QVERIFY(p.models().load(previewed).report.contains("trained_again"));
+        db::undoWizardTrainStep(p, step);
+        QCOMPARE(p.models().load(previewed).report.dump(), firstReport);
+        QCOMPARE(db::unfinishedWizardSession(p, actorId)->session, again.session);
+        db::redoWizardTrainStep(p, step);
+        QVERIFY(p.models().load(previewed).report.contains("trained_again"));
+        QVERIFY(!db::unfinishedWizardSession(p, actorId));
+        QCOMPARE(QString::fromStdString(p.integrityCheck()), QString("ok"));
     }
 
     void longVideoWithMarkedRangesToModel()

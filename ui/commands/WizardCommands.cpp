@@ -31,6 +31,31 @@ void StoreWizardClipCommand::revert()
     document_.contentsChanged();
 }
 
+TrainActorCommand::TrainActorCommand(ProjectDocument& document, long long session, const std::string& actor,
+                                     ActorModel model, std::string modelName)
+    : DocumentCommand(document, QObject::tr("Train actor %1").arg(QString::fromStdString(actor))), session_(session),
+      model_(std::move(model)), modelName_(std::move(modelName))
+{
+}
+
+void TrainActorCommand::apply()
+{
+    if (!step_) {
+        step_ = db::finishWizardSession(project(), session_, model_, modelName_);
+        model_ = ActorModel{};
+    } else {
+        db::redoWizardTrainStep(project(), *step_);
+    }
+    // A model added or rewritten, a session finished: every list of actors and models reloads.
+    document_.contentsChanged();
+}
+
+void TrainActorCommand::revert()
+{
+    db::undoWizardTrainStep(project(), *step_);
+    document_.contentsChanged();
+}
+
 SetClipRangeCommand::SetClipRangeCommand(ProjectDocument& document, db::GestureRange range, const QString& text)
     : DocumentCommand(document, text), after_(std::move(range))
 {

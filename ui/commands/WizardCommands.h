@@ -4,7 +4,8 @@
 // name — and so is each bounded range dragged on the review. Undo takes back exactly what the step did (the clip,
 // the clip it replaced put back, the session and actor it began) and redo restores it with the same ids, so an
 // undo after the wizard never overwrites or resurrects anything, and no older command can be undone over a clip.
-// The trained model is a step too (AddedEntityCommand, ui/wizard/WizardSession.cpp).
+// The trained model is a step too (TrainActorCommand): its undo puts back the model it replaced and the session's
+// state, so the session can be resumed and trained again.
 //
 // The wizard's state (sessions.wizard_state, what Resume needs) stays outside the stack: it is the wizard's own
 // progress, read only by the wizard, and no command writes that column. A session's state comes back with its
@@ -40,6 +41,24 @@ private:
     std::filesystem::path file_;
     VideoInfo info_;
     std::optional<db::WizardClipStep> step_;
+};
+
+/// Stores `model` as the actor's model `modelName` from wizard session `session`, finishing the session. Undo
+/// restores the model of that name the step rewrote (or none) and the session's wizard state.
+class TrainActorCommand : public DocumentCommand {
+public:
+    TrainActorCommand(ProjectDocument& document, long long session, const std::string& actor, ActorModel model,
+                      std::string modelName);
+    void apply() override;
+    void revert() override;
+    /// The stored model's id once applied.
+    long long model() const { return step_ ? step_->model : 0; }
+
+private:
+    long long session_;
+    ActorModel model_; ///< until the first apply; the step's snapshots hold it after
+    std::string modelName_;
+    std::optional<db::WizardTrainStep> step_;
 };
 
 /// Sets the manual bounded range `range` of a wizard clip; undo puts back the manual range it had, or none.

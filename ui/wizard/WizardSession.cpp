@@ -5,7 +5,6 @@
 #include "core/model/SessionBuilder.h"
 #include "core/train/SignatureBasis.h"
 #include "ui/ProjectDocument.h"
-#include "ui/commands/EntityCommands.h"
 #include "ui/commands/WizardCommands.h"
 
 #include <algorithm>
@@ -249,12 +248,13 @@ long long WizardSession::storeModel()
 {
     if (!model_ || !stored_)
         throw Error("actor \"" + actor + "\": nothing trained to store");
-    modelId_ = db::finishWizardSession(document_.writable(), stored_->session, *model_, modelName);
+    // The trained model as a step on the stack: no older command can be undone over it, and its undo gives back
+    // the model it replaced and the session to resume.
+    auto* step = new TrainActorCommand(document_, stored_->session, actor, *model_, modelName);
+    if (!document_.push(step))
+        throw Error(document_.lastError().toStdString());
+    modelId_ = step->model();
     stored_->state = nullptr;
-    document_.contentsChanged();
-    // The trained model as a step on the stack (undo removes it): no older command can be undone over it.
-    document_.push(new AddedEntityCommand(document_, db::EntityKind::Model, modelId_,
-                                          QObject::tr("Train actor %1").arg(QString::fromStdString(actor))));
     return modelId_;
 }
 
