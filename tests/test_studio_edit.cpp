@@ -41,6 +41,8 @@
 #include <QUndoStack>
 #include <QUrl>
 #include <QWheelEvent>
+#include <QRegularExpression>
+#include <QUrl>
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
@@ -289,6 +291,15 @@ private slots:
         ui::MouthShapesPane* pane = w->characterEditor()->mouthShapesPane();
         QVERIFY(pane->isVisible() && pane->isEnabled());
         QVERIFY(pane->title()->text().contains("missing: A, B, C, D, E, F"));
+        // Each slot's tooltip shows the bundled pip's drawing of its shape, for reference: a picture Qt reads.
+        for (const MouthShape s : kMouthShapes) {
+            const QString tip = pane->slot(s)->toolTip();
+            const QRegularExpressionMatch img = QRegularExpression("<img src=\"([^\"]+)\"").match(tip);
+            QVERIFY2(img.hasMatch(), qPrintable(tip));
+            const QString reference = QUrl(img.captured(1)).toLocalFile();
+            QVERIFY2(reference.endsWith(QString("/pip/mouth/%1.svg").arg(QChar(shapeLetter(s)))), qPrintable(reference));
+            QVERIFY2(!QImage(reference).isNull(), qPrintable(reference));
+        }
         QVERIFY(stored(file, "kit").mouth.area.empty());
         QVERIFY(dropFiles(pane->slot(MouthShape::A), {smilePng_}));
         QVERIFY2(prompts_.errors.isEmpty(), qPrintable(prompts_.errors.join("\n")));

@@ -1,6 +1,7 @@
 #include "ui/MouthShapesPane.h"
 
 #include "core/Error.h"
+#include "core/io/DataPaths.h"
 #include "core/render/CharacterFolder.h"
 #include "core/render/MouthShapes.h"
 #include "core/render/SampleArt.h"
@@ -16,7 +17,10 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QUrl>
 #include <QVBoxLayout>
+
+#include <filesystem>
 
 namespace coart::ui {
 
@@ -40,6 +44,18 @@ QString shapeUse(MouthShape s)
     case MouthShape::X: return QObject::tr("rest, silence (optional; in silence the face drives the mouth)");
     }
     return {};
+}
+
+// The slot's tooltip: what the shape is for and, for reference, the bundled pip's drawing of it (an artist drawing
+// a mouth set for the first time sees what each letter looks like; the slot itself shows what the character has).
+QString shapeTooltip(MouthShape s)
+{
+    QString tip = QObject::tr("<p><b>Mouth shape %1</b> — %2.</p>").arg(letter(s), shapeUse(s).toHtmlEscaped());
+    const std::filesystem::path reference = bundledCharacterDir("pip") / "mouth" / (letter(s).toStdString() + ".svg");
+    if (std::filesystem::exists(reference))
+        tip += QObject::tr("<p><img src=\"%1\" width=\"120\"><br>pip's %2, for reference.</p>")
+                   .arg(QUrl::fromLocalFile(QString::fromStdString(reference.string())).toString(), letter(s));
+    return tip + QObject::tr("<p>Drop a PNG or SVG here, or click to choose a file.</p>");
 }
 
 } // namespace
@@ -70,7 +86,7 @@ MouthShapesPane::MouthShapesPane(ProjectDocument& document, const StudioPrompts*
         slot->setObjectName("mouth-" + letter(s));
         slot->setLabel(letter(s), tr("Clear"));
         slot->setClipFramesOffered(false);
-        slot->setToolTip(tr("Mouth shape %1 — %2. Drop a PNG or SVG here, click to choose a file").arg(letter(s), shapeUse(s)));
+        slot->setToolTip(shapeTooltip(s));
         connect(slot, &StateSlot::filesDropped, this, [this, s](const QStringList& files) { dropFiles(s, files); });
         connect(slot, &StateSlot::chooseRequested, this, [this, s] { chooseFile(s); });
         connect(slot, &StateSlot::clearRequested, this, [this, s] { clear(s); });
