@@ -21,6 +21,7 @@
 #include "ui/RegionEditor.h"
 #include "ui/RegionView.h"
 #include "ui/LivePlot.h"
+#include "ui/MouthShapesPane.h"
 #include "ui/LivePreview.h"
 #include "ui/MainWindow.h"
 #include "ui/ProjectDocument.h"
@@ -601,6 +602,52 @@ private slots:
         QCOMPARE(regionNamed(db::loadProjectCharacter(*w.project(), "pip"), "mouth-left").statesOf(smileLeft), states);
         w.document()->undoStack()->undo();
         QCOMPARE(int(storedSample(1).provenance.kind), int(SampleProvenance::Kind::File));
+        QVERIFY(prompts.errors.isEmpty());
+    }
+
+    void clipFramePickerSetsAMouthShape()
+    {
+        // A Mouth shapes slot takes a clip frame as the states do (issue 25): pip's wide-open D from ann's
+        // mouth-open clip. Suggest starts on the frame whose mouth opening (lips-apart, jaw-drop) is nearest D's.
+        ui::MainWindow w;
+        test::ScriptedPrompts prompts;
+        prompts.install(w);
+        QVERIFY(w.openProject(path("p.coart")));
+        const long long pip = w.project()->characters().find("pip")->id;
+        w.editCharacter(pip);
+        ui::ClipFramePicker* picker = w.characterEditor()->mouthShapesPane()->pickFromClip(MouthShape::D);
+        QVERIFY(picker && picker->isVisible());
+        QString open;
+        for (const QString& label : picker->clipLabels())
+            if (label.startsWith("ann / ") && label.endsWith("(mouth-open)"))
+                open = label;
+        QVERIFY2(!open.isEmpty(), qPrintable(picker->clipLabels().join(", ")));
+        QVERIFY(picker->chooseClip(open));
+        QVERIFY(picker->frameCount() > 10);
+        const int wide = picker->currentFrame();
+        const QImage widePicture = picker->samplePicture();
+        const cv::Rect area = db::loadProjectCharacter(*w.project(), "pip").mouth.area;
+        QCOMPARE(widePicture.size(), QSize(area.width, area.height));
+        // The least open frame of the same clip (where it starts, at rest) is another picture.
+        picker->setFrame(0);
+        QVERIFY(picker->samplePicture() != widePicture);
+        picker->setFrame(wide);
+        QVERIFY(wide > 0);
+        const int clipFrame = picker->clipFrame();
+        const int undoBefore = w.document()->undoStack()->count();
+        QVERIFY(picker->useFrame());
+        QCOMPARE(w.document()->undoStack()->count(), undoBefore + 1);
+        const auto storedD = [&] {
+            return db::loadProjectCharacter(db::Project::open(path("p.coart").toStdString(), db::Project::Access::ReadOnly),
+                                            "pip")
+                .mouth.drawings[static_cast<std::size_t>(MouthShape::D)];
+        };
+        const MouthDrawing d = storedD();
+        QCOMPARE(int(d.provenance.kind), int(SampleProvenance::Kind::Clip));
+        QCOMPARE(d.provenance.frame, clipFrame);
+        QCOMPARE(ui::toQImage(d.image), widePicture);
+        w.document()->undoStack()->undo(); // pip's own drawing of D is back
+        QCOMPARE(int(storedD().provenance.kind), int(SampleProvenance::Kind::File));
         QVERIFY(prompts.errors.isEmpty());
     }
 

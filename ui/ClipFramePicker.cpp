@@ -2,12 +2,14 @@
 
 #include "core/Error.h"
 #include "core/render/CharacterEditing.h"
+#include "core/render/MouthShapes.h"
 #include "db/VideoExtraction.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProgressTask.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StudioPrompts.h"
 #include "ui/commands/CharacterCommands.h"
+#include "ui/commands/MouthShapeCommand.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -38,7 +40,22 @@ ClipFramePicker::ClipFramePicker(ProjectDocument& document, const StudioPrompts*
                                    ? q(t.muscles[static_cast<std::size_t>(muscle)].name)
                                    : QString::number(muscle);
     setWindowTitle(tr("State %1 of %2 from a clip frame").arg(state).arg(muscleName));
+    build(tr("Use this frame for state %1").arg(state),
+          tr("The frame whose level is nearest %1/n with the other muscles at rest").arg(state));
+}
 
+ClipFramePicker::ClipFramePicker(ProjectDocument& document, const StudioPrompts* prompts, long long character,
+                                 MouthShape shape, QWidget* parent)
+    : QDialog(parent), document_(document), prompts_(prompts), character_(character), shape_(shape)
+{
+    const QString letter(QChar(shapeLetter(shape)));
+    setWindowTitle(tr("Mouth shape %1 from a clip frame").arg(letter));
+    build(tr("Use this frame for mouth shape %1").arg(letter),
+          tr("The frame whose mouth opening is nearest mouth shape %1's").arg(letter));
+}
+
+void ClipFramePicker::build(const QString& useText, const QString& suggestTip)
+{
     clipBox_ = new QComboBox;
     clipBox_->setObjectName("clipBox");
     clipBox_->addItem(tr("(choose a clip)"));
@@ -73,10 +90,10 @@ ClipFramePicker::ClipFramePicker(ProjectDocument& document, const StudioPrompts*
     slider_->setEnabled(false);
     connect(slider_, &QSlider::valueChanged, this, &ClipFramePicker::setFrame);
     suggestButton_ = new QPushButton(tr("Suggest"));
-    suggestButton_->setToolTip(tr("The frame whose level is nearest %1/n with the other muscles at rest").arg(state));
+    suggestButton_->setToolTip(suggestTip);
     suggestButton_->setEnabled(false);
     connect(suggestButton_, &QPushButton::clicked, this, &ClipFramePicker::suggest);
-    useButton_ = new QPushButton(tr("Use this frame for state %1").arg(state));
+    useButton_ = new QPushButton(useText);
     useButton_->setObjectName("useFrame");
     useButton_->setEnabled(false);
     useButton_->setDefault(true);
@@ -167,6 +184,10 @@ int ClipFramePicker::clipFrame() const
 void ClipFramePicker::suggest()
 {
     try {
+        if (shape_) {
+            setFrame(static_cast<int>(suggestMouthFrame(frames_, document_.faceTemplate(), *shape_)));
+            return;
+        }
         const Character& c = document_.character(character_);
         const int states = regionNamed(c, region_).statesOf(muscle_);
         for (const StateSuggestion& s : suggestStates(frames_, templateRegion_, muscle_, states))
@@ -182,26 +203,42 @@ void ClipFramePicker::showCurrent()
     const CanonicalFrame& f = frames_[static_cast<std::size_t>(current_)];
     try {
         const Character& c = document_.character(character_);
-        const CharacterRegion& r = regionNamed(c, region_);
-        const int states = r.statesOf(muscle_);
-        picture_ = toQImage(frameSample(f, c, r, templateRegion_, muscle_, state_).image);
-        const double level = muscle_ < static_cast<int>(f.levels.size()) ? f.levels[static_cast<std::size_t>(muscle_)] : 0;
-        info_->setText(tr("frame %1 of the clip · level %2 (state %3 of %4 stands for %5)")
-                           .arg(f.frame)
-                           .arg(level, 0, 'f', 2)
-                           .arg(state_)
-                           .arg(states)
-                           .arg(static_cast<double>(state_) / std::max(1, states), 0, 'f', 2));
+        std::vector<const Region*> outlined;
+        if (shape_) {
+            picture_ = toQImage(mouthFrameDrawing(f, c, document_.faceTemplate()).image);
+            for (const Region& r : document_.faceTemplate().regions)
+                if (isMouthRegion(r.name))
+                    outlined.push_back(&r);
+            info_->setText(tr("frame %1 of the clip · mouth shape %2 stands for an opening of %3")
+                               .arg(f.frame)
+                               .arg(QChar(shapeLetter(*shape_)))
+                               .arg(shapeOpenness(*shape_), 0, 'f', 2));
+        } else {
+            const CharacterRegion& r = regionNamed(c, region_);
+            const int states = r.statesOf(muscle_);
+            picture_ = toQImage(frameSample(f, c, r, templateRegion_, muscle_, state_).image);
+            outlined.push_back(&templateRegion_);
+            const double level =
+                muscle_ < static_cast<int>(f.levels.size()) ? f.levels[static_cast<std::size_t>(muscle_)] : 0;
+            info_->setText(tr("frame %1 of the clip · level %2 (state %3 of %4 stands for %5)")
+                               .arg(f.frame)
+                               .arg(level, 0, 'f', 2)
+                               .arg(state_)
+                               .arg(states)
+                               .arg(static_cast<double>(state_) / std::max(1, states), 0, 'f', 2));
+        }
         view_->setPixmap(QPixmap::fromImage(picture_).scaled(view_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
         // Where the crop comes from: the frame with the template region's outline (normalised canonical coordinates).
         QImage face = toQImage(f.image);
         QPainter painter(&face);
         painter.setRenderHint(QPainter::Antialiasing);
         painter.setPen(QPen(QColor(40, 200, 90), 1.5));
-        QPolygonF outline;
-        for (const cv::Point2d& v : templateRegion_.polygon)
-            outline << QPointF(v.x * face.width(), v.y * face.height());
-        painter.drawPolygon(outline);
+        for (const Region* r : outlined) {
+            QPolygonF outline;
+            for (const cv::Point2d& v : r->polygon)
+                outline << QPointF(v.x * face.width(), v.y * face.height());
+            painter.drawPolygon(outline);
+        }
         painter.end();
         face_->setPixmap(QPixmap::fromImage(face).scaledToWidth(face_->width(), Qt::SmoothTransformation));
     } catch (const Error& e) {
@@ -216,6 +253,17 @@ bool ClipFramePicker::useFrame()
         return false;
     try {
         const Character& c = document_.character(character_);
+        if (shape_) {
+            MouthDrawing d = mouthFrameDrawing(frames_[static_cast<std::size_t>(current_)], c, document_.faceTemplate());
+            if (!document_.push(new SetMouthShapeCommand(document_, character_, *shape_, std::move(d),
+                                                         tr("Mouth shape %1 from %2, frame %3")
+                                                             .arg(QChar(shapeLetter(*shape_)))
+                                                             .arg(clipName_)
+                                                             .arg(clipFrame()))))
+                return false;
+            accept();
+            return true;
+        }
         const CharacterRegion& r = regionNamed(c, region_);
         StateSample sample = frameSample(frames_[static_cast<std::size_t>(current_)], c, r, templateRegion_, muscle_, state_);
         if (!document_.push(new SetSampleCommand(document_, character_, region_, std::move(sample),

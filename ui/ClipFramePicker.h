@@ -5,12 +5,18 @@
 // the actor's model reads for the muscle, and presses "Use this frame for state k". *Suggest* jumps to the frame
 // Character ▸ Extract States from Video would pick (suggestStates: the level nearest k/n, other muscles at rest).
 // The choice is one undoable SetSampleCommand, with the clip and frame as the sample's provenance.
+//
+// For a mouth shape (issue 25: a Mouth shapes slot takes a clip frame as the states do) the crop is the mouth
+// area's (mouthFrameDrawing), Suggest picks the frame whose mouth opening is nearest the shape's, and the choice is
+// a SetMouthShapeCommand.
 #include "core/model/FaceTemplate.h"
 #include "core/render/VideoSamples.h"
 
 #include <QDialog>
+#include <QImage>
 #include <QStringList>
 
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -29,6 +35,9 @@ public:
     /// For state `state` of template muscle `muscle` in region `region` of character `character`.
     ClipFramePicker(ProjectDocument& document, const StudioPrompts* prompts, long long character, const QString& region,
                     int muscle, int state, QWidget* parent = nullptr);
+    /// For mouth shape `shape` of character `character`.
+    ClipFramePicker(ProjectDocument& document, const StudioPrompts* prompts, long long character, MouthShape shape,
+                    QWidget* parent = nullptr);
 
     /// "actor / clip (gesture)" of every gesture clip of an actor with a trained model.
     QStringList clipLabels() const;
@@ -48,6 +57,7 @@ public:
     bool useFrame();
 
 private:
+    void build(const QString& useText, const QString& suggestTip);
     void showCurrent();
     void fail(const QString& title, const QString& text);
 
@@ -55,7 +65,8 @@ private:
     const StudioPrompts* prompts_;
     long long character_;
     std::string region_;
-    int muscle_, state_;
+    int muscle_ = -1, state_ = 0;
+    std::optional<MouthShape> shape_; ///< a mouth shape's picker (else a region state's)
     Region templateRegion_;
     std::vector<long long> clipIds_; // per clip label
     std::vector<long long> models_;  // the model that analyses each

@@ -6,6 +6,7 @@
 #include "core/render/MouthShapes.h"
 #include "core/render/SampleArt.h"
 #include "core/svg/SvgRasterizer.h"
+#include "ui/ClipFramePicker.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StateSlot.h"
@@ -85,11 +86,11 @@ MouthShapesPane::MouthShapesPane(ProjectDocument& document, const StudioPrompts*
         auto* slot = new StateSlot(-1, static_cast<int>(s) + 1, strip);
         slot->setObjectName("mouth-" + letter(s));
         slot->setLabel(letter(s), tr("Clear"));
-        slot->setClipFramesOffered(false);
         slot->setToolTip(shapeTooltip(s));
         connect(slot, &StateSlot::filesDropped, this, [this, s](const QStringList& files) { dropFiles(s, files); });
         connect(slot, &StateSlot::chooseRequested, this, [this, s] { chooseFile(s); });
         connect(slot, &StateSlot::clearRequested, this, [this, s] { clear(s); });
+        connect(slot, &StateSlot::clipFrameRequested, this, [this, s] { pickFromClip(s); });
         slots_[static_cast<std::size_t>(s)] = slot;
         row->addWidget(slot);
     }
@@ -196,6 +197,16 @@ bool MouthShapesPane::clear(MouthShape shape)
         return false;
     return document_.push(
         new SetMouthShapeCommand(document_, character_, shape, {}, tr("Clear mouth shape %1").arg(letter(shape))));
+}
+
+ClipFramePicker* MouthShapesPane::pickFromClip(MouthShape shape)
+{
+    if (character_ <= 0 || document_.isReadOnly())
+        return nullptr;
+    auto* picker = new ClipFramePicker(document_, prompts_, character_, shape, window());
+    picker->setAttribute(Qt::WA_DeleteOnClose);
+    picker->open();
+    return picker;
 }
 
 void MouthShapesPane::chooseFile(MouthShape shape)

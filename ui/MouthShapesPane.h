@@ -3,7 +3,7 @@
 // nine slots, Ⓐ–Ⓗ and Ⓧ, each with its drawing's thumbnail and source, or the neutral mouth and what the shape
 // falls back to while it is not drawn. A slot takes a PNG or SVG dropped on it or chosen by a click (art of the
 // canvas' size is cropped to the mouth area, art of the area's size used as it is, any other size asks whether to
-// scale it), and its context menu clears it. The title says whether the character talks with its drawings (Ⓐ–Ⓕ
+// scale it), its context menu takes a frame of a training clip (ClipFramePicker) or clears it. The title says whether the character talks with its drawings (Ⓐ–Ⓕ
 // all drawn) or which basic shapes are still missing. Every change is a SetMouthShapeCommand on the document.
 #include "core/lipsync/MouthShape.h"
 
@@ -15,6 +15,7 @@ class QLabel;
 
 namespace coart::ui {
 
+class ClipFramePicker;
 class ProjectDocument;
 class StateSlot;
 struct StudioPrompts;
@@ -32,6 +33,8 @@ public:
     bool dropFiles(MouthShape shape, const QStringList& files);
     /// Clears the slot of `shape`; false when it was empty.
     bool clear(MouthShape shape);
+    /// Opens the clip frame picker for `shape` (the slot's "From a clip frame…"); null when read-only.
+    ClipFramePicker* pickFromClip(MouthShape shape);
 
 private:
     void refresh();

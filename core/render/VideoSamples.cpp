@@ -1,6 +1,8 @@
 #include "core/render/VideoSamples.h"
 
 #include "core/Error.h"
+#include "core/render/CharacterEditing.h"
+#include "core/render/MouthShapes.h"
 #include "core/render/SampleArt.h"
 
 #include <algorithm>
@@ -63,6 +65,29 @@ std::size_t mostNeutralFrame(const std::vector<CanonicalFrame>& frames)
     return static_cast<std::size_t>(it - frames.begin());
 }
 
+std::size_t suggestMouthFrame(const std::vector<CanonicalFrame>& frames, const FaceTemplate& faceTemplate,
+                              MouthShape shape)
+{
+    if (frames.empty())
+        throw Error("no frames to suggest mouth shape " + std::string(1, shapeLetter(shape)) + " from");
+    std::vector<std::size_t> opening;
+    for (std::size_t m = 0; m < faceTemplate.muscles.size(); ++m)
+        if (faceTemplate.muscles[m].name.rfind("lips-apart", 0) == 0 || faceTemplate.muscles[m].name == "jaw-drop")
+            opening.push_back(m);
+    const auto openness = [&](const CanonicalFrame& f) {
+        double o = 0;
+        for (const std::size_t m : opening)
+            if (m < f.levels.size())
+                o = std::max(o, f.levels[m]);
+        return o;
+    };
+    const double target = shapeOpenness(shape);
+    const auto it = std::min_element(frames.begin(), frames.end(), [&](const auto& a, const auto& b) {
+        return std::abs(openness(a) - target) < std::abs(openness(b) - target);
+    });
+    return static_cast<std::size_t>(it - frames.begin());
+}
+
 StateSample frameSample(const CanonicalFrame& frame, const Character& character, const CharacterRegion& region,
                         const Region& templateRegion, int muscle, int state)
 {
@@ -81,6 +106,43 @@ StateSample frameSample(const CanonicalFrame& frame, const Character& character,
     s.provenance.clip = frame.clip;
     s.provenance.frame = frame.frame;
     return s;
+}
+
+MouthDrawing mouthFrameDrawing(const CanonicalFrame& frame, const Character& character, const FaceTemplate& faceTemplate)
+{
+    const std::string what = "clip " + std::to_string(frame.clip) + " frame " + std::to_string(frame.frame);
+    Character c = character;
+    ensureMouthArea(c);
+    const cv::Mat bgra = toBgra(frame.image, what);
+    cv::Mat art = bgra;
+    const bool scale = bgra.size() != c.canvas();
+    if (scale) {
+        cv::Rect onCanvas, onFace;
+        for (const Region& r : faceTemplate.regions)
+            if (isMouthRegion(r.name)) {
+                onFace |= placeTemplateRegion(r, bgra.size()).placement;
+                onCanvas |= regionNamed(c, r.name).placement;
+            }
+        if (onCanvas.empty() || onFace.empty())
+            throw Error(what + ": the template has no mouth region to take the mouth from");
+        const double sx = static_cast<double>(onFace.width) / onCanvas.width;
+        const double sy = static_cast<double>(onFace.height) / onCanvas.height;
+        const cv::Rect& a = c.mouth.area;
+        const cv::Rect src = cv::Rect(static_cast<int>(std::lround(onFace.x + (a.x - onCanvas.x) * sx)),
+                                      static_cast<int>(std::lround(onFace.y + (a.y - onCanvas.y) * sy)),
+                                      static_cast<int>(std::lround(a.width * sx)),
+                                      static_cast<int>(std::lround(a.height * sy))) &
+                             cv::Rect({0, 0}, bgra.size());
+        if (src.empty())
+            throw Error(what + ": the character's mouth area lies outside the face");
+        art = bgra(src);
+    }
+    MouthDrawing d = mouthDrawingFromArt(art, c, c.mouth, scale, what);
+    d.provenance = {};
+    d.provenance.kind = SampleProvenance::Kind::Clip;
+    d.provenance.clip = frame.clip;
+    d.provenance.frame = frame.frame;
+    return d;
 }
 
 } // namespace coart

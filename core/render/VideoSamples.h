@@ -4,6 +4,7 @@
 // canonical face images with a muscle level each (from the bounded gesture's ramp, or analysed:
 // core/pipeline/ClipFrames.h); these functions pick frames for states and crop them. The demo's video character
 // (VideoCharacter.h) and `coart character extract` (the studio's "Suggest") both use them.
+#include "core/lipsync/MouthShape.h"
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
 
@@ -36,6 +37,12 @@ struct StateSuggestion {
 std::vector<StateSuggestion> suggestStates(const std::vector<CanonicalFrame>& frames, const Region& region,
                                            int muscle, int states);
 
+/// "Suggest" for a mouth shape: the frame whose mouth opening — the highest level of the template's lips-apart and
+/// jaw-drop muscles — is nearest the shape's openness (shapeOpenness: A 0 … D 1), the first among equals. Throws
+/// coart::Error when there are no frames.
+std::size_t suggestMouthFrame(const std::vector<CanonicalFrame>& frames, const FaceTemplate& faceTemplate,
+                              MouthShape shape);
+
 /// The frame with the lowest maximum level: the neutral face of a clip (or of a whole session).
 std::size_t mostNeutralFrame(const std::vector<CanonicalFrame>& frames);
 
@@ -45,5 +52,12 @@ std::size_t mostNeutralFrame(const std::vector<CanonicalFrame>& frames);
 /// the character's placement (core/render/SampleArt.h). Throws coart::Error naming the clip and frame.
 StateSample frameSample(const CanonicalFrame& frame, const Character& character, const CharacterRegion& region,
                         const Region& templateRegion, int muscle, int state);
+
+/// The mouth area's crop of `frame` as a mouth-shape drawing of `character` (its default mouth area when it has
+/// none), with the frame as provenance. On a canonical-face canvas the crop is the area itself; on any other canvas
+/// the area is carried to the face by the map that takes the character's mouth regions' placements (their union)
+/// to the template's (`faceTemplate`), and that crop is scaled to the area. Throws coart::Error naming the clip and
+/// frame (no mouth region, an area outside the face).
+MouthDrawing mouthFrameDrawing(const CanonicalFrame& frame, const Character& character, const FaceTemplate& faceTemplate);
 
 } // namespace coart
