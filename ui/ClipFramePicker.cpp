@@ -115,7 +115,7 @@ void ClipFramePicker::build(const QString& useText, const QString& suggestTip)
     layout->addWidget(slider_);
     layout->addWidget(info_);
     layout->addLayout(buttons);
-    resize(560, 520);
+    resize(620, 520);
 }
 
 QStringList ClipFramePicker::clipLabels() const
@@ -209,8 +209,9 @@ void ClipFramePicker::showCurrent()
             for (const Region& r : document_.faceTemplate().regions)
                 if (isMouthRegion(r.name))
                     outlined.push_back(&r);
-            info_->setText(tr("frame %1 of the clip · mouth shape %2 stands for an opening of %3")
+            info_->setText(tr("frame %1 of the clip · mouth opening %2 (mouth shape %3 stands for %4)")
                                .arg(f.frame)
+                               .arg(mouthOpening(f, document_.faceTemplate()), 0, 'f', 2)
                                .arg(QChar(shapeLetter(*shape_)))
                                .arg(shapeOpenness(*shape_), 0, 'f', 2));
         } else {

@@ -65,25 +65,23 @@ std::size_t mostNeutralFrame(const std::vector<CanonicalFrame>& frames)
     return static_cast<std::size_t>(it - frames.begin());
 }
 
+double mouthOpening(const CanonicalFrame& frame, const FaceTemplate& faceTemplate)
+{
+    double o = 0;
+    for (std::size_t m = 0; m < faceTemplate.muscles.size() && m < frame.levels.size(); ++m)
+        if (faceTemplate.muscles[m].name.rfind("lips-apart", 0) == 0 || faceTemplate.muscles[m].name == "jaw-drop")
+            o = std::max(o, frame.levels[m]);
+    return o;
+}
+
 std::size_t suggestMouthFrame(const std::vector<CanonicalFrame>& frames, const FaceTemplate& faceTemplate,
                               MouthShape shape)
 {
     if (frames.empty())
         throw Error("no frames to suggest mouth shape " + std::string(1, shapeLetter(shape)) + " from");
-    std::vector<std::size_t> opening;
-    for (std::size_t m = 0; m < faceTemplate.muscles.size(); ++m)
-        if (faceTemplate.muscles[m].name.rfind("lips-apart", 0) == 0 || faceTemplate.muscles[m].name == "jaw-drop")
-            opening.push_back(m);
-    const auto openness = [&](const CanonicalFrame& f) {
-        double o = 0;
-        for (const std::size_t m : opening)
-            if (m < f.levels.size())
-                o = std::max(o, f.levels[m]);
-        return o;
-    };
     const double target = shapeOpenness(shape);
     const auto it = std::min_element(frames.begin(), frames.end(), [&](const auto& a, const auto& b) {
-        return std::abs(openness(a) - target) < std::abs(openness(b) - target);
+        return std::abs(mouthOpening(a, faceTemplate) - target) < std::abs(mouthOpening(b, faceTemplate) - target);
     });
     return static_cast<std::size_t>(it - frames.begin());
 }

@@ -37,9 +37,10 @@ struct StateSuggestion {
 std::vector<StateSuggestion> suggestStates(const std::vector<CanonicalFrame>& frames, const Region& region,
                                            int muscle, int states);
 
-/// "Suggest" for a mouth shape: the frame whose mouth opening — the highest level of the template's lips-apart and
-/// jaw-drop muscles — is nearest the shape's openness (shapeOpenness: A 0 … D 1), the first among equals. Throws
-/// coart::Error when there are no frames.
+/// A frame's mouth opening: the highest of its levels of the template's lips-apart and jaw-drop muscles.
+double mouthOpening(const CanonicalFrame& frame, const FaceTemplate& faceTemplate);
+/// "Suggest" for a mouth shape: the frame whose mouth opening is nearest the shape's openness (shapeOpenness: A 0 …
+/// D 1), the first among equals. Throws coart::Error when there are no frames.
 std::size_t suggestMouthFrame(const std::vector<CanonicalFrame>& frames, const FaceTemplate& faceTemplate,
                               MouthShape shape);
 
