@@ -131,6 +131,18 @@ Character setMouthDrawing(Project& project, long long character, MouthShape shap
         });
 }
 
+Character setMouthShapes(Project& project, long long character, const MouthShapes& mouth)
+{
+    return edit(
+        project, character, [&](Character& ch) { ch.mouth = mouth; },
+        [](const std::string& blob) {
+            for (const MouthShape s : kMouthShapes)
+                if (blob == characterMouthBlob(s))
+                    return true;
+            return blob == characterMouthMaskBlob();
+        });
+}
+
 Character clearMouthDrawing(Project& project, long long character, MouthShape shape)
 {
     return edit(project, character, [&](Character& ch) { clearMouthDrawing(ch, shape); }, kNoImage);

@@ -36,6 +36,8 @@ Character clearStateSample(Project& project, long long character, const std::str
 /// One mouth shape's drawing (of the mouth area's size; the first one gives the character its default mouth area:
 /// core setMouthDrawing).
 Character setMouthDrawing(Project& project, long long character, MouthShape shape, const MouthDrawing& drawing);
+/// The mouth area, its mask and every drawing as `mouth` has them (a move or resize of the area: core setMouthArea).
+Character setMouthShapes(Project& project, long long character, const MouthShapes& mouth);
 /// Removes one mouth shape's drawing (the slot is empty again).
 Character clearMouthDrawing(Project& project, long long character, MouthShape shape);
 

@@ -535,6 +535,76 @@ private slots:
         QCOMPARE(w->document()->undoStack()->undoText(), QString("Resize region mouth-left"));
     }
 
+    // The Mouth area tool (issue 25: the mouth area is editable as regions are): a drag inside moves the area with
+    // its drawings and mask, pixel for pixel, as one merged step; a corner drag resizes it keeping the drawings in
+    // place on the canvas, or, with Shift, scaling them; each undoes to exactly the area before.
+    void mouthAreaMovedAndResizedWithTheMouse()
+    {
+        const QString file = path("mouth-area.coart");
+        auto w = windowWithCharacter(file);
+        ui::MouthShapesPane* pane = w->characterEditor()->mouthShapesPane();
+        QVERIFY(dropFiles(pane->slot(MouthShape::A), {smilePng_}));
+        QVERIFY(dropFiles(pane->slot(MouthShape::D), {smilePng_}));
+        const MouthShapes m0 = stored(file, "kit").mouth;
+        QVERIFY(!m0.area.empty());
+        ui::RegionView* view = w->characterEditor()->regionEditor()->view();
+        QAction* tool = w->characterEditor()->regionEditor()->findChild<QAction*>("toolMouthArea");
+        QVERIFY(tool);
+        tool->trigger();
+        const int commands = w->document()->undoStack()->count();
+        const QPointF centre(m0.area.x + m0.area.width / 2.0, m0.area.y + m0.area.height / 2.0);
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(centre));
+        for (int i = 1; i <= 4; ++i)
+            QTest::mouseMove(view->viewport(), view->mapFromScene(centre + QPointF(-3 * i, -2 * i)));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(centre + QPointF(-12, -8)));
+        const MouthShapes m1 = stored(file, "kit").mouth;
+        QVERIFY2(std::abs(m1.area.x - m0.area.x + 12) <= 1 && std::abs(m1.area.y - m0.area.y + 8) <= 1,
+                 qPrintable(QString("%1,%2 -> %3,%4").arg(m0.area.x).arg(m0.area.y).arg(m1.area.x).arg(m1.area.y)));
+        QCOMPARE(m1.area.size(), m0.area.size());
+        QVERIFY(samePixels(m1.drawings[0].image, m0.drawings[0].image)); // the drawings went with it
+        QVERIFY(samePixels(m1.drawings[3].image, m0.drawings[3].image));
+        QVERIFY(samePixels(m1.mask, m0.mask));
+        QCOMPARE(w->document()->undoStack()->count(), commands + 1);
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Move the mouth area"));
+        w->document()->undoStack()->undo();
+        QCOMPARE(stored(file, "kit").mouth.area, m0.area);
+
+        // The bottom-right corner 16 pixels out: the drawings stay where they were, the neutral face in the growth.
+        const QPointF br(m0.area.br().x, m0.area.br().y);
+        const auto dragCorner = [&](Qt::KeyboardModifiers modifiers) {
+            QTest::mousePress(view->viewport(), Qt::LeftButton, modifiers, view->mapFromScene(br));
+            QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(8, 8)));
+            QTest::mouseMove(view->viewport(), view->mapFromScene(br + QPointF(16, 16)));
+            QTest::mouseRelease(view->viewport(), Qt::LeftButton, modifiers, view->mapFromScene(br + QPointF(16, 16)));
+        };
+        dragCorner(Qt::NoModifier);
+        const Character kept = stored(file, "kit");
+        const MouthShapes& m2 = kept.mouth;
+        QCOMPARE(m2.area.tl(), m0.area.tl());
+        QVERIFY(m2.area.width > m0.area.width && m2.area.height > m0.area.height);
+        QCOMPARE(m2.drawings[0].image.size(), m2.area.size());
+        QCOMPARE(m2.mask.size(), m2.area.size());
+        const cv::Rect old({0, 0}, m0.area.size());
+        QVERIFY(samePixels(m2.drawings[0].image(old), m0.drawings[0].image));
+        QVERIFY(samePixels(m2.mask(old), m0.mask));
+        QCOMPARE(cv::countNonZero(m2.mask), cv::countNonZero(m0.mask));
+        const cv::Rect grown(m0.area.width, 0, m2.area.width - m0.area.width, m2.area.height);
+        QVERIFY(samePixels(m2.drawings[0].image(grown), kept.neutral(grown + m2.area.tl())));
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Resize the mouth area"));
+        w->document()->undoStack()->undo();
+        // With Shift, the drawings are scaled with the area.
+        dragCorner(Qt::ShiftModifier);
+        const MouthShapes m3 = stored(file, "kit").mouth;
+        QVERIFY(m3.area.width > m0.area.width);
+        QVERIFY(samePixels(m3.drawings[3].image, resizeArt(m0.drawings[3].image, m3.area.size())));
+        QCOMPARE(w->document()->undoStack()->undoText(), QString("Resize the mouth area and scale its drawings"));
+        w->document()->undoStack()->undo();
+        const MouthShapes back = stored(file, "kit").mouth;
+        QCOMPARE(back.area, m0.area);
+        QVERIFY(samePixels(back.drawings[3].image, m0.drawings[3].image));
+        QVERIFY(prompts_.errors.isEmpty());
+    }
+
     void undoAndRedoShowWhatTheyChanged()
     {
         const QString file = path("revisit.coart");

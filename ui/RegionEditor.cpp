@@ -53,6 +53,12 @@ RegionEditor::RegionEditor(ProjectDocument& document, QWidget* parent)
     layout->addWidget(tools);
     // A second row for the view and the resize rule: in one row, Fit and the zoom buttons were cut off behind
     // the tool bar's extension arrow in a pane of ordinary width.
+    // The mouth area is a tool of the first group (one tool at a time) shown on the second row, where there is room.
+    QAction* mouthTool = tool("toolMouthArea", tr("Mouth area"),
+                              tr("Move the mouth area (where the mouth shapes are drawn) with its drawings; drag a "
+                                 "corner to resize it (M)"),
+                              RegionView::Tool::MouthArea, Qt::Key_M);
+    tools->removeAction(mouthTool);
     auto* viewTools = new QToolBar(this);
     viewTools->setObjectName("regionViewTools");
     QAction* scaleArt = viewTools->addAction(tr("Scale art"));
@@ -61,6 +67,8 @@ RegionEditor::RegionEditor(ProjectDocument& document, QWidget* parent)
     scaleArt->setToolTip(tr("Resizing a region's box scales its mask and drawings with it (Shift while dragging does "
                             "the opposite). Off: they stay where they are on the canvas."));
     connect(scaleArt, &QAction::toggled, view_, &RegionView::setScaleArt);
+    viewTools->addSeparator();
+    viewTools->addAction(mouthTool);
     viewTools->addSeparator();
     viewTools->addAction(tr("Fit"), view_, &RegionView::zoomToFit)->setObjectName("zoomFit");
     viewTools->addAction(tr("+"), view_, [this] { view_->zoomBy(1.25); })->setToolTip(tr("Zoom in"));

@@ -6,6 +6,7 @@
 #include "ui/ImageConvert.h"
 #include "ui/ProjectDocument.h"
 #include "ui/commands/CharacterCommands.h"
+#include "ui/commands/MouthShapeCommand.h"
 
 #include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
@@ -195,7 +196,12 @@ int RegionView::cornerAt(const QPointF& p) const
 {
     if (selected_.isEmpty())
         return -1;
-    const QRectF r = toRect(regionNamed(document_.character(character_), selected_.toStdString()).placement);
+    return cornerOf(regionNamed(document_.character(character_), selected_.toStdString()).placement, p);
+}
+
+int RegionView::cornerOf(const cv::Rect& box, const QPointF& p) const
+{
+    const QRectF r = toRect(box);
     const QPointF corners[] = {r.topLeft(), r.topRight(), r.bottomRight(), r.bottomLeft()};
     for (int i = 0; i < 4; ++i)
         if (std::hypot(p.x() - corners[i].x(), p.y() - corners[i].y()) <= tolerance())
@@ -210,6 +216,34 @@ int RegionView::vertexAt(const QPointF& p) const
         if (std::hypot(p.x() - outline[i].x - 0.5, p.y() - outline[i].y - 0.5) <= tolerance())
             return static_cast<int>(i);
     return -1;
+}
+
+cv::Rect RegionView::draggedCorner(const cv::Rect& s, int handle, const QPointF& p) const
+{
+    // The corner opposite the dragged one stays where it is.
+    const QPointF fixed = handle == 0   ? QPointF(s.br().x, s.br().y)
+                          : handle == 1 ? QPointF(s.x, s.br().y)
+                          : handle == 2 ? QPointF(s.x, s.y)
+                                        : QPointF(s.br().x, s.y);
+    const QPointF q(std::clamp(p.x(), 0.0, double(canvas_.width)), std::clamp(p.y(), 0.0, double(canvas_.height)));
+    const cv::Rect r(cv::Point(int(std::lround(std::min(fixed.x(), q.x()))), int(std::lround(std::min(fixed.y(), q.y())))),
+                     cv::Point(int(std::lround(std::max(fixed.x(), q.x()))), int(std::lround(std::max(fixed.y(), q.y())))));
+    return clampToCanvas(r);
+}
+
+void RegionView::pressMouthArea(const QPointF& p, Qt::KeyboardModifiers modifiers)
+{
+    const MouthShapes& mouth = document_.character(character_).mouth;
+    if (mouth.area.empty())
+        return; // the first mouth drawing gives the character its area
+    const int corner = cornerOf(mouth.area, p);
+    if (corner < 0 && !toRect(mouth.area).contains(p))
+        return;
+    drag_.kind = corner >= 0 ? Drag::ResizeMouth : Drag::MoveMouth;
+    drag_.handle = corner;
+    drag_.mouth = mouth;
+    drag_.placement = mouth.area;
+    drag_.art = scaleArt_ != bool(modifiers & Qt::ShiftModifier) ? PlacementArt::Scale : PlacementArt::Keep;
 }
 
 cv::Rect RegionView::clampToCanvas(cv::Rect r) const
@@ -278,6 +312,10 @@ void RegionView::mousePressEvent(QMouseEvent* event)
                                                             : tr("Paint mask of %1").arg(selected_));
         return;
     }
+    if (tool_ == Tool::MouthArea && editable) {
+        pressMouthArea(p, event->modifiers());
+        return;
+    }
     if (tool_ != Tool::Select)
         return;
     const int corner = cornerAt(p);
@@ -327,17 +365,27 @@ void RegionView::mouseMoveEvent(QMouseEvent* event)
                                                  drag_.gesture));
         break;
     }
+    case Drag::MoveMouth:
+    case Drag::ResizeMouth: {
+        cv::Rect r = drag_.placement;
+        if (drag_.kind == Drag::MoveMouth) {
+            r.x += int(std::lround(p.x() - drag_.start.x()));
+            r.y += int(std::lround(p.y() - drag_.start.y()));
+            r = clampToCanvas(r);
+        } else {
+            r = draggedCorner(drag_.placement, drag_.handle, p);
+        }
+        // Kept art must keep some of its mask (as a region's box: the area is never empty).
+        const PlacementArt art = drag_.kind == Drag::MoveMouth ? PlacementArt::Keep : drag_.art;
+        if (art == PlacementArt::Keep && drag_.kind == Drag::ResizeMouth &&
+            (r & (cv::boundingRect(drag_.mouth->mask) + drag_.placement.tl())).empty())
+            break;
+        if (r != document_.character(character_).mouth.area)
+            document_.push(new MoveMouthAreaCommand(document_, character_, *drag_.mouth, r, art, drag_.gesture));
+        break;
+    }
     case Drag::Resize: {
-        const cv::Rect& s = drag_.placement;
-        // The corner opposite the dragged one stays where it is.
-        const QPointF fixed = drag_.handle == 0 ? QPointF(s.br().x, s.br().y)
-                              : drag_.handle == 1 ? QPointF(s.x, s.br().y)
-                              : drag_.handle == 2 ? QPointF(s.x, s.y)
-                                                  : QPointF(s.br().x, s.y);
-        const QPointF q(std::clamp(p.x(), 0.0, double(canvas_.width)), std::clamp(p.y(), 0.0, double(canvas_.height)));
-        cv::Rect r(cv::Point(int(std::lround(std::min(fixed.x(), q.x()))), int(std::lround(std::min(fixed.y(), q.y())))),
-                   cv::Point(int(std::lround(std::max(fixed.x(), q.x()))), int(std::lround(std::max(fixed.y(), q.y())))));
-        r = clampToCanvas(r);
+        const cv::Rect r = draggedCorner(drag_.placement, drag_.handle, p);
         // A box that keeps its art must still hold some of its mask (a region is never empty): it stops there.
         if (drag_.art == PlacementArt::Keep &&
             (r & (cv::boundingRect(drag_.region->mask) + drag_.region->placement.tl())).empty())
@@ -447,6 +495,26 @@ void RegionView::drawForeground(QPainter* painter, const QRectF&)
             for (const QPointF& v : outline)
                 painter->drawEllipse(v, h, h);
         }
+    }
+    // The mouth area with the Mouth area tool: its box, its mask's outline and its handles, in white.
+    if (tool_ == Tool::MouthArea && !c.mouth.area.empty()) {
+        const QRectF area = toRect(c.mouth.area);
+        painter->setBrush(QColor(255, 255, 255, 40));
+        painter->setPen(QPen(Qt::white, 1.5 * px));
+        painter->drawPolygon(toPolygon(maskOutline(c.mouth.mask), c.mouth.area.tl()));
+        painter->setBrush(Qt::NoBrush);
+        painter->setPen(QPen(Qt::white, px, Qt::DashLine));
+        painter->drawRect(area);
+        QFont f = painter->font();
+        f.setPointSizeF(std::max(1.0, 8.5 * px));
+        painter->setFont(f);
+        painter->setPen(Qt::white);
+        painter->drawText(QPointF(area.x() + 2 * px, area.y() - 3 * px), tr("mouth area"));
+        const double h = 4 * px;
+        painter->setPen(QPen(Qt::black, px));
+        painter->setBrush(Qt::white);
+        for (const QPointF& corner : {area.topLeft(), area.topRight(), area.bottomRight(), area.bottomLeft()})
+            painter->drawRect(QRectF(corner - QPointF(h, h), QSizeF(2 * h, 2 * h)));
     }
 }
 

@@ -7,6 +7,8 @@
 //             "Scale art" is on (or Shift is held, which inverts it), when they are scaled with the box
 //   Vertices  drag a vertex of the mask's outline; double-click an edge to add one; right-click one to delete it
 //   Paint / Erase   paint the mask in or out with a round brush
+//   Mouth area      drag inside the mouth area (where the mouth shapes are drawn, core/render/MouthShapes.h) to
+//             move it with its drawings, drag a corner to resize it: the drawings stay or scale as a region's do
 // Wheel zooms about the cursor, the middle button pans. Each drag is one command on the document (repeated
 // moves merge), so the view itself never changes the character: it redraws when the document says it changed.
 #include <QGraphicsView>
@@ -30,7 +32,7 @@ class ProjectDocument;
 class RegionView : public QGraphicsView {
     Q_OBJECT
 public:
-    enum class Tool { Select, Vertices, Paint, Erase };
+    enum class Tool { Select, Vertices, Paint, Erase, MouthArea };
 
     explicit RegionView(ProjectDocument& document, QWidget* parent = nullptr);
 
@@ -63,11 +65,12 @@ protected:
 
 private:
     struct Drag {
-        enum Kind { None, Move, Resize, Vertex, Paint, Pan } kind = None;
+        enum Kind { None, Move, Resize, Vertex, Paint, Pan, MoveMouth, ResizeMouth } kind = None;
         QPointF start;
         QPoint panFrom;
         cv::Rect placement;
         std::optional<CharacterRegion> region; ///< the region when a move or resize began
+        std::optional<MouthShapes> mouth;      ///< the mouth when a move or resize of its area began
         int handle = -1; ///< corner (0 tl, 1 tr, 2 br, 3 bl) or vertex
         PlacementArt art = PlacementArt::Keep; ///< what a resize does to the art
         std::vector<cv::Point> polygon;
@@ -80,6 +83,10 @@ private:
     void refreshFeather();
     QString regionAt(const QPointF& p) const;
     int cornerAt(const QPointF& p) const;
+    int cornerOf(const cv::Rect& box, const QPointF& p) const; ///< the corner of `box` under `p`, or -1
+    /// `box` with corner `handle` dragged to `p`, the opposite corner fixed, inside the canvas.
+    cv::Rect draggedCorner(const cv::Rect& box, int handle, const QPointF& p) const;
+    void pressMouthArea(const QPointF& p, Qt::KeyboardModifiers modifiers);
     int vertexAt(const QPointF& p) const;
     double tolerance() const; ///< a handle's reach, in canvas pixels at the current zoom
     void pushMask(const cv::Mat1b& mask, int gesture, const QString& text);

@@ -136,6 +136,32 @@ void setRegionPlacement(const Character& character, CharacterRegion& region, con
     region.placement = placement;
 }
 
+void setMouthArea(const Character& character, MouthShapes& mouth, const cv::Rect& area, PlacementArt art)
+{
+    if (mouth.area.empty())
+        throw Error("character \"" + character.name + "\": it has no mouth area to move");
+    if (area.empty() || (area & cv::Rect({0, 0}, character.canvas())) != area)
+        throw Error("character \"" + character.name + "\": the mouth area lies outside the canvas");
+    const cv::Rect from = mouth.area;
+    const bool resized = area.size() != from.size();
+    const bool scale = resized && art == PlacementArt::Scale;
+    if (scale) {
+        cv::Mat mask = resizeArt(mouth.mask, area.size());
+        cv::threshold(mask, mouth.mask, 127, 255, cv::THRESH_BINARY);
+    } else if (resized) {
+        mouth.mask = recut(mouth.mask, from, area, cv::Mat1b(area.size(), 0));
+    }
+    for (MouthDrawing& d : mouth.drawings) {
+        if (d.image.empty())
+            continue;
+        if (scale)
+            d.image = resizeArt(d.image, area.size());
+        else if (resized)
+            d.image = recut(d.image, from, area, character.neutral(area).clone());
+    }
+    mouth.area = area;
+}
+
 void setMuscleStateCount(const Character& character, CharacterRegion& region, int muscle, int states)
 {
     const std::size_t slot = muscleSlot(region, muscle);

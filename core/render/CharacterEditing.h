@@ -45,6 +45,12 @@ enum class PlacementArt {
 void setRegionPlacement(const Character& character, CharacterRegion& region, const cv::Rect& placement,
                         PlacementArt art);
 
+/// Moves or resizes the mouth area of `mouth` (a copy of `character`'s, which gives the neutral face) as a region's
+/// placement moves (setRegionPlacement): a move carries the mask and the drawings with it; a new size keeps them
+/// where they are on the canvas (cut: where the area grows the mask is out and the drawings show the neutral face)
+/// or scales them. Throws coart::Error when the area leaves the canvas or the character has no mouth area.
+void setMouthArea(const Character& character, MouthShapes& mouth, const cv::Rect& area, PlacementArt art);
+
 /// Sets the number of states of `muscle` (>= 1): new states get placeholders, states above `states` lose their
 /// samples. Throws coart::Error when the region has no such muscle or `states` < 1.
 void setMuscleStateCount(const Character& character, CharacterRegion& region, int muscle, int states);

@@ -15,7 +15,7 @@ namespace coart::ui {
 class ProjectDocument;
 
 /// Merge ids (QUndoCommand::id) of the commands that merge repeated small edits into one step.
-enum class MergeId { MoveRegion = 1, EditMask, Feather };
+enum class MergeId { MoveRegion = 1, EditMask, Feather, MoveMouthArea };
 
 /// A new number for each drag (mouse press to release): commands of one drag merge, of two drags do not.
 int nextGesture();

@@ -22,4 +22,46 @@ void SetMouthShapeCommand::store(const MouthDrawing& d)
                                                           : db::setMouthDrawing(project(), character_, shape_, d));
 }
 
+namespace {
+
+QString moveAreaText(const cv::Rect& from, const cv::Rect& to, PlacementArt art)
+{
+    if (from.size() == to.size())
+        return QObject::tr("Move the mouth area");
+    return art == PlacementArt::Scale ? QObject::tr("Resize the mouth area and scale its drawings")
+                                      : QObject::tr("Resize the mouth area");
+}
+
+} // namespace
+
+MoveMouthAreaCommand::MoveMouthAreaCommand(ProjectDocument& document, long long character, MouthShapes before,
+                                           const cv::Rect& area, PlacementArt art, int gesture)
+    : DocumentCommand(document, moveAreaText(before.area, area, art)), character_(character),
+      before_(std::move(before)), area_(area), art_(art), gesture_(gesture)
+{
+}
+
+void MoveMouthAreaCommand::apply()
+{
+    MouthShapes after = before_;
+    setMouthArea(document_.character(character_), after, area_, art_);
+    document_.characterStored(character_, db::setMouthShapes(project(), character_, after));
+}
+
+void MoveMouthAreaCommand::revert()
+{
+    document_.characterStored(character_, db::setMouthShapes(project(), character_, before_));
+}
+
+bool MoveMouthAreaCommand::mergeWith(const QUndoCommand* other)
+{
+    const auto* o = dynamic_cast<const MoveMouthAreaCommand*>(other);
+    if (!o || o->character_ != character_ || o->gesture_ != gesture_)
+        return false;
+    area_ = o->area_;
+    art_ = o->art_;
+    setText(o->text());
+    return true;
+}
+
 } // namespace coart::ui
