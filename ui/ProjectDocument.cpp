@@ -57,21 +57,6 @@ ProjectDocument::FileCheck ProjectDocument::checkFile()
 
 ProjectDocument::FileCheck ProjectDocument::checkFileNow()
 {
-    // Made read-only while open: SQLite would go on writing through the descriptor it opened before (permissions
-    // are checked when a file is opened), so the studio itself stops, and says so once each way.
-    if (const bool writable = readOnly_ || project_->fileIsWritable(); writable != fileWritable_) {
-        fileWritable_ = writable;
-        const QString text =
-            writable ? tr("%1 is writable again: the studio saves your changes into it as before").arg(path())
-                     : tr("%1 was made read-only while open: the studio makes no more changes to it, and everything "
-                          "done before is in the file. Make it writable again to go on, or use File ▸ Save a Copy… "
-                          "to go on in a copy.")
-                           .arg(path());
-        if (!writable)
-            emit failed(tr("Project made read-only"), text);
-        emit changedOutside(text);
-        emit writableChanged(writable);
-    }
     // Never wait for a worker's step on the GUI thread: the worker may itself be waiting for the GUI (progress).
     const db::Connection::Lock lock = project_->connection().tryLock();
     if (!lock.owns_lock())
@@ -88,6 +73,22 @@ ProjectDocument::FileCheck ProjectDocument::checkFileNow()
         return FileCheck::Gone;
     }
     goneSaid_ = false;
+    // Made read-only while open: SQLite would go on writing through the descriptor it opened before (permissions
+    // are checked when a file is opened), so the studio itself stops, and says so once each way. (A file that is
+    // gone is said above, not as read-only.)
+    if (const bool writable = readOnly_ || project_->fileIsWritable(); writable != fileWritable_) {
+        fileWritable_ = writable;
+        const QString text =
+            writable ? tr("%1 is writable again: the studio saves your changes into it as before").arg(path())
+                     : tr("%1 was made read-only while open: the studio makes no more changes to it, and everything "
+                          "done before is in the file. Make it writable again to go on, or use File ▸ Save a Copy… "
+                          "to go on in a copy.")
+                           .arg(path());
+        if (!writable)
+            emit failed(tr("Project made read-only"), text);
+        emit changedOutside(text);
+        emit writableChanged(writable);
+    }
     // Another program's commits show in data_version, read on this connection even while its locks are gone.
     const long long version = project_->dataVersion();
     const bool changed = version != dataVersion_;
