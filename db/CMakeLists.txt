@@ -24,6 +24,8 @@ target_sources(coart_db PRIVATE
   CharacterEdits.h CharacterEdits.cpp
   ProjectEntities.h ProjectEntities.cpp
   TakeRecorder.h TakeRecorder.cpp
+  TakeAudio.h TakeAudio.cpp
+  TakeAudioVoice.h TakeAudioVoice.cpp
   WizardSessions.h WizardSessions.cpp)
 # Samples extracted from an actor's stored clips (`coart character extract`, the studio's Suggest).
 target_sources(coart_db PRIVATE VideoExtraction.h VideoExtraction.cpp)

@@ -379,11 +379,28 @@ ALTER TABLE character_blobs_v6 RENAME TO character_blobs;
 // its mouth and, on the next edit of that character, delete the blobs its document no longer names.
 void version7(Connection&) {}
 
+// Version 8: a take may carry its sound and its mouth cues (issue 25, db/TakeAudio.h). The sound is a list of
+// chunks, each a whole FLAC stream at the take's rate with where its first sample sits on the take's clock
+// (`start`, seconds), its sample count and a CRC-32 of `data`: a recording appends one with each batch of frames,
+// so a take killed mid-recording keeps its sound up to the last flush. A rowid table, as the blob tables of
+// version 6: a chunk is KBs. The cues are Rhubarb's (start, end, shape letter), replaced as a whole.
+constexpr const char* kVersion8 = R"sql(
+CREATE TABLE take_audio (
+  take_id INTEGER NOT NULL REFERENCES takes(id) ON DELETE CASCADE, chunk INTEGER NOT NULL CHECK (chunk >= 0),
+  start REAL NOT NULL, sample_rate INTEGER NOT NULL CHECK (sample_rate > 0),
+  samples INTEGER NOT NULL CHECK (samples > 0), codec TEXT NOT NULL, crc32 INTEGER NOT NULL, data BLOB NOT NULL,
+  UNIQUE (take_id, chunk));
+CREATE TABLE take_cues (
+  take_id INTEGER NOT NULL REFERENCES takes(id) ON DELETE CASCADE, idx INTEGER NOT NULL, start REAL NOT NULL,
+  end REAL NOT NULL, shape TEXT NOT NULL CHECK (shape IN ('A', 'B', 'C', 'D', 'E', 'F', 'G', 'H', 'X')),
+  PRIMARY KEY (take_id, idx)) WITHOUT ROWID;
+)sql";
+
 using Migration = void (*)(Connection&);
 
 // Migration N takes a file from version N-1 to N. Append only: a released version is never edited (the
 // fixtures of tests/data/schema/ and test_db's migration tests hold every version to that).
-const std::array<Migration, 7> kMigrations = {
+const std::array<Migration, 8> kMigrations = {
     [](Connection& c) { runSql(c, kVersion1); },
     version2,
     [](Connection& c) { runSql(c, kVersion3); },
@@ -391,6 +408,7 @@ const std::array<Migration, 7> kMigrations = {
     version5,
     [](Connection& c) { runSql(c, kVersion6); },
     version7,
+    [](Connection& c) { runSql(c, kVersion8); },
 };
 
 } // namespace

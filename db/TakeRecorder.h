@@ -7,9 +7,16 @@
 // training over the same connection, db/Sqlite.h), the frames stay queued and a later flush writes them. The
 // studio's live preview records on the GUI thread this way, so a long step on the worker never freezes the window
 // and never loses a frame (issue 24).
+//
+// A take may record its sound and mouth cues too (issue 25, db/TakeAudio.h): queueAudio() and queueCues() queue them
+// beside the frames, and each flush writes frames, sound and cues in one transaction, so what a crash keeps is one
+// consistent take: the frames and the sound up to the last flush.
+#include "core/audio/AudioClip.h"
+#include "core/lipsync/MouthCue.h"
 #include "db/Project.h"
 #include "db/TakeStore.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +35,12 @@ public:
 
     /// Queues one analysed frame; nothing touches the file until flush().
     void queue(const CurveFrame& frame);
+    /// Queues a chunk of the take's sound (`chunk.start`: seconds on the take's clock, where frame times are);
+    /// written with the next flush of frames, in the same transaction (db/TakeAudioStore::append: every chunk at
+    /// one rate of 8000..48000 Hz, none starting before the previous one ends). An empty chunk is ignored.
+    void queueAudio(const coart::AudioClip& chunk);
+    /// Replaces the take's mouth cues (written by the next flush, in the same transaction).
+    void queueCues(const std::vector<coart::MouthCue>& cues);
     enum class Wait { No, Yes };
     /// Creates the take if it does not exist yet and writes the queued frames. Wait::No: false, with everything
     /// still queued, when another thread holds the connection. Wait::Yes waits for it as any write does. Throws
@@ -43,6 +56,8 @@ public:
     long long frames() const { return frames_; }
     /// Frames queued, not yet written.
     std::size_t pending() const { return queue_.size(); }
+    /// Audio samples committed to the file.
+    long long audioSamples() const { return audioSamples_; }
 
 private:
     void write();
@@ -53,6 +68,9 @@ private:
     long long id_ = 0;
     long long frames_ = 0;
     std::vector<TakeFrame> queue_;
+    std::vector<AudioClip> audioQueue_;
+    std::optional<MouthCueTrack> cuesQueue_;
+    long long audioSamples_ = 0;
 };
 
 } // namespace coart::db

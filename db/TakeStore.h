@@ -54,7 +54,8 @@ class TakeStore {
 public:
     explicit TakeStore(Connection& c) : c_(c) {}
 
-    /// Saves a whole take; one of that name is replaced atomically (same id). Returns its id.
+    /// Saves a whole take; one of that name is replaced atomically (same id), keeping its sound and mouth cues
+    /// (db/TakeAudio.h: they are replaced or removed there). Returns its id.
     long long save(const Take& take);
     /// Appends frames to a take (numbered after its last frame); their times must not go backwards.
     void append(long long take, const std::vector<TakeFrame>& frames);

@@ -4,14 +4,17 @@
 // it when the process is killed), so the test knows which changes must have survived.
 //
 // usage: db_crash_child PROJECT REPORT MEDIA SEED
-//   report lines: "ready", "actor ID NAME", "clip ID BYTES CRC", "model ID SEED", "setting SEED N", "take ID FRAMES"
+//   report lines: "ready", "actor ID NAME", "clip ID BYTES CRC", "model ID SEED", "setting SEED N", "take ID FRAMES",
+//   "recording ID FRAMES SAMPLES" (a take recorded live with its sound, after each flush)
 #include "core/toy/ToyFixtures.h"
 
 #include "db/Project.h"
+#include "db/TakeRecorder.h"
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -54,7 +57,7 @@ int main(int argc, char** argv)
         report("ready");
         for (long long n = 0;; ++n) {
             const std::string tag = std::to_string(seed) + "-" + std::to_string(n);
-            switch (rng() % 5) {
+            switch (rng() % 6) {
             case 0: {
                 const std::string name = "actor-" + tag;
                 report("actor " + std::to_string(p.actors().add(name)) + " " + name);
@@ -77,6 +80,27 @@ int main(int argc, char** argv)
                 p.setSetting("counter-" + std::to_string(seed), std::to_string(n));
                 report("setting " + std::to_string(seed) + " " + std::to_string(n));
                 break;
+            case 4: {
+                // A live recording with its sound: each flush writes 3 frames and 0.1 s of a tone together.
+                db::TakeRecorder rec(p, "recording-" + tag, 16, 30);
+                for (int flush = 0; flush < 20; ++flush) {
+                    AudioClip chunk;
+                    chunk.start = flush * 0.1;
+                    for (int i = 0; i < 1600; ++i)
+                        chunk.samples.push_back(static_cast<float>(0.5 * std::sin((flush * 1600 + i) * 0.05)));
+                    for (int f = 0; f < 3; ++f) {
+                        CurveFrame frame;
+                        frame.time = (flush * 3 + f) / 30.0;
+                        frame.analysis.levels.assign(16, f / 3.0);
+                        rec.queue(frame);
+                    }
+                    rec.queueAudio(chunk);
+                    rec.flush(db::TakeRecorder::Wait::Yes);
+                    report("recording " + std::to_string(rec.id()) + " " + std::to_string(rec.frames()) + " " +
+                           std::to_string(rec.audioSamples()));
+                }
+                break;
+            }
             default: {
                 db::Take take{"take-" + tag, 0, 0, 16, 30, {}};
                 for (int f = 0; f < 60; ++f)

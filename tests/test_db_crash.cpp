@@ -3,6 +3,7 @@
 #include "core/toy/ToyFixtures.h"
 
 #include "db/Project.h"
+#include "db/TakeAudio.h"
 
 #include <QCoreApplication>
 #include <QTemporaryDir>
@@ -91,6 +92,16 @@ private:
                 ss >> lastSetting[id];
             } else if (kind == "take") {
                 QVERIFY2(p.takes().get(id).frames == 60, where);
+            } else if (kind == "recording") {
+                // Frames and sound were flushed together: at least what was reported, a whole tone chunk per three
+                // frames (a later unreported flush may have committed), and every chunk decodes.
+                long long frames = 0, samples = 0;
+                ss >> frames >> samples;
+                const long long stored = p.takes().get(id).frames;
+                const AudioClip sound = db::TakeAudioStore(p.connection()).load(id);
+                QVERIFY2(stored >= frames && static_cast<long long>(sound.samples.size()) >= samples, where);
+                QVERIFY2(static_cast<long long>(sound.samples.size()) == stored / 3 * 1600, where);
+                QVERIFY2(sound.sampleRate == 16000 && sound.start == 0, where);
             } else {
                 QFAIL(where);
             }

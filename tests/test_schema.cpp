@@ -9,6 +9,7 @@
 #include "db/Project.h"
 #include "db/Schema.h"
 #include "db/Sqlite.h"
+#include "db/TakeAudio.h"
 #include "db/WizardSessions.h"
 
 #include <QCryptographicHash>
@@ -97,6 +98,28 @@ std::vector<std::string> takeLines(const Take& t)
     return out;
 }
 
+// A take's sound and cues (schema 8 on): rate, place, every sample, every cue.
+std::vector<std::string> takeAudioLines(const std::optional<AudioClip>& sound, const MouthCueTrack& cues)
+{
+    std::vector<std::string> out;
+    if (sound)
+        out.push_back(" sound " + std::to_string(sound->sampleRate) + " Hz from " + nlohmann::json(sound->start).dump() +
+                      " samples " + std::to_string(sound->samples.size()) + " " +
+                      digest(sound->samples.data(), sound->samples.size() * sizeof(float)));
+    for (const MouthCue& c : cues)
+        out.push_back(" cue " + nlohmann::json(c.start).dump() + " " + nlohmann::json(c.end).dump() + " " +
+                      shapeLetter(c.shape));
+    return out;
+}
+
+std::vector<std::string> takeAudioLines(const Project& p, long long take)
+{
+    if (p.schemaVersion() < 8)
+        return {};
+    const TakeAudioStore audio(p.connection());
+    return takeAudioLines(audio.info(take) ? std::optional<AudioClip>(audio.load(take)) : std::nullopt, audio.cues(take));
+}
+
 std::vector<std::string> snapshot(const Project& p)
 {
     std::vector<std::string> out{"template " + writeTemplateJson(p.faceTemplate())};
@@ -132,9 +155,12 @@ std::vector<std::string> snapshot(const Project& p)
     for (const CharacterInfo& c : p.characters().list())
         for (std::string& l : characterLines(p.characters().load(c.id)))
             out.push_back(std::move(l));
-    for (const TakeInfo& t : p.takes().list())
+    for (const TakeInfo& t : p.takes().list()) {
         for (std::string& l : takeLines(p.takes().load(t.id)))
             out.push_back(std::move(l));
+        for (std::string& l : takeAudioLines(p, t.id))
+            out.push_back(std::move(l));
+    }
     return out;
 }
 
@@ -256,6 +282,11 @@ private slots:
         const Take take = p.takes().load(takes[0].id);
         const auto expectedTake = takeLines(test::schemaFixtureTake(t, models[0].id, characters[0].id, version >= 3));
         why = difference(takeLines(take), expectedTake);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        // From version 8 on, its sound (every sample exactly) and its cues.
+        const auto expectedSound = version >= 8 ? takeAudioLines(test::schemaFixtureTakeAudio(), test::schemaFixtureTakeCues())
+                                                : std::vector<std::string>{};
+        why = difference(takeAudioLines(p, takes[0].id), expectedSound);
         QVERIFY2(why.isEmpty(), qPrintable(why));
         QCOMPARE(unfinishedWizardSession(p, actors[0].id).has_value(), version >= 4);
     }
@@ -389,7 +420,7 @@ private slots:
             characters = blobRows(c, "character_blobs", "character_id");
         }
         Project p = Project::open(file);
-        QCOMPARE(p.schemaVersion(), 7);
+        QCOMPARE(p.schemaVersion(), currentSchemaVersion());
         {
             Statement s(p.connection(), "SELECT document FROM characters ORDER BY id");
             std::vector<std::string> after;
@@ -412,6 +443,41 @@ private slots:
         QCOMPARE(characterLines(p.characters().load(fox.id)), lines);
         QCOMPARE(p.connection().scalar("SELECT count(*) FROM character_blobs WHERE name LIKE 'mouth/%'"), 8LL);
         QCOMPARE(characterLines(Project::open(file).characters().load(fox.id)), lines);
+    }
+
+    // Version 8 gives takes their sound and cues (issue 25) in new tables: a version-7 file's take reads the same
+    // and has none; it then takes a sound and cues that survive a reopen and go with the take when it is removed.
+    void version8GivesTakesTheirSound()
+    {
+        QTemporaryDir dir;
+        const fs::path file = fs::path(dir.path().toStdString()) / "v7.coart";
+        fs::copy_file(fixture(7), file);
+        std::vector<std::string> before;
+        {
+            const Project old = Project::open(file, Project::Access::ReadOnly);
+            before = takeLines(old.takes().load(old.takes().list().at(0).id));
+        }
+        long long take = 0;
+        {
+            Project p = Project::open(file);
+            QCOMPARE(p.schemaVersion(), 8);
+            take = p.takes().list().at(0).id;
+            QCOMPARE(takeLines(p.takes().load(take)), before);
+            TakeAudioStore audio(p.connection());
+            QVERIFY(!audio.info(take));
+            QVERIFY(audio.cues(take).empty());
+            audio.replace(take, test::schemaFixtureTakeAudio());
+            audio.setCues(take, test::schemaFixtureTakeCues());
+        }
+        Project p = Project::open(file);
+        const TakeAudioStore audio(p.connection());
+        QCOMPARE(takeAudioLines(p, take), takeAudioLines(test::schemaFixtureTakeAudio(), test::schemaFixtureTakeCues()));
+        // Saving the take's frames again (a write-back) keeps its sound; removing the take removes both.
+        QCOMPARE(p.takes().save(p.takes().load(take)), take);
+        QCOMPARE(audio.info(take)->samples, 8000LL);
+        p.takes().remove(take);
+        QCOMPARE(p.connection().scalar("SELECT count(*) FROM take_audio"), 0LL);
+        QCOMPARE(p.connection().scalar("SELECT count(*) FROM take_cues"), 0LL);
     }
 };
 

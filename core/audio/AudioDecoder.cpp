@@ -68,7 +68,10 @@ public:
             avcodec_open2(codec_.get(), codec, nullptr) < 0)
             fail(std::string("cannot open the ") + codec->name + " audio decoder");
         zero_ = videoZero(format_.get());
-        clip_.sampleRate = options.sampleRate;
+        // A take keeps the source's own rate (no resampling of a 16 or 44.1 kHz track), at most sampleRate.
+        clip_.sampleRate = options.sourceRateUpTo && codec_->sample_rate >= 8000
+                               ? std::min(codec_->sample_rate, options.sampleRate)
+                               : options.sampleRate;
         clip_.source = file.string();
     }
 
@@ -140,14 +143,14 @@ private:
         else
             av_channel_layout_default(&in, 1);
         SwrContext* raw = nullptr;
-        const int r = swr_alloc_set_opts2(&raw, &mono, AV_SAMPLE_FMT_FLT, options_.sampleRate, &in,
+        const int r = swr_alloc_set_opts2(&raw, &mono, AV_SAMPLE_FMT_FLT, clip_.sampleRate, &in,
                                           static_cast<AVSampleFormat>(frame->format), frame->sample_rate, 0, nullptr);
         av_channel_layout_uninit(&in);
         swr_.reset(raw);
         if (r < 0 || swr_init(swr_.get()) < 0)
             fail("cannot resample its audio (" + std::to_string(frame->sample_rate) + " Hz, " +
                  std::to_string(frame->ch_layout.nb_channels) + " channels) to mono " +
-                 std::to_string(options_.sampleRate) + " Hz");
+                 std::to_string(clip_.sampleRate) + " Hz");
         inputRate_ = frame->sample_rate;
     }
 

@@ -15,6 +15,9 @@ namespace coart {
 
 struct AudioDecodeOptions {
     int sampleRate = 16000; ///< Hz of the result (8000..192000)
+    /// The source's own rate instead when it is lower than sampleRate (a take stores its sound as it came, up to
+    /// 48 kHz, db/TakeAudio.h).
+    bool sourceRateUpTo = false;
 };
 
 /// Decodes the best audio stream of `file`. Throws coart::Error naming the file when it is missing, is not a

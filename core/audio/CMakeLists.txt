@@ -9,4 +9,8 @@ coart_core_module(audio DEPS io
   FfmpegHandles.h
   AudioDecoder.h AudioDecoder.cpp
   AudioMuxer.h AudioMuxer.cpp
-  LiveAudioSource.h LiveAudioSource.cpp)
+  FlacCodec.h FlacCodec.cpp
+  AudioResampler.h AudioResampler.cpp
+  AudioFileWriter.h AudioFileWriter.cpp
+  LiveAudioSource.h LiveAudioSource.cpp
+  AudioPlayer.h AudioPlayer.cpp)

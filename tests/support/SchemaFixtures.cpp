@@ -14,6 +14,7 @@
 #include "db/Project.h"
 #include "db/Schema.h"
 #include "db/Sqlite.h"
+#include "db/TakeAudio.h"
 #include "db/WizardSessions.h"
 
 #include <nlohmann/json.hpp>
@@ -253,6 +254,22 @@ db::Take schemaFixtureTake(const FaceTemplate& t, long long model, long long cha
     return take;
 }
 
+AudioClip schemaFixtureTakeAudio()
+{
+    AudioClip a;
+    a.sampleRate = 16000;
+    a.start = 0.02;
+    for (int i = 0; i < 8000; ++i)
+        a.samples.push_back(static_cast<float>(std::lround(16000 * std::sin(2 * M_PI * 440 * i / 16000.0)) / 32768.0));
+    return a;
+}
+
+MouthCueTrack schemaFixtureTakeCues()
+{
+    return {{0, 0.1, MouthShape::X}, {0.1, 0.15, MouthShape::A}, {0.15, 0.25, MouthShape::D},
+            {0.25, 0.3, MouthShape::F}, {0.3, 0.4, MouthShape::X}};
+}
+
 void writeSchemaFixture(const fs::path& file, int version, const fs::path& sourceDir)
 {
     if (version < 1 || version > db::currentSchemaVersion())
@@ -281,10 +298,24 @@ void writeSchemaFixture(const fs::path& file, int version, const fs::path& sourc
         const Character fox = schemaFixtureCharacter(t, clip, version);
         const long long character = version >= 5 ? db::CharacterStore(c).save(fox) : insertCharacterV1to4(c, fox);
         const db::Take take = schemaFixtureTake(t, modelId, character, version >= 3);
-        if (version >= 3)
-            db::TakeStore(c).save(take);
-        else
+        if (version >= 3) {
+            const long long takeId = db::TakeStore(c).save(take);
+            if (version >= 8) {
+                // The sound as a recording writes it: chunk by chunk.
+                const AudioClip sound = schemaFixtureTakeAudio();
+                db::TakeAudioStore audio(c);
+                for (std::size_t half = 0; half < 2; ++half) {
+                    AudioClip part = sound;
+                    part.start = sound.start + 0.25 * static_cast<double>(half);
+                    part.samples.assign(sound.samples.begin() + static_cast<std::ptrdiff_t>(4000 * half),
+                                        sound.samples.begin() + static_cast<std::ptrdiff_t>(4000 * (half + 1)));
+                    audio.append(takeId, part);
+                }
+                audio.setCues(takeId, schemaFixtureTakeCues());
+            }
+        } else {
             insertTakeV1to2(c, take);
+        }
         if (version >= 4)
             db::Statement(c, "UPDATE sessions SET wizard_state = ?1 WHERE id = ?2").bind(1, kWizardState.dump()).bind(2, session).run();
     };

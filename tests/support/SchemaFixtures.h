@@ -3,7 +3,10 @@
 // they hold and how tests/make_schema_fixture.cpp writes them. Each holds an actor with notes, a session with a
 // clip (a real FFV1 video) and its gesture ranges, a trained model with a neutral reference face, a character
 // with states, samples and provenance (one from the clip), a take (with analysis states from version 3 on) and
-// an unfinished wizard session (version 4 on), over the face template of its time.
+// an unfinished wizard session (version 4 on), the take's sound and mouth cues (version 8 on), over the face
+// template of its time.
+#include "core/audio/AudioClip.h"
+#include "core/lipsync/MouthCue.h"
 #include "core/model/ActorModel.h"
 #include "core/model/FaceTemplate.h"
 #include "core/render/Character.h"
@@ -27,6 +30,12 @@ ActorModel schemaFixtureModel(const FaceTemplate& t);
 Character schemaFixtureCharacter(const FaceTemplate& t, long long clip, int version);
 /// Take "performance": 12 frames at 30 fps of `t`'s muscles; with region states when `analysed`.
 db::Take schemaFixtureTake(const FaceTemplate& t, long long model, long long character, bool analysed);
+
+/// The take's sound from version 8 on: 0.5 s of a 440 Hz tone at 16 kHz starting 0.02 s into the take, stored as
+/// two chunks (0.25 s each), every sample a multiple of 1/32768 (so it reads back exactly).
+AudioClip schemaFixtureTakeAudio();
+/// Its mouth cues: X, A, D, F, X over 0.4 s.
+MouthCueTrack schemaFixtureTakeCues();
 
 /// Writes a project of schema `version` (1 .. currentSchemaVersion()) at `file`, which must not exist, with the
 /// data above. The current version is written by this build's Project and stores; an older one from the frozen
