@@ -143,7 +143,7 @@ add_dependencies(test_extract coart)
 coart_add_test(test_source LABEL core SOURCES test_source.cpp LIBS coart::core Qt6::Core)
 coart_add_test(test_pipeline LABEL core SOURCES test_pipeline.cpp LIBS coart::core coart::toy Qt6::Core)
 # Takes (coart analyze --take, coart take …) and sessions from one's own footage (coart session …), through the CLI.
-coart_add_test(test_takes LABEL app SOURCES test_takes.cpp LIBS coart::core Qt6::Core)
+coart_add_test(test_takes LABEL app SOURCES test_takes.cpp LIBS coart::core coart::db Qt6::Core)
 add_dependencies(test_takes coart)
 # The studio's live preview and take player: a synthetic actor trained through the CLI previews, records, renders.
 coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio)

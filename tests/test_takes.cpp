@@ -3,9 +3,17 @@
 // file `coart analyze --out` writes); a truncated video keeps the take recorded before the damage; `coart
 // session new|add|check` builds a training session from one long video with marked ranges that `coart train`
 // takes unchanged, and refuses bad ranges, unknown gestures and unreadable videos in one line each.
+#include "core/Error.h"
+#include "core/audio/AudioDecoder.h"
 #include "core/io/FrameSource.h"
 #include "core/io/VideoWriter.h"
+#include "db/MatrixBlob.h"
+#include "db/Project.h"
+#include "db/Sqlite.h"
+#include "db/TakeAudio.h"
+#include "db/TakeRecorder.h"
 #include "tests/support/CoartProcess.h"
+#include "tests/support/Ffmpeg.h"
 
 #include <QDir>
 #include <QFile>
@@ -74,6 +82,34 @@ int concatenate(const QStringList& inputs, const QString& out)
 
 int frameCountOf(const QString& video) { return coart::openFrameSource(video.toStdString())->frameCount(); }
 
+using coart::test::ffmpeg;
+
+// The streams of a media file as ffprobe reports them: codec_type → {codec_name, start_time, duration, sample_rate}.
+QMap<QString, QJsonObject> probeStreams(const QString& file)
+{
+    QProcess probe;
+    probe.start("ffprobe", {"-v", "error", "-show_entries", "stream=codec_type,codec_name,start_time,duration,sample_rate",
+                            "-of", "json", file});
+    QMap<QString, QJsonObject> streams;
+    if (!probe.waitForFinished(30000) || probe.exitCode() != 0)
+        return streams;
+    for (const auto& st : QJsonDocument::fromJson(probe.readAllStandardOutput()).object()["streams"].toArray())
+        streams[st.toObject()["codec_type"].toString()] = st.toObject();
+    return streams;
+}
+
+// Seconds on the clip's clock of its first sample louder than half of full scale: the tone's onset.
+double onsetOf(const coart::AudioClip& a)
+{
+    for (std::size_t i = 0; i < a.samples.size(); ++i)
+        if (std::abs(a.samples[i]) > 0.25f)
+            return a.start + static_cast<double>(i) / a.sampleRate;
+    return -1;
+}
+
+// A sample exactly representable in 16 bits (FLAC keeps those exactly).
+float step16(double v) { return static_cast<float>(std::lround(v * 32768) / 32768.0); }
+
 } // namespace
 
 class TestTakes : public QObject {
@@ -84,6 +120,8 @@ private:
     QString project() const { return path("p.coart"); }
     QString performance() const { return path("perf/performance.mkv"); }
     static constexpr int kFrames = 30; // one second at 30 fps
+    static constexpr double kToneOnset = 0.5; // s: tone.mkv's sound starts on frame 15
+    QString tone() const { return path("tone.mkv"); }
 
 private slots:
     void initTestCase()
@@ -215,7 +253,7 @@ private slots:
         QVERIFY2(voiced >= 6 && silent >= 6, qPrintable(QString("%1 voiced, %2 silent frames").arg(voiced).arg(silent)));
         QVERIFY_FAILS(runCli({"take", "render", project(), "first", "--character", "pip", "--lipsync", "--out",
                               path("x.mp4")}),
-                      "--lipsync needs the voice in --audio FILE");
+                      "has no sound and no mouth cues for --lipsync", "--audio FILE");
     }
 
     void truncatedVideoKeepsTheTakeSoFar()
@@ -239,6 +277,192 @@ private slots:
         QCOMPARE(partial.size(), 1 + kept);
         for (int i = 0; i <= kept; ++i)
             QCOMPARE(partial[i], whole[i]);
+    }
+
+    // A take keeps the sound of the video it was analysed from (issue 25): tone.mkv is the performance with a 44.1 kHz
+    // FLAC track, silent until a 1 kHz tone starts at 0.5 s (frame 15). The take stores it at its own rate, reports
+    // it, exports it, and `take render` muxes it as AAC of the take's length with the onset on frame 15's time.
+    void analyzedTakeKeepsItsSound()
+    {
+        const QByteArray muxed = ffmpeg({"-i", performance(), "-f", "lavfi", "-i",
+                                         "aevalsrc=if(gte(t\\,0.5)\\,0.5*sin(2*PI*1000*t)\\,0):s=44100:d=1", "-map", "0:v",
+                                         "-map", "1:a", "-c:v", "copy", "-c:a", "flac", tone()});
+        QVERIFY2(muxed.isEmpty(), muxed.constData());
+        const Run analyze = runCli({"analyze", project(), tone(), "--actor", "ann", "--take", "tone"});
+        QVERIFY2(analyze.code == 0, analyze.err.constData());
+        QVERIFY2(analyze.out.contains("with 1 s of sound (44100 Hz)"), analyze.out.constData());
+        const QJsonObject show = jsonOf(runCli({"take", "show", project(), "tone", "--json"}));
+        const QJsonObject audio = show["audio"].toObject();
+        QCOMPARE(audio["sample_rate"].toInt(), 44100);
+        QCOMPARE(audio["codec"].toString(), QString("flac"));
+        QCOMPARE(audio["duration"].toDouble(), 1.0);
+        QCOMPARE(audio["start"].toDouble(), 0.0);
+        QVERIFY(audio["chunks"].toInt() >= 1);
+        QCOMPARE(show["mouth_cues"].toInt(), 0);
+        qInfo("1 s of a tone at 44.1 kHz stored in %d bytes", audio["bytes"].toInt());
+        // A take without sound says so; the list reports both.
+        QVERIFY(jsonOf(runCli({"take", "show", project(), "first", "--json"}))["audio"].isNull());
+        const Run list = runCli({"take", "list", project()});
+        QVERIFY2(list.out.contains("1 s of sound (44100 Hz flac)"), list.out.constData());
+
+        // Exported, the sound is the video's own, sample for sample at 16 bits.
+        QCOMPARE(runCli({"take", "export", project(), "tone", "--audio", path("tone.wav")}).code, 0);
+        QCOMPARE(runCli({"take", "export", project(), "tone", "--audio", path("tone.flac")}).code, 0);
+        const coart::AudioClip original = coart::decodeAudio(tone().toStdString(), {44100});
+        for (const QString& f : {path("tone.wav"), path("tone.flac")}) {
+            const coart::AudioClip back = coart::decodeAudio(f.toStdString(), {44100});
+            QCOMPARE(back.samples.size(), original.samples.size());
+            double worst = 0;
+            for (std::size_t i = 0; i < back.samples.size(); ++i)
+                worst = std::max(worst, static_cast<double>(std::abs(back.samples[i] - original.samples[i])));
+            QVERIFY2(worst <= 0.5 / 32768 + 1e-7, qPrintable(QString("%1: off by %2").arg(f).arg(worst)));
+        }
+
+        // Rendered: an AAC track as long as the video, its onset on frame 15.
+        const Run render = runCli({"take", "render", project(), "tone", "--character", "pip", "--out", path("tone.mp4")});
+        QVERIFY2(render.code == 0, render.err.constData());
+        QVERIFY2(render.out.contains("sound from the take"), render.out.constData());
+        const auto streams = probeStreams(path("tone.mp4"));
+        QCOMPARE(streams["audio"]["codec_name"].toString(), QString("aac"));
+        const double videoSeconds = streams["video"]["duration"].toString().toDouble();
+        QVERIFY2(std::abs(videoSeconds - kFrames / 30.0) < 0.5 / 30, qPrintable(QString::number(videoSeconds)));
+        QVERIFY2(std::abs(streams["audio"]["duration"].toString().toDouble() - videoSeconds) <= 1 / 30.0,
+                 qPrintable(streams["audio"]["duration"].toString()));
+        QCOMPARE(streams["audio"]["sample_rate"].toString(), QString("44100"));
+        const double onset = onsetOf(coart::decodeAudio(path("tone.mp4").toStdString(), {44100}));
+        const double offsetFrames = (onset - kToneOnset) * 30;
+        qInfo("tone onset in the rendered MP4 at %.4f s: %.3f frames from frame 15", onset, offsetFrames);
+        QVERIFY2(std::abs(offsetFrames) < 1, qPrintable(QString::number(onset)));
+        // --silent: no sound; PNG frames: none either, and no complaint (the take's sound is for an MP4).
+        QCOMPARE(runCli({"take", "render", project(), "tone", "--character", "pip", "--silent", "--out",
+                         path("tone-silent.mp4")}).code, 0);
+        QVERIFY(!probeStreams(path("tone-silent.mp4")).contains("audio"));
+        QVERIFY(probeStreams(path("tone-silent.mp4")).contains("video"));
+        QCOMPARE(runCli({"take", "render", project(), "tone", "--character", "pip", "--out", path("tone-frames")}).code, 0);
+        // Nothing to export: no cues (one line, the file not written).
+        QVERIFY_FAILS(runCli({"take", "export", project(), "tone", "--cues", path("tone.json")}), "no mouth cues");
+        QVERIFY(!QFile::exists(path("tone.json")));
+        QVERIFY_FAILS(runCli({"take", "export", project(), "first", "--audio", path("first.wav")}), "has no sound");
+        QVERIFY_FAILS(runCli({"take", "export", project(), "tone", "--audio", path("tone.mp3")}), "tone.mp3", ".wav or .flac");
+    }
+
+    // `coart analyze --take --lipsync` stores the cues of the video's voice (the very cues `coart lipsync` writes of
+    // it); `take export --cues` writes them as Rhubarb's TSV and JSON; `take render --lipsync` uses them with the
+    // take's own sound.
+    void lipsyncTakeKeepsItsCues()
+    {
+        QProcess espeak;
+        espeak.start("espeak-ng", {"-w", path("say.wav"), "Bob may bake a pie."});
+        QVERIFY2(espeak.waitForFinished(30000) && espeak.exitCode() == 0, espeak.readAllStandardError().constData());
+        const QByteArray muxed = ffmpeg({"-i", performance(), "-i", path("say.wav"), "-map", "0:v", "-map", "1:a",
+                                         "-c:v", "copy", "-c:a", "libopus", "-shortest", path("say.mkv")});
+        QVERIFY2(muxed.isEmpty(), muxed.constData());
+        const Run analyze = runCli({"analyze", project(), path("say.mkv"), "--actor", "ann", "--take", "say", "--lipsync"});
+        QVERIFY2(analyze.code == 0, analyze.err.constData());
+        QVERIFY2(analyze.out.contains("mouth cues"), analyze.out.constData());
+        const QJsonObject show = jsonOf(runCli({"take", "show", project(), "say", "--json"}));
+        QVERIFY(show["mouth_cues"].toInt() > 3);
+        QCOMPARE(show["audio"].toObject()["sample_rate"].toInt(), 48000); // Opus decodes at 48 kHz
+        QCOMPARE(runCli({"take", "export", project(), "say", "--cues", path("say.tsv")}).code, 0);
+        QCOMPARE(runCli({"take", "export", project(), "say", "--cues", path("say.json"), "--out", path("say.csv")}).code, 0);
+        QCOMPARE(runCli({"lipsync", path("say.mkv"), "--out", path("lipsync.tsv"), "--recognizer", "phonetic", "--fps",
+                         "30"}).code, 0);
+        QCOMPARE(readAll(path("say.tsv")), readAll(path("lipsync.tsv")));
+        const QJsonObject json = QJsonDocument::fromJson(readAll(path("say.json"))).object();
+        QCOMPARE(json["mouthCues"].toArray().size(), show["mouth_cues"].toInt());
+        QCOMPARE(readAll(path("say.csv")).count('\n'), 1 + kFrames);
+        // The stored cues drive pip's mouth: the voiced frames differ from the same take rendered without --lipsync.
+        const Run talk = runCli({"take", "render", project(), "say", "--character", "pip", "--lipsync", "--out",
+                                 path("say.mp4")});
+        QVERIFY2(talk.code == 0, talk.err.constData());
+        QVERIFY2(talk.out.contains("sound from the take"), talk.out.constData());
+        QCOMPARE(runCli({"take", "render", project(), "say", "--character", "pip", "--out", path("say-quiet.mp4")}).code, 0);
+        cv::VideoCapture a(path("say.mp4").toStdString(), cv::CAP_FFMPEG), b(path("say-quiet.mp4").toStdString(), cv::CAP_FFMPEG);
+        int changed = 0;
+        for (cv::Mat fa, fb; a.read(fa) && b.read(fb);)
+            changed += cv::norm(fa(cv::Rect(80, 318, 240, 100)), fb(cv::Rect(80, 318, 240, 100)), cv::NORM_INF) > 40;
+        QVERIFY2(changed >= 5, qPrintable(QString("%1 frames show the voice").arg(changed)));
+    }
+
+    // In process: a recording's frames, sound and cues are written together at each flush; what is read back is
+    // what was queued; a bad chunk is refused naming the take; a damaged stored chunk is an error, never noise.
+    void recorderStoresSoundWithItsFrames()
+    {
+        const std::string file = path("recorder.coart").toStdString();
+        {
+            coart::db::Project p = coart::db::Project::create(file);
+            coart::db::TakeRecorder rec(p, "live", 16, 30);
+            coart::AudioClip expected{{}, 22050, 0.25, ""};
+            for (int flush = 0; flush < 4; ++flush) {
+                coart::AudioClip chunk{{}, 22050, 0.25 + 0.1 * flush, "mic"};
+                for (int i = 0; i < 2205; ++i)
+                    chunk.samples.push_back(step16(0.4 * std::sin((flush * 2205 + i) * 0.03)));
+                expected.samples.insert(expected.samples.end(), chunk.samples.begin(), chunk.samples.end());
+                for (int f = 0; f < 3; ++f) {
+                    coart::CurveFrame frame;
+                    frame.time = (flush * 3 + f) / 30.0;
+                    frame.analysis.levels.assign(16, 0.5);
+                    rec.queue(frame);
+                }
+                rec.queueAudio(chunk);
+                if (flush == 2)
+                    rec.queueCues({{0, 0.3, coart::MouthShape::X}, {0.3, 0.5, coart::MouthShape::D}});
+                QVERIFY(rec.flush(coart::db::TakeRecorder::Wait::Yes));
+                QCOMPARE(rec.audioSamples(), static_cast<long long>(expected.samples.size()));
+                QCOMPARE(rec.frames(), 3LL * (flush + 1));
+            }
+            const coart::db::TakeAudioStore audio(p.connection());
+            const coart::AudioClip back = audio.load(rec.id());
+            QCOMPARE(back.sampleRate, 22050);
+            QCOMPARE(back.start, 0.25);
+            QVERIFY(back.samples == expected.samples);
+            QCOMPARE(audio.info(rec.id())->chunks, 4);
+            QCOMPARE(audio.cues(rec.id()).size(), std::size_t(2));
+            QCOMPARE(audio.cues(rec.id())[1].shape, coart::MouthShape::D);
+            // Another rate, or a chunk that goes back over the sound: refused naming the take, nothing written.
+            const auto refused = [&](const coart::AudioClip& chunk, const QString& fragment) {
+                rec.queueAudio(chunk);
+                try {
+                    rec.flush(coart::db::TakeRecorder::Wait::Yes);
+                } catch (const coart::Error& e) {
+                    return QString(e.what()).contains("take \"live\"") && QString(e.what()).contains(fragment);
+                }
+                return false;
+            };
+            QVERIFY(refused({std::vector<float>(100, 0.1f), 16000, 0.65, ""}, "16000 Hz after chunks at 22050 Hz"));
+            QVERIFY(refused({std::vector<float>(100, 0.1f), 22050, 0.3, ""}, "overlaps"));
+            QCOMPARE(audio.info(rec.id())->chunks, 4);
+            // A changed byte in a stored chunk: its CRC-32 says so. The same with the CRC-32 recomputed: FLAC's own
+            // frame CRC does (or the sample count, should the demuxer skip the frame).
+            const auto damage = [&](bool fixCrc) {
+                coart::db::Statement read(p.connection(), "SELECT data FROM take_audio WHERE chunk = 2");
+                read.step();
+                std::vector<std::uint8_t> data = read.getBlob(0);
+                if (!fixCrc)
+                    data[60] ^= 0x5a;
+                coart::db::Statement write(p.connection(), fixCrc ? "UPDATE take_audio SET crc32 = ?2 WHERE chunk = 2"
+                                                                  : "UPDATE take_audio SET data = ?1 WHERE chunk = 2");
+                if (fixCrc)
+                    write.bind(2, static_cast<long long>(coart::db::crc32(data.data(), data.size())));
+                else
+                    write.bindBlob(1, data);
+                write.run();
+                try {
+                    audio.load(rec.id());
+                } catch (const coart::Error& e) {
+                    return QString(e.what());
+                }
+                return QString("no error");
+            };
+            QString why = damage(false);
+            QVERIFY2(why.contains("take \"live\" audio chunk 2") && why.contains("CRC-32"), qPrintable(why));
+            why = damage(true);
+            QVERIFY2(why.contains("take \"live\" audio chunk 2") && why.contains("damaged"), qPrintable(why));
+        }
+        // From the command line: one line, exit 1, for a render and an export.
+        QVERIFY_FAILS(runCli({"take", "export", QString::fromStdString(file), "live", "--audio", path("live.wav")}),
+                      "audio chunk 2", "damaged");
+        QVERIFY(!QFile::exists(path("live.wav")));
     }
 
     void takeErrorsAndRemove()

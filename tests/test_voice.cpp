@@ -18,6 +18,7 @@
 #include "tests/support/CoartProcess.h"
 #include "tests/support/CsvTable.h"
 #include "tests/support/EspeakSpeech.h"
+#include "tests/support/Ffmpeg.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -43,15 +44,7 @@ namespace {
 const char* kDialog = "Bob bought my big maple table. Mum may bake a pumpkin pie.";
 constexpr double kLeadingSilence = 0.6; // s before the speech: silence the cues must show as X
 
-// Runs ffmpeg quietly; returns its error output when it fails, else an empty string.
-QByteArray ffmpeg(const QStringList& args)
-{
-    QProcess p;
-    p.start("ffmpeg", QStringList{"-hide_banner", "-loglevel", "error", "-y"} + args);
-    if (!p.waitForFinished(60000) || p.exitCode() != 0)
-        return "ffmpeg " + args.join(' ').toUtf8() + ": " + p.readAllStandardError();
-    return {};
-}
+using coart::test::ffmpeg;
 
 bool overlaps(const MouthCue& c, double from, double to) { return c.start < to && from < c.end; }
 

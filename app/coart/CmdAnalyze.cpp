@@ -9,6 +9,7 @@
 #include "core/analyze/BehaviourMetrics.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/analyze/VoiceMouth.h"
+#include "core/audio/AudioDecoder.h"
 #include "core/io/TextFile.h"
 #include "core/io/FrameSource.h"
 #include "core/live/BlendshapeMappingJson.h"
@@ -86,6 +87,40 @@ void writeOpening(const std::string& file, const FaceTemplate& t, const std::vec
               << " against the landmarks' inner-lip opening over " << a.frames << " frames\n";
 }
 
+// Gives a recorded take its sound as the frames come (db/TakeRecorder::queueAudio): a chunk of a second each time
+// the analysis passes its end, so the sound is flushed with the frames it belongs to and an analysis that fails
+// mid-stream keeps both up to the same point.
+class SoundFeeder {
+public:
+    explicit SoundFeeder(const AudioClip& sound) : sound_(sound) {}
+
+    /// Queues the whole chunks that end by `time` (s on the video's clock).
+    void feedUntil(db::TakeRecorder& recorder, double time)
+    {
+        const auto chunk = static_cast<std::size_t>(sound_.sampleRate);
+        while (next_ + chunk <= sound_.samples.size() &&
+               sound_.start + static_cast<double>(next_ + chunk) / sound_.sampleRate <= time)
+            queue(recorder, chunk);
+    }
+    /// Queues the rest.
+    void finish(db::TakeRecorder& recorder) { queue(recorder, sound_.samples.size() - next_); }
+
+private:
+    void queue(db::TakeRecorder& recorder, std::size_t n)
+    {
+        if (n == 0)
+            return;
+        AudioClip part{{}, sound_.sampleRate, sound_.start + static_cast<double>(next_) / sound_.sampleRate, sound_.source};
+        part.samples.assign(sound_.samples.begin() + static_cast<std::ptrdiff_t>(next_),
+                            sound_.samples.begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        recorder.queueAudio(part);
+        next_ += n;
+    }
+
+    const AudioClip& sound_;
+    std::size_t next_ = 0;
+};
+
 } // namespace
 
 void addAnalyzeCommand(CLI::App& app)
@@ -101,7 +136,8 @@ void addAnalyzeCommand(CLI::App& app)
     src.addOptions(cmd);
     curves.addOptions(cmd, "curves.csv or curves.json (one of --out, --take, --osc is required)");
     cmd->add_option("--take", take, "Record the analysis as a take of this name in the project, frame by frame "
-                                    "(a failure mid-stream keeps the frames so far)");
+                                    "(a failure mid-stream keeps the frames so far), with the input's sound (or "
+                                    "--audio's) and, with --lipsync, its mouth cues");
     osc.addOptions(cmd);
     static std::string opening;
     cmd->add_option("--opening", opening,
@@ -109,14 +145,14 @@ void addAnalyzeCommand(CLI::App& app)
                     "the lips-apart and jaw-drop levels, to check that the lips follow the lips (landmarks aligner)");
     voice.addOptions(cmd, "Add the voice's mouth cue per frame (mouth_cue) and open the lips and jaw with it "
                           "(docs/lipsync.md)");
-    cmd->add_option("--audio", audio, "With --lipsync: the sound (default: the input video's own track)");
+    cmd->add_option("--audio", audio, "With --lipsync or --take: the sound (default: the input video's own track)");
     cmd->callback([] {
         if (curves.out.empty() && osc.address.empty() && take.empty())
             throw Error("give --out FILE, --osc HOST:PORT or both, and/or --take NAME");
-        if (!voice.enabled && !audio.empty())
-            throw Error("--audio needs --lipsync");
-        if (voice.enabled && curves.out.empty())
-            throw Error("--lipsync adds the mouth cues to the curves file: give --out FILE");
+        if (!voice.enabled && take.empty() && !audio.empty())
+            throw Error("--audio needs --lipsync or --take");
+        if (voice.enabled && curves.out.empty() && take.empty())
+            throw Error("--lipsync adds the mouth cues to the curves file or the take: give --out FILE or --take NAME");
         const auto begin = std::chrono::steady_clock::now(); // the model's decoding and the aligner's start-up count
         const ActorModel model = src.model();
         // Before opening the input, so a bad address or mapping fails at once.
@@ -124,6 +160,22 @@ void addAnalyzeCommand(CLI::App& app)
         auto source = openFrameSource(src.input);
         const double fps = source->fps() > 0 ? source->fps() : 30.0;
         const MouthCueTrack cues = voice.enabled ? voice.cues(audio.empty() ? src.input : audio, fps) : MouthCueTrack{};
+        // The take keeps the sound at its own rate, up to 48 kHz. A named --audio must be read; an input without
+        // sound (an image folder, a silent video) makes a take without it.
+        std::optional<AudioClip> sound;
+        std::string noSound;
+        if (!take.empty()) {
+            try {
+                sound = decodeAudio(audio.empty() ? src.input : audio, {48000, true});
+            } catch (const Error& e) {
+                if (!audio.empty())
+                    throw;
+                noSound = e.what();
+            }
+        }
+        std::optional<SoundFeeder> feeder;
+        if (sound)
+            feeder.emplace(*sound);
         std::optional<db::Project> project;
         std::unique_ptr<db::TakeRecorder> recorder;
         if (!take.empty()) {
@@ -142,6 +194,8 @@ void addAnalyzeCommand(CLI::App& app)
                     firstFrame = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
                 if (osc.realtime)
                     pacer.waitUntil(f.time);
+                if (recorder && feeder)
+                    feeder->feedUntil(*recorder, f.time + 1.0 / fps);
                 if (recorder)
                     recorder->append(f); // as it comes: a failure later keeps it
                 if (sender)
@@ -156,6 +210,10 @@ void addAnalyzeCommand(CLI::App& app)
                             std::to_string(recorder->frames()) + " frames analysed before");
             throw;
         }
+        if (recorder && feeder)
+            feeder->finish(*recorder);
+        if (recorder && voice.enabled)
+            recorder->queueCues(cues);
         if (recorder)
             recorder->flush(db::TakeRecorder::Wait::Yes); // a video without frames still leaves its (empty) take
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -172,8 +230,15 @@ void addAnalyzeCommand(CLI::App& app)
             std::cout << ", first frame " << firstFrame << " s after start";
         if (!curves.out.empty())
             std::cout << " → " << curves.out;
-        if (recorder)
+        if (recorder) {
             std::cout << " → take \"" << take << "\"";
+            if (sound)
+                std::cout << " with " << sound->duration() << " s of sound (" << sound->sampleRate << " Hz)";
+            else
+                std::cout << " without sound (" << noSound << ")";
+            if (voice.enabled)
+                std::cout << " and " << cues.size() << " mouth cues";
+        }
         if (sender)
             std::cout << " → OSC " << osc.scheme << " " << sender->target() << " (" << sender->packetsSent()
                       << " packets)";

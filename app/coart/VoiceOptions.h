@@ -23,13 +23,19 @@ struct VoiceOptions {
             ->capture_default_str();
     }
 
-    /// The mouth cues of `audioFile`'s voice for frames at `fps`.
-    MouthCueTrack cues(const std::string& audioFile, double fps) const
+    /// How the cues are made for frames at `fps`.
+    LipSyncOptions lipSyncOptions(double fps) const
     {
         LipSyncOptions o;
         o.recognizer = recognizer;
         o.cues.fps = fps;
-        return lipSync(decodeAudio(audioFile), o).cues;
+        return o;
+    }
+
+    /// The mouth cues of `audioFile`'s voice for frames at `fps`.
+    MouthCueTrack cues(const std::string& audioFile, double fps) const
+    {
+        return lipSync(decodeAudio(audioFile), lipSyncOptions(fps)).cues;
     }
 };
 

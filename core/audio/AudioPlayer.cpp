@@ -1,5 +1,7 @@
 #include "core/audio/AudioPlayer.h"
 
+#include "core/audio/GstreamerChosen.h"
+
 #include <gst/app/gstappsrc.h>
 #include <gst/gst.h>
 
@@ -9,42 +11,7 @@
 
 namespace coart {
 
-namespace {
-
-// The factory of the sink autoaudiosink chose inside itself ("pulsesink", "alsasink", … or "fakesink" when it found
-// no device).
-std::string chosenSink(GstElement* pipeline)
-{
-    std::string name;
-    GstElement* sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
-    if (!sink)
-        return name;
-    GstIterator* it = gst_bin_iterate_elements(GST_BIN(sink));
-    GValue item = G_VALUE_INIT;
-    if (gst_iterator_next(it, &item) == GST_ITERATOR_OK) {
-        auto* child = GST_ELEMENT(g_value_get_object(&item));
-        if (GstElementFactory* f = gst_element_get_factory(child))
-            name = gst_plugin_feature_get_name(GST_PLUGIN_FEATURE(f));
-        g_value_reset(&item);
-    }
-    g_value_unset(&item);
-    gst_iterator_free(it);
-    gst_object_unref(sink);
-    return name;
-}
-
-} // namespace
-
-struct AudioPlayer::Pipeline {
-    GstElement* pipeline = nullptr;
-    ~Pipeline()
-    {
-        if (pipeline) {
-            gst_element_set_state(pipeline, GST_STATE_NULL);
-            gst_object_unref(pipeline);
-        }
-    }
-};
+struct AudioPlayer::Pipeline : gstreamer::PipelineOwner {};
 
 AudioPlayer::AudioPlayer(AudioClip clip) : clip_(std::move(clip))
 {
@@ -104,7 +71,7 @@ bool AudioPlayer::play(double seconds)
     gst_app_src_end_of_stream(GST_APP_SRC(src));
     gst_object_unref(src);
     const GstStateChangeReturn r = gst_element_set_state(p->pipeline, GST_STATE_PLAYING);
-    const std::string sink = chosenSink(p->pipeline);
+    const std::string sink = gstreamer::chosenElement(p->pipeline, "sink");
     if (r == GST_STATE_CHANGE_FAILURE || sink.empty() || sink == "fakesink" || sink == "fakeaudiosink") {
         problem_ = r == GST_STATE_CHANGE_FAILURE ? "no audio output (the audio sink does not start)"
                                                  : "no audio output (no sound card or sound server)";

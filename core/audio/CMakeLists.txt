@@ -13,4 +13,5 @@ coart_core_module(audio DEPS io
   AudioResampler.h AudioResampler.cpp
   AudioFileWriter.h AudioFileWriter.cpp
   LiveAudioSource.h LiveAudioSource.cpp
+  GstreamerChosen.h
   AudioPlayer.h AudioPlayer.cpp)

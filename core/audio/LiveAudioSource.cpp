@@ -1,6 +1,7 @@
 #include "core/audio/LiveAudioSource.h"
 
 #include "core/Error.h"
+#include "core/audio/GstreamerChosen.h"
 
 #include <gst/app/gstappsink.h>
 #include <gst/gst.h>
@@ -11,28 +12,6 @@
 namespace coart {
 
 namespace {
-
-// The element autoaudiosrc chose. Without any capture device it does not fail: it falls back to audiotestsrc
-// playing silence, which a user would take for a muted microphone.
-std::string chosenSource(GstElement* pipeline)
-{
-    std::string name;
-    GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
-    if (!src)
-        return name;
-    GstIterator* it = gst_bin_iterate_elements(GST_BIN(src));
-    GValue item = G_VALUE_INIT;
-    if (gst_iterator_next(it, &item) == GST_ITERATOR_OK) {
-        auto* child = GST_ELEMENT(g_value_get_object(&item));
-        if (GstElementFactory* f = gst_element_get_factory(child))
-            name = gst_plugin_feature_get_name(GST_PLUGIN_FEATURE(f));
-        g_value_reset(&item);
-    }
-    g_value_unset(&item);
-    gst_iterator_free(it);
-    gst_object_unref(src);
-    return name;
-}
 
 std::string busError(GstElement* pipeline)
 {
@@ -112,7 +91,7 @@ LiveAudioSource::LiveAudioSource(const std::string& spec, int sampleRate, std::c
         throw Error(spec + ": cannot play it live (" + (message.empty() ? "it did not start" : message) + ")");
     }
     if (mic) {
-        const std::string chosen = chosenSource(p_->pipeline);
+        const std::string chosen = gstreamer::chosenElement(p_->pipeline, "src");
         if (chosen.empty() || chosen == "audiotestsrc" || chosen == "fakesrc")
             throw Error("no microphone: GStreamer found no audio capture device (PulseAudio or ALSA); use --live test "
                         "for a test tone, or --live FILE to play a file in real time");

@@ -139,6 +139,10 @@ CharacterVideoResult renderStaged(StagedOutput& staged, const Character& charact
         if (out.extension() != ".mp4")
             throw Error(out.string() + ": sound (" + options.audio.string() + ") needs an .mp4 output, not PNG frames");
         sound = decodeAudio(options.audio, {48000});
+    } else if (options.sound) {
+        if (out.extension() != ".mp4")
+            throw Error(out.string() + ": sound (" + options.sound->source + ") needs an .mp4 output, not PNG frames");
+        sound = options.sound;
     }
     const std::string what = "rendering character \"" + character.name + "\" to " + out.string();
     try {

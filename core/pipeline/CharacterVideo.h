@@ -9,6 +9,7 @@
 // (StepCancelled from the progress callback) or any failure leaves the output as it was before — a file or folder
 // that did not exist does not exist afterwards, and an existing one is not touched.
 #include "core/StepProgress.h"
+#include "core/audio/AudioClip.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/render/Character.h"
 #include "core/render/CurvesCsv.h"
@@ -17,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,13 +31,16 @@ struct CharacterVideoOptions {
     /// Sound for the MP4 (any file core/audio decodes, a video's own track included), muxed as AAC on the frames'
     /// clock (core/audio/AudioMuxer.h); empty: a silent video. Refused with PNG frames.
     std::filesystem::path audio;
+    /// The sound itself, when it is not a file (a take's stored sound, db/TakeAudioVoice.h), on the frames' clock;
+    /// used when `audio` is empty. Refused with PNG frames too.
+    std::optional<AudioClip> sound;
 };
 
 struct CharacterVideoResult {
     int frames = 0;
     std::string codec; ///< "avc1" or "mp4v" for an MP4, "PNG" for a folder of frames
     bool video = true; ///< false: PNG frames
-    bool audio = false; ///< the MP4 carries options.audio
+    bool audio = false; ///< the MP4 carries options.audio or options.sound
     cv::Size size;     ///< the character's part of each frame (side by side adds the input's width)
 };
 
