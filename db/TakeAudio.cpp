@@ -38,15 +38,21 @@ void TakeAudioStore::append(long long take, const AudioClip& chunk)
                     std::to_string(kMinRate) + ".." + std::to_string(kMaxRate) + " Hz)");
     if (!std::isfinite(chunk.start))
         throw Error(w + ": an audio chunk without a start time");
+    // The last chunk only (the UNIQUE (take_id, chunk) index): a long recording appends in constant time.
     long long next = 0;
-    if (const auto i = info(take)) {
-        if (i->sampleRate != chunk.sampleRate)
+    Statement last(c_, "SELECT chunk, sample_rate, start + CAST(samples AS REAL) / sample_rate FROM take_audio "
+                       "WHERE take_id = ?1 ORDER BY chunk DESC LIMIT 1");
+    last.bind(1, take);
+    if (last.step()) {
+        const int rate = static_cast<int>(last.getInt(1));
+        const double end = last.getDouble(2);
+        if (rate != chunk.sampleRate)
             throw Error(w + ": an audio chunk at " + std::to_string(chunk.sampleRate) + " Hz after chunks at " +
-                        std::to_string(i->sampleRate) + " Hz");
-        if (chunk.start < i->end - 1.0 / chunk.sampleRate)
+                        std::to_string(rate) + " Hz");
+        if (chunk.start < end - 1.0 / chunk.sampleRate)
             throw Error(w + ": an audio chunk at " + std::to_string(chunk.start) + " s overlaps the sound before it "
-                        "(which ends at " + std::to_string(i->end) + " s)");
-        next = i->chunks;
+                        "(which ends at " + std::to_string(end) + " s)");
+        next = last.getInt(0) + 1;
     }
     const std::vector<std::uint8_t> data = encodeFlac(chunk);
     Statement s(c_, "INSERT INTO take_audio (take_id, chunk, start, sample_rate, samples, codec, crc32, data) "

@@ -148,6 +148,9 @@ add_dependencies(test_takes coart)
 # The studio's live preview and take player: a synthetic actor trained through the CLI previews, records, renders.
 coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio)
 add_dependencies(test_livepreview coart)
+# The take player with a take's sound and mouth cues (issue 25): playback without a sound card, cue fixes undone.
+coart_add_test(test_takeplayer LABEL ui SOURCES test_takeplayer.cpp support/ScriptedPrompts.h LIBS coart::ui)
+add_dependencies(test_takeplayer coart)
 # The training-session wizard (issue 15) driven through its pages on the synthetic actor's footage, against
 # `coart train` + `coart eval` on the same clips.
 coart_add_test(test_wizard LABEL ui SOURCES test_wizard.cpp support/ScriptedPrompts.h support/CoartProcess.h LIBS coart::ui)

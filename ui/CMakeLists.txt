@@ -34,6 +34,8 @@ target_sources(coart_ui PRIVATE
   commands/DocumentCommand.h commands/DocumentCommand.cpp
   commands/CharacterCommands.h commands/CharacterCommands.cpp
   commands/MouthShapeCommand.h commands/MouthShapeCommand.cpp
+  commands/SetTakeCuesCommand.h commands/SetTakeCuesCommand.cpp
+  TakeSoundTrack.h TakeSoundTrack.cpp
   commands/EntityCommands.h commands/EntityCommands.cpp
   commands/WizardCommands.h commands/WizardCommands.cpp
   LivePlot.h LivePlot.cpp

@@ -134,6 +134,13 @@ void ProjectDocument::characterStored(long long id, const Character& character, 
         emit revisited(db::EntityKind::Character, id, region);
 }
 
+void ProjectDocument::takeCuesStored(long long id)
+{
+    emit takeCuesChanged(id);
+    if (replaying_)
+        emit revisited(db::EntityKind::Take, id, {});
+}
+
 void ProjectDocument::entityAdded(db::EntityKind kind, long long id)
 {
     emit added(kind, id);

@@ -74,6 +74,8 @@ public:
     void entityAdded(db::EntityKind kind, long long id);
     void entityRemoved(db::EntityKind kind, long long id);
     void entityRenamed(db::EntityKind kind, long long id);
+    /// Take `id`'s mouth cues were replaced (ui/commands/SetTakeCuesCommand).
+    void takeCuesStored(long long id);
     /// A step outside the undo stack changed the project (an import through the File menu): every view reloads.
     void contentsChanged();
     /// A redo or undo that failed after the first time (the command then drops out of the stack).
@@ -85,6 +87,8 @@ signals:
     void added(coart::db::EntityKind kind, long long id);
     void removed(coart::db::EntityKind kind, long long id);
     void renamed(coart::db::EntityKind kind, long long id);
+    /// Take `id`'s mouth cues changed.
+    void takeCuesChanged(long long id);
     void reset();
     void failed(const QString& title, const QString& text);
     /// An undo or redo changed this entity (`region`: the one region of a character it changed, or empty): the

@@ -2,14 +2,22 @@
 
 #include "core/Error.h"
 #include "core/analyze/OpenFaceCsv.h"
+#include "core/audio/AudioPlayer.h"
+#include "core/lipsync/MouthCueEdits.h"
 #include "core/pipeline/CharacterVideo.h"
+#include "core/pipeline/VoicedCurves.h"
 #include "core/render/Compositor.h"
 #include "db/ActorModels.h"
+#include "db/TakeAudio.h"
+#include "db/TakeAudioVoice.h"
 #include "ui/ImageConvert.h"
 #include "ui/LivePlot.h"
 #include "ui/ProgressTask.h"
 #include "ui/ProjectDocument.h"
+#include "ui/TakeSoundTrack.h"
+#include "ui/commands/SetTakeCuesCommand.h"
 
+#include <QChart>
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
@@ -20,6 +28,9 @@
 #include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <functional>
 
 namespace coart::ui {
 
@@ -38,6 +49,7 @@ TakePlayer::TakePlayer(ProjectDocument& document, const StudioPrompts* prompts, 
     connect(&document_, &ProjectDocument::characterChanged, this, [this](long long id, const QString&) {
         if (id == character_) {
             compositor_.reset();
+            revoice(); // its mouth shapes may have changed
             showFrame();
         }
     });
@@ -58,6 +70,19 @@ TakePlayer::TakePlayer(ProjectDocument& document, const StudioPrompts* prompts, 
         reloadCharacters();
         setTake(take_);
     });
+    // A cue fixed by hand, or its undo: the track, the picture and the next render follow.
+    connect(&document_, &ProjectDocument::takeCuesChanged, this, [this](long long id) {
+        if (id != take_)
+            return;
+        try {
+            cues_ = db::TakeAudioStore(document_.project().connection()).cues(take_);
+        } catch (const Error& e) {
+            fail(tr("Cannot read the mouth cues"), q(e.what()));
+        }
+        track_->setCues(cues_);
+        revoice();
+        showFrame();
+    });
 }
 
 TakePlayer::~TakePlayer() = default;
@@ -72,6 +97,7 @@ void TakePlayer::buildUi()
         character_ = characterBox_->currentData().toLongLong();
         noneChosen_ = character_ == 0; // (reloadCharacters blocks this signal: only a choice gets here)
         compositor_.reset();
+        revoice();
         showFrame();
     });
     blendBox_ = new QComboBox;
@@ -119,18 +145,36 @@ void TakePlayer::buildUi()
     view_->setMinimumSize(240, 240);
     view_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
     plot_ = new LivePlot;
+    track_ = new TakeSoundTrack;
+    track_->setToolTip(tr("The take's sound and its mouth cues: right-click a cue to change its shape, drag the line "
+                          "between two cues to move it"));
+    connect(track_, &TakeSoundTrack::shapeRequested, this, &TakePlayer::setCueShape);
+    connect(track_, &TakeSoundTrack::boundaryRequested, this, &TakePlayer::moveCueBoundary);
+    // The track's seconds line up with the plot's.
+    connect(plot_->chart(), &QChart::plotAreaChanged, this, [this](const QRectF& area) {
+        track_->setMargins(static_cast<int>(area.left()), static_cast<int>(plot_->width() - area.right()));
+    });
     auto* split = new QSplitter(Qt::Vertical);
     split->addWidget(view_);
     split->addWidget(plot_);
+    split->addWidget(track_);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
+    split->setStretchFactor(2, 1);
+    soundLabel_ = new QLabel;
+    soundLabel_->setObjectName("takeSoundMessage");
+    soundLabel_->setWordWrap(true);
 
     playButton_ = new QPushButton(tr("Play"));
     playButton_->setCheckable(true);
     connect(playButton_, &QPushButton::toggled, this, &TakePlayer::play);
     slider_ = new QSlider(Qt::Horizontal);
     slider_->setRange(0, 0);
-    connect(slider_, &QSlider::valueChanged, this, &TakePlayer::seek);
+    connect(slider_, &QSlider::valueChanged, this, [this](int frame) {
+        seek(frame);
+        if (isPlaying())
+            startClock(); // scrubbing while playing: play on from there, sound too
+    });
     frameLabel_ = new QLabel;
     frameLabel_->setMinimumWidth(150);
     auto* transport = new QHBoxLayout;
@@ -139,16 +183,13 @@ void TakePlayer::buildUi()
     transport->addWidget(frameLabel_);
 
     timer_ = new QTimer(this);
-    connect(timer_, &QTimer::timeout, this, [this] {
-        if (frame_ + 1 >= frameCount())
-            playButton_->setChecked(false); // the end: stop, and the next Play starts over
-        else
-            seek(frame_ + 1);
-    });
+    timer_->setTimerType(Qt::PreciseTimer);
+    connect(timer_, &QTimer::timeout, this, &TakePlayer::tick);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(split, 1);
+    layout->addWidget(soundLabel_);
     layout->addLayout(transport);
 }
 
@@ -171,6 +212,7 @@ void TakePlayer::reloadCharacters()
     if (characterBox_->currentData().toLongLong() != keep) {
         character_ = characterBox_->currentData().toLongLong();
         compositor_.reset();
+        revoice();
     }
     showFrame();
 }
@@ -197,14 +239,21 @@ void TakePlayer::setTake(long long id)
             names.push_back(m.name);
         plot_->setMuscles(names);
         plot_->setCurves(db::takeCurves(loaded_));
-        title_->setText(tr("<b>%1</b> — %2 frames at %3 fps, %4 s")
+        readSound();
+        title_->setText(tr("<b>%1</b> — %2 frames at %3 fps, %4 s%5")
                             .arg(q(info.name).toHtmlEscaped())
                             .arg(info.frames)
                             .arg(info.fps, 0, 'f', 1)
-                            .arg(info.duration, 0, 'f', 2));
+                            .arg(info.duration, 0, 'f', 2)
+                            .arg(sound_ ? tr(", with %1 s of sound and %2 mouth cues")
+                                              .arg(sound_->duration(), 0, 'f', 2)
+                                              .arg(cues_.size())
+                                        : QString()));
     } else {
+        readSound();
         title_->setText(tr("no take"));
     }
+    revoice();
     const QSignalBlocker b(slider_);
     slider_->setRange(0, std::max(0, frameCount() - 1));
     frame_ = -1;
@@ -242,14 +291,99 @@ void TakePlayer::seek(int frame)
     emit frameShown(frame_);
 }
 
+void TakePlayer::readSound()
+{
+    if (!noOutputSaid_)
+        soundLabel_->clear();
+    sound_.reset();
+    cues_.clear();
+    audio_.reset();
+    if (take_) {
+        try {
+            const db::TakeAudioStore audio(document_.project().connection());
+            cues_ = audio.cues(take_);
+            if (audio.info(take_))
+                sound_ = audio.load(take_);
+        } catch (const Error& e) {
+            // A damaged chunk: said, and the take plays without its sound.
+            fail(tr("Cannot play the take's sound"), q(e.what()));
+            soundLabel_->setText(tr("The take's sound cannot be read: it plays without it."));
+        }
+    }
+    const double end = loaded_.frames.empty() ? 1.0 : std::max(loaded_.frames.back().time, 1e-3);
+    track_->setTrack(sound_, cues_, 0, end);
+}
+
+void TakePlayer::revoice()
+{
+    voiced_ = {};
+    if (!take_ || loaded_.frames.empty())
+        return;
+    voiced_ = db::takeMuscleCurves(loaded_);
+    if (cues_.empty() || !character_)
+        return;
+    try {
+        const db::TakeContext context = db::takeContext(document_.project(), document_.project().takes().get(take_));
+        voiceTheCurves(document_.character(character_), context.faceTemplate, cues_, voiced_);
+    } catch (const Error&) {
+        voiced_ = db::takeMuscleCurves(loaded_); // the face's own levels; the view says what is wrong as it composes
+    }
+}
+
+QString TakePlayer::soundMessage() const { return soundLabel_->text(); }
+
+MouthShape TakePlayer::shownMouth() const
+{
+    return frame_ >= 0 && static_cast<std::size_t>(frame_) < voiced_.mouth.size()
+               ? voiced_.mouth[static_cast<std::size_t>(frame_)]
+               : MouthShape::X;
+}
+
+void TakePlayer::startClock()
+{
+    playFrom_ = frame_ >= 0 && frame_ < frameCount() ? loaded_.frames[static_cast<std::size_t>(frame_)].time : 0.0;
+    clock_.start();
+    if (!sound_)
+        return;
+    if (!audio_)
+        audio_ = std::make_unique<AudioPlayer>(*sound_);
+    if (!audio_->play(playFrom_) && !noOutputSaid_) {
+        // Said once: the pictures play on the player's own clock.
+        noOutputSaid_ = true;
+        soundLabel_->setText(tr("No sound: %1. The take plays without it.").arg(q(audio_->problem())));
+    }
+}
+
+void TakePlayer::tick()
+{
+    if (frameCount() == 0) {
+        playButton_->setChecked(false);
+        return;
+    }
+    // The audio output's clock when it plays, so the picture follows what is heard; else the player's own.
+    double t = audio_ && audio_->hasOutput() ? audio_->position() : -1.0;
+    if (t < 0)
+        t = playFrom_ + static_cast<double>(clock_.nsecsElapsed()) / 1e9;
+    const double frame = 1.0 / (loaded_.fps > 0 ? loaded_.fps : 30.0);
+    const auto later = std::upper_bound(loaded_.frames.begin(), loaded_.frames.end(), t,
+                                        [](double time, const db::TakeFrame& f) { return time < f.time; });
+    seek(std::max(0, static_cast<int>(later - loaded_.frames.begin()) - 1));
+    if (t >= loaded_.frames.back().time + frame)
+        playButton_->setChecked(false); // the end: stop, and the next Play starts over
+}
+
 void TakePlayer::play(bool on)
 {
     if (on && frameCount() > 1) {
         if (frame_ + 1 >= frameCount())
             seek(0);
-        timer_->start(static_cast<int>(std::lround(1000.0 / (loaded_.fps > 0 ? loaded_.fps : 30.0))));
+        startClock();
+        // Twice a frame: the frame shown follows the clock, never drifts from it.
+        timer_->start(std::max(5, static_cast<int>(std::lround(500.0 / (loaded_.fps > 0 ? loaded_.fps : 30.0)))));
     } else {
         timer_->stop();
+        if (audio_)
+            audio_->stop();
     }
     const QSignalBlocker b(playButton_);
     playButton_->setChecked(timer_->isActive());
@@ -266,8 +400,10 @@ void TakePlayer::showFrame()
                                    .arg(frameCount())
                                    .arg(loaded_.frames[static_cast<std::size_t>(frame_)].time, 0, 'f', 2)
                              : tr("no frames"));
-    if (any)
+    if (any) {
         plot_->setMarker(loaded_.frames[static_cast<std::size_t>(frame_)].time);
+        track_->setMarker(loaded_.frames[static_cast<std::size_t>(frame_)].time);
+    }
     picture_ = {};
     if (!any || !character_) {
         view_->setPixmap({});
@@ -279,8 +415,11 @@ void TakePlayer::showFrame()
             characterCopy_ = std::make_unique<Character>(document_.character(character_));
             compositor_ = std::make_unique<Compositor>(*characterCopy_);
         }
-        const std::vector<double>& levels = loaded_.frames[static_cast<std::size_t>(frame_)].levels;
-        picture_ = toQImage(compositor_->compose(characterMix(*characterCopy_, levels, blend_)));
+        const auto f = static_cast<std::size_t>(frame_);
+        const bool voiced = f < voiced_.levels.size() && f < voiced_.mouth.size();
+        const std::vector<double>& levels = voiced ? voiced_.levels[f] : loaded_.frames[f].levels;
+        const std::optional<MouthShape> mouth = voiced ? std::optional(voiced_.mouth[f]) : std::nullopt;
+        picture_ = toQImage(compositor_->compose(characterMix(*characterCopy_, levels, blend_), mouth));
     } catch (const Error& e) {
         // A character that does not match the take's template: say so in the view rather than in a dialog per frame.
         compositor_.reset();
@@ -299,10 +438,13 @@ bool TakePlayer::renderTo(const QString& out)
             throw Error("no take to render");
         if (!character_)
             throw Error("choose the character the take drives first");
-        const MuscleCurves curves = db::takeMuscleCurves(loaded_);
+        // The curves shown: with the voice's mouth when the take has cues.
+        const MuscleCurves curves = voiced_.levels.empty() ? db::takeMuscleCurves(loaded_) : voiced_;
         const Character character = document_.character(character_);
         CharacterVideoOptions options;
         options.render.blend = blend_;
+        if (QFileInfo(out).suffix() == "mp4")
+            options.sound = db::takeSoundOnVideoClock(document_.project().connection(), take_, loaded_);
         ProgressTask task(this, tr("Rendering take \"%1\"…").arg(q(loaded_.name)));
         const auto result = task.run([&](const StepProgress& progress) {
             renderCharacterVideo(character, curves, out.toStdString(), options, progress);
@@ -311,9 +453,10 @@ bool TakePlayer::renderTo(const QString& out)
             throw Error(result.error.toStdString());
         if (result.outcome != ProgressTask::Outcome::Done)
             return false;
-        written(tr("Take rendered"), tr("Rendered take \"%1\" (%2 frames) with %3 to\n%4")
+        written(tr("Take rendered"), tr("Rendered take \"%1\" (%2 frames%3) with %4 to\n%5")
                                          .arg(q(loaded_.name))
                                          .arg(frameCount())
+                                         .arg(options.sound ? tr(", with its sound") : QString())
                                          .arg(q(character.name))
                                          .arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())),
                 out);
@@ -322,6 +465,33 @@ bool TakePlayer::renderTo(const QString& out)
         fail(tr("Cannot render the take"), q(e.what()));
         return false;
     }
+}
+
+bool TakePlayer::editCues(const QString& failure, const QString& step, const std::function<MouthCueTrack()>& edit)
+{
+    try {
+        if (!take_)
+            throw Error("no take to edit");
+        return document_.push(new SetTakeCuesCommand(document_, take_, edit(), step));
+    } catch (const Error& e) {
+        fail(failure, q(e.what()));
+        return false;
+    }
+}
+
+bool TakePlayer::setCueShape(int cue, MouthShape shape)
+{
+    // A negative cue becomes an index past the end, which withCueShape refuses.
+    return editCues(tr("Cannot change the mouth cue"), tr("Mouth cue %1 to %2").arg(cue + 1).arg(QChar(shapeLetter(shape))),
+                    [&] { return withCueShape(cues_, static_cast<std::size_t>(cue), shape); });
+}
+
+bool TakePlayer::moveCueBoundary(int cue, double seconds)
+{
+    // No cue shorter than a frame of the take (MouthCueBuilder's rule for every shape but a closure).
+    const double frame = 1.0 / (loaded_.fps > 0 ? loaded_.fps : 30.0);
+    return editCues(tr("Cannot move the mouth cue"), tr("Move mouth cue %1 to %2 s").arg(cue + 1).arg(seconds, 0, 'f', 2),
+                    [&] { return withCueBoundary(cues_, static_cast<std::size_t>(cue), seconds, frame); });
 }
 
 bool TakePlayer::exportTo(const QString& out, bool openFace)

@@ -8,15 +8,28 @@
 //
 // The character is composed exactly as the renderer composes a frame (characterMix + Compositor); cross-fades are
 // left to Render, since they depend on the frames before, which scrubbing skips.
+//
+// A take with its sound (issue 25, db/TakeAudio.h) plays it in sync with its frames (core/audio/AudioPlayer): the
+// frame shown is the one at the time the output is playing, or, without an audio output (no sound card), at the
+// time on the player's own clock, which it then says once under the picture. Under the curves, the waveform and
+// the mouth cues (ui/TakeSoundTrack): a cue's context menu changes its shape and a boundary can be dragged, each
+// an undoable step (ui/commands/SetTakeCuesCommand). With cues, the voice drives the mouth in the picture and in
+// Render… (core/pipeline/VoicedCurves), and Render… writes the sound into the MP4.
+#include "core/audio/AudioClip.h"
+#include "core/lipsync/MouthCue.h"
 #include "core/render/Character.h"
+#include "core/render/CurvesCsv.h"
 #include "core/render/StateMapping.h"
 #include "db/TakeStore.h"
 #include "ui/StudioPrompts.h"
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QWidget>
 
+#include <functional>
 #include <memory>
+#include <optional>
 
 class QComboBox;
 class QLabel;
@@ -25,13 +38,15 @@ class QSlider;
 class QTimer;
 
 namespace coart {
+class AudioPlayer;
 class Compositor;
-}
+} // namespace coart
 
 namespace coart::ui {
 
 class LivePlot;
 class ProjectDocument;
+class TakeSoundTrack;
 
 class TakePlayer : public QWidget {
     Q_OBJECT
@@ -55,6 +70,18 @@ public:
     /// The character as shown at the current frame (canvas size), or null with no character.
     QImage characterImage() const { return picture_; }
     LivePlot* plot() const { return plot_; }
+    TakeSoundTrack* soundTrack() const { return track_; }
+    /// The take's sound as stored, if it has one.
+    const std::optional<AudioClip>& sound() const { return sound_; }
+    /// What the player says about its sound ("" while there is nothing to say): no audio output, a damaged chunk.
+    QString soundMessage() const;
+    /// The mouth shape the picture shows at the current frame (X with no cues).
+    MouthShape shownMouth() const;
+
+    /// Give cue `cue` another shape / move the boundary before it, as the cue track's menu and drag do: one
+    /// undoable step each; false (and the reason through the prompts) when refused.
+    bool setCueShape(int cue, MouthShape shape);
+    bool moveCueBoundary(int cue, double seconds);
 
     /// Renders the take with the current character and blend to `out` (.mp4 or a folder), behind a progress
     /// dialog; false (and the reason through the prompts) on failure or cancel, the output left as it was. Done,
@@ -71,6 +98,14 @@ private:
     void buildUi();
     void reloadCharacters();
     void showFrame();
+    /// The frame on the playing clock (the audio output's, else the player's own); stops at the end.
+    void tick();
+    void startClock();
+    /// The curves shown and rendered: the take's levels, with the voice's mouth per frame when it has cues.
+    void revoice();
+    void readSound();
+    /// Pushes the cues `edit` makes as one undoable step named `step`; a refusal is said under `failure`.
+    bool editCues(const QString& failure, const QString& step, const std::function<MouthCueTrack()>& edit);
     void fail(const QString& title, const QString& text);
     /// Says what was written where (StudioPrompts::showWritten: Open, Show in Folder).
     void written(const QString& title, const QString& text, const QString& path);
@@ -96,6 +131,16 @@ private:
     QLabel* frameLabel_ = nullptr;
     LivePlot* plot_ = nullptr;
     QTimer* timer_ = nullptr;
+
+    std::optional<AudioClip> sound_;
+    MouthCueTrack cues_;
+    MuscleCurves voiced_; // the curves with the cue per frame (mouth empty: no cues)
+    std::unique_ptr<AudioPlayer> audio_;
+    QElapsedTimer clock_;  // the player's own clock, when no audio output plays
+    double playFrom_ = 0;  // s on the take's clock where Play started
+    bool noOutputSaid_ = false;
+    TakeSoundTrack* track_ = nullptr;
+    QLabel* soundLabel_ = nullptr;
 };
 
 } // namespace coart::ui

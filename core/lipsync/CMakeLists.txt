@@ -16,4 +16,5 @@ coart_core_module(lipsync DEPS audio
   DialogAligner.h DialogAligner.cpp
   MouthCueBuilder.h MouthCueBuilder.cpp
   MouthCueFile.h MouthCueFile.cpp
+  MouthCueEdits.h MouthCueEdits.cpp
   LipSync.h LipSync.cpp)
