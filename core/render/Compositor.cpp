@@ -62,32 +62,46 @@ Compositor::Compositor(const Character& character) : character_(character)
 
 cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, std::optional<MouthShape> voice) const
 {
+    return compose(mixes, mouthMixOf(voice));
+}
+
+cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, const MouthMix& mouth) const
+{
     const Character& c = character_;
     if (mixes.size() != c.regions.size())
         throw Error("character \"" + c.name + "\": " + std::to_string(mixes.size()) + " region states for " +
                     std::to_string(c.regions.size()) + " regions");
     cv::Mat frame = c.neutral.clone();
     // The voice speaks (a cue other than rest) and the character has its drawings: the drawing takes the place of
-    // the mouth regions, at the first one's place in the order, so regions drawn after them still lie on top.
+    // the mouth regions, at the first one's place in the order, so regions drawn after them still lie on top; a
+    // cross-fade's drawings that leave some weight to the face lie over the mouth regions instead (the header).
     // (mouthAlpha_ is empty when the character did not talk when this compositor was made.)
-    const cv::Mat* drawing =
-        voice && *voice != MouthShape::X && !mouthAlpha_.empty() ? c.mouth.drawingFor(*voice) : nullptr;
+    std::vector<Part> drawings;
+    double drawn = 0;
+    for (const auto& [shape, weight] : mouth) {
+        const cv::Mat* d = weight > 0 && shape != MouthShape::X && !mouthAlpha_.empty() ? c.mouth.drawingFor(shape)
+                                                                                         : nullptr;
+        if (d) {
+            drawings.push_back({d, static_cast<float>(weight)});
+            drawn += weight;
+        }
+    }
+    const bool replaces = !drawings.empty() && drawn >= 1.0 - 1e-6; // else the face's mouth shows through
+    std::size_t lastMouth = c.regions.size();
+    for (std::size_t r = 0; r < c.regions.size(); ++r)
+        if (isMouthRegion(c.regions[r].name))
+            lastMouth = r;
     bool mouthLaid = false;
     const auto layMouth = [&] {
-        layElement(frame(c.mouth.area), mouthAlpha_, {{drawing, 1.0f}});
+        layElement(frame(c.mouth.area), mouthAlpha_, drawings);
         mouthLaid = true;
     };
     std::vector<cv::Mat> neutralCrops(c.regions.size());
-    for (std::size_t r = 0; r < c.regions.size(); ++r) {
+    const auto drawRegion = [&](std::size_t r) {
         const CharacterRegion& region = c.regions[r];
         const RegionMix& mix = mixes[r];
-        if (drawing && isMouthRegion(region.name)) {
-            if (!mouthLaid)
-                layMouth();
-            continue;
-        }
         if (mix.empty() || (mix.size() == 1 && mix.front().state == 0))
-            continue;
+            return;
         neutralCrops[r] = c.neutral(region.placement);
         std::vector<Part> parts;
         for (const auto& s : mix) {
@@ -104,8 +118,18 @@ cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, std::optional<M
             parts.push_back({&sample->image, static_cast<float>(s.weight)});
         }
         layElement(frame(region.placement), alpha_[r], parts);
+    };
+    for (std::size_t r = 0; r < c.regions.size(); ++r) {
+        if (replaces && isMouthRegion(c.regions[r].name)) {
+            if (!mouthLaid)
+                layMouth();
+            continue;
+        }
+        drawRegion(r);
+        if (!drawings.empty() && !replaces && r == lastMouth)
+            layMouth(); // partly the face's mouth: the drawings over all of the mouth regions
     }
-    if (drawing && !mouthLaid)
+    if (!drawings.empty() && !mouthLaid)
         layMouth(); // a mouth area over no mouth region: on top
     return frame;
 }
@@ -113,6 +137,11 @@ cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, std::optional<M
 cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, cv::Size size, std::optional<MouthShape> voice) const
 {
     return fitInto(compose(mixes, voice), size);
+}
+
+cv::Mat Compositor::compose(const std::vector<RegionMix>& mixes, cv::Size size, const MouthMix& mouth) const
+{
+    return fitInto(compose(mixes, mouth), size);
 }
 
 cv::Mat fitInto(const cv::Mat& image, cv::Size size)

@@ -12,8 +12,12 @@
 // The voice (issue 25): while a mouth cue other than Ⓧ is given and the character talks (MouthShapes::talks), the
 // cue's drawing, feathered by the mouth area's mask, replaces the blend of the mouth regions (isMouthRegion); the
 // other regions follow their mixes. Without a cue, in silence (Ⓧ), or for a character without its drawings, the
-// frame is exactly what the mixes alone give.
+// frame is exactly what the mixes alone give. A mouth cross-fade (MouthMix with weights, core/render/MouthShapes.h:
+// MouthCrossFade) lays the drawings' weighted sum as one element, with the same equation: drawings adding up to 1
+// replace the mouth regions as one drawing does; less than 1 lies over the face's mouth (the mouth regions drawn as
+// their mixes say, the drawings after the last of them), so the face shows through by the weight left.
 #include "core/render/Character.h"
+#include "core/render/MouthShapes.h"
 #include "core/render/StateMapping.h"
 
 #include <optional>
@@ -35,6 +39,10 @@ public:
     /// The frame at `size`: composed at the canvas size, then scaled to fit inside `size` keeping the aspect
     /// ratio (INTER_AREA down, INTER_CUBIC up) and centred on transparent pixels.
     cv::Mat compose(const std::vector<RegionMix>& mixes, cv::Size size, std::optional<MouthShape> voice = {}) const;
+
+    /// The same with the mouth as a mix of drawings (a cross-fade between them, or between a drawing and the face).
+    cv::Mat compose(const std::vector<RegionMix>& mixes, const MouthMix& mouth) const;
+    cv::Mat compose(const std::vector<RegionMix>& mixes, cv::Size size, const MouthMix& mouth) const;
 
     const Character& character() const { return character_; }
     const cv::Mat1f& alpha(std::size_t region) const { return alpha_[region]; }

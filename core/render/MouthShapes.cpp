@@ -128,4 +128,28 @@ void validateMouthShapes(const Character& c)
     }
 }
 
+MouthMix mouthMixOf(std::optional<MouthShape> voice)
+{
+    if (!voice || *voice == MouthShape::X)
+        return {};
+    return {{*voice, 1.0}};
+}
+
+MouthCrossFade::MouthCrossFade(int frames) : fade_(frames) {}
+
+MouthMix MouthCrossFade::step(std::optional<MouthShape> voice)
+{
+    // The drawings as one region's states (muscle 0, state = shape + 1); the face's mouth is its neutral.
+    RegionMix target;
+    for (const auto& [shape, weight] : mouthMixOf(voice))
+        target.push_back({0, static_cast<int>(shape) + 1, weight});
+    if (voice == MouthShape::A)
+        fade_.reset(); // a closure at once (see the header)
+    MouthMix mix;
+    for (const StateWeight& s : fade_.step({target}).front())
+        if (s.state > 0)
+            mix.emplace_back(static_cast<MouthShape>(s.state - 1), s.weight);
+    return mix;
+}
+
 } // namespace coart

@@ -15,10 +15,14 @@
 // (defaultMouthArea), and it stays where it was drawn when a region moves, so the drawings keep their size.
 #include "core/lipsync/MouthShape.h"
 #include "core/render/Character.h"
+#include "core/render/StateCrossFade.h"
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace coart {
 
@@ -50,5 +54,29 @@ void clearMouthDrawing(Character& character, MouthShape shape);
 /// Throws coart::Error naming the character and the shape: drawings without an area, an area outside the canvas, a
 /// mask of the wrong size or empty, a drawing that is not BGRA of the area's size.
 void validateMouthShapes(const Character& character);
+
+/// The voice's mouth in one frame: mouth drawings with their weights, adding up to at most 1; the rest is the
+/// face's own mouth (the mouth regions' blend). Empty: the face's mouth alone. One drawing at weight 1 is the cue's.
+using MouthMix = std::vector<std::pair<MouthShape, double>>;
+
+/// The mouth of a cue shown at once: its drawing at weight 1, nothing for silence (Ⓧ) or no cue.
+MouthMix mouthMixOf(std::optional<MouthShape> voice);
+
+/// Softens the change from one mouth drawing to the next over `frames` frames, as the regions' states cross-fade
+/// (StateCrossFade moves the weights: the drawings are the states of one region whose neutral is the face's
+/// mouth), so Ⓒ → Ⓓ is a blend of the two drawings and the voice falling silent blends back to the face. A
+/// closure is the exception: Ⓐ is drawn whole at once, never faded in — a closure a frame long (M, B, P are short)
+/// would otherwise never shut the lips — and from there fades out like any drawing.
+class MouthCrossFade {
+public:
+    /// 0 or 1: no fade. Throws coart::Error when negative.
+    explicit MouthCrossFade(int frames);
+    /// The mouth to draw this frame for the frame's cue.
+    MouthMix step(std::optional<MouthShape> voice);
+    void reset() { fade_.reset(); }
+
+private:
+    StateCrossFade fade_;
+};
 
 } // namespace coart

@@ -4,20 +4,33 @@
 
 namespace coart {
 
+namespace {
+
+// Frames over which one mouth drawing blends into the next: the cross-fade's, or two with the linear blend.
+int mouthFadeFrames(const RenderOptions& o)
+{
+    return o.crossFadeFrames > 0 ? o.crossFadeFrames : (o.blend == BlendMode::Linear ? 2 : 0);
+}
+
+} // namespace
+
 CharacterRenderer::CharacterRenderer(const Character& character, const RenderOptions& options)
-    : character_(character), compositor_(character), options_(options), fade_(options.crossFadeFrames)
+    : character_(character), compositor_(character), options_(options), fade_(options.crossFadeFrames),
+      mouthFade_(mouthFadeFrames(options))
 {
 }
 
 cv::Mat CharacterRenderer::render(const std::vector<double>& levels, std::optional<MouthShape> voice)
 {
     const cv::Size size = options_.size.empty() ? character_.canvas() : options_.size;
-    return compositor_.compose(fade_.step(characterMix(character_, levels, options_.blend)), size, voice);
+    return compositor_.compose(fade_.step(characterMix(character_, levels, options_.blend)), size,
+                               mouthFade_.step(voice));
 }
 
 void CharacterRenderer::setOptions(const RenderOptions& options)
 {
     fade_ = StateCrossFade(options.crossFadeFrames);
+    mouthFade_ = MouthCrossFade(mouthFadeFrames(options));
     options_ = options;
 }
 

@@ -15,7 +15,8 @@ namespace coart {
 
 struct RenderOptions {
     BlendMode blend = BlendMode::Hard;
-    int crossFadeFrames = 0; ///< 0 = switch at once
+    int crossFadeFrames = 0; ///< 0 = switch at once (regions and mouth drawings; with the linear blend the drawings
+                             ///< still blend over two frames: that blend promises no hard switch)
     cv::Size size;           ///< empty = the character's canvas (rounded down to even for video)
 };
 
@@ -28,7 +29,7 @@ public:
     /// The next frame (CV_8UC4) for one frame's muscle levels, and the voice's mouth cue when it drives the
     /// mouth (Compositor::compose).
     cv::Mat render(const std::vector<double>& levels, std::optional<MouthShape> voice = {});
-    /// Blend mode and cross-fade changed between frames; the cross-fade restarts.
+    /// Blend mode and cross-fade changed between frames; the cross-fades restart.
     void setOptions(const RenderOptions& options);
     const RenderOptions& options() const { return options_; }
 
@@ -37,6 +38,7 @@ private:
     Compositor compositor_;
     RenderOptions options_;
     StateCrossFade fade_;
+    MouthCrossFade mouthFade_; ///< the change between mouth drawings, as fade_ for the regions
 };
 
 /// Calls `sink(frameIndex, bgra)` once per row of `curves`, in order; `curves.mouth` (when not empty, one per row)
