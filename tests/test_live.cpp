@@ -1,11 +1,13 @@
 // Live output over OSC (issue 8): HOST:PORT parsing, the muscle → blendshape mapping and its JSON file, and the
-// sender's messages as a real liblo receiver on this machine gets them, in both address schemes.
+// sender's messages as a real liblo receiver on this machine gets them, in both address schemes; with the voice's
+// mouth cue, its VRM visemes and jawOpen (issue 25).
 #include "core/Error.h"
 #include "core/live/BlendshapeMapping.h"
 #include "core/live/BlendshapeMappingJson.h"
 #include "core/live/FramePacer.h"
 #include "core/live/OscEndpoint.h"
 #include "core/live/OscSender.h"
+#include "core/analyze/VoiceMouth.h"
 #include "core/model/FaceTemplate.h"
 #include "tests/support/OscReceiver.h"
 
@@ -278,6 +280,87 @@ private slots:
         QCOMPARE(values.at("mouthUpperUpLeft"),
                  static_cast<float>(0.5 * level(template_, a, "levator-labii-superioris")));
         QCOMPARE(sender.packetsSent(), 1LL);
+    }
+
+    // The voice's cue as VRM visemes and jawOpen (issue 25, docs/live-output.md's table), on a real UDP socket: a
+    // frame with a cue carries aa ih ou ee oh and jawOpen after the mapped blendshapes (jawOpen the larger of the
+    // face's jaw-drop and the cue's), every vowel every frame (zeros included), Apply last; a frame without a cue
+    // carries none of them; the coart scheme gets P/mouth.
+    void visemesFollowTheCue_data()
+    {
+        QTest::addColumn<char>("shape");
+        QTest::addColumn<QString>("vowel");
+        QTest::addColumn<double>("weight");
+        QTest::newRow("B") << 'B' << "ih" << 1.0;
+        QTest::newRow("C") << 'C' << "ee" << 1.0;
+        QTest::newRow("D") << 'D' << "aa" << 1.0;
+        QTest::newRow("E") << 'E' << "oh" << 1.0;
+        QTest::newRow("F") << 'F' << "ou" << 1.0;
+        QTest::newRow("G") << 'G' << "ih" << 0.4;
+        QTest::newRow("H") << 'H' << "aa" << 0.5;
+        QTest::newRow("A") << 'A' << "" << 0.0;
+        QTest::newRow("X") << 'X' << "" << 0.0;
+    }
+    void visemesFollowTheCue()
+    {
+        QFETCH(char, shape);
+        QFETCH(QString, vowel);
+        QFETCH(double, weight);
+        OscReceiver receiver;
+        QVERIFY(receiver.valid());
+        OscSender sender(template_, optionsTo(receiver, OscScheme::Vmc));
+        const std::vector<std::string> names = sender.blendshapeNames();
+        CurveFrame f;
+        f.analysis = analysisWithLevels(template_);
+        f.analysis.levels[static_cast<std::size_t>(template_.muscleIndex("jaw-drop"))] = 0.1;
+        f.mouthCue = shapeFromLetter(shape);
+        sender.send(f);
+        // The mapped shapes (jawOpen among them), the five vowels, Apply.
+        const auto got = receiver.waitFor(names.size() + 5 + 1);
+        QCOMPARE(got.size(), names.size() + 5 + 1);
+        QCOMPARE(got.back().path, std::string("/VMC/Ext/Blend/Apply"));
+        std::map<std::string, float> values;
+        for (std::size_t i = 0; i + 1 < got.size(); ++i) {
+            QCOMPARE(got[i].path, std::string("/VMC/Ext/Blend/Val"));
+            QVERIFY2(values.emplace(asString(got[i], 0), asFloat(got[i], 1)).second, asString(got[i], 0).c_str());
+        }
+        for (const char* v : {"aa", "ih", "ou", "ee", "oh"})
+            QCOMPARE(values.at(v), v == vowel.toStdString() ? static_cast<float>(weight) : 0.0f);
+        const double jaw = std::max(0.1, jawDropOfOpenness(shapeOpenness(shapeFromLetter(shape))));
+        QCOMPARE(values.at("jawOpen"), static_cast<float>(jaw));
+        // Everything else is the face's, as without a voice.
+        QCOMPARE(values.at("mouthSmileRight"), static_cast<float>(level(template_, f.analysis, "zygomaticus-major-left")));
+
+        // Without a cue (the voice off): no vowels, jawOpen the face's.
+        OscReceiver silent;
+        OscSender plain(template_, optionsTo(silent, OscScheme::Vmc));
+        f.mouthCue.reset();
+        plain.send(f);
+        const auto none = silent.waitFor(names.size() + 1);
+        QCOMPARE(none.size(), names.size() + 1);
+        for (const OscReceived& m : none)
+            if (!m.args.empty()) {
+                QVERIFY(asString(m, 0) != "aa" && asString(m, 0) != "oh");
+                if (asString(m, 0) == "jawOpen")
+                    QCOMPARE(asFloat(m, 1), 0.1f);
+            }
+
+        // The coart scheme: P/mouth with the shape's letter, the five vowels and jawOpen.
+        OscReceiver raw;
+        OscSender coartSender(template_, optionsTo(raw, OscScheme::Coart));
+        f.mouthCue = shapeFromLetter(shape);
+        coartSender.send(f);
+        const std::size_t expected = 1 + template_.muscles.size() + 1 + template_.regions.size() + 1;
+        const auto all = raw.waitFor(expected);
+        QCOMPARE(all.size(), expected);
+        const OscReceived& mouth = all.back();
+        QCOMPARE(mouth.path, std::string("/coart/mouth"));
+        QCOMPARE(mouth.types, std::string("sffffff"));
+        QCOMPARE(asString(mouth, 0), std::string(1, shape));
+        const char* vowels[] = {"aa", "ih", "ou", "ee", "oh"};
+        for (std::size_t i = 0; i < 5; ++i)
+            QCOMPARE(asFloat(mouth, i + 1), vowels[i] == vowel.toStdString() ? static_cast<float>(weight) : 0.0f);
+        QCOMPARE(asFloat(mouth, 6), static_cast<float>(jawDropOfOpenness(shapeOpenness(shapeFromLetter(shape)))));
     }
 
     void vmcFramesSplitIntoSmallBundlesInOrder()

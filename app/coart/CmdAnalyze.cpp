@@ -115,8 +115,9 @@ void addAnalyzeCommand(CLI::App& app)
             throw Error("give --out FILE, --osc HOST:PORT or both, and/or --take NAME");
         if (!voice.enabled && !audio.empty())
             throw Error("--audio needs --lipsync");
-        if (voice.enabled && curves.out.empty())
-            throw Error("--lipsync adds the mouth cues to the curves file: give --out FILE");
+        if (voice.enabled && curves.out.empty() && osc.address.empty())
+            throw Error("--lipsync adds the mouth cues to the curves file or the OSC output: give --out FILE or "
+                        "--osc HOST:PORT");
         const auto begin = std::chrono::steady_clock::now(); // the model's decoding and the aligner's start-up count
         const ActorModel model = src.model();
         // Before opening the input, so a bad address or mapping fails at once.
@@ -144,8 +145,14 @@ void addAnalyzeCommand(CLI::App& app)
                     pacer.waitUntil(f.time);
                 if (recorder)
                     recorder->append(f); // as it comes: a failure later keeps it
-                if (sender)
+                if (sender && voice.enabled) {
+                    // The voice's cue and visemes go out with the frame; the curves get theirs below, all at once.
+                    CurveFrame voiced = f;
+                    applyMouthCue(model.faceTemplate, cues, fps, voiced);
+                    sender->send(voiced);
+                } else if (sender) {
                     sender->send(f);
+                }
                 return true;
             });
         } catch (const Error& e) {

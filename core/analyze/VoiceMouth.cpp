@@ -17,13 +17,16 @@ void openMouthWithVoice(const FaceTemplate& t, MouthShape shape, std::vector<dou
     }
 }
 
+void applyMouthCue(const FaceTemplate& t, const MouthCueTrack& cues, double fps, CurveFrame& frame)
+{
+    frame.mouthCue = shapeForFrame(cues, frame.time, fps > 0 ? 1.0 / fps : 0.0);
+    openMouthWithVoice(t, *frame.mouthCue, frame.analysis.levels);
+}
+
 void applyMouthCues(const FaceTemplate& t, const MouthCueTrack& cues, double fps, std::vector<CurveFrame>& frames)
 {
-    const double frame = fps > 0 ? 1.0 / fps : 0.0;
-    for (CurveFrame& f : frames) {
-        f.mouthCue = shapeForFrame(cues, f.time, frame);
-        openMouthWithVoice(t, *f.mouthCue, f.analysis.levels);
-    }
+    for (CurveFrame& f : frames)
+        applyMouthCue(t, cues, fps, f);
 }
 
 } // namespace coart

@@ -19,7 +19,9 @@ double jawDropOfOpenness(double openness);
 /// per muscle) to the openness of `shape`.
 void openMouthWithVoice(const FaceTemplate& t, MouthShape shape, std::vector<double>& levels);
 
-/// Sets `frames[i].mouthCue` from `cues` (frames last 1/fps) and opens the mouth with it (openMouthWithVoice).
+/// Sets `frame.mouthCue` from `cues` (the frame lasts 1/fps) and opens the mouth with it (openMouthWithVoice).
+void applyMouthCue(const FaceTemplate& t, const MouthCueTrack& cues, double fps, CurveFrame& frame);
+/// applyMouthCue for every frame.
 void applyMouthCues(const FaceTemplate& t, const MouthCueTrack& cues, double fps, std::vector<CurveFrame>& frames);
 
 } // namespace coart

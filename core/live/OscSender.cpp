@@ -2,11 +2,13 @@
 
 #include "core/Error.h"
 #include "core/io/EnumNames.h"
+#include "core/live/VrmVisemes.h"
 
 #include <lo/lo.h>
 #include <netdb.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -151,7 +153,7 @@ struct OscSender::Impl {
     // Addresses are built once; messages point at these strings until they are sent.
     std::string valPath = "/VMC/Ext/Blend/Val", applyPath = "/VMC/Ext/Blend/Apply";
     // coart
-    std::string framePath, vectorPath;
+    std::string framePath, vectorPath, mouthPath;
     std::vector<std::string> musclePaths, regionPaths;
 
     ~Impl()
@@ -170,10 +172,28 @@ struct OscSender::Impl {
         return std::to_string(s.entry);
     }
 
-    void buildVmc(const FrameAnalysis& a, MessageList& list) const
+    void buildVmc(const FrameAnalysis& a, std::optional<MouthShape> mouth, MessageList& list) const
     {
-        const std::vector<double> values = evaluator->evaluate(a.levels);
-        const auto& names = evaluator->names();
+        std::vector<double> values = evaluator->evaluate(a.levels);
+        std::vector<std::string> names = evaluator->names();
+        if (mouth) {
+            // The visemes after the mapped shapes; a shape both name (the default mapping's jawOpen, from jaw-drop)
+            // is sent once, with the larger value: the face's jaw when it opens wider than the voice's.
+            const VrmVisemeWeights w = vrmVisemes(*mouth);
+            const auto put = [&](const char* name, double value) {
+                const auto it = std::find(names.begin(), names.end(), name);
+                if (it == names.end()) {
+                    names.emplace_back(name);
+                    values.push_back(value);
+                } else {
+                    double& v = values[static_cast<std::size_t>(it - names.begin())];
+                    v = std::max(v, value);
+                }
+            };
+            for (std::size_t i = 0; i < kVrmVowels.size(); ++i)
+                put(kVrmVowels[i], w.vowels[i]);
+            put(kJawOpen, w.jawOpen);
+        }
         for (std::size_t b = 0; b < names.size(); ++b) {
             lo_message m = list.add(&valPath);
             lo_message_add_string(m, names[b].c_str());
@@ -182,7 +202,8 @@ struct OscSender::Impl {
         list.add(&applyPath);
     }
 
-    void buildCoart(const FrameAnalysis& a, int frame, double time, MessageList& list) const
+    void buildCoart(const FrameAnalysis& a, int frame, double time, std::optional<MouthShape> mouth,
+                    MessageList& list) const
     {
         lo_message head = list.add(&framePath);
         lo_message_add_int32(head, frame);
@@ -200,6 +221,14 @@ struct OscSender::Impl {
             lo_message_add_int32(m, s.state);
             lo_message_add_float(m, static_cast<float>(s.level));
             lo_message_add_float(m, static_cast<float>(s.confidence));
+        }
+        if (mouth) {
+            const VrmVisemeWeights w = vrmVisemes(*mouth);
+            lo_message m = list.add(&mouthPath);
+            lo_message_add_string(m, std::string(1, shapeLetter(*mouth)).c_str());
+            for (double v : w.vowels)
+                lo_message_add_float(m, static_cast<float>(v));
+            lo_message_add_float(m, static_cast<float>(w.jawOpen));
         }
     }
 };
@@ -221,6 +250,7 @@ OscSender::OscSender(const FaceTemplate& t, OscSenderOptions options) : impl_(st
         const std::string prefix = checkedPrefix(d.options.prefix);
         d.framePath = prefix + "/frame";
         d.vectorPath = prefix + "/muscles";
+        d.mouthPath = prefix + "/mouth";
         for (const auto& m : t.muscles) {
             requireAddressPart(m.name, "muscle");
             d.musclePaths.push_back(prefix + "/muscle/" + m.name);
@@ -238,9 +268,9 @@ OscSender::OscSender(const FaceTemplate& t, OscSenderOptions options) : impl_(st
 
 OscSender::~OscSender() = default;
 
-void OscSender::send(const CurveFrame& frame) { send(frame.analysis, frame.frame, frame.time); }
+void OscSender::send(const CurveFrame& frame) { send(frame.analysis, frame.frame, frame.time, frame.mouthCue); }
 
-void OscSender::send(const FrameAnalysis& analysis, int frame, double time)
+void OscSender::send(const FrameAnalysis& analysis, int frame, double time, std::optional<MouthShape> mouth)
 {
     Impl& d = *impl_;
     if (analysis.levels.size() != d.muscleCount)
@@ -248,9 +278,9 @@ void OscSender::send(const FrameAnalysis& analysis, int frame, double time)
                     " muscle levels, the template has " + std::to_string(d.muscleCount));
     MessageList list;
     if (d.options.scheme == OscScheme::Vmc)
-        d.buildVmc(analysis, list);
+        d.buildVmc(analysis, mouth, list);
     else
-        d.buildCoart(analysis, frame, time, list);
+        d.buildCoart(analysis, frame, time, mouth, list);
     std::string failure;
     list.sendAsBundles(d.options.maxPacketBytes, [&](lo_bundle b) {
         if (lo_send_bundle(d.address, b) < 0) {

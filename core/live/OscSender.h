@@ -8,16 +8,22 @@
 //   coart — the raw analysis under a prefix (default /coart): `<prefix>/frame i f i` (frame, time, found),
 //           `<prefix>/muscle/<muscle> f` per muscle, `<prefix>/muscles f…` (the whole vector),
 //           `<prefix>/region/<region> s i f f` (entry, state, level, confidence) per region.
+// While the voice drives the mouth (a frame with a mouth cue, issue 25), the frame also carries the cue's visemes
+// (core/live/VrmVisemes): vmc gets VRM's `aa ih ou ee oh` and `jawOpen` as blendshape values after the mapped
+// ones (a name the mapping drives too takes the larger value), coart gets `<prefix>/mouth s f f f f f f` (the
+// shape's letter, aa ih ou ee oh, jawOpen). Without a cue nothing of it is sent: the receiver's own lip sync rules.
 // Each frame goes out as OSC bundles (immediate time tag) of at most maxPacketBytes, so one UDP datagram never
 // exceeds the Ethernet MTU; a frame that does not fit in one is split in order, VMC's Apply in the last bundle.
 // liblo is behind a pimpl: nothing outside OscSender.cpp includes its headers.
 #include "core/analyze/Curves.h"
 #include "core/live/BlendshapeMapping.h"
 #include "core/live/OscEndpoint.h"
+#include "core/lipsync/MouthShape.h"
 #include "core/model/FaceTemplate.h"
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,10 +55,11 @@ public:
     OscSender(const OscSender&) = delete;
     OscSender& operator=(const OscSender&) = delete;
 
-    /// Sends one frame (its levels must have one value per template muscle). Throws coart::Error naming the
-    /// address when the network refuses the datagram (no route, host unreachable…).
+    /// Sends one frame (its levels must have one value per template muscle), with its mouth cue's visemes when it
+    /// has one. Throws coart::Error naming the address when the network refuses the datagram (no route, host
+    /// unreachable…).
     void send(const CurveFrame& frame);
-    void send(const FrameAnalysis& analysis, int frame, double time);
+    void send(const FrameAnalysis& analysis, int frame, double time, std::optional<MouthShape> mouth = {});
 
     /// The blendshapes the vmc scheme sends, in order (empty for the coart scheme).
     std::vector<std::string> blendshapeNames() const;
