@@ -146,7 +146,7 @@ coart_add_test(test_pipeline LABEL core SOURCES test_pipeline.cpp LIBS coart::co
 coart_add_test(test_takes LABEL app SOURCES test_takes.cpp LIBS coart::core Qt6::Core)
 add_dependencies(test_takes coart)
 # The studio's live preview and take player: a synthetic actor trained through the CLI previews, records, renders.
-coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio)
+coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio coart_speech)
 add_dependencies(test_livepreview coart)
 # The training-session wizard (issue 15) driven through its pages on the synthetic actor's footage, against
 # `coart train` + `coart eval` on the same clips.

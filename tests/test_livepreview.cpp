@@ -3,7 +3,15 @@
 // frame shown, the plot's data and a recorded take's curves are `coart analyze`'s CSV, frame for frame; the
 // character view changes when the true levels change; a truncated video keeps the take recorded before the
 // damage; a live GStreamer stream counts its drops; no camera is a clear message and the preview still works.
+// The Voice option (issue 25): a WAV played in real time beside a live test stream shows the cue's mouth drawing
+// while the voice speaks and the face's mouth in silence; the video's own sound gives each frame the cue of its
+// time; no microphone is a clear message at once.
 #include "core/analyze/Curves.h"
+#include "core/audio/AudioDecoder.h"
+#include "core/lipsync/LipSync.h"
+#include "core/render/FeatherMask.h"
+#include "core/render/StateMapping.h"
+#include "tests/support/EspeakSpeech.h"
 #include "core/io/LiveSource.h"
 #include "db/ActorModels.h"
 #include "db/Project.h"
@@ -33,11 +41,13 @@
 #include <QComboBox>
 #include <QDesktopServices>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
 #include <QSlider>
 #include <QSignalSpy>
@@ -47,6 +57,8 @@
 
 #include <filesystem>
 #include <future>
+#include <map>
+#include <set>
 #include <thread>
 
 namespace {
@@ -716,6 +728,139 @@ private slots:
         preview.setSource(performance());
         runToEnd(preview);
         QCOMPARE(preview.analysedFrames().size(), std::size_t(kFrames));
+    }
+    // The Voice option with a live test stream (black frames: no face, so the face's levels rest) and a WAV played in
+    // real time (espeak-ng after 0.6 s of silence): every frame shown while the voice speaks has pip's drawing of
+    // its cue in the mouth area where the area's mask is full; every frame in silence is exactly the face's render.
+    void voiceDrivesTheMouthLive()
+    {
+        if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER))
+            QSKIP("this OpenCV has no GStreamer backend");
+        const QString wav = path("voice.wav");
+        const test::Speech speech =
+            test::speakToWav("Bob bought my big maple table. Mum may bake a pumpkin pie.", wav.toStdString(), 150, 0.6);
+        QVERIFY(speech.duration > 3);
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setCharacters({"pip"});
+        const int frames = static_cast<int>((speech.duration + 0.7) * 30);
+        preview.setSource(QString("gst:videotestsrc is-live=true num-buffers=%1 pattern=black ! video/x-raw,width=320,"
+                                  "height=240,framerate=30/1 ! videoconvert ! video/x-raw,format=BGR ! appsink")
+                              .arg(frames));
+        preview.setVoice(wav);
+        QCOMPARE(preview.voice(), wav);
+        QString readout;
+        connect(&preview, &ui::LivePreview::frameShown, &preview, [&] { readout = preview.readout(); });
+        QString error;
+        const std::vector<Shown> shown = runToEnd(preview, &error);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+
+        const auto info = document->project().characters().find("pip");
+        QVERIFY(info);
+        const Character pip = document->character(info->id);
+        QVERIFY(pip.mouth.talks());
+        const Compositor compositor(pip);
+        const cv::Mat1b full = featherMask(pip.mouth.mask, pip.featherPixels) >= 1.0f;
+        std::map<int, CurveFrame> analysed;
+        for (const CurveFrame& c : preview.analysedFrames())
+            analysed[c.frame] = c;
+        int voiced = 0, silent = 0;
+        std::set<MouthShape> seen;
+        for (const Shown& s : shown) {
+            const CurveFrame& c = analysed.at(s.frame);
+            QVERIFY(c.mouthCue);
+            const cv::Mat image = ui::toBgraMat(s.character);
+            const cv::Mat face = compositor.compose(characterMix(pip, c.analysis.levels, BlendMode::Hard));
+            const std::string what = "frame " + std::to_string(s.frame) + ", cue " + shapeLetter(*c.mouthCue);
+            if (*c.mouthCue == MouthShape::X) {
+                ++silent;
+                QVERIFY2(cv::norm(image, face, cv::NORM_INF) == 0, what.c_str());
+            } else {
+                ++voiced;
+                seen.insert(*c.mouthCue);
+                QVERIFY2(cv::norm(image(pip.mouth.area), *pip.mouth.drawingFor(*c.mouthCue), cv::NORM_INF, full) == 0,
+                         what.c_str());
+            }
+        }
+        // How far the live cues (shown) agree with the file's own (`coart lipsync`): a measure, not a promise.
+        LipSyncOptions offline;
+        offline.recognizer = "phonetic";
+        offline.cues.fps = 30;
+        const MouthCueTrack fileCues = lipSync(decodeAudio(wav.toStdString()), offline).cues;
+        const MouthCueTrack liveCues = preview.voiceCues();
+        int agree = 0, compared = 0;
+        for (double t = 0; t < speech.duration; t += 1 / 30.0, ++compared)
+            agree += shapeForFrame(liveCues, t, 1 / 30.0) == shapeForFrame(fileCues, t, 1 / 30.0);
+        qInfo("live cues agree with the file's on %d of %d frames", agree, compared);
+        const LiveVoiceStats v = preview.voiceStats().value();
+        qInfo("%zu frames shown: %d voiced (%zu shapes), %d silent; voice: %lld updates over %.2f s, cue latency "
+              "median %.0f ms, p95 %.0f ms, %.2f ms CPU per s of sound; %s",
+              shown.size(), voiced, seen.size(), silent, v.updates, v.heard, v.latencyMedian, v.latency95,
+              1000 * v.cpuPerSecond, qPrintable(readout));
+        QVERIFY(voiced >= 20 && silent >= 5 && seen.size() >= 3);
+        QVERIFY(v.heard > speech.duration - 0.3 && v.updates > 10 && v.error.empty());
+        QVERIFY2(readout.contains("cue latency"), qPrintable(readout));
+    }
+
+    // The video's own sound: its cues are made on the video's clock, so every frame (here analysed one by one, not in
+    // real time) carries the cue of its own time, as `coart lipsync` gives it for the same file.
+    void voiceFromTheVideosOwnSound()
+    {
+        const QString wav = path("own.wav"), talking = path("talking.mkv");
+        test::speakToWav("Wide open jaw, and a puckered ooh.", wav.toStdString(), 170, 0.3);
+        QProcess ffmpeg;
+        ffmpeg.start("ffmpeg", {"-hide_banner", "-loglevel", "error", "-y", "-i", performance(), "-i", wav, "-map",
+                                "0:v", "-map", "1:a", "-c:v", "copy", "-c:a", "flac", talking});
+        QVERIFY(ffmpeg.waitForFinished(60000) && ffmpeg.exitCode() == 0);
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setCharacters({"pip"});
+        preview.setSource(talking);
+        preview.setVoice("video");
+        runToEnd(preview);
+        LipSyncOptions o;
+        o.recognizer = "phonetic";
+        o.cues.fps = 30;
+        const MouthCueTrack cues = lipSync(decodeAudio(talking.toStdString()), o).cues;
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(kFrames));
+        int voiced = 0;
+        for (const CurveFrame& c : preview.analysedFrames()) {
+            QVERIFY(c.mouthCue);
+            QCOMPARE(*c.mouthCue, shapeForFrame(cues, c.time, 1 / 30.0));
+            voiced += *c.mouthCue != MouthShape::X;
+        }
+        QVERIFY(voiced > 10);
+        // A live stream has no sound of its own: refused, saying what to choose instead.
+        preview.setSource("gst:videotestsrc is-live=true num-buffers=5 ! videoconvert ! video/x-raw,format=BGR ! appsink");
+        QVERIFY(!preview.start());
+        QVERIFY2(preview.status().contains("needs a video file"), qPrintable(preview.status()));
+    }
+
+    // No microphone on this machine: Start refuses at once with the reason, and the preview works without the voice.
+    void voiceWithoutAMicrophoneIsAClearMessage()
+    {
+        auto document = openDocument();
+        ui::LivePreview preview(*document);
+        QVERIFY(preview.setModel("ann/default"));
+        preview.setSource(performance());
+        preview.setVoice("mic");
+        QSignalSpy failed(&preview, &ui::LivePreview::failed);
+        QElapsedTimer clock;
+        clock.start();
+        if (preview.start()) {
+            preview.stop();
+            QSKIP("this machine has a microphone");
+        }
+        QVERIFY(clock.elapsed() < 10000);
+        QCOMPARE(failed.size(), 1);
+        QVERIFY2(preview.status().startsWith("no microphone"), qPrintable(preview.status()));
+        QVERIFY(!preview.isRunning());
+        preview.setVoice("");
+        runToEnd(preview);
+        QCOMPARE(preview.analysedFrames().size(), std::size_t(kFrames));
+        QVERIFY(!preview.analysedFrames().front().mouthCue); // no voice, no cue
     }
 };
 

@@ -660,6 +660,63 @@ private slots:
         QVERIFY(clock.elapsed() < 10000);
     }
 
+    // Mouth drawings cross-fade (issue 25, --cross-fade N): from Ⓒ to Ⓓ over 4 frames every frame's mouth lies between
+    // the two drawings (each pixel and channel where the area's mask is full) and comes nearer Ⓓ each frame until
+    // it is Ⓓ; a closure one frame long is drawn whole, however the fade stood, then fades out; without a
+    // cross-fade the drawings switch at once.
+    void mouthDrawingsCrossFade()
+    {
+        const Character pip = loadCharacterFolder(QString(qgetenv("COART_SOURCE_DIR")).toStdString() + "/characters/pip",
+                                                  ui::svgRasterizer());
+        QVERIFY(pip.mouth.talks());
+        const std::vector<double> rest(defaultTemplate().muscles.size(), 0.0);
+        const cv::Mat1b full = featherMask(pip.mouth.mask, pip.featherPixels) >= 1.0f;
+        const cv::Rect area = pip.mouth.area;
+        const cv::Mat &a = *pip.mouth.drawingFor(MouthShape::A), &c = *pip.mouth.drawingFor(MouthShape::C),
+                      &d = *pip.mouth.drawingFor(MouthShape::D);
+        QVERIFY(cv::norm(c, d, cv::NORM_L1, full) > 0);
+        RenderOptions o;
+        o.crossFadeFrames = 4;
+        CharacterRenderer fading(pip, o);
+        for (int i = 0; i < 4; ++i)
+            fading.render(rest, MouthShape::C);
+        QCOMPARE(cv::norm(fading.render(rest, MouthShape::C)(area), c, cv::NORM_INF, full), 0.0);
+        double toD = cv::norm(c, d, cv::NORM_L1, full);
+        for (int i = 1; i <= 4; ++i) {
+            const cv::Mat m = fading.render(rest, MouthShape::D)(area);
+            int outside = 0;
+            for (int y = 0; y < m.rows; ++y)
+                for (int x = 0; x < m.cols; ++x) {
+                    if (!full(y, x))
+                        continue;
+                    const auto &p = m.at<cv::Vec4b>(y, x), &pc = c.at<cv::Vec4b>(y, x), &pd = d.at<cv::Vec4b>(y, x);
+                    for (int ch = 0; ch < 3; ++ch)
+                        outside += p[ch] + 1 < std::min(pc[ch], pd[ch]) || p[ch] > std::max(pc[ch], pd[ch]) + 1;
+                }
+            QVERIFY2(outside == 0, qPrintable(QString("frame %1: %2 values outside the two drawings").arg(i).arg(outside)));
+            const double now = cv::norm(m, d, cv::NORM_L1, full);
+            if (i < 4)
+                QVERIFY2(now > 0 && now < toD, qPrintable(QString("frame %1: %2 from D, before %3").arg(i).arg(now).arg(toD)));
+            else
+                QCOMPARE(now, 0.0);
+            toD = now;
+        }
+        fading.render(rest, MouthShape::C); // a fade toward C under way
+        QCOMPARE(cv::norm(fading.render(rest, MouthShape::A)(area), a, cv::NORM_INF, full), 0.0);
+        const cv::Mat after = fading.render(rest, MouthShape::D)(area);
+        QVERIFY(cv::norm(after, a, cv::NORM_L1, full) > 0 && cv::norm(after, d, cv::NORM_L1, full) > 0);
+        // Silence fades back to the face's mouth too: partly the drawing, partly the face.
+        CharacterRenderer face(pip, {});
+        const cv::Mat faceMouth = face.render(rest)(area);
+        for (int i = 0; i < 5; ++i)
+            fading.render(rest, MouthShape::D);
+        const cv::Mat fadingOut = fading.render(rest, MouthShape::X)(area);
+        QVERIFY(cv::norm(fadingOut, d, cv::NORM_L1, full) > 0 && cv::norm(fadingOut, faceMouth, cv::NORM_L1, full) > 0);
+        CharacterRenderer hard(pip, {});
+        hard.render(rest, MouthShape::C);
+        QCOMPARE(cv::norm(hard.render(rest, MouthShape::D)(area), d, cv::NORM_INF, full), 0.0);
+    }
+
     // A frame sees a closure shorter than itself (the rule that lets closures be short).
     void framesSeeShortClosures()
     {

@@ -1,6 +1,7 @@
 #include "ui/LivePreview.h"
 
 #include "core/Error.h"
+#include "core/audio/AudioDecoder.h"
 #include "core/io/FrameSource.h"
 #include "core/io/LiveSource.h"
 #include "core/live/OscEndpoint.h"
@@ -254,6 +255,40 @@ void LivePreview::buildUi()
             oscBox_->setChecked(false);
         }
     });
+    // Voice: the items' data is setVoice's spec; "an audio file" takes the file in the edit beside it.
+    voiceBox_ = new QComboBox;
+    voiceBox_->setObjectName("voiceBox");
+    voiceBox_->setToolTip(tr("The voice drives the character's mouth while it speaks; the face drives it in silence"));
+    voiceBox_->addItem(tr("Voice: off"), QString());
+    voiceBox_->addItem(tr("Voice: the video's sound"), QString("video"));
+    voiceBox_->addItem(tr("Voice: an audio file"), QString("file"));
+    voiceBox_->addItem(tr("Voice: microphone"), QString("mic"));
+    voiceBox_->addItem(tr("Voice: test tone"), QString("test"));
+    voiceFileEdit_ = new QLineEdit;
+    voiceFileEdit_->setObjectName("voiceFile");
+    voiceFileEdit_->setPlaceholderText(tr("audio file, played in real time"));
+    voiceFileEdit_->setEnabled(false);
+    voiceBrowse_ = new QPushButton(tr("…"));
+    voiceBrowse_->setObjectName("browseVoice");
+    voiceBrowse_->setToolTip(tr("Choose the audio file the voice comes from"));
+    voiceBrowse_->setEnabled(false);
+    const auto voiceChosen = [this] {
+        const QString kind = voiceBox_->currentData().toString();
+        voiceFileEdit_->setEnabled(kind == "file");
+        voiceBrowse_->setEnabled(kind == "file");
+        voice_ = kind == "file" ? voiceFileEdit_->text() : kind;
+    };
+    connect(voiceBox_, &QComboBox::currentIndexChanged, this, voiceChosen);
+    connect(voiceFileEdit_, &QLineEdit::editingFinished, this, voiceChosen);
+    connect(voiceBrowse_, &QPushButton::clicked, this, [this] {
+        if (!prompts_->openFile)
+            return;
+        const QString file = prompts_->openFile(tr("Audio for the voice"),
+                                                tr("Audio and video (*.wav *.flac *.ogg *.opus *.mp3 *.m4a *.mp4 *.mkv);;"
+                                                   "All files (*)"));
+        if (!file.isEmpty())
+            setVoice(file);
+    });
     normalisedBox_ = new QCheckBox(tr("Normalised face"));
     startButton_ = new QPushButton(tr("Start"));
     connect(startButton_, &QPushButton::clicked, this, [this] {
@@ -309,6 +344,12 @@ void LivePreview::buildUi()
     form->addWidget(switchBox_, 2, 3);
     form->addWidget(oscBox_, 2, 4);
     form->addWidget(oscEdit_, 2, 5, 1, 2);
+    form->addWidget(new QLabel(tr("Voice")), 5, 0);
+    form->addWidget(voiceBox_, 5, 1);
+    auto* voiceRow = new QHBoxLayout;
+    voiceRow->addWidget(voiceFileEdit_, 1);
+    voiceRow->addWidget(voiceBrowse_);
+    form->addLayout(voiceRow, 5, 2, 1, 5);
     form->addWidget(startButton_, 3, 0);
     auto* transport = new QHBoxLayout;
     transport->addWidget(pauseButton_);
@@ -490,6 +531,33 @@ void LivePreview::setCharacters(const QStringList& names)
     characterView_[1]->setVisible(characterNames_.size() > 1);
 }
 
+void LivePreview::setVoice(const QString& spec)
+{
+    voice_ = spec;
+    const int index = voiceBox_->findData(spec);
+    const QSignalBlocker a(voiceBox_), b(voiceFileEdit_);
+    voiceBox_->setCurrentIndex(index >= 0 ? index : voiceBox_->findData(QString("file")));
+    if (index < 0)
+        voiceFileEdit_->setText(spec);
+    voiceFileEdit_->setEnabled(index < 0);
+    voiceBrowse_->setEnabled(index < 0);
+}
+
+std::shared_ptr<LiveVoice> LivePreview::openVoice(const std::string& spec, double fps) const
+{
+    if (voice_.isEmpty())
+        return nullptr;
+    LiveVoiceOptions o;
+    o.lipSync.cues.fps = fps > 0 ? fps : 30.0; // no shape but a closure shorter than one of the preview's frames
+    if (voice_ != "video")
+        return std::make_shared<LiveVoice>(voice_.toStdString(), o);
+    // The video's own sound: decoded whole on the video's clock, so each cue meets its frame (the header).
+    if (spec.empty() || isLiveSpec(spec))
+        throw Error("the voice from the video's sound needs a video file as the source (\"" + spec +
+                    "\" is live: choose the microphone or an audio file)");
+    return std::make_shared<LiveVoice>(decodeAudio(spec), o);
+}
+
 bool LivePreview::start() { return startRun(false); }
 
 bool LivePreview::startRun(bool everyFrame)
@@ -514,11 +582,16 @@ bool LivePreview::startRun(bool everyFrame)
         o.osc = osc_;
         auto pipeline = std::make_unique<LivePipeline>(*loadedModel_, o);
         const std::string spec = source_.toStdString();
+        // The voice first: without a microphone nothing opens (and the message says so at once).
+        const double fileFps = !spec.empty() && !isLiveSpec(spec) ? openFrameSource(spec)->fps() : 0;
+        std::shared_ptr<LiveVoice> voice = openVoice(spec, fileFps);
         std::unique_ptr<FrameSource> source;
         if (isLiveSpec(spec) || (realTime_ && !everyFrame))
             source = openLiveSource(spec);
         else
             source = openFrameSource(spec);
+        pipeline->setVoice(voice);
+        liveVoice_ = std::move(voice);
         sourceFps_ = source->fps();
         sourceFrames_ = source->isLive() ? 0 : std::max(0, source->frameCount());
         analysed_.clear();
@@ -556,6 +629,8 @@ void LivePreview::stop()
     if (!pipeline_)
         return;
     pipeline_->stop();
+    if (liveVoice_)
+        liveVoice_->stop(); // its numbers stay
     drain();
     if (recorder_)
         stopRecording();
@@ -566,11 +641,34 @@ bool LivePreview::isRunning() const { return pipeline_ && pipeline_->running(); 
 
 LiveStats LivePreview::stats() const { return pipeline_ ? pipeline_->stats() : LiveStats{}; }
 
+std::optional<LiveVoiceStats> LivePreview::voiceStats() const
+{
+    return liveVoice_ ? std::optional(liveVoice_->stats()) : std::nullopt;
+}
+
+QString LivePreview::voiceReadout(std::optional<MouthShape> cue) const
+{
+    if (!liveVoice_)
+        return {};
+    const QString shape = cue ? QString(QChar(shapeLetter(*cue))) : QString("X");
+    if (!liveVoice_->live())
+        return tr(" · voice %1 (the video's sound)").arg(shape);
+    const LiveVoiceStats s = liveVoice_->stats();
+    if (!s.error.empty())
+        return tr(" · voice stopped: %1").arg(q(s.error));
+    return tr(" · voice %1 · cue latency %2 ms (p95 %3)")
+        .arg(shape)
+        .arg(s.latencyMedian, 0, 'f', 0)
+        .arg(s.latency95, 0, 'f', 0);
+}
+
 void LivePreview::finish(const QString& error)
 {
     if (!pipeline_)
         return;
     pipeline_->stop(); // joins the worker, which has already left its loop
+    if (liveVoice_)
+        liveVoice_->stop();
     drain();
     QString take; // what stopping the recording said ("Take "x": 300 frames recorded"), kept in the status
     if (recorder_) {
@@ -734,7 +832,8 @@ void LivePreview::showFrame(const LiveFrame& f)
                    .arg(display, 0, 'f', 0)
                    .arg(f.times.align, 0, 'f', 1)
                    .arg(f.times.classify, 0, 'f', 1)
-                   .arg(f.times.compose, 0, 'f', 1);
+                   .arg(f.times.compose, 0, 'f', 1) +
+               voiceReadout(f.curves.mouthCue);
     updateReadout();
     emit frameShown(shownFrame_);
 }

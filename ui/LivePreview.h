@@ -16,6 +16,13 @@
 // frames are written, one undoable "Record take" step goes on the document's undo stack
 // (ui/commands/EntityCommands.h, AddedEntityCommand), which tells every view that the take is there.
 //
+// The Voice option (issue 25): the performer's voice drives the character's mouth — its mouth drawings while the
+// voice speaks, or the mouth regions opened with the voice for a character without them; the face everywhere else
+// and in silence. The sound is the video file's own track (its cues made once, on the video's clock, so they land
+// on their frames however the video plays), an audio file played in real time, the microphone or a test tone
+// (listened to live by core/pipeline/LiveVoice, its cue latency shown in the readout). OSC/VMC output then carries
+// the cue's visemes.
+//
 // A video file is recorded whole: Record plays it again from its first frame, every frame analysed whatever
 // "Real time" says, so the take has the file's frames at the file's timestamps (issue 27). A take is data, not a
 // screen capture: the take player and Render play it at its own rate however fast it was analysed.
@@ -71,6 +78,10 @@ public:
     bool setModel(const QString& label);
     /// One or two characters of the project by name (an empty name: none).
     void setCharacters(const QStringList& names);
+    /// The voice that drives the mouth from the next start(): "" (off), "video" (the video file's own sound), "mic",
+    /// "test" (a test tone), or an audio file played in real time.
+    void setVoice(const QString& spec);
+    QString voice() const { return voice_; }
     QStringList modelLabels() const;
     QStringList characterNames() const;
 
@@ -128,6 +139,10 @@ public:
     /// Ten minutes at 30 fps (a few MB).
     static constexpr std::size_t kKeptFrames = 18000;
     LiveStats stats() const;
+    /// The voice's cue latency and cost since start() (nothing when the Voice option was off).
+    std::optional<LiveVoiceStats> voiceStats() const;
+    /// The voice's cues of its last minute, on its own clock (empty when the Voice option was off).
+    MouthCueTrack voiceCues() const { return liveVoice_ ? liveVoice_->cues() : MouthCueTrack{}; }
     LivePlot* plot() const { return plot_; }
 
 signals:
@@ -158,6 +173,11 @@ private:
     void showFrame(const LiveFrame& frame);
     void finish(const QString& error); // GUI thread, after the pipeline ended by itself
     void applyFilter();
+    /// The voice setVoice chose, for the source `spec` at `fps`; null when off. Throws coart::Error ("no
+    /// microphone: …", a video without sound, naming it).
+    std::shared_ptr<LiveVoice> openVoice(const std::string& spec, double fps) const;
+    /// The voice's part of the readout.
+    QString voiceReadout(std::optional<MouthShape> cue) const;
 
     ProjectDocument& document_;
     std::unique_ptr<StudioPrompts> ownPrompts_; // when the caller gave none
@@ -170,6 +190,8 @@ private:
     int crossFade_ = 0;
     TemporalFilterOptions filter_;
     std::optional<OscSenderOptions> osc_;
+    QString voice_;
+    std::shared_ptr<LiveVoice> liveVoice_; // of the last start(); kept after stop() for its numbers
 
     std::vector<std::unique_ptr<Character>> characters_; // copies the pipeline reads on its thread
     std::unique_ptr<ActorModel> loadedModel_;
@@ -209,6 +231,9 @@ private:
     QSpinBox* switchBox_ = nullptr;
     QCheckBox* oscBox_ = nullptr;
     QLineEdit* oscEdit_ = nullptr;
+    QComboBox* voiceBox_ = nullptr;
+    QLineEdit* voiceFileEdit_ = nullptr;
+    QPushButton* voiceBrowse_ = nullptr;
     QCheckBox* normalisedBox_ = nullptr;
     QPushButton* startButton_ = nullptr;
     QPushButton* pauseButton_ = nullptr;

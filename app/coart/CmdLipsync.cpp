@@ -4,11 +4,10 @@
 #include "app/coart/Commands.h"
 #include "core/Error.h"
 #include "core/audio/AudioDecoder.h"
-#include "core/audio/LiveAudioSource.h"
 #include "core/io/TextFile.h"
 #include "core/lipsync/LipSync.h"
 #include "core/lipsync/MouthCueFile.h"
-#include "core/lipsync/PhoneticRecognizer.h"
+#include "core/pipeline/LiveVoice.h"
 
 #include <chrono>
 #include <iomanip>
@@ -20,29 +19,30 @@ namespace coart::cli {
 
 namespace {
 
-// --live: the sound as it comes; the cues are made again every 0.1 s of new sound (the phonetic recogniser takes
-// ~0.4 ms per second of audio, so the whole take so far is cheaper than any bookkeeping), and what each update
-// waited for is reported: the newest chunk's length plus the analysis.
-AudioClip recordLive(const std::string& spec, double seconds, LipSyncOptions& options, std::vector<double>& latencyMs)
+// --live: the sound as it comes, through the live preview's listener (core/pipeline/LiveVoice: the cues made again
+// every few tens of ms from the newest seconds of sound, what each update waited for measured). The sound is kept
+// and its cues are made once more from all of it at the end, for the file.
+AudioClip recordLive(const std::string& spec, double seconds, const LipSyncOptions& options, LiveVoiceStats& stats)
 {
-    LiveAudioSource live(spec);
+    LiveVoiceOptions o;
+    o.lipSync = options;
+    LiveVoice voice(spec, o);
+    voice.keepAudio(true);
     AudioClip clip;
-    clip.sampleRate = live.sampleRate();
     clip.source = spec;
-    PhoneticRecognizer recognizer;
-    double lastUpdate = 0;
-    while (clip.duration() < seconds) {
-        const size_t before = clip.samples.size();
-        if (!live.read(clip.samples))
-            break; // a file played to its end
-        if (clip.duration() - lastUpdate < 0.1)
-            continue;
-        const auto begin = std::chrono::steady_clock::now();
-        lipSync(clip, recognizer, options);
-        const double analysis = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        latencyMs.push_back(1000 * (static_cast<double>(clip.samples.size() - before) / clip.sampleRate + analysis));
-        lastUpdate = clip.duration();
-    }
+    const auto append = [&] {
+        const AudioClip more = voice.takeAudio();
+        clip.sampleRate = more.sampleRate;
+        clip.samples.insert(clip.samples.end(), more.samples.begin(), more.samples.end());
+    };
+    while (clip.duration() < seconds && !voice.waitForEnd(std::chrono::milliseconds(20)))
+        append();
+    voice.stop();
+    append();
+    clip.samples.resize(std::min(clip.samples.size(), static_cast<std::size_t>(seconds * clip.sampleRate)));
+    stats = voice.stats();
+    if (!stats.error.empty())
+        throw Error(stats.error);
     return clip;
 }
 
@@ -87,8 +87,8 @@ void addLipsyncCommand(CLI::App& app)
         if (out != "-")
             mouthCueFormat(out); // a wrong extension fails before the work
         const auto begin = std::chrono::steady_clock::now();
-        std::vector<double> latencyMs;
-        const AudioClip clip = live.empty() ? decodeAudio(input) : recordLive(live, liveSeconds, options, latencyMs);
+        LiveVoiceStats liveStats;
+        const AudioClip clip = live.empty() ? decodeAudio(input) : recordLive(live, liveSeconds, options, liveStats);
         const LipSyncResult r = lipSync(clip, options);
         if (!live.empty())
             input = live;
@@ -108,12 +108,11 @@ void addLipsyncCommand(CLI::App& app)
         std::cout << ", " << voiced << " s voiced, " << r.phones.size() << " phones (" << options.recognizer << "), "
                   << r.cues.size() << " cues → " << out << " in " << seconds << " s ("
                   << std::setprecision(0) << (seconds > 0 ? clip.duration() / seconds : 0) << "x real time)\n";
-        if (!latencyMs.empty()) {
-            std::sort(latencyMs.begin(), latencyMs.end());
-            std::cout << "live: " << latencyMs.size() << " updates, cue latency median " << std::setprecision(0)
-                      << latencyMs[latencyMs.size() / 2] << " ms, worst " << latencyMs.back()
-                      << " ms (newest chunk + analysis)\n";
-        }
+        if (liveStats.updates > 0)
+            std::cout << "live: " << liveStats.updates << " updates, cue latency median " << std::setprecision(0)
+                      << liveStats.latencyMedian << " ms, p95 " << liveStats.latency95
+                      << " ms (newest chunk + its wait + analysis), " << std::setprecision(2)
+                      << 1000 * liveStats.cpuPerSecond << " ms CPU per second of sound\n";
         if (!r.unknownWords.empty()) {
             std::cout << "dialogue words not in the dictionary (left to the recogniser):";
             for (const std::string& w : r.unknownWords)

@@ -6,6 +6,7 @@ coart_core_module(pipeline DEPS io audio lipsync model face analyze render live 
   CharacterVideo.h CharacterVideo.cpp
   VoicedCurves.h VoicedCurves.cpp
   ClipFrames.h ClipFrames.cpp
+  LiveVoice.h LiveVoice.cpp
   LivePipeline.h LivePipeline.cpp
   ClipWriter.h ClipWriter.cpp
   FramingMonitor.h FramingMonitor.cpp)

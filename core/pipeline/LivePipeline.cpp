@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/LiveSource.h"
+#include "core/pipeline/VoicedCurves.h"
 
 #include <algorithm>
 #include <chrono>
@@ -46,6 +47,7 @@ LivePipeline::LivePipeline(const ActorModel& model, LivePipelineOptions options)
     }
     if (options_.osc)
         osc_ = std::make_unique<OscSender>(model.faceTemplate, *options_.osc);
+    voice_ = options_.voice;
 }
 
 LivePipeline::~LivePipeline() { stop(); }
@@ -116,6 +118,12 @@ void LivePipeline::setOsc(std::optional<OscSenderOptions> options)
         options ? std::make_unique<OscSender>(analyzer_.analyzer().model().faceTemplate, std::move(*options)) : nullptr;
     std::lock_guard lock(mutex_);
     pendingOsc_ = std::move(sender);
+}
+
+void LivePipeline::setVoice(std::shared_ptr<const LiveVoice> voice)
+{
+    std::lock_guard lock(mutex_);
+    pendingVoice_ = std::move(voice);
 }
 
 void LivePipeline::setPaused(bool paused)
@@ -189,6 +197,10 @@ void LivePipeline::applyControls()
         osc_ = std::move(*pendingOsc_);
         pendingOsc_.reset();
     }
+    if (pendingVoice_) {
+        voice_ = std::move(*pendingVoice_);
+        pendingVoice_.reset();
+    }
 }
 
 LiveStats LivePipeline::stats() const
@@ -216,6 +228,9 @@ LiveStats LivePipeline::stats() const
 void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const EndCallback& onEnd)
 {
     const Clock::time_point start = Clock::now();
+    const FaceTemplate& faceTemplate = analyzer_.analyzer().model().faceTemplate;
+    // A frame's span, for the voice's closures shorter than a frame (shapeForFrame).
+    const double frameSeconds = 1.0 / (source.fps() > 0 ? source.fps() : 30.0);
     std::deque<Clock::time_point> lastSecond;
     std::string error;
     try {
@@ -234,8 +249,14 @@ void LivePipeline::run(FrameSource& source, const FrameCallback& onFrame, const 
             out.curves = analyzer_.push(out.input, out.stamp.time, &out.aligned, &st);
             out.curves.frame = out.stamp.index;
             const Clock::time_point analysedAt = Clock::now();
-            for (auto& r : renderers_)
-                out.characters.push_back(r.render(out.curves.analysis.levels));
+            if (voice_)
+                out.curves.mouthCue = voice_->shapeFor(out.stamp, frameSeconds);
+            const std::optional<MouthShape>& cue = out.curves.mouthCue;
+            for (std::size_t i = 0; i < renderers_.size(); ++i)
+                out.characters.push_back(renderers_[i].render(
+                    cue ? voicedLevels(*options_.characters[i], faceTemplate, *cue, out.curves.analysis.levels)
+                        : out.curves.analysis.levels,
+                    cue));
             const Clock::time_point composedAt = Clock::now();
             if (osc_)
                 osc_->send(out.curves);

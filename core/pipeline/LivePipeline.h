@@ -4,8 +4,10 @@
 //
 //   FrameSource (live: its own capture thread, newest frame wins, drops counted)
 //     → worker thread: StreamAnalyzer (align → normalise → classify → temporal filter, eqs 2–4)
-//                      → CharacterRenderer per character (the same mixes and compositing as `coart render`)
-//                      → OscSender (the same sender as `coart analyze --osc`)
+//                      → the voice's mouth cue for the frame, when a LiveVoice listens (core/pipeline/LiveVoice)
+//                      → CharacterRenderer per character (the same mixes and compositing as `coart render`; the
+//                        voice's drawing or opened mouth as `coart render --lipsync` gives it: VoicedCurves)
+//                      → OscSender (the same sender as `coart analyze --osc`; with the voice, its visemes)
 //     → onFrame(LiveFrame) on the worker thread: the caller (the studio) keeps the latest and shows it.
 //
 // Nothing is copied from the CLI's paths: a recorded source through this pipeline yields exactly the curves of
@@ -14,6 +16,7 @@
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/io/FrameSource.h"
 #include "core/live/OscSender.h"
+#include "core/pipeline/LiveVoice.h"
 #include "core/render/RenderCurves.h"
 
 #include <atomic>
@@ -35,6 +38,8 @@ struct LivePipelineOptions {
     std::vector<const Character*> characters;
     RenderOptions render;
     std::optional<OscSenderOptions> osc; ///< live OSC/VMC output when set
+    /// The voice drives the mouth when set: each frame's CurveFrame::mouthCue is its shape (LiveVoice::shapeFor).
+    std::shared_ptr<const LiveVoice> voice;
 };
 
 /// Milliseconds on the steady clock.
@@ -103,6 +108,8 @@ public:
     void resetTracking();
     /// Turns OSC output on (a sender for `options`, built here: throws coart::Error on a bad address) or off.
     void setOsc(std::optional<OscSenderOptions> options);
+    /// The voice that drives the mouth from the next frame (null: the face alone).
+    void setVoice(std::shared_ptr<const LiveVoice> voice);
 
     // Transport for recorded sources (a video, an image folder; a live source ignores it: its frames come anyway).
     /// Holds the worker before its next frame, or lets it go on.
@@ -125,6 +132,7 @@ private:
     StreamAnalyzer analyzer_;
     std::vector<CharacterRenderer> renderers_;
     std::unique_ptr<OscSender> osc_;
+    std::shared_ptr<const LiveVoice> voice_;
 
     std::thread worker_;
     std::unique_ptr<FrameSource> source_;
@@ -141,6 +149,7 @@ private:
     std::optional<RenderOptions> pendingRender_;
     bool pendingReset_ = false;
     std::optional<std::unique_ptr<OscSender>> pendingOsc_;
+    std::optional<std::shared_ptr<const LiveVoice>> pendingVoice_;
     LiveStats totals_;       // sums in `mean` until stats() divides
     std::deque<double> latencies_; // the last kLatencyWindow frames' latencies (a stream runs for hours)
 };

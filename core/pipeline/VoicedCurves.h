@@ -18,4 +18,10 @@ namespace coart {
 void voiceTheCurves(const Character& character, const FaceTemplate& faceTemplate, const MouthCueTrack& cues,
                     MuscleCurves& curves);
 
+/// One frame of voiceTheCurves, for a stream (the live preview): the levels `character` is drawn with while the
+/// voice shows `shape` — the face's `levels` as they are for a character that talks with drawings, else raised by
+/// openMouthWithVoice.
+std::vector<double> voicedLevels(const Character& character, const FaceTemplate& faceTemplate, MouthShape shape,
+                                 std::vector<double> levels);
+
 } // namespace coart
