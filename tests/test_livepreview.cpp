@@ -14,6 +14,7 @@
 #include "tests/support/EspeakSpeech.h"
 #include "core/io/LiveSource.h"
 #include "db/ActorModels.h"
+#include "db/TakeAudio.h"
 #include "db/Project.h"
 #include "db/Sqlite.h"
 #include "tests/support/CoartProcess.h"
@@ -115,13 +116,14 @@ private:
     static std::vector<Shown> runToEnd(ui::LivePreview& preview, QString* error = nullptr)
     {
         std::vector<Shown> shown;
-        QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
-            shown.push_back({frame, preview.meterLevels(), preview.characterImage(0)});
-        });
+        const QMetaObject::Connection c =
+            QObject::connect(&preview, &ui::LivePreview::frameShown, &preview, [&](int frame) {
+                shown.push_back({frame, preview.meterLevels(), preview.characterImage(0)});
+            });
         QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
-        if (!preview.start())
-            return shown;
-        stopped.wait(120000);
+        if (preview.start())
+            stopped.wait(120000);
+        QObject::disconnect(c); // `shown` ends here; the preview may run again
         if (error && !stopped.isEmpty())
             *error = stopped.first().first().toString();
         return shown;
@@ -801,6 +803,37 @@ private slots:
         QVERIFY(voiced >= 20 && silent >= 5 && seen.size() >= 3);
         QVERIFY(v.heard > speech.duration - 0.3 && v.updates > 10 && v.error.empty());
         QVERIFY2(readout.contains("cue latency"), qPrintable(readout));
+
+        // Recorded with the voice on, a live take keeps what the voice heard while it ran, and the cues shown.
+        QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        QVERIFY(preview.startRecording("spoken"));
+        QVERIFY(stopped.wait(120000));
+        QCOMPARE(recorded.size(), 1);
+        const long long id = recorded.first().first().toLongLong();
+        const db::TakeAudioStore store(document->project().connection());
+        const AudioClip kept = store.load(id);
+        const double takeSeconds = static_cast<double>(preview.analysedFrames().back().time -
+                                                       preview.analysedFrames().front().time);
+        qInfo("take \"spoken\": %.2f s of sound from %.3f s, frames over %.2f s", kept.duration(), kept.start,
+              takeSeconds);
+        QVERIFY(kept.start >= 0 && kept.start < 0.2);
+        QVERIFY(kept.end() < takeSeconds + 0.3 && kept.duration() > speech.duration - 0.3); // the WAV ends first
+        const MouthCueTrack takeCues = store.cues(id);
+        QVERIFY(!takeCues.empty() && takeCues.front().start == 0.0);
+        int voicedCues = 0;
+        for (const MouthCue& c : takeCues)
+            voicedCues += c.shape != MouthShape::X;
+        QVERIFY(voicedCues >= 5);
+        // How often the cue a frame showed (the newest one when it was shown) is the take's settled cue at its time:
+        // a measure of the live latency's effect, not a promise.
+        const double first = preview.analysedFrames().front().time;
+        int same = 0, recordedFrames = 0;
+        for (const CurveFrame& c : preview.analysedFrames()) {
+            ++recordedFrames;
+            same += shapeForFrame(takeCues, c.time - first, 1 / 30.0) == c.mouthCue.value();
+        }
+        qInfo("%d of %d recorded frames showed the take's cue at their time", same, recordedFrames);
     }
 
     // The video's own sound: its cues are made on the video's clock, so every frame (here analysed one by one, not in
@@ -832,6 +865,25 @@ private slots:
             voiced += *c.mouthCue != MouthShape::X;
         }
         QVERIFY(voiced > 10);
+        // Recorded with the voice on, the take keeps the video's sound and those cues, on its clock.
+        {
+            QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
+            QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+            QVERIFY(preview.startRecording("talking"));
+            QVERIFY(stopped.wait(120000));
+            QCOMPARE(recorded.size(), 1);
+            const long long id = recorded.first().first().toLongLong();
+            const db::TakeAudioStore store(document->project().connection());
+            const AudioClip own = decodeAudio(talking.toStdString()), kept = store.load(id);
+            QCOMPARE(kept.start, own.start);
+            QVERIFY(std::abs(kept.duration() - own.duration()) < 0.05);
+            const MouthCueTrack takeCues = store.cues(id);
+            QVERIFY(!takeCues.empty());
+            QCOMPARE(takeCues.front().start, 0.0);
+            QVERIFY(std::abs(takeCues.back().end - kFrames / 30.0) < 1e-6); // to the end of the take's last frame
+            for (int f = 0; f < kFrames; ++f)
+                QCOMPARE(shapeForFrame(takeCues, f / 30.0, 1 / 30.0), shapeForFrame(cues, f / 30.0, 1 / 30.0));
+        }
         // A live stream has no sound of its own: refused, saying what to choose instead.
         preview.setSource("gst:videotestsrc is-live=true num-buffers=5 ! videoconvert ! video/x-raw,format=BGR ! appsink");
         QVERIFY(!preview.start());

@@ -696,6 +696,7 @@ void LivePreview::onFrame(LiveFrame&& frame)
     {
         std::lock_guard lock(pendingMutex_);
         pendingCurves_.push_back(frame.curves);
+        pendingVoiceTimes_.push_back(liveVoice_ ? liveVoice_->timeOf(frame.stamp) : 0.0);
         pendingLatest_ = std::move(frame);
     }
     // One queued call at a time: a GUI that falls behind gets the newest picture, and every curve, when it comes.
@@ -707,26 +708,34 @@ void LivePreview::drain()
 {
     posted_ = false;
     std::vector<CurveFrame> curves;
+    std::vector<double> voiceTimes;
     std::optional<LiveFrame> latest;
     {
         std::lock_guard lock(pendingMutex_);
         curves.swap(pendingCurves_);
+        voiceTimes.swap(pendingVoiceTimes_);
         latest.swap(pendingLatest_);
     }
-    for (const CurveFrame& c : curves) {
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const CurveFrame& c = curves[i];
         analysed_.push_back(c);
         if (analysed_.size() > kKeptFrames)
             analysed_.pop_front();
         plot_->append(c);
         if (recorder_) {
             // A take's times count from its own first frame.
-            if (!recordFrom_)
+            if (!recordFrom_) {
                 recordFrom_ = c.time;
+                if (voiceTake_)
+                    voiceTake_->begin(voiceTimes[i]);
+            }
             CurveFrame shifted = c;
             shifted.time -= *recordFrom_;
+            recordedUntil_ = shifted.time + 1.0 / (sourceFps_ > 0 ? sourceFps_ : 30.0);
             recorder_->queue(shifted);
         }
     }
+    queueTakeVoice(false);
     flushTakes();
     if (latest)
         showFrame(*latest);
@@ -955,6 +964,9 @@ bool LivePreview::startRecording(const QString& name)
                                                        static_cast<int>(loadedModel_->faceTemplate.muscles.size()),
                                                        sourceFps_ > 0 ? sourceFps_ : 30.0, model_);
         recordFrom_.reset();
+        recordedUntil_ = 0;
+        if (liveVoice_)
+            voiceTake_ = std::make_unique<VoiceTake>(*liveVoice_);
     } catch (const Error& e) {
         reportFailure(tr("Cannot record"), q(e.what()));
         return false;
@@ -969,10 +981,22 @@ bool LivePreview::startRecording(const QString& name)
     return true;
 }
 
+void LivePreview::queueTakeVoice(bool last)
+{
+    if (!recorder_ || !voiceTake_)
+        return;
+    voiceTake_->update();
+    recorder_->queueAudio(voiceTake_->takeAudio());
+    if (last && voiceTake_->begun())
+        recorder_->queueCues(voiceTake_->cues(recordedUntil_));
+}
+
 void LivePreview::endRecording()
 {
     if (!recorder_)
         return;
+    queueTakeVoice(true); // written with the take's last frames
+    voiceTake_.reset();
     finishing_.push_back(std::move(recorder_));
     recordButton_->setText(tr("Record"));
     scrub_->setEnabled(isRunning() && sourceFrames_ > 1);

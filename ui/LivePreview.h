@@ -21,12 +21,14 @@
 // and in silence. The sound is the video file's own track (its cues made once, on the video's clock, so they land
 // on their frames however the video plays), an audio file played in real time, the microphone or a test tone
 // (listened to live by core/pipeline/LiveVoice, its cue latency shown in the readout). OSC/VMC output then carries
-// the cue's visemes.
+// the cue's visemes, and a take recorded with the voice on keeps its sound and cues (core/pipeline/VoiceTake →
+// db::TakeRecorder::queueAudio / queueCues): the sound as it comes, with the frames, and the cues when it stops.
 //
 // A video file is recorded whole: Record plays it again from its first frame, every frame analysed whatever
 // "Real time" says, so the take has the file's frames at the file's timestamps (issue 27). A take is data, not a
 // screen capture: the take player and Render play it at its own rate however fast it was analysed.
 #include "core/pipeline/LivePipeline.h"
+#include "core/pipeline/VoiceTake.h"
 
 #include <QImage>
 #include <QStringList>
@@ -167,6 +169,8 @@ private:
     /// The recording ends (its frames may still be queued); the UI says so.
     void endRecording();
     void takeDone(const db::TakeRecorder& take);
+    /// Queues the voice's new sound into the recording (and, when `last`, its cues).
+    void queueTakeVoice(bool last);
     void updateReadout();
     void onFrame(LiveFrame&& frame);   // worker thread
     void drain();                      // GUI thread: the pending frames into plot, recording and views
@@ -199,6 +203,7 @@ private:
 
     std::mutex pendingMutex_; // frames from the worker, not yet shown
     std::vector<CurveFrame> pendingCurves_;
+    std::vector<double> pendingVoiceTimes_; // each pending frame's time on the voice's clock
     std::optional<LiveFrame> pendingLatest_;
     std::atomic<bool> posted_{false};
 
@@ -208,6 +213,8 @@ private:
     std::vector<std::unique_ptr<db::TakeRecorder>> finishing_; // stopped, frames still queued: oldest first
     QTimer* flushTimer_ = nullptr;
     std::optional<double> recordFrom_; // the stream time of the take's first frame
+    std::unique_ptr<VoiceTake> voiceTake_; // the voice of the take recording, when the Voice option is on
+    double recordedUntil_ = 0;             // the take's time after its last frame
     long long lastTake_ = 0;           // the take takeDone() pushed last
     double sourceFps_ = 0;
     int sourceFrames_ = 0;

@@ -7,6 +7,7 @@ coart_core_module(pipeline DEPS io audio lipsync model face analyze render live 
   VoicedCurves.h VoicedCurves.cpp
   ClipFrames.h ClipFrames.cpp
   LiveVoice.h LiveVoice.cpp
+  VoiceTake.h VoiceTake.cpp
   LivePipeline.h LivePipeline.cpp
   ClipWriter.h ClipWriter.cpp
   FramingMonitor.h FramingMonitor.cpp)

@@ -48,6 +48,25 @@ constexpr double kHoldSeconds = 0.5;
 
 } // namespace
 
+void spliceCues(MouthCueTrack& into, const MouthCueTrack& newer, double from)
+{
+    MouthCueTrack merged;
+    merged.reserve(into.size() + newer.size());
+    for (MouthCue c : into) {
+        if (c.start >= from)
+            break;
+        c.end = std::min(c.end, from);
+        appendCue(merged, c);
+    }
+    for (MouthCue c : newer) {
+        if (c.end <= from)
+            continue;
+        c.start = std::max(c.start, from);
+        appendCue(merged, c);
+    }
+    into = std::move(merged);
+}
+
 LiveVoice::LiveVoice(const std::string& spec, LiveVoiceOptions options)
     : options_(std::move(options)), description_(spec)
 {
@@ -68,6 +87,7 @@ LiveVoice::LiveVoice(const AudioClip& clip, LiveVoiceOptions options)
     const LipSyncResult r = lipSync(clip, options_.lipSync);
     cues_ = r.cues;
     analysed_ = r.duration;
+    recorded_ = clip;
     heard_ = clip.duration();
     ended_ = true;
 }
@@ -137,7 +157,7 @@ void LiveVoice::keepAudio(bool on)
 {
     std::lock_guard lock(mutex_);
     keeping_ = on;
-    kept_.samples.clear();
+    kept_ = on && !live_ ? recorded_ : AudioClip{};
 }
 
 AudioClip LiveVoice::takeAudio()
@@ -165,25 +185,11 @@ void LiveVoice::update(const std::vector<float>& window, double windowStart, dou
     std::lock_guard lock(mutex_);
     // Settled: everything before the window's context part (and never past what the cues already cover).
     const double keepBefore = std::min(windowStart > 0 ? windowStart + options_.settleSeconds : 0.0, analysed_);
-    MouthCueTrack merged;
-    merged.reserve(cues_.size() + fresh.cues.size());
-    for (MouthCue c : cues_) {
-        if (c.start >= keepBefore)
-            break;
-        c.end = std::min(c.end, keepBefore);
-        appendCue(merged, c);
-    }
-    for (MouthCue c : fresh.cues) {
-        if (c.end <= keepBefore)
-            continue;
-        c.start = std::max(c.start, keepBefore);
-        appendCue(merged, c);
-    }
+    spliceCues(cues_, fresh.cues, keepBefore);
     // Bounded: cues older than keepSeconds go (a frame never asks that far back).
-    const auto old = std::find_if(merged.begin(), merged.end(),
+    const auto old = std::find_if(cues_.begin(), cues_.end(),
                                   [&](const MouthCue& c) { return c.end >= end - options_.keepSeconds; });
-    merged.erase(merged.begin(), old);
-    cues_ = std::move(merged);
+    cues_.erase(cues_.begin(), old);
     analysed_ = end;
 }
 

@@ -41,6 +41,10 @@
 namespace coart {
 
 class LiveAudioSource;
+
+/// `into` up to `from`, then `newer` from `from` on (both contiguous cue tracks; shapes that meet are joined): how a
+/// newer analysis of the last seconds replaces the older one.
+void spliceCues(MouthCueTrack& into, const MouthCueTrack& newer, double from);
 class PhoneRecognizer;
 
 /// The lip-sync options of live listening: the phonetic recogniser, fast enough to run many times a second.
@@ -81,7 +85,8 @@ public:
     /// coart::Error before anything runs: "no microphone: …" within the start-up timeout, a file that cannot be
     /// played, naming it.
     explicit LiveVoice(const std::string& spec, LiveVoiceOptions options = {});
-    /// A recorded voice: the cues of the whole `clip` at once, on the media clock (see the header comment).
+    /// A recorded voice: the cues of the whole `clip` at once, on the media clock (see the header comment). Kept, it
+    /// hands over the whole clip at once (keepAudio, takeAudio).
     explicit LiveVoice(const AudioClip& clip, LiveVoiceOptions options = {});
     /// Stops listening and joins the thread.
     ~LiveVoice();
@@ -142,6 +147,7 @@ private:
     std::deque<double> latencies_;
     bool keeping_ = false;
     AudioClip kept_;
+    AudioClip recorded_; // a recorded voice's sound
 };
 
 } // namespace coart
