@@ -913,6 +913,17 @@ private slots:
         runToEnd(preview);
         QCOMPARE(preview.analysedFrames().size(), std::size_t(kFrames));
         QVERIFY(!preview.analysedFrames().front().mouthCue); // no voice, no cue
+        // The test tone instead: every frame gets a cue, and the latency is measured.
+        preview.setVoice("test");
+        preview.setRealTime(true);
+        runToEnd(preview);
+        QVERIFY(!preview.analysedFrames().empty());
+        for (const CurveFrame& c : preview.analysedFrames())
+            QVERIFY(c.mouthCue);
+        const LiveVoiceStats v = preview.voiceStats().value();
+        qInfo("test tone: %lld updates over %.2f s, cue latency median %.0f ms, p95 %.0f ms, %.2f ms CPU per s of sound",
+              v.updates, v.heard, v.latencyMedian, v.latency95, 1000 * v.cpuPerSecond);
+        QVERIFY(v.updates > 0 && v.error.empty());
     }
 };
 
