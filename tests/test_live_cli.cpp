@@ -1,14 +1,17 @@
 // `coart analyze --osc` and `coart osc-mapping` as a user runs them (issue 8): a small synthetic actor is trained
-// through the CLI, a one-second performance is analysed live, and an in-test liblo receiver counts what arrives.
+// through the CLI, a one-second performance is analysed live, and an in-test liblo receiver counts what arrives;
+// with --lipsync, each frame also carries the voice's VRM visemes (issue 25).
 #include "tests/support/CoartProcess.h"
 #include "tests/support/OscReceiver.h"
 
 #include <QFile>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <algorithm>
+#include <map>
 
 namespace {
 
@@ -103,6 +106,58 @@ private slots:
                 sent.push_back(std::get<float>(m.args.at(0)));
         for (int f = 0; f < kFrames; ++f) // the CSV has 5 decimals
             QVERIFY(std::abs(lines[1 + f].split(',')[column].toDouble() - sent[static_cast<std::size_t>(f)]) < 1e-5);
+    }
+
+    // `--lipsync --audio` with `--osc` (no --out needed): every frame's bundle carries aa ih ou ee oh and jawOpen,
+    // and the vowels are the table's for the frame's cue (docs/live-output.md), which the curves file names.
+    void lipsyncSendsVisemes()
+    {
+        QProcess espeak;
+        espeak.start("espeak-ng", {"-w", path("say.wav"), "Wide open jaw, and a puckered ooh."});
+        QVERIFY2(espeak.waitForFinished(30000) && espeak.exitCode() == 0, "espeak-ng (Debian package espeak-ng)");
+        OscReceiver receiver;
+        QVERIFY(receiver.valid());
+        const QString to = QString("127.0.0.1:%1").arg(receiver.port());
+        Run run = runCli(analyze({"--lipsync", "--audio", path("say.wav"), "--osc", to}));
+        QVERIFY2(run.code == 0, run.err.constData());
+        run = runCli(analyze({"--lipsync", "--audio", path("say.wav"), "--out", path("voiced.csv")}));
+        QVERIFY2(run.code == 0, run.err.constData());
+        QFile csv(path("voiced.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = csv.readAll().trimmed().split('\n');
+        QCOMPARE(lines.size(), 1 + kFrames);
+        const int cueColumn = lines[0].split(',').indexOf("mouth_cue");
+        QVERIFY(cueColumn > 0);
+        const std::size_t perFrame = 27 + 5 + 1; // the mapped blendshapes (jawOpen among them), the vowels, Apply
+        const auto got = receiver.waitFor(perFrame * kFrames);
+        QCOMPARE(countPath(got, "/VMC/Ext/Blend/Apply"), std::size_t(kFrames));
+        const std::map<char, std::pair<std::string, float>> table{{'B', {"ih", 1.0f}}, {'C', {"ee", 1.0f}},
+                                                                  {'D', {"aa", 1.0f}}, {'E', {"oh", 1.0f}},
+                                                                  {'F', {"ou", 1.0f}}, {'G', {"ih", 0.4f}},
+                                                                  {'H', {"aa", 0.5f}}};
+        int frame = 0, speaking = 0;
+        std::map<std::string, float> values;
+        for (const OscReceived& m : got) {
+            if (m.path == "/VMC/Ext/Blend/Val") {
+                values[std::get<std::string>(m.args.at(0))] = std::get<float>(m.args.at(1));
+                continue;
+            }
+            QCOMPARE(m.path, std::string("/VMC/Ext/Blend/Apply"));
+            const QByteArray cue = lines[1 + frame].split(',')[cueColumn];
+            QCOMPARE(cue.size(), 1);
+            const auto vowel = table.find(cue[0]);
+            for (const char* v : {"aa", "ih", "ou", "ee", "oh"}) {
+                QVERIFY2(values.count(v), v);
+                const float expected = vowel != table.end() && vowel->second.first == v ? vowel->second.second : 0.0f;
+                QVERIFY2(values.at(v) == expected, qPrintable(QString("frame %1, cue %2: %3 = %4")
+                                                                 .arg(frame).arg(cue[0]).arg(v).arg(values.at(v))));
+            }
+            speaking += vowel != table.end();
+            values.clear();
+            ++frame;
+        }
+        QCOMPARE(frame, kFrames);
+        QVERIFY(speaking >= 5);
     }
 
     void editedMappingDrivesOtherBlendshapes()

@@ -129,6 +129,16 @@ private:
         return shown;
     }
 
+    /// Records a take `name` until the source ends; its id, or 0 when no take (or more than one) was recorded.
+    static long long recordToEnd(ui::LivePreview& preview, const QString& name)
+    {
+        QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
+        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
+        if (!preview.startRecording(name) || !stopped.wait(120000) || recorded.size() != 1)
+            return 0;
+        return recorded.first().first().toLongLong();
+    }
+
 private slots:
     void initTestCase()
     {
@@ -805,12 +815,8 @@ private slots:
         QVERIFY2(readout.contains("cue latency"), qPrintable(readout));
 
         // Recorded with the voice on, a live take keeps what the voice heard while it ran, and the cues shown.
-        QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
-        QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
-        QVERIFY(preview.startRecording("spoken"));
-        QVERIFY(stopped.wait(120000));
-        QCOMPARE(recorded.size(), 1);
-        const long long id = recorded.first().first().toLongLong();
+        const long long id = recordToEnd(preview, "spoken");
+        QVERIFY(id > 0);
         const db::TakeAudioStore store(document->project().connection());
         const AudioClip kept = store.load(id);
         const double takeSeconds = static_cast<double>(preview.analysedFrames().back().time -
@@ -867,12 +873,8 @@ private slots:
         QVERIFY(voiced > 10);
         // Recorded with the voice on, the take keeps the video's sound and those cues, on its clock.
         {
-            QSignalSpy recorded(&preview, &ui::LivePreview::takeRecorded);
-            QSignalSpy stopped(&preview, &ui::LivePreview::stopped);
-            QVERIFY(preview.startRecording("talking"));
-            QVERIFY(stopped.wait(120000));
-            QCOMPARE(recorded.size(), 1);
-            const long long id = recorded.first().first().toLongLong();
+            const long long id = recordToEnd(preview, "talking");
+            QVERIFY(id > 0);
             const db::TakeAudioStore store(document->project().connection());
             const AudioClip own = decodeAudio(talking.toStdString()), kept = store.load(id);
             QCOMPARE(kept.start, own.start);
