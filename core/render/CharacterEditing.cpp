@@ -108,6 +108,24 @@ cv::Mat recut(const cv::Mat& image, const cv::Rect& from, const cv::Rect& to, cv
     return fill;
 }
 
+/// A mask or a drawing laid out on `from`, for `to`: scaled when `scale`, else cut (recut) with `fill` where `to`
+/// grows; unchanged when the size is the same (a move carries it as it is).
+cv::Mat placeArt(const cv::Mat& image, const cv::Rect& from, const cv::Rect& to, bool scale, const cv::Mat& fill)
+{
+    if (from.size() == to.size())
+        return image;
+    return scale ? resizeArt(image, to.size()) : recut(image, from, to, fill);
+}
+
+/// A mask moved to `to` as placeArt moves art, thresholded again after a scaling (it stays 0 or 255).
+cv::Mat1b placeMask(const cv::Mat1b& mask, const cv::Rect& from, const cv::Rect& to, bool scale)
+{
+    cv::Mat1b out = placeArt(mask, from, to, scale, cv::Mat1b(to.size(), 0));
+    if (scale && from.size() != to.size())
+        cv::threshold(out, out, 127, 255, cv::THRESH_BINARY);
+    return out;
+}
+
 } // namespace
 
 void setRegionPlacement(const Character& character, CharacterRegion& region, const cv::Rect& placement,
@@ -116,22 +134,14 @@ void setRegionPlacement(const Character& character, CharacterRegion& region, con
     if (placement.empty() || (placement & cv::Rect({0, 0}, character.canvas())) != placement)
         throw Error("region \"" + region.name + "\": the placement lies outside the canvas");
     const cv::Rect from = region.placement;
-    const bool resized = placement.size() != from.size();
-    const bool scale = resized && art == PlacementArt::Scale;
-    if (scale) {
-        cv::Mat mask = resizeArt(region.mask, placement.size());
-        cv::threshold(mask, region.mask, 127, 255, cv::THRESH_BINARY);
-    } else if (resized) {
-        region.mask = recut(region.mask, from, placement, cv::Mat1b(placement.size(), 0));
-    }
+    const bool scale = art == PlacementArt::Scale;
+    region.mask = placeMask(region.mask, from, placement, scale);
     for (auto& s : region.samples) {
         // A placeholder is the neutral under the placement, wherever it goes.
         if (isPlaceholder(character, region, s))
             s.image = character.neutral(placement).clone();
-        else if (scale)
-            s.image = resizeArt(s.image, placement.size());
-        else if (resized)
-            s.image = recut(s.image, from, placement, character.neutral(placement).clone());
+        else
+            s.image = placeArt(s.image, from, placement, scale, character.neutral(placement).clone());
     }
     region.placement = placement;
 }
@@ -143,22 +153,11 @@ void setMouthArea(const Character& character, MouthShapes& mouth, const cv::Rect
     if (area.empty() || (area & cv::Rect({0, 0}, character.canvas())) != area)
         throw Error("character \"" + character.name + "\": the mouth area lies outside the canvas");
     const cv::Rect from = mouth.area;
-    const bool resized = area.size() != from.size();
-    const bool scale = resized && art == PlacementArt::Scale;
-    if (scale) {
-        cv::Mat mask = resizeArt(mouth.mask, area.size());
-        cv::threshold(mask, mouth.mask, 127, 255, cv::THRESH_BINARY);
-    } else if (resized) {
-        mouth.mask = recut(mouth.mask, from, area, cv::Mat1b(area.size(), 0));
-    }
-    for (MouthDrawing& d : mouth.drawings) {
-        if (d.image.empty())
-            continue;
-        if (scale)
-            d.image = resizeArt(d.image, area.size());
-        else if (resized)
-            d.image = recut(d.image, from, area, character.neutral(area).clone());
-    }
+    const bool scale = art == PlacementArt::Scale;
+    mouth.mask = placeMask(mouth.mask, from, area, scale);
+    for (MouthDrawing& d : mouth.drawings)
+        if (!d.image.empty())
+            d.image = placeArt(d.image, from, area, scale, character.neutral(area).clone());
     mouth.area = area;
 }
 
