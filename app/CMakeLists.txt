@@ -48,7 +48,9 @@ if(COART_BUILD_BENCH)
     bench/BenchDb.cpp
     bench/BenchActor.cpp
     bench/BenchStudio.cpp)
-  target_link_libraries(coart-bench PRIVATE coart::core coart::db coart::toy benchmark::benchmark)
+  # The benchmarks' fixtures read photos and write clips with OpenCV directly (opencv_imgcodecs, opencv_videoio).
+  target_link_libraries(coart-bench PRIVATE coart::core coart::db coart::toy benchmark::benchmark opencv_imgcodecs
+                        opencv_videoio)
   # BM_OscSendFrame's receiver socket is a liblo server.
   target_sources(coart-bench PRIVATE bench/BenchLive.cpp bench/BenchPipeline.cpp)
   target_link_libraries(coart-bench PRIVATE liblo::lo)

@@ -8,6 +8,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)            # Eigen3::Eigen
 find_package(dlib REQUIRED)                            # dlib::dlib
 find_package(SQLite3 REQUIRED)                         # SQLite::SQLite3
 find_package(ZLIB REQUIRED)                            # ZLIB::ZLIB (CRC-32)
+find_package(PNG REQUIRED)                             # PNG::PNG (core/io/PngCodec: PNG without imgcodecs)
+find_package(JPEG REQUIRED)                            # JPEG::JPEG (core/io/JpegCodec: JPEG without imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)                 # nlohmann_json::nlohmann_json
 find_package(CLI11 REQUIRED)                           # CLI11::CLI11
 # libzip (character packs), as libzip::zip. Not through its CMake package: on Debian 12 that also imports the

@@ -36,6 +36,7 @@ endfunction()
 
 add_subdirectory(io)
 add_subdirectory(audio)
+add_subdirectory(media) # the plugin core/io and core/audio load on first use (core/media/CMakeLists.txt)
 add_subdirectory(lipsync)
 add_subdirectory(model)
 add_subdirectory(face)

@@ -2,13 +2,13 @@
 
 #include "core/Error.h"
 #include "core/io/Base64.h"
+#include "core/io/ImageFile.h"
 #include "core/io/JsonFields.h"
 #include "core/io/PngHeader.h"
 #include "core/model/TemplateJson.h"
 #include "core/model/TransformSmoothing.h"
 #include "db/MatrixBlob.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <optional>
 
@@ -37,7 +37,7 @@ cv::Mat decodeReference(const std::vector<std::uint8_t>& png, cv::Size canonical
         throw Error(where + ": the neutral reference is not an 8-bit grey PNG of the canonical size");
     cv::Mat reference;
     try {
-        reference = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+        reference = decodeImage(png, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception&) {
         reference.release();
     }
@@ -227,7 +227,7 @@ EncodedModel encodeActorModel(const ActorModel& m, const std::string& prefix)
     json normalisation = normalisationToJson(m.normalisation);
     if (!m.normalisation.reference.empty()) {
         std::vector<std::uint8_t> png;
-        if (!cv::imencode(".png", m.normalisation.reference, png))
+        if (!encodeImage(".png", m.normalisation.reference, png))
             throw Error("cannot encode the neutral reference image");
         normalisation["neutral_reference"] = put(kReferenceBlob, std::move(png));
     }

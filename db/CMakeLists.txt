@@ -2,7 +2,7 @@
 add_library(coart_db STATIC)
 add_library(coart::db ALIAS coart_db)
 # zlib: MatrixBlob's and the clips' CRC-32.
-target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 ZLIB::ZLIB opencv_imgcodecs opencv_videoio)
+target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 ZLIB::ZLIB)
 coart_target_warnings(coart_db)
 target_sources(coart_db PRIVATE
   SqliteVersion.h SqliteVersion.cpp

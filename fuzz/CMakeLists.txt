@@ -43,7 +43,8 @@ if(COART_FUZZ)
   # the tests' byte-by-byte PSD writer for every compression, depth and colour mode the reader knows.
   add_executable(coart-fuzz-layered-seeds LayeredSeeds.cpp "${PROJECT_SOURCE_DIR}/tests/support/PsdWriter.cpp")
   target_include_directories(coart-fuzz-layered-seeds PRIVATE "${PROJECT_SOURCE_DIR}")
-  target_link_libraries(coart-fuzz-layered-seeds PRIVATE coart::render coart::io ImageMagick::Magick++ ZLIB::ZLIB)
+  target_link_libraries(coart-fuzz-layered-seeds PRIVATE coart::render coart::io ImageMagick::Magick++ ZLIB::ZLIB
+                        opencv_imgcodecs)
   set_target_properties(coart-fuzz-layered-seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/fuzz")
   coart_target_warnings(coart-fuzz-layered-seeds)
   add_dependencies(coart_fuzzers coart-fuzz-layered-seeds)

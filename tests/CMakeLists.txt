@@ -4,7 +4,9 @@ function(coart_add_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-  target_link_libraries(${name} PRIVATE ${T_LIBS} Qt6::Test)
+  # The tests read and write video and images with OpenCV directly too, as an independent check of the programs'
+  # own paths (which load videoio and imgcodecs from the media plugin, core/io/MediaPlugin.h).
+  target_link_libraries(${name} PRIVATE ${T_LIBS} Qt6::Test opencv_imgcodecs opencv_videoio)
   coart_target_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)

@@ -1,5 +1,6 @@
 #include "ui/UnmatchedLayersPanel.h"
 
+#include "core/io/ImageFile.h"
 #include "ui/ImageConvert.h"
 
 #include <QDateTime>
@@ -10,7 +11,6 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 
@@ -98,7 +98,7 @@ int UnmatchedLayersPanel::showLayers(const LayeredImage& art, const std::vector<
         if (layer == art.layers.end() || layer->image.empty())
             continue;
         const QString file = folder.filePath(fileNameFor(u.layer));
-        if (!files_.isValid() || !cv::imwrite(file.toStdString(), layerOnCanvas(*layer, art.canvas))) {
+        if (!files_.isValid() || !writeImage(file.toStdString(), layerOnCanvas(*layer, art.canvas))) {
             item->setToolTip(item->toolTip() + tr(" (it could not be written out to drag: %1)").arg(file));
             continue;
         }

@@ -3,6 +3,7 @@
 #include "app/coart/CharacterSource.h"
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/io/ImageFile.h"
 #include "core/io/SizeText.h"
 #include "core/render/CharacterEditing.h"
 #include "core/render/CharacterSheet.h"
@@ -12,7 +13,6 @@
 #include "db/ProjectEntities.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cctype>
 #include <iostream>
@@ -31,7 +31,7 @@ void addSheet(CLI::App* cmd)
     sheet->callback([] {
         const LoadedCharacter l = source.load();
         const cv::Mat image = renderCharacterSheet(l.character, l.faceTemplate);
-        if (!cv::imwrite(out, image))
+        if (!writeImage(out, image))
             throw Error(out + ": cannot write the sheet");
         std::cout << out << ": sheet of character \"" << l.character.name << "\", " << image.cols << "x"
                   << image.rows << "\n";

@@ -9,6 +9,7 @@
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/io/DataPaths.h"
 #include "core/io/FrameSource.h"
+#include "core/io/ImageFile.h"
 #include "core/render/Compositor.h"
 #include "core/render/FrameWriter.h"
 #include "core/render/StateMapping.h"
@@ -20,7 +21,6 @@
 #include "db/CharacterStore.h"
 #include "db/Project.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
@@ -149,7 +149,7 @@ void addDemoCommand(CLI::App& app)
             expected.push_back(row);
         }
         const EvaluationMetrics metrics = evaluateCurves(t, predicted, expected);
-        cv::imwrite((dir / "curves.png").string(), plotCurves(t, predicted, expected, {0, 3, 4, 6, 8, 9, 11, 13, 15}));
+        writeImage((dir / "curves.png").string(), plotCurves(t, predicted, expected, {0, 3, 4, 6, 8, 9, 11, 13, 15}));
 
         step(5, "building the video-extracted character from the training clips");
         const Character video = extractVideoCharacter("synth-" + std::to_string(identity) + "-video", t,
@@ -172,7 +172,7 @@ void addDemoCommand(CLI::App& app)
             cv::hconcat(std::vector<cv::Mat>{in, a, b}, row);
             writer.write(row);
             if (f == frames.size() / 2)
-                cv::imwrite((dir / "demo-frame.png").string(), row);
+                writeImage((dir / "demo-frame.png").string(), row);
         }
 
         step(7, "done");

@@ -1,12 +1,12 @@
 // coart synth — the synthetic actor: training sessions, performances and a contact sheet of its muscles.
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/io/ImageFile.h"
 #include "core/io/SizeText.h"
 #include "core/synth/ContactSheet.h"
 #include "core/synth/PerformanceGenerator.h"
 #include "core/synth/SessionGenerator.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
 #include <iostream>
@@ -95,7 +95,7 @@ void addSynthCommand(CLI::App& app)
         const cv::Mat3b image = renderContactSheet(sheetIdentity);
         bool ok = false;
         try {
-            ok = cv::imwrite(sheetOut, image);
+            ok = writeImage(sheetOut, image);
         } catch (const cv::Exception& e) {
             throw Error(sheetOut + ": cannot write image (" + e.what() + ")");
         }

@@ -1,11 +1,11 @@
 #include "core/art/OpenRasterReader.h"
 
 #include "core/Error.h"
+#include "core/io/ImageFile.h"
 #include "core/io/PngHeader.h"
 #include "core/io/ZipArchive.h"
 
 #include <expat.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cctype>
@@ -203,7 +203,7 @@ cv::Mat readLayerPng(const ZipReader& zip, const LayerEntry& e, const LayeredLim
     if (!declared)
         throw Error(zip.file() + ": " + what + ": not a PNG");
     checkLayerSize(*declared, limits, zip.file(), what);
-    cv::Mat image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    cv::Mat image = decodeImage(bytes, cv::IMREAD_UNCHANGED);
     if (image.empty() || image.size() != *declared)
         throw Error(zip.file() + ": " + what + ": a corrupt PNG");
     if (image.depth() == CV_16U)

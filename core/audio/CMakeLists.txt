@@ -1,12 +1,11 @@
 # core/audio — sound in and out: the audio track of a media file decoded to mono float at one rate, on the video's clock,
-# and an audio clip muxed into a rendered MP4 as AAC (FFmpeg's libavformat/libavcodec/libswresample, private:
-# nothing above sees FFmpeg's headers), and live sound — a microphone, a test tone, a file played in real time —
-# through GStreamer's appsink (private too).
+# and an audio clip muxed into a rendered MP4 as AAC (FFmpeg's libavformat/libavcodec/libswresample), and live
+# sound — a microphone, a test tone, a file played in real time — through GStreamer's appsink. FFmpeg and GStreamer
+# are in the media plugin (core/media), loaded on first use: these files forward to its AudioBackend.
 coart_core_module(audio DEPS io
-  PRIVATE_LIBS FFmpeg::audio GStreamer::app
   SOURCES
   AudioClip.h
-  FfmpegHandles.h
+  AudioBackend.h AudioBackend.cpp
   AudioDecoder.h AudioDecoder.cpp
   AudioMuxer.h AudioMuxer.cpp
   LiveAudioSource.h LiveAudioSource.cpp)

@@ -2,10 +2,10 @@
 
 #include "core/Error.h"
 #include "core/face/Transform2D.h"
+#include "core/io/ImageFile.h"
+#include "core/io/VideoBackend.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -81,7 +81,8 @@ AlignJobResult alignFrames(FrameSource& source, FaceAligner& aligner, const std:
         throw Error(result.csvPath + ": cannot write");
     csv << "frame,found,lost,confidence,t00,t01,t02,t10,t11,t12\n";
 
-    cv::VideoWriter video;
+    // The preview is MJPG in an .avi (core/io/VideoWriter writes FFV1 and H.264 only): the backend's writer itself.
+    std::unique_ptr<media::Writer> video;
     if (preview)
         result.previewPath = (dir / "preview.avi").string();
     const double fps = source.fps() > 0 ? source.fps() : 30;
@@ -95,7 +96,7 @@ AlignJobResult alignFrames(FrameSource& source, FaceAligner& aligner, const std:
         confidenceSum += face.confidence;
         if (!face.lost) {
             const std::string png = (frames / frameFileName(n)).string();
-            if (!cv::imwrite(png, face.canonical))
+            if (!writeImage(png, face.canonical))
                 throw Error(png + ": cannot write");
         }
         const cv::Matx23d& t = face.transform;
@@ -105,11 +106,13 @@ AlignJobResult alignFrames(FrameSource& source, FaceAligner& aligner, const std:
         csv << row;
         if (preview) {
             const cv::Mat overlay = drawAlignOverlay(frame, face);
-            if (!video.isOpened() &&
-                !video.open(result.previewPath, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps,
-                            overlay.size()))
-                throw Error(result.previewPath + ": cannot open the preview video for writing");
-            video.write(overlay);
+            if (!video) {
+                video = media::videoBackend().writer();
+                if (!video->open(result.previewPath, cv::CAP_FFMPEG, media::fourcc('M', 'J', 'P', 'G'), fps,
+                                 overlay.size(), true))
+                    throw Error(result.previewPath + ": cannot open the preview video for writing");
+            }
+            video->write(overlay);
         }
         if (progress)
             progress(n);

@@ -1,9 +1,11 @@
 # core/io — files, video, zip and text I/O; the bottom of the order. Error.h and StepProgress.h (core/) belong
-# here. The OpenCV modules, Eigen and nlohmann::json are public for every module above.
-# ZipArchive: the packs' shared zip reading and writing (libzip, private).
+# here. OpenCV's core and imgproc, Eigen and nlohmann::json are public for every module above.
+# ZipArchive: the packs' shared zip reading and writing (libzip, private). Video and images other than PNG/JPEG
+# go through the media plugin (MediaPlugin, VideoBackend: core/media), loaded with dlopen on first use; PNG and
+# JPEG are read here with libpng and libjpeg (PngCodec, JpegCodec, ImageFile).
 coart_core_module(io
-  LIBS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE_LIBS libzip::zip
+  LIBS opencv_core opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE_LIBS libzip::zip PNG::PNG JPEG::JPEG ZLIB::ZLIB ${CMAKE_DL_LIBS}
   SOURCES
   ../Error.h
   ../StepProgress.h
@@ -21,6 +23,11 @@ coart_core_module(io
   Base64.h Base64.cpp
   PrintableText.h PrintableText.cpp
   DataPaths.h DataPaths.cpp
+  MediaPlugin.h MediaPlugin.cpp
+  VideoBackend.h VideoBackend.cpp
+  PngCodec.h PngCodec.cpp
+  JpegCodec.h JpegCodec.cpp
+  ImageFile.h ImageFile.cpp
   EnumNames.h)
 # core/Version.h, generated from the project's version.
 configure_file("${PROJECT_SOURCE_DIR}/core/Version.h.in" "${PROJECT_BINARY_DIR}/generated/core/Version.h" @ONLY)
@@ -29,3 +36,5 @@ target_include_directories(coart_io PUBLIC "${PROJECT_BINARY_DIR}/generated")
 set(COART_DLIB_MODEL_PATH "/usr/share/dlib/shape_predictor_68_face_landmarks.dat" CACHE FILEPATH
     "dlib's 68-point shape predictor, used when PREFIX/share/dlib has none")
 set_property(SOURCE DataPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS "COART_DLIB_MODEL_PATH=\"${COART_DLIB_MODEL_PATH}\"")
+# Whatever links core/io can open the media plugin: it is built first.
+add_dependencies(coart_io coart_media)

@@ -1,9 +1,8 @@
 #include "core/io/FrameSource.h"
 
 #include "core/Error.h"
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
+#include "core/io/ImageFile.h"
+#include "core/io/VideoBackend.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,7 +38,7 @@ public:
         if (next_ >= files_.size())
             return false;
         const std::string& file = files_[next_];
-        frame = cv::imread(file, cv::IMREAD_COLOR);
+        frame = readImage(file, cv::IMREAD_COLOR);
         if (frame.empty())
             throw Error(file + ": cannot read the image (truncated or unsupported)");
         stamp_ = {static_cast<int>(next_++), 0, std::chrono::steady_clock::now()};
@@ -68,20 +67,20 @@ private:
 
 class VideoFileSource : public FrameSource {
 public:
-    explicit VideoFileSource(const std::string& path) : path_(path)
+    explicit VideoFileSource(const std::string& path) : path_(path), capture_(media::videoBackend().capture())
     {
-        if (!capture_.open(path, cv::CAP_FFMPEG) || !capture_.isOpened())
+        if (!capture_->open(path, cv::CAP_FFMPEG) || !capture_->isOpened())
             throw Error(path + ": neither an image nor a video OpenCV can read");
-        fps_ = capture_.get(cv::CAP_PROP_FPS);
+        fps_ = capture_->get(cv::CAP_PROP_FPS);
         if (!std::isfinite(fps_) || fps_ <= 0 || fps_ > 1000)
             fps_ = 0;
-        const auto fourcc = static_cast<unsigned>(capture_.get(cv::CAP_PROP_FOURCC));
+        const auto fourcc = static_cast<unsigned>(capture_->get(cv::CAP_PROP_FOURCC));
         for (const char* intra : {"FFV1", "MJPG", "HFYU", "png ", "MPNG"})
-            intraOnly_ |= fourcc == static_cast<unsigned>(cv::VideoWriter::fourcc(intra[0], intra[1], intra[2], intra[3]));
-        const double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+            intraOnly_ |= fourcc == static_cast<unsigned>(media::fourcc(intra[0], intra[1], intra[2], intra[3]));
+        const double n = capture_->get(cv::CAP_PROP_FRAME_COUNT);
         count_ = std::isfinite(n) && n > 0 ? static_cast<int>(n) : -1;
         // A video that opens but yields nothing is as useless as one that does not open: say so now.
-        if (!capture_.read(first_) || first_.empty())
+        if (!capture_->read(first_) || first_.empty())
             throw Error(path + ": the video has no readable frames");
     }
     bool read(cv::Mat& frame) override
@@ -89,7 +88,7 @@ public:
         if (!first_.empty()) {
             frame = first_;
             first_ = cv::Mat();
-        } else if (!capture_.read(frame) || frame.empty()) {
+        } else if (!capture_->read(frame) || frame.empty()) {
             // The container said how many frames there are: stopping well before that is a damaged file, not
             // the end. Counts estimated from the duration can be a little over (core/io/VideoProbe counts by
             // grabbing for that reason), hence the slack: 2 frames or 2 %, whichever is more.
@@ -121,18 +120,18 @@ public:
         }
         if (intraOnly_ && (index < next_ || index - next_ > kDecodeAhead)) {
             // Every frame is a key frame: the container's seek lands exactly.
-            if (!capture_.set(cv::CAP_PROP_POS_FRAMES, index))
+            if (!capture_->set(cv::CAP_PROP_POS_FRAMES, index))
                 throw Error(path_ + ": cannot seek to frame " + std::to_string(index));
             next_ = index;
         } else {
             // Inter-frame codecs (H.264 …): OpenCV's seek can land a frame off (measured on our own H.264 MP4s),
             // so go back to the start when needed and decode forward, which is exact.
             if (index < next_) {
-                if (!capture_.open(path_, cv::CAP_FFMPEG))
+                if (!capture_->open(path_, cv::CAP_FFMPEG))
                     throw Error(path_ + ": cannot be reopened to seek to frame " + std::to_string(index));
                 next_ = 0;
             }
-            while (next_ < index && capture_.grab())
+            while (next_ < index && capture_->grab())
                 ++next_;
             if (next_ != index)
                 throw Error(path_ + ": the video stops at frame " + std::to_string(next_) + " before frame " +
@@ -145,7 +144,7 @@ public:
 private:
     static constexpr int kDecodeAhead = 32;
     std::string path_;
-    cv::VideoCapture capture_;
+    std::unique_ptr<media::Capture> capture_; // OpenCV's FFmpeg backend, in the media plugin
     cv::Mat first_;
     double fps_ = 0;
     int count_ = -1;
@@ -166,14 +165,14 @@ std::unique_ptr<FrameSource> openFrameSource(const std::string& path)
     if (fs::is_directory(path, ec)) {
         std::vector<std::string> files;
         for (const auto& entry : fs::directory_iterator(path, ec))
-            if (entry.is_regular_file(ec) && cv::haveImageReader(entry.path().string()))
+            if (entry.is_regular_file(ec) && canReadImage(entry.path().string()))
                 files.push_back(entry.path().string());
         if (files.empty())
             throw Error(path + ": the folder has no images OpenCV can read");
         std::sort(files.begin(), files.end());
         return std::make_unique<ImageListSource>(path, std::move(files));
     }
-    if (cv::haveImageReader(path))
+    if (canReadImage(path))
         return std::make_unique<ImageListSource>(path, std::vector<std::string>{path});
     return std::make_unique<VideoFileSource>(path);
 }

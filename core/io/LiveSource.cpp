@@ -1,9 +1,8 @@
 #include "core/io/LiveSource.h"
 
 #include "core/Error.h"
+#include "core/io/VideoBackend.h"
 
-#include <opencv2/videoio.hpp>
-#include <opencv2/videoio/registry.hpp>
 
 #include <algorithm>
 #include <regex>
@@ -129,9 +128,9 @@ double usableFps(double fps) { return std::isfinite(fps) && fps > 0 && fps <= 10
 std::unique_ptr<LiveSource> openGStreamerSource(const std::string& pipeline)
 {
     const std::string who = "GStreamer pipeline \"" + pipeline + "\"";
-    if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER))
+    if (!media::videoBackend().hasBackend(cv::CAP_GSTREAMER))
         throw Error(who + ": this OpenCV was built without its GStreamer backend");
-    auto capture = std::make_shared<cv::VideoCapture>();
+    std::shared_ptr<media::Capture> capture = media::videoBackend().capture();
     if (!capture->open(pipeline, cv::CAP_GSTREAMER) || !capture->isOpened())
         throw Error(who + ": does not start (check the elements and that it ends in appsink)");
     const double fps = usableFps(capture->get(cv::CAP_PROP_FPS));
@@ -172,7 +171,7 @@ std::unique_ptr<LiveSource> openCamera(int device, cv::Size size, double fps)
                     (present.empty() ? std::string(" (this machine has no video device)")
                                      : " (present: " + present.front() + (present.size() > 1 ? ", …)" : ")")));
     }
-    auto capture = std::make_shared<cv::VideoCapture>();
+    std::shared_ptr<media::Capture> capture = media::videoBackend().capture();
     if (!capture->open(device, cv::CAP_V4L2) || !capture->isOpened())
         throw Error(path + ": the camera cannot be opened (busy in another program, or not a capture device)");
     if (!size.empty()) {

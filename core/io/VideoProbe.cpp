@@ -2,7 +2,7 @@
 
 #include "core/Error.h"
 
-#include <opencv2/videoio.hpp>
+#include "core/io/VideoBackend.h"
 
 #include <cmath>
 
@@ -10,15 +10,15 @@ namespace coart {
 
 VideoInfo probeVideo(const std::filesystem::path& file)
 {
-    cv::VideoCapture cap(file.string(), cv::CAP_FFMPEG);
-    if (!cap.isOpened())
+    const std::unique_ptr<media::Capture> cap = media::videoBackend().capture();
+    if (!cap->open(file.string(), cv::CAP_FFMPEG) || !cap->isOpened())
         throw Error(file.string() + ": cannot open as a video");
     VideoInfo info;
-    info.fps = cap.get(cv::CAP_PROP_FPS);
-    info.size = {static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT))};
+    info.fps = cap->get(cv::CAP_PROP_FPS);
+    info.size = {static_cast<int>(cap->get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(cap->get(cv::CAP_PROP_FRAME_HEIGHT))};
     // The container's frame count can be missing or approximate: count by grabbing (cheap, no decoding).
     int frames = 0;
-    while (cap.grab())
+    while (cap->grab())
         ++frames;
     info.frameCount = frames;
     if (frames == 0 || info.size.area() <= 0)

@@ -1,6 +1,7 @@
 #include "core/io/VideoWriter.h"
 
 #include "core/Error.h"
+#include "core/io/VideoBackend.h"
 
 #include <algorithm>
 #include <cctype>
@@ -27,7 +28,7 @@ std::vector<std::string> fourccsFor(const std::filesystem::path& path)
 } // namespace
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size size, double fps, bool colour)
-    : path_(path), size_(size), colour_(colour)
+    : path_(path), size_(size), colour_(colour), writer_(media::videoBackend().writer())
 {
     if (size.width <= 0 || size.height <= 0)
         throw Error(path.string() + ": video frame size " + std::to_string(size.width) + "x" + std::to_string(size.height) + " is invalid");
@@ -39,9 +40,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size size, doubl
     if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
         throw Error(path.string() + ": cannot write video, folder " + parent.string() + " does not exist");
     for (const auto& c : codes)
-        if (writer_.open(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]), fps, size,
-                         colour) &&
-            writer_.isOpened()) {
+        if (writer_->open(path.string(), cv::CAP_FFMPEG, media::fourcc(c[0], c[1], c[2], c[3]), fps, size, colour) &&
+            writer_->isOpened()) {
             fourcc_ = c;
             return;
         }
@@ -50,8 +50,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size size, doubl
 
 VideoWriter::~VideoWriter()
 {
-    if (writer_.isOpened())
-        writer_.release();
+    if (writer_->isOpened())
+        writer_->release();
 }
 
 void VideoWriter::write(const cv::Mat& frame)
@@ -61,17 +61,17 @@ void VideoWriter::write(const cv::Mat& frame)
         throw Error(path_.string() + ": frame " + std::to_string(frames_) + " is " + std::to_string(frame.cols) + "x" +
                     std::to_string(frame.rows) + " with " + std::to_string(frame.channels()) + " channel(s), the video is " +
                     std::to_string(size_.width) + "x" + std::to_string(size_.height) + " with " + (colour_ ? "3" : "1"));
-    if (!writer_.isOpened())
+    if (!writer_->isOpened())
         throw Error(path_.string() + ": video is already closed");
-    writer_.write(frame);
+    writer_->write(frame);
     ++frames_;
 }
 
 void VideoWriter::close()
 {
-    if (!writer_.isOpened())
+    if (!writer_->isOpened())
         return;
-    writer_.release();
+    writer_->release();
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(path_, ec);
     if (ec || (frames_ > 0 && bytes == 0))

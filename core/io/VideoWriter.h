@@ -3,12 +3,16 @@
 // file. The codec follows the extension: .mkv / .avi → FFV1 (lossless: training clips, tests, ground truth),
 // .mp4 → H.264 (fourcc avc1, for exports people watch; mp4v when no H.264 encoder is available).
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace coart {
+
+namespace media {
+class Writer; // core/io/VideoBackend.h: OpenCV's cv::VideoWriter, in the media plugin
+}
 
 class VideoWriter {
 public:
@@ -35,7 +39,7 @@ private:
     bool colour_;
     int frames_ = 0;
     std::string fourcc_;
-    cv::VideoWriter writer_;
+    std::unique_ptr<media::Writer> writer_;
 };
 
 } // namespace coart

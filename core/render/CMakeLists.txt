@@ -1,4 +1,4 @@
-# core/render — characters and compositing (paper §6). Reads PNG art (imgcodecs), writes video (videoio) and
+# core/render — characters and compositing (paper §6). Reads PNG art (core/io/ImageFile), writes video (core/io/VideoWriter) and
 # reads and writes character packs (zip via core/io/ZipArchive).
 coart_core_module(render DEPS io lipsync model SOURCES
   Character.h Character.cpp

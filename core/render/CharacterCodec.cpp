@@ -1,11 +1,11 @@
 #include "core/render/CharacterCodec.h"
 
 #include "core/Error.h"
+#include "core/io/ImageFile.h"
 #include "core/io/JsonFields.h"
 #include "core/io/PngHeader.h"
 #include "core/render/MouthShapes.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace coart {
@@ -20,7 +20,7 @@ std::string sizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::t
 std::vector<std::uint8_t> encodePng(const cv::Mat& image, const std::string& what)
 {
     std::vector<std::uint8_t> png;
-    if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+    if (!encodeImage(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
         throw Error(what + ": cannot encode the image as PNG");
     return png;
 }
@@ -65,7 +65,7 @@ cv::Mat readPng(const BlobSource& blobs, const std::string& name, cv::Size expec
         throw Error(where + ": the PNG is " + sizeText(*header) + ", expected " + sizeText(expected));
     cv::Mat image;
     try {
-        image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+        image = decodeImage(bytes, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception&) {
         image.release();
     }

@@ -1,12 +1,12 @@
 #include "core/render/CharacterFolder.h"
 
 #include "core/Error.h"
+#include "core/io/ImageFile.h"
 #include "core/io/JsonFields.h"
 #include "core/render/CharacterCodec.h"
 #include "core/render/MouthShapes.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <fstream>
@@ -118,8 +118,7 @@ cv::Mat1b polygonMask(const json& points, const cv::Rect& placement, cv::Size ca
 cv::Mat1b pngMask(const fs::path& file, cv::Size size, const std::string& where)
 {
     const std::string bytes = readBytes(file, where + ", mask");
-    const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-    cv::Mat image = isPng(bytes) ? cv::imdecode(raw, cv::IMREAD_UNCHANGED) : cv::Mat();
+    cv::Mat image = isPng(bytes) ? decodeImage(bytes.data(), bytes.size(), cv::IMREAD_UNCHANGED) : cv::Mat();
     if (image.empty())
         throw Error(where + ", mask: " + file.string() + " is not a readable PNG");
     if (image.size() != size)
@@ -206,8 +205,7 @@ cv::Mat loadArt(const fs::path& file, cv::Size svgSize, const SvgRasteriser& svg
         if (w == 0 || h == 0 || w > kMaxArtSide || h > kMaxArtSide)
             throw Error(what + ": " + file.string() + " is " + std::to_string(w) + "x" + std::to_string(h) +
                         " pixels; art may be at most " + std::to_string(kMaxArtSide) + " pixels on a side");
-        const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-        image = toBgra(cv::imdecode(raw, cv::IMREAD_UNCHANGED));
+        image = toBgra(decodeImage(bytes.data(), bytes.size(), cv::IMREAD_UNCHANGED));
         if (image.empty())
             throw Error(what + ": " + file.string() + " is a corrupt PNG");
         return image;

@@ -1,9 +1,9 @@
 #include "core/render/FrameWriter.h"
 
 #include "core/Error.h"
+#include "core/io/ImageFile.h"
 #include "core/render/Compositor.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 
@@ -37,7 +37,7 @@ void FrameWriter::write(const cv::Mat& frame)
     } else {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", count_);
-        if (!cv::imwrite((out_ / name).string(), frame))
+        if (!writeImage((out_ / name).string(), frame))
             throw Error((out_ / name).string() + ": cannot write");
     }
     ++count_;

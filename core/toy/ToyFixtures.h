@@ -1,15 +1,15 @@
 #pragma once
 // Test data for the project database tests and benchmarks (app/bench): a trained actor model (every region of
 // the default template trained on a ToyRegion, so it is a real model that validateRegionModel accepts), a
-// character with art for every state, and a real video file written with OpenCV's FFmpeg backend.
+// character with art for every state, and a real video file written with OpenCV's FFmpeg backend (in the media plugin).
 #include "core/Error.h"
+#include "core/io/VideoBackend.h"
 #include "core/model/ActorModel.h"
 #include "core/render/Character.h"
 #include "core/synth/ToyRegion.h"
 #include "core/train/SignatureBasis.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <filesystem>
 #include <random>
@@ -107,13 +107,13 @@ inline Character flatCharacter(const FaceTemplate& t, cv::Size canvas, const std
 /// Writes a real FFV1 video (the codec the project uses for lossless clips) of `frames` moving-bar frames.
 inline void writeToyVideo(const std::filesystem::path& file, int frames, cv::Size size = {64, 48}, double fps = 30)
 {
-    cv::VideoWriter w(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), fps, size);
-    if (!w.isOpened())
+    const std::unique_ptr<media::Writer> w = media::videoBackend().writer();
+    if (!w->open(file.string(), cv::CAP_FFMPEG, media::fourcc('F', 'F', 'V', '1'), fps, size, true) || !w->isOpened())
         throw Error(file.string() + ": cannot write a test video");
     for (int f = 0; f < frames; ++f) {
         cv::Mat3b img(size, cv::Vec3b(40, 40, 40));
         cv::rectangle(img, cv::Rect(f % size.width, 0, 6, size.height), cv::Scalar(200, 180, 20), cv::FILLED);
-        w.write(img);
+        w->write(img);
     }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// FfmpegHandles — owners of FFmpeg's C objects for core/audio's own .cpp files (never included above this module:
-// FFmpeg's headers stay private), so every throw releases what was opened, and FFmpeg's error codes as text.
+// FfmpegHandles — owners of FFmpeg's C objects for the media plugin's audio .cpp files (never included elsewhere:
+// FFmpeg's headers stay inside the plugin), so every throw releases what was opened, and FFmpeg's error codes as text.
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>

@@ -1,0 +1,26 @@
+# core/media — the heavy media libraries in one plugin, PREFIX/lib/coart-studio/coart-media.so, which core/io and
+# core/audio open on first use (core/io/MediaPlugin.h): OpenCV's videoio and imgcodecs (core/io/VideoBackend.h),
+# FFmpeg's audio decoding and muxing and GStreamer's live sound (core/audio/AudioBackend.h). Linked into the
+# programs, they and the ~230 libraries under them were loaded and relocated before main() on every run. Not a
+# static module of the order: nothing links it; it uses only headers of io and audio (the interfaces, Error.h,
+# AudioClip.h), so it holds no second copy of their code or state. Only its two entry points are exported.
+add_library(coart_media MODULE
+  OpenCvVideoBackend.cpp
+  FfmpegHandles.h
+  FfmpegAudio.h
+  FfmpegAudioDecoder.cpp
+  FfmpegAudioMuxer.cpp
+  GstLiveAudio.cpp
+  MediaAudioBackend.cpp)
+set_target_properties(coart_media PROPERTIES
+  OUTPUT_NAME coart-media
+  PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib/coart-studio"
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(coart_media PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(coart_media PRIVATE opencv_core opencv_imgcodecs opencv_videoio FFmpeg::audio GStreamer::app)
+# Every symbol resolved at link time: a plugin that needs something the programs do not export fails the build,
+# not a user's first video.
+target_link_options(coart_media PRIVATE -Wl,--no-undefined)
+coart_target_warnings(coart_media)
