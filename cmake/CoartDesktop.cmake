@@ -21,7 +21,8 @@ install(FILES "${dist}/coart.bash-completion" DESTINATION share/bash-completion/
 
 # The icon's PNG sizes, rendered from the SVG by the studio's rasteriser.
 add_executable(coart-render-icon "${dist}/RenderIcon.cpp")
-target_link_libraries(coart-render-icon PRIVATE coart::svg)
+# A build tool: it writes the icons with OpenCV's imwrite directly.
+target_link_libraries(coart-render-icon PRIVATE coart::svg opencv_imgcodecs)
 set_target_properties(coart-render-icon PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tools")
 coart_target_warnings(coart-render-icon)
 set(COART_ICON_SIZES 16 24 32 48 64 128 256 512)

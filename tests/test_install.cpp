@@ -66,7 +66,7 @@ private slots:
     {
         const QString id = "org.coartstudio.CoArtStudio";
         QStringList files = {
-            "bin/coart", "bin/coart-studio",
+            "bin/coart", "bin/coart-studio", "lib/coart-studio/coart-media.so",
             "share/coart-studio/characters/pip/manifest.json", "share/coart-studio/characters/pip/neutral.svg",
             "share/coart-studio/templates/default.json",
             "share/coart-studio/example/example.coart",
@@ -120,6 +120,29 @@ private slots:
         QVERIFY(QFile::rename(tmp_.filePath("manifest.json"), usr_ + "/share/coart-studio/characters/pip/manifest.json"));
         QCOMPARE(missing.code, 1);
         QVERIFY2(missing.err.contains(qPrintable(usr_ + "/share/coart-studio/characters/pip")), missing.err.constData());
+    }
+
+    void installedProgramsLoadNoMediaLibraryAtStart()
+    {
+        // The media libraries (OpenCV's videoio and imgcodecs, FFmpeg, GStreamer, and GDAL under imgcodecs) are the
+        // media plugin's, loaded on first use (core/io/MediaPlugin.h), never the programs' own: the dynamic loader
+        // lists what it would load before main() (LD_TRACE_LOADED_OBJECTS, what ldd does).
+        for (const char* program : {"coart", "coart-studio"}) {
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert("LD_TRACE_LOADED_OBJECTS", "1");
+            const Run trace = run(bin(program), {}, {}, env);
+            QVERIFY2(trace.code == 0, describe(trace).constData());
+            QVERIFY2(trace.out.contains("libopencv_core"), trace.out.constData()); // the trace itself worked
+            for (const char* lib : {"libopencv_videoio", "libopencv_imgcodecs", "libavformat", "libavcodec",
+                                    "libgstreamer", "libgdal"})
+                QVERIFY2(!trace.out.contains(lib), qPrintable(QString(program) + " loads " + lib + " at start:\n" +
+                                                              QString::fromUtf8(trace.out)));
+        }
+        // The plugin has them, and resolves against this system's libraries (the loader's --list, what ldd runs).
+        const Run plugin = run("/lib64/ld-linux-x86-64.so.2", {"--list", usr_ + "/lib/coart-studio/coart-media.so"});
+        QVERIFY2(plugin.code == 0, describe(plugin).constData());
+        QVERIFY2(plugin.out.contains("libopencv_videoio") && plugin.out.contains("libavformat"), plugin.out.constData());
+        QVERIFY2(!plugin.out.contains("not found"), plugin.out.constData());
     }
 
     void oneVersionEverywhere()

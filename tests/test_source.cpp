@@ -4,7 +4,9 @@
 // count the ones a slow consumer never took. There is no camera on these machines: "no camera" is tested.
 #include "core/Error.h"
 #include "core/io/FrameSource.h"
+#include "core/io/ImageFile.h"
 #include "core/io/LiveSource.h"
+#include "core/io/MediaPlugin.h"
 #include "core/io/SizeText.h"
 #include "core/io/VideoWriter.h"
 
@@ -17,6 +19,8 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 namespace {
@@ -86,6 +90,126 @@ private:
 
 private slots:
     void initTestCase() { QVERIFY(dir_.isValid()); }
+
+    // First, before anything here opens a video: a photo, a PNG written and read back, and a folder of images as a
+    // frame source need no media plugin (core/io/MediaPlugin.h) — the start-up of `coart analyze PHOTO`.
+    void stillImagesNeedNoMediaPlugin()
+    {
+        QVERIFY(!coart::mediaPluginLoaded());
+        cv::Mat3b image(48, 64, cv::Vec3b(30, 120, 200));
+        cv::circle(image, {32, 24}, 12, cv::Scalar(250, 250, 250), cv::FILLED);
+        QVERIFY(cv::imwrite(path("still.jpg"), image)); // OpenCV's own writer, linked into the test itself
+        QVERIFY(coart::writeImage(path("still.png"), image));
+        QCOMPARE(cv::norm(coart::readImage(path("still.png")), image, cv::NORM_INF), 0.0);
+        QVERIFY(coart::canReadImage(path("still.jpg")));
+        for (const char* file : {"still.png", "still.jpg"}) {
+            auto source = coart::openFrameSource(path(file));
+            cv::Mat frame;
+            QVERIFY(source->read(frame));
+            QCOMPARE(frame.size(), image.size());
+        }
+        QVERIFY(!coart::mediaPluginLoaded());
+        std::ifstream maps("/proc/self/maps");
+        const std::string mapped((std::istreambuf_iterator<char>(maps)), std::istreambuf_iterator<char>());
+        QVERIFY(mapped.find("coart-media.so") == std::string::npos);
+        // A video does load it.
+        writeVideo(path("needs-plugin.mkv"), 3, size_, 30);
+        QVERIFY(coart::mediaPluginLoaded());
+    }
+
+    // PNG and JPEG read by core/io (libpng, libjpeg) give OpenCV's pixels, PNG written there OpenCV's bytes: every
+    // pixel type the programs store, each compression they use, real photos and the documentation's screenshots.
+    void pngAndJpegAreOpenCvsToTheByte()
+    {
+        cv::RNG rng(7);
+        std::vector<cv::Mat> images;
+        for (int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4}) {
+            cv::Mat m(37, 53, type); // odd sizes: row padding
+            rng.fill(m, cv::RNG::UNIFORM, 0, CV_MAT_DEPTH(type) == CV_8U ? 256 : 65536);
+            images.push_back(m);
+        }
+        cv::Mat smooth(120, 160, CV_8UC3); // compressible, as art is
+        for (int y = 0; y < smooth.rows; ++y)
+            for (int x = 0; x < smooth.cols; ++x)
+                smooth.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(x), uchar(y), uchar((x + y) / 2));
+        images.push_back(smooth);
+        const std::vector<std::vector<int>> params = {
+            {}, {cv::IMWRITE_PNG_COMPRESSION, 3}, {cv::IMWRITE_PNG_COMPRESSION, 9},
+            {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED}};
+        std::vector<std::vector<uchar>> files;
+        for (const cv::Mat& m : images)
+            for (const auto& p : params) {
+                std::vector<uchar> ours, theirs;
+                QVERIFY(coart::encodeImage(".png", m, ours, p));
+                QVERIFY(cv::imencode(".png", m, theirs, p));
+                QVERIFY2(ours == theirs, qPrintable(QString("type %1, %2 params").arg(m.type()).arg(p.size())));
+                files.push_back(theirs);
+            }
+        const std::size_t firstJpeg = files.size();
+        for (int quality : {75, 95}) {
+            std::vector<uchar> jpg;
+            cv::Mat grey;
+            cv::cvtColor(smooth, grey, cv::COLOR_BGR2GRAY);
+            QVERIFY(cv::imencode(".jpg", smooth, jpg, {cv::IMWRITE_JPEG_QUALITY, quality}));
+            files.push_back(jpg);
+            QVERIFY(cv::imencode(".jpg", grey, jpg, {cv::IMWRITE_JPEG_QUALITY, quality}));
+            files.push_back(jpg);
+        }
+        auto readAll = [](const QString& file) {
+            QFile f(file);
+            const QByteArray b = f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+            return std::vector<uchar>(b.begin(), b.end());
+        };
+        const QStringList realImages =
+            QDir("/usr/share/doc/libdlib19.1/examples/faces").entryInfoList({"*.jpg"}, QDir::Files).isEmpty()
+                ? QStringList()
+                : QStringList{"/usr/share/doc/libdlib19.1/examples/faces/2008_002506.jpg",
+                              "/usr/share/doc/libdlib19.1/examples/faces/2009_004587.jpg"};
+        QStringList all = realImages;
+        const QString source = qEnvironmentVariable("COART_SOURCE_DIR");
+        QVERIFY2(!source.isEmpty(), "COART_SOURCE_DIR is not set (ctest sets it)");
+        for (const QFileInfo& f : QDir(source + "/docs/images").entryInfoList({"*.png"}, QDir::Files))
+            all << f.filePath();
+        QVERIFY(all.size() > 10); // the documentation's screenshots are in the source tree
+        for (const QString& f : all)
+            files.push_back(readAll(f));
+        for (const auto& bytes : files)
+            for (int flags : {cv::IMREAD_UNCHANGED, cv::IMREAD_COLOR}) {
+                const cv::Mat ours = coart::decodeImage(bytes, flags), theirs = cv::imdecode(bytes, flags);
+                QVERIFY(!theirs.empty());
+                QCOMPARE(ours.type(), theirs.type());
+                QCOMPARE(ours.size(), theirs.size());
+                QCOMPARE(cv::norm(ours, theirs, cv::NORM_INF), 0.0);
+            }
+        for (const QString& f : realImages)
+            QCOMPARE(cv::norm(coart::readImage(f.toStdString()), cv::imread(f.toStdString()), cv::NORM_INF), 0.0);
+        // Damaged files read as cv::imread reads them, never a crash: a PNG cut short is nothing; a JPEG cut short is
+        // what libjpeg decodes with its end inserted (cv::imread's file source does the same; cv::imdecode's buffer
+        // source leaves the missing rows undefined instead, so files are compared).
+        for (const std::size_t i : {std::size_t(0), firstJpeg})
+            for (const std::size_t keep : {files[i].size() / 3, files[i].size() - 2, std::size_t(12)}) {
+                const std::string file = path(i == 0 ? "cut.png" : "cut.jpg");
+                std::ofstream(file, std::ios::binary | std::ios::trunc)
+                    .write(reinterpret_cast<const char*>(files[i].data()), static_cast<std::streamsize>(keep));
+                const cv::Mat ours = coart::readImage(file, cv::IMREAD_UNCHANGED);
+                const cv::Mat theirs = cv::imread(file, cv::IMREAD_UNCHANGED);
+                QCOMPARE(ours.empty(), theirs.empty());
+                if (!ours.empty())
+                    QCOMPARE(cv::norm(ours, theirs, cv::NORM_INF), 0.0);
+            }
+        QVERIFY(coart::decodeImage(std::vector<uchar>(files[0].begin(), files[0].begin() + 100)).empty());
+    }
+
+    // Formats core/io does not decode itself go to OpenCV in the media plugin, with OpenCV's results.
+    void otherFormatsGoThroughThePlugin()
+    {
+        cv::Mat3b image(20, 30, cv::Vec3b(1, 2, 3));
+        QVERIFY(coart::writeImage(path("other.bmp"), image));
+        QVERIFY(coart::canReadImage(path("other.bmp")));
+        QCOMPARE(cv::norm(coart::readImage(path("other.bmp")), image, cv::NORM_INF), 0.0);
+        QVERIFY(!coart::canReadImage(path("other.txt")));
+        QVERIFY(coart::readImage(path("missing.png")).empty());
+    }
 
     void videoSeeksAndStepsExactly_data()
     {

@@ -1,5 +1,6 @@
 #!/bin/sh
 # startup-times.sh [BUILD_DIR] — whole-process start-up times, medians of hyperfine runs (`make startup`):
+#   version   `coart --version`: the process alone (its shared libraries loaded and relocated, static initialisers)
 #   align     `coart align PHOTO`: dlib's detector and landmark model loaded, one face found and fitted, one frame
 #             written — the landmark path's time to its first frame
 #   analyze   `coart analyze` of one frame with an actor trained on dlib landmarks: project opened, model loaded,
@@ -20,8 +21,11 @@ trap 'rm -rf "$work"' EXIT
 export XDG_CACHE_HOME="$work/cache"
 runs=${RUNS:-10}
 
+hyperfine --style basic -N --warmup 2 --runs "$runs" --export-json "$work/version.json" \
+  -n version "$bin/coart --version"
+
 "$bin/coart" align "$photo" --out "$work/warm" > /dev/null
-hyperfine --style basic --warmup 1 --runs "$runs" --export-json "$work/align.json" \
+hyperfine --style basic -N --warmup 1 --runs "$runs" --export-json "$work/align.json" \
   -n align "$bin/coart align $photo --out $work/align"
 
 if [ -f "$clip" ]; then
@@ -31,16 +35,17 @@ if [ -f "$clip" ]; then
   "$bin/coart" new "$work/p.coart" > /dev/null
   "$bin/coart" train "$work/p.coart" --actor real --session "$work/session/manifest.json" --aligner landmarks \
     --folds 0 > /dev/null
-  hyperfine --style basic --warmup 1 --runs "$runs" --export-json "$work/analyze.json" \
+  hyperfine --style basic -N --warmup 1 --runs "$runs" --export-json "$work/analyze.json" \
     -n analyze "$bin/coart analyze $work/p.coart --actor real $photo --out $work/c.csv"
 else
   echo "analyze: skipped ($clip not found: development checkouts only)"
 fi
 
-QT_QPA_PLATFORM=offscreen hyperfine --style basic --warmup 1 --runs "$runs" --export-json "$work/studio.json" \
+QT_QPA_PLATFORM=offscreen hyperfine --style basic -N --warmup 1 --runs "$runs" --export-json "$work/studio.json" \
   -n studio "$bin/coart-studio --screenshot $work/studio.png"
 
-for f in "$work"/align.json "$work"/analyze.json "$work"/studio.json; do
+for f in "$work"/version.json "$work"/align.json "$work"/analyze.json "$work"/studio.json; do
   [ -f "$f" ] || continue
-  python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["results"][0]; print("%-8s median %.3f s (min %.3f, max %.3f, %d runs)" % (r["command"], r["median"], r["min"], r["max"], len(r["times"])))' "$f"
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["results"][0]; print("%-8s median %.3f s (min %.3f, max %.3f, CPU %.3f s, %d runs)" % (r["command"], r["median"], r["min"], r["max"], r["user"] + r["system"], len(r["times"])))' "$f"
 done
+echo "shared libraries at start: coart $(ldd "$bin/coart" | wc -l), coart-studio $(ldd "$bin/coart-studio" | wc -l); load average $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -59,7 +59,9 @@ void appendToVector(png_structp png, png_bytep in, png_size_t n)
 
 void noFlush(png_structp) {}
 
-// Errors end in png_error → longjmp back to the caller's setjmp; warnings are not a user's business.
+// Errors longjmp back to the caller's setjmp, without libpng's line on stderr: the caller's coart::Error (or
+// OpenCV-like empty result) says what is wrong. Warnings are not a user's business.
+[[noreturn]] void quietError(png_structp png, png_const_charp) { png_longjmp(png, 1); }
 void quietWarning(png_structp, png_const_charp) {}
 
 bool isBigEndian()
@@ -185,7 +187,7 @@ cv::Mat decode(const unsigned char* data, std::size_t size, int flags)
 {
     if (!isPng(data, size))
         return {};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, quietWarning);
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, quietError, quietWarning);
     if (!png)
         return {};
     png_infop info = png_create_info_struct(png);
@@ -224,7 +226,7 @@ bool encode(const cv::Mat& image, const std::vector<int>& params, std::vector<un
         if (params[i] == cv::IMWRITE_PNG_BILEVEL && params[i + 1] != 0)
             return false; // 1-bit output: left to OpenCV
     }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, quietWarning);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quietError, quietWarning);
     if (!png)
         return false;
     png_infop info = png_create_info_struct(png);
