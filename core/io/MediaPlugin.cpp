@@ -26,9 +26,10 @@ void* mediaPluginSymbol(const char* name)
     std::lock_guard<std::mutex> lock(loadMutex);
     if (!handle) {
         const std::string file = mediaPluginPath().string();
-        // RTLD_NOW: an incomplete plugin fails here, with the loader's reason, rather than at some later call.
-        // RTLD_LOCAL: its symbols (and the hundreds of libraries under it) stay out of the global namespace.
-        handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+        // RTLD_LAZY: RTLD_NOW would bind every function of the ~230 libraries under the plugin at once (measured:
+        // a video's first frame 0.5 s later); the plugin itself is linked with --no-undefined, so nothing of its
+        // own is left to fail later. RTLD_LOCAL: its symbols stay out of the global namespace.
+        handle = dlopen(file.c_str(), RTLD_LAZY | RTLD_LOCAL);
         if (!handle) {
             const char* why = dlerror();
             throw Error(file + ": cannot load the media plugin that reads video, audio and images (" +
