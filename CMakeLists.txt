@@ -21,6 +21,14 @@ endif()
 
 # Every executable lands in build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+# The media plugin's folder under the prefix, the build tree's too (core/io/MediaPlugin.h): a private library
+# folder, multiarch on Debian (lib/x86_64-linux-gnu/coart-studio) — not under lib/ itself, where CPack would add
+# ldconfig calls to the package's scripts for a plugin no one links.
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set(COART_PLUGIN_DIR "lib/${CMAKE_LIBRARY_ARCHITECTURE}/coart-studio")
+else()
+  set(COART_PLUGIN_DIR "lib/coart-studio")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(CoartDependencies)

@@ -2,7 +2,7 @@
 # their data from wherever they run (core/io/DataPaths.h: PREFIX/bin/coart reads PREFIX/share/coart-studio):
 #
 #   bin/coart, bin/coart-studio
-#   lib/coart-studio/coart-media.so               the media plugin, loaded on first use (core/io/MediaPlugin.h)
+#   lib/x86_64-linux-gnu/coart-studio/coart-media.so  the media plugin, loaded on first use (COART_PLUGIN_DIR)
 #   share/coart-studio/characters/NAME/…           the bundled characters (characters/ of the source tree)
 #   share/coart-studio/templates/default.json     the default template (`coart template default`, at build time)
 #   share/doc/coart-studio/                       README, CHANGELOG, docs/ (user guide, CLI reference, formats)
@@ -29,8 +29,8 @@ add_custom_command(OUTPUT "${COART_STAGE_DATA}/templates/default.json"
 add_custom_target(coart_data ALL DEPENDS "${COART_STAGE_DATA}/templates/default.json")
 
 install(TARGETS coart coart-studio RUNTIME DESTINATION bin)
-# A private plugin, not a library others link: lib/coart-studio, beside nothing else (dpkg-shlibdeps reads its needs).
-install(TARGETS coart_media LIBRARY DESTINATION lib/coart-studio)
+# A private plugin, not a library others link, in a folder of its own (dpkg-shlibdeps still reads its needs).
+install(TARGETS coart_media LIBRARY DESTINATION "${COART_PLUGIN_DIR}")
 # characters/tools holds the script that drew pip: source, not data.
 install(DIRECTORY characters/ DESTINATION share/coart-studio/characters PATTERN tools EXCLUDE)
 install(FILES "${COART_STAGE_DATA}/templates/default.json" DESTINATION share/coart-studio/templates)

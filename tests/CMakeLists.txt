@@ -168,7 +168,7 @@ endif()
 if(TARGET coart_example)
   add_dependencies(test_install coart_example)
 endif()
-target_compile_definitions(test_install PRIVATE COART_CMAKE_COMMAND="${CMAKE_COMMAND}"
+target_compile_definitions(test_install PRIVATE COART_CMAKE_COMMAND="${CMAKE_COMMAND}" COART_PLUGIN_DIR="${COART_PLUGIN_DIR}"
   COART_BUILD_DIR="${PROJECT_BINARY_DIR}" COART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The voice (issue 25): audio decoding, voice activity, phoneme recognition, mouth cues and `coart lipsync`, on

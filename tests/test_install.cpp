@@ -66,7 +66,7 @@ private slots:
     {
         const QString id = "org.coartstudio.CoArtStudio";
         QStringList files = {
-            "bin/coart", "bin/coart-studio", "lib/coart-studio/coart-media.so",
+            "bin/coart", "bin/coart-studio", COART_PLUGIN_DIR "/coart-media.so",
             "share/coart-studio/characters/pip/manifest.json", "share/coart-studio/characters/pip/neutral.svg",
             "share/coart-studio/templates/default.json",
             "share/coart-studio/example/example.coart",
@@ -139,7 +139,7 @@ private slots:
                                                               QString::fromUtf8(trace.out)));
         }
         // The plugin has them, and resolves against this system's libraries (the loader's --list, what ldd runs).
-        const Run plugin = run("/lib64/ld-linux-x86-64.so.2", {"--list", usr_ + "/lib/coart-studio/coart-media.so"});
+        const Run plugin = run("/lib64/ld-linux-x86-64.so.2", {"--list", usr_ + "/" COART_PLUGIN_DIR "/coart-media.so"});
         QVERIFY2(plugin.code == 0, describe(plugin).constData());
         QVERIFY2(plugin.out.contains("libopencv_videoio") && plugin.out.contains("libavformat"), plugin.out.constData());
         QVERIFY2(!plugin.out.contains("not found"), plugin.out.constData());

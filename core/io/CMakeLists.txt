@@ -36,5 +36,6 @@ target_include_directories(coart_io PUBLIC "${PROJECT_BINARY_DIR}/generated")
 set(COART_DLIB_MODEL_PATH "/usr/share/dlib/shape_predictor_68_face_landmarks.dat" CACHE FILEPATH
     "dlib's 68-point shape predictor, used when PREFIX/share/dlib has none")
 set_property(SOURCE DataPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS "COART_DLIB_MODEL_PATH=\"${COART_DLIB_MODEL_PATH}\"")
-# Whatever links core/io can open the media plugin: it is built first.
+# Whatever links core/io can open the media plugin: it is built first, in the folder MediaPlugin looks in.
 add_dependencies(coart_io coart_media)
+set_property(SOURCE MediaPlugin.cpp APPEND PROPERTY COMPILE_DEFINITIONS "COART_PLUGIN_DIR=\"${COART_PLUGIN_DIR}\"")

@@ -19,7 +19,7 @@ std::atomic<bool> loaded{false};
 
 } // namespace
 
-std::filesystem::path mediaPluginPath() { return installPrefix() / "lib" / "coart-studio" / "coart-media.so"; }
+std::filesystem::path mediaPluginPath() { return installPrefix() / COART_PLUGIN_DIR / "coart-media.so"; }
 
 void* mediaPluginSymbol(const char* name)
 {

@@ -1,4 +1,4 @@
-# core/media — the heavy media libraries in one plugin, PREFIX/lib/coart-studio/coart-media.so, which core/io and
+# core/media — the heavy media libraries in one plugin, PREFIX/COART_PLUGIN_DIR/coart-media.so, which core/io and
 # core/audio open on first use (core/io/MediaPlugin.h): OpenCV's videoio and imgcodecs (core/io/VideoBackend.h),
 # FFmpeg's audio decoding and muxing and GStreamer's live sound (core/audio/AudioBackend.h). Linked into the
 # programs, they and the ~230 libraries under them were loaded and relocated before main() on every run. Not a
@@ -15,7 +15,7 @@ add_library(coart_media MODULE
 set_target_properties(coart_media PROPERTIES
   OUTPUT_NAME coart-media
   PREFIX ""
-  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib/coart-studio"
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${COART_PLUGIN_DIR}"
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(coart_media PRIVATE "${PROJECT_SOURCE_DIR}")
