@@ -6,10 +6,8 @@ namespace coart::media {
 
 const AudioBackend& audioBackend()
 {
-    // Resolved once; the plugin's backend is a static object that lives as long as the process.
-    static const AudioBackend* backend =
-        reinterpret_cast<const AudioBackend* (*)()>(mediaPluginSymbol(kAudioBackendSymbol))();
-    return *backend;
+    static const AudioBackend& backend = mediaPluginBackend<AudioBackend>(kAudioBackendSymbol); // resolved once
+    return backend;
 }
 
 } // namespace coart::media

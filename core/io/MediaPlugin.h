@@ -21,6 +21,14 @@ std::filesystem::path mediaPluginPath();
 /// naming the plugin's file when it is missing or cannot be loaded (with the loader's reason), or lacks `name`.
 void* mediaPluginSymbol(const char* name);
 
+/// The backend the plugin's entry point `symbol` (a C function `const Backend* symbol()`) returns: a static object
+/// of the plugin's that lives as long as the process. Throws as mediaPluginSymbol does.
+template <class Backend>
+const Backend& mediaPluginBackend(const char* symbol)
+{
+    return *reinterpret_cast<const Backend* (*)()>(mediaPluginSymbol(symbol))();
+}
+
 /// Whether this process has loaded the plugin (for diagnostics and for the tests that check a run did not need it).
 bool mediaPluginLoaded();
 

@@ -6,10 +6,8 @@ namespace coart::media {
 
 const VideoBackend& videoBackend()
 {
-    // Resolved once; the plugin's backend is a static object that lives as long as the process.
-    static const VideoBackend* backend =
-        reinterpret_cast<const VideoBackend* (*)()>(mediaPluginSymbol(kVideoBackendSymbol))();
-    return *backend;
+    static const VideoBackend& backend = mediaPluginBackend<VideoBackend>(kVideoBackendSymbol); // resolved once
+    return backend;
 }
 
 } // namespace coart::media
