@@ -2,6 +2,7 @@
 #include "core/media/FfmpegAudio.h"
 
 #include "core/Error.h"
+#include "core/media/GstreamerChosen.h"
 
 #include <gst/app/gstappsink.h>
 #include <gst/gst.h>
@@ -12,28 +13,6 @@
 namespace coart::media {
 
 namespace {
-
-// The element autoaudiosrc chose. Without any capture device it does not fail: it falls back to audiotestsrc
-// playing silence, which a user would take for a muted microphone.
-std::string chosenSource(GstElement* pipeline)
-{
-    std::string name;
-    GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
-    if (!src)
-        return name;
-    GstIterator* it = gst_bin_iterate_elements(GST_BIN(src));
-    GValue item = G_VALUE_INIT;
-    if (gst_iterator_next(it, &item) == GST_ITERATOR_OK) {
-        auto* child = GST_ELEMENT(g_value_get_object(&item));
-        if (GstElementFactory* f = gst_element_get_factory(child))
-            name = gst_plugin_feature_get_name(GST_PLUGIN_FEATURE(f));
-        g_value_reset(&item);
-    }
-    g_value_unset(&item);
-    gst_iterator_free(it);
-    gst_object_unref(src);
-    return name;
-}
 
 std::string busError(GstElement* pipeline)
 {
@@ -121,7 +100,7 @@ GstLiveAudioStream::GstLiveAudioStream(const std::string& spec, int sampleRate, 
         throw Error(spec + ": cannot play it live (" + (message.empty() ? "it did not start" : message) + ")");
     }
     if (mic) {
-        const std::string chosen = chosenSource(p_->pipeline);
+        const std::string chosen = gstreamer::chosenElement(p_->pipeline, "src");
         if (chosen.empty() || chosen == "audiotestsrc" || chosen == "fakesrc")
             throw Error("no microphone: GStreamer found no audio capture device (PulseAudio or ALSA); use --live test "
                         "for a test tone, or --live FILE to play a file in real time");
