@@ -148,7 +148,7 @@ coart_add_test(test_pipeline LABEL core SOURCES test_pipeline.cpp LIBS coart::co
 coart_add_test(test_takes LABEL app SOURCES test_takes.cpp LIBS coart::core coart::db Qt6::Core)
 add_dependencies(test_takes coart)
 # The studio's live preview and take player: a synthetic actor trained through the CLI previews, records, renders.
-coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio)
+coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio coart_speech)
 add_dependencies(test_livepreview coart)
 # The take player with a take's sound and mouth cues (issue 25): playback without a sound card, cue fixes undone.
 coart_add_test(test_takeplayer LABEL ui SOURCES test_takeplayer.cpp support/ScriptedPrompts.h LIBS coart::ui)

@@ -151,8 +151,9 @@ void addAnalyzeCommand(CLI::App& app)
             throw Error("give --out FILE, --osc HOST:PORT or both, and/or --take NAME");
         if (!voice.enabled && take.empty() && !audio.empty())
             throw Error("--audio needs --lipsync or --take");
-        if (voice.enabled && curves.out.empty() && take.empty())
-            throw Error("--lipsync adds the mouth cues to the curves file or the take: give --out FILE or --take NAME");
+        if (voice.enabled && curves.out.empty() && take.empty() && osc.address.empty())
+            throw Error("--lipsync adds the mouth cues to the curves file, the take or the OSC output: give --out "
+                        "FILE, --take NAME or --osc HOST:PORT");
         const auto begin = std::chrono::steady_clock::now(); // the model's decoding and the aligner's start-up count
         const ActorModel model = src.model();
         // Before opening the input, so a bad address or mapping fails at once.
@@ -198,8 +199,14 @@ void addAnalyzeCommand(CLI::App& app)
                     feeder->feedUntil(*recorder, f.time + 1.0 / fps);
                 if (recorder)
                     recorder->append(f); // as it comes: a failure later keeps it
-                if (sender)
+                if (sender && voice.enabled) {
+                    // The voice's cue and visemes go out with the frame; the curves get theirs below, all at once.
+                    CurveFrame voiced = f;
+                    applyMouthCue(model.faceTemplate, cues, fps, voiced);
+                    sender->send(voiced);
+                } else if (sender) {
                     sender->send(f);
+                }
                 return true;
             });
         } catch (const Error& e) {
