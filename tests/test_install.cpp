@@ -134,7 +134,7 @@ private slots:
             QVERIFY2(trace.code == 0, describe(trace).constData());
             QVERIFY2(trace.out.contains("libopencv_core"), trace.out.constData()); // the trace itself worked
             for (const char* lib : {"libopencv_videoio", "libopencv_imgcodecs", "libavformat", "libavcodec",
-                                    "libgstreamer", "libgdal"})
+                                    "libswresample", "libgstreamer", "libgstapp", "libgdal"})
                 QVERIFY2(!trace.out.contains(lib), qPrintable(QString(program) + " loads " + lib + " at start:\n" +
                                                               QString::fromUtf8(trace.out)));
         }

@@ -1,6 +1,6 @@
 #pragma once
 // AudioPlayer — plays a clip through the default audio output (GStreamer: appsrc → audioconvert → audioresample →
-// autoaudiosink), for the studio's take player. A machine without an audio device gets no error and no hang:
+// autoaudiosink, in the media plugin: core/audio/AudioBackend.h), for the studio's take player. A machine without an audio device gets no error and no hang:
 // autoaudiosink then falls back to a fake sink (or fails to start), and the player says so (hasOutput() false,
 // problem()) — the caller keeps playing its pictures on its own clock and tells the user once.
 #include "core/audio/AudioClip.h"
@@ -9,6 +9,10 @@
 #include <string>
 
 namespace coart {
+
+namespace media {
+class AudioPlayback; // core/audio/AudioBackend.h
+}
 
 class AudioPlayer {
 public:
@@ -31,8 +35,7 @@ public:
     double position() const;
 
 private:
-    struct Pipeline; // GStreamer's objects, kept out of this header
-    std::unique_ptr<Pipeline> p_;
+    std::unique_ptr<media::AudioPlayback> p_; // GStreamer's pipeline, in the media plugin
     AudioClip clip_;
     double from_ = 0;
     bool output_ = true;

@@ -1,6 +1,6 @@
 #pragma once
-// AudioResampler — a mono clip at another rate (libswresample, as AudioDecoder resamples a file): a take keeps its
-// sound at the source's rate (db/TakeAudio.h), the voice steps want 16 kHz (core/lipsync).
+// AudioResampler — a mono clip at another rate (libswresample in the media plugin, as AudioDecoder resamples a
+// file): a take keeps its sound at the source's rate (db/TakeAudio.h), the voice steps want 16 kHz (core/lipsync).
 #include "core/audio/AudioClip.h"
 
 namespace coart {

@@ -1,6 +1,7 @@
 # core/audio — sound in and out: the audio track of a media file decoded to mono float at one rate, on the video's clock,
-# and an audio clip muxed into a rendered MP4 as AAC (FFmpeg's libavformat/libavcodec/libswresample), and live
-# sound — a microphone, a test tone, a file played in real time — through GStreamer's appsink. FFmpeg and GStreamer
+# and an audio clip muxed into a rendered MP4 as AAC (FFmpeg's libavformat/libavcodec/libswresample), a clip as FLAC
+# in memory, resampled, written as WAV/FLAC, and live sound — a microphone, a test tone, a file played in real time —
+# through GStreamer's appsink, and a clip played through GStreamer's autoaudiosink. FFmpeg and GStreamer
 # are in the media plugin (core/media), loaded on first use: these files forward to its AudioBackend.
 coart_core_module(audio DEPS io
   SOURCES
@@ -12,5 +13,4 @@ coart_core_module(audio DEPS io
   AudioResampler.h AudioResampler.cpp
   AudioFileWriter.h AudioFileWriter.cpp
   LiveAudioSource.h LiveAudioSource.cpp
-  GstreamerChosen.h
   AudioPlayer.h AudioPlayer.cpp)

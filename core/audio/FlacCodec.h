@@ -1,6 +1,6 @@
 #pragma once
 // FlacCodec — a mono clip as a complete FLAC stream in memory and back (FFmpeg's native FLAC encoder and decoder,
-// libavcodec/libavformat, as AudioMuxer and AudioDecoder use them). Takes store their sound this way (db/TakeAudio):
+// libavcodec/libavformat, in the media plugin as AudioMuxer's and AudioDecoder's: core/audio/AudioBackend.h). Takes store their sound this way (db/TakeAudio):
 // lossless, about half the size of 16-bit PCM for speech, at the clip's own rate, and every stored chunk is a
 // whole `.flac` file ("fLaC", STREAMINFO, frames) that decodes on its own — a recording killed mid-take keeps every
 // chunk written before, and any FLAC tool reads a chunk copied out of the project.

@@ -1,7 +1,8 @@
 # core/media — the heavy media libraries in one plugin, PREFIX/COART_PLUGIN_DIR/coart-media.so, which core/io and
 # core/audio open on first use (core/io/MediaPlugin.h): OpenCV's videoio and imgcodecs (core/io/VideoBackend.h),
-# FFmpeg's audio decoding and muxing and GStreamer's live sound (core/audio/AudioBackend.h). Linked into the
-# programs, they and the ~230 libraries under them were loaded and relocated before main() on every run. Not a
+# FFmpeg's audio decoding, muxing, FLAC and resampling and GStreamer's live sound and playing
+# (core/audio/AudioBackend.h). Linked into the programs, they and the ~230 libraries under them were loaded and
+# relocated before main() on every run. Not a
 # static module of the order: nothing links it; it uses only headers of io and audio (the interfaces, Error.h,
 # AudioClip.h), so it holds no second copy of their code or state. Only its two entry points are exported.
 add_library(coart_media MODULE
@@ -10,7 +11,11 @@ add_library(coart_media MODULE
   FfmpegAudio.h
   FfmpegAudioDecoder.cpp
   FfmpegAudioMuxer.cpp
+  FfmpegFlacCodec.cpp
+  FfmpegAudioResampler.cpp
+  GstreamerChosen.h
   GstLiveAudio.cpp
+  GstAudioPlayer.cpp
   MediaAudioBackend.cpp)
 set_target_properties(coart_media PROPERTIES
   OUTPUT_NAME coart-media

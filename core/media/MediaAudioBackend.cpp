@@ -20,6 +20,16 @@ public:
     {
         return openGstLiveAudio(spec, sampleRate, startTimeout);
     }
+    std::vector<std::uint8_t> encodeFlac(const AudioClip& clip) const override { return encodeFlacWithFfmpeg(clip); }
+    AudioClip decodeFlac(const std::uint8_t* data, std::size_t size, const std::string& what) const override
+    {
+        return decodeFlacWithFfmpeg(data, size, what);
+    }
+    AudioClip resample(const AudioClip& clip, int rate) const override { return resampleWithFfmpeg(clip, rate); }
+    std::unique_ptr<AudioPlayback> play(const AudioClip& clip, double seconds, std::string& problem) const override
+    {
+        return playWithGst(clip, seconds, problem);
+    }
 };
 
 } // namespace
