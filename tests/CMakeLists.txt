@@ -150,6 +150,9 @@ add_dependencies(test_takes coart)
 # The studio's live preview and take player: a synthetic actor trained through the CLI previews, records, renders.
 coart_add_test(test_livepreview LABEL ui SOURCES test_livepreview.cpp support/ScriptedPrompts.h LIBS coart::ui opencv_videoio coart_speech)
 add_dependencies(test_livepreview coart)
+# The studio killed mid-take (issue 24): the take keeps every committed frame, the file opens clean.
+coart_add_test(test_studio_crash LABEL ui SOURCES test_studio_crash.cpp support/ScriptedPrompts.h LIBS coart::ui)
+add_dependencies(test_studio_crash coart)
 # The take player with a take's sound and mouth cues (issue 25): playback without a sound card, cue fixes undone.
 coart_add_test(test_takeplayer LABEL ui SOURCES test_takeplayer.cpp support/ScriptedPrompts.h LIBS coart::ui)
 add_dependencies(test_takeplayer coart)

@@ -1,10 +1,12 @@
 #include "ui/MouthShapesPane.h"
 
 #include "core/Error.h"
+#include "core/io/DataPaths.h"
 #include "core/render/CharacterFolder.h"
 #include "core/render/MouthShapes.h"
 #include "core/render/SampleArt.h"
 #include "core/svg/SvgRasterizer.h"
+#include "ui/ClipFramePicker.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StateSlot.h"
@@ -16,7 +18,10 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QUrl>
 #include <QVBoxLayout>
+
+#include <filesystem>
 
 namespace coart::ui {
 
@@ -40,6 +45,18 @@ QString shapeUse(MouthShape s)
     case MouthShape::X: return QObject::tr("rest, silence (optional; in silence the face drives the mouth)");
     }
     return {};
+}
+
+// The slot's tooltip: what the shape is for and, for reference, the bundled pip's drawing of it (an artist drawing
+// a mouth set for the first time sees what each letter looks like; the slot itself shows what the character has).
+QString shapeTooltip(MouthShape s)
+{
+    QString tip = QObject::tr("<p><b>Mouth shape %1</b> — %2.</p>").arg(letter(s), shapeUse(s).toHtmlEscaped());
+    const std::filesystem::path reference = bundledCharacterDir("pip") / "mouth" / (letter(s).toStdString() + ".svg");
+    if (std::filesystem::exists(reference))
+        tip += QObject::tr("<p><img src=\"%1\" width=\"120\"><br>pip's %2, for reference.</p>")
+                   .arg(QUrl::fromLocalFile(QString::fromStdString(reference.string())).toString(), letter(s));
+    return tip + QObject::tr("<p>Drop a PNG or SVG here, or click to choose a file.</p>");
 }
 
 } // namespace
@@ -69,11 +86,11 @@ MouthShapesPane::MouthShapesPane(ProjectDocument& document, const StudioPrompts*
         auto* slot = new StateSlot(-1, static_cast<int>(s) + 1, strip);
         slot->setObjectName("mouth-" + letter(s));
         slot->setLabel(letter(s), tr("Clear"));
-        slot->setClipFramesOffered(false);
-        slot->setToolTip(tr("Mouth shape %1 — %2. Drop a PNG or SVG here, click to choose a file").arg(letter(s), shapeUse(s)));
+        slot->setToolTip(shapeTooltip(s));
         connect(slot, &StateSlot::filesDropped, this, [this, s](const QStringList& files) { dropFiles(s, files); });
         connect(slot, &StateSlot::chooseRequested, this, [this, s] { chooseFile(s); });
         connect(slot, &StateSlot::clearRequested, this, [this, s] { clear(s); });
+        connect(slot, &StateSlot::clipFrameRequested, this, [this, s] { pickFromClip(s); });
         slots_[static_cast<std::size_t>(s)] = slot;
         row->addWidget(slot);
     }
@@ -180,6 +197,16 @@ bool MouthShapesPane::clear(MouthShape shape)
         return false;
     return document_.push(
         new SetMouthShapeCommand(document_, character_, shape, {}, tr("Clear mouth shape %1").arg(letter(shape))));
+}
+
+ClipFramePicker* MouthShapesPane::pickFromClip(MouthShape shape)
+{
+    if (character_ <= 0 || document_.isReadOnly())
+        return nullptr;
+    auto* picker = new ClipFramePicker(document_, prompts_, character_, shape, window());
+    picker->setAttribute(Qt::WA_DeleteOnClose);
+    picker->open();
+    return picker;
 }
 
 void MouthShapesPane::chooseFile(MouthShape shape)
