@@ -1,6 +1,6 @@
 #pragma once
-// GstreamerChosen — what an auto element (autoaudiosrc, autoaudiosink) chose inside itself, for core/audio's own
-// .cpp files (GStreamer's headers stay private to the module). Without a device they do not fail: autoaudiosrc
+// GstreamerChosen — what an auto element (autoaudiosrc, autoaudiosink) chose inside itself, for the media plugin's
+// own .cpp files (GStreamer's headers stay inside the plugin). Without a device they do not fail: autoaudiosrc
 // falls back to audiotestsrc playing silence and autoaudiosink to a fake sink, which a user would take for a muted
 // microphone or a silent take; the name says which it is.
 #include <gst/gst.h>
