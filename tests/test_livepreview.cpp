@@ -93,6 +93,14 @@ private:
     QTemporaryDir dir_;
     QString path(const QString& name) const { return dir_.filePath(name); }
     QString performance() const { return path("perf/performance.mkv"); }
+    /// The label of ann's clip of `gesture` among the clip frame picker's clips (empty when it has none).
+    static QString annsClip(const ui::ClipFramePicker& picker, const QString& gesture)
+    {
+        for (const QString& label : picker.clipLabels())
+            if (label.startsWith("ann / ") && label.endsWith("(" + gesture + ")"))
+                return label;
+        return {};
+    }
     static constexpr int kFrames = 60; // two seconds at 30 fps
 
     /// The preview set to analyse the performance with ann's model.
@@ -586,10 +594,7 @@ private slots:
         const int smileLeft = w.document()->faceTemplate().muscleIndex("zygomaticus-major-left");
         ui::ClipFramePicker* picker = w.characterEditor()->discretisationEditor()->pickFromClip(smileLeft, 1);
         QVERIFY(picker && picker->isVisible());
-        QString smile;
-        for (const QString& label : picker->clipLabels())
-            if (label.startsWith("ann / ") && label.endsWith("(smile)"))
-                smile = label;
+        const QString smile = annsClip(*picker, "smile");
         QVERIFY2(!smile.isEmpty(), qPrintable(picker->clipLabels().join(", ")));
         QVERIFY(picker->chooseClip(smile));
         QVERIFY(picker->frameCount() > 10);
@@ -641,10 +646,7 @@ private slots:
         w.editCharacter(pip);
         ui::ClipFramePicker* picker = w.characterEditor()->mouthShapesPane()->pickFromClip(MouthShape::D);
         QVERIFY(picker && picker->isVisible());
-        QString open;
-        for (const QString& label : picker->clipLabels())
-            if (label.startsWith("ann / ") && label.endsWith("(mouth-open)"))
-                open = label;
+        const QString open = annsClip(*picker, "mouth-open");
         QVERIFY2(!open.isEmpty(), qPrintable(picker->clipLabels().join(", ")));
         QVERIFY(picker->chooseClip(open));
         QVERIFY(picker->frameCount() > 10);

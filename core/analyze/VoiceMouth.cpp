@@ -10,9 +10,9 @@ void openMouthWithVoice(const FaceTemplate& t, MouthShape shape, std::vector<dou
 {
     const double open = shapeOpenness(shape);
     for (size_t m = 0; m < t.muscles.size() && m < levels.size(); ++m) {
-        if (t.muscles[m].name.starts_with("lips-apart"))
+        if (isLipsApartMuscle(t.muscles[m].name))
             levels[m] = std::max(levels[m], open);
-        else if (t.muscles[m].name == "jaw-drop")
+        else if (isJawDropMuscle(t.muscles[m].name))
             levels[m] = std::max(levels[m], jawDropOfOpenness(open));
     }
 }

@@ -95,6 +95,10 @@ int FaceTemplate::regionOfMuscle(int muscle) const
 // -right and jaw-drop (FACS AU25/26/27) in the mouth and chin regions and the mouth-open gesture — 19 muscles, 10
 // gestures, 9 regions. Projects and actor packs store the template they were made with, so those made with the
 // 16-muscle template keep it.
+bool isLipsApartMuscle(const std::string& name) { return name.starts_with("lips-apart"); }
+
+bool isJawDropMuscle(const std::string& name) { return name == "jaw-drop"; }
+
 FaceTemplate defaultTemplate()
 {
     FaceTemplate t;

@@ -48,6 +48,12 @@ struct FaceTemplate {
 /// The default template of DESIGN.md: 16 muscle groups, the 9 gestures of the paper's Fig. 3, 9 regions.
 FaceTemplate defaultTemplate();
 
+/// The muscles that open the mouth, by the default template's names (DESIGN.md): the lips parting
+/// (`lips-apart`, `lips-apart-left`, …) and the jaw dropping (`jaw-drop`). What the voice raises (core/analyze/
+/// VoiceMouth) and what a clip frame's mouth opening is read from (core/render/VideoSamples).
+bool isLipsApartMuscle(const std::string& name);
+bool isJawDropMuscle(const std::string& name);
+
 /// Throws coart::Error naming the first problem: no muscles, duplicate names, a name outside letters, digits and
 /// - _ . + (names become CSV headers and OSC addresses), an unknown muscle index in a
 /// gesture or region, an empty region, a muscle in two regions, a polygon with fewer than 3 points or outside

@@ -69,7 +69,7 @@ double mouthOpening(const CanonicalFrame& frame, const FaceTemplate& faceTemplat
 {
     double o = 0;
     for (std::size_t m = 0; m < faceTemplate.muscles.size() && m < frame.levels.size(); ++m)
-        if (faceTemplate.muscles[m].name.rfind("lips-apart", 0) == 0 || faceTemplate.muscles[m].name == "jaw-drop")
+        if (isLipsApartMuscle(faceTemplate.muscles[m].name) || isJawDropMuscle(faceTemplate.muscles[m].name))
             o = std::max(o, frame.levels[m]);
     return o;
 }
