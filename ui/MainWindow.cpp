@@ -265,6 +265,11 @@ TrainingWizard* MainWindow::openTrainingWizard(const QString& actor)
     return wizard;
 }
 
+void MainWindow::updateTitle()
+{
+    setWindowTitle(tr("%1%2 — CoArt Studio").arg(document_->path(), isReadOnly() ? tr(" [read-only]") : QString()));
+}
+
 void MainWindow::updateActions()
 {
     const bool writable = document_ && !isReadOnly();
@@ -352,7 +357,7 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
     // A file made read-only while open: no undo or redo either (each would write it), and the title says so.
     connect(document_.get(), &ProjectDocument::writableChanged, this, [this](bool writable) {
         undoGroup_->setActiveStack(writable ? document_->undoStack() : nullptr);
-        setWindowTitle(tr("%1%2 — CoArt Studio").arg(document_->path(), writable ? QString() : tr(" [read-only]")));
+        updateTitle();
         updateActions();
         fileMenu_->updateActions();
     });
@@ -363,7 +368,7 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
     projectTree_->setDocument(document_.get());
     const QString path = document_->path();
     RecentProjects().add(path);
-    setWindowTitle(tr("%1%2 — CoArt Studio").arg(path, readOnly ? tr(" [read-only]") : QString()));
+    updateTitle();
     setTemplate(document_->faceTemplate());
     central_->findChild<QLabel*>("welcome")->setText(welcomeText(true));
     log(tr("opened %1%2").arg(path, readOnly ? tr(" read-only") : QString()));

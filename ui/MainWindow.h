@@ -114,6 +114,8 @@ private:
     /// Selects what an undo or redo changed (ProjectDocument::revisited).
     void showRevisited(db::EntityKind kind, long long id, const QString& region);
     void updateActions();
+    /// The open project's path, and [read-only] while it may not be written (opened so, or made so since).
+    void updateTitle();
     void newCharacter();
     void copyCharacter();
     void renameSelected();

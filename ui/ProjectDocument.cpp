@@ -124,13 +124,10 @@ bool ProjectDocument::push(DocumentCommand* command)
         emit failed(tr("Project changed"), lastError_);
         return false;
     }
-    if (readOnly_) {
-        lastError_ = tr("%1 is open read-only: \"%2\" was not done").arg(path(), command->text());
-        emit failed(tr("Read-only project"), lastError_);
-        return false;
-    }
-    if (!fileWritable_) {
-        lastError_ = tr("%1 was made read-only while open: \"%2\" was not done").arg(path(), command->text());
+    if (readOnly_ || !fileWritable_) {
+        lastError_ = (readOnly_ ? tr("%1 is open read-only: \"%2\" was not done")
+                                : tr("%1 was made read-only while open: \"%2\" was not done"))
+                         .arg(path(), command->text());
         emit failed(tr("Read-only project"), lastError_);
         return false;
     }
