@@ -9,6 +9,7 @@
 #include "core/io/FrameSource.h"
 #include "core/io/VideoWriter.h"
 #include "core/model/RegionMask.h"
+#include "core/model/SpeechGesture.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio/registry.hpp>
@@ -37,6 +38,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -191,6 +193,14 @@ private:
         return page->capture();
     }
 
+    /// Past the optional last clip page, "Read a sentence aloud", as an actor who records no speech.
+    void skipSpeech(TrainingWizard* z)
+    {
+        QCOMPARE(z->currentId(), z->clipPageId(kSpeechGesture));
+        QVERIFY(z->currentPage()->isComplete());
+        z->next();
+    }
+
     /// From the page after the last gesture to the report: co-articulation (none), review, regions, train.
     void trainToReport(TrainingWizard* z)
     {
@@ -271,6 +281,7 @@ private slots:
             QVERIFY2(c->lastCheck() && c->lastCheck()->ok(), qPrintable(g + ": " + c->findChild<QLabel*>("checkResult")->text()));
             z->next();
         }
+        skipSpeech(z);
         // Every clip is in the project as it was stored, in an unfinished session that can be resumed.
         {
             const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
@@ -406,6 +417,7 @@ private slots:
             }
             z->next();
         }
+        skipSpeech(z);
         trainToReport(z);
         if (QTest::currentTestFailed())
             return;
@@ -434,6 +446,7 @@ private slots:
         QCOMPARE(z->currentId(), z->clipPageId(weak.toStdString()));
         QVERIFY(storeMarked(z, longRanges_[weak])->lastCheck()->ok());
         z->next();
+        skipSpeech(z);
         trainToReport(z);
         if (QTest::currentTestFailed())
             return;
@@ -638,6 +651,75 @@ private slots:
         QVERIFY(prompts_.unexpected.isEmpty());
     }
 
+    // Issue 28: the last clip page asks for a sentence read aloud. Natural clips (the actor blinks, glances and
+    // says a word in them) pass their checks; the mouth learns the sentence as "speech" (core/train/
+    // SpeechSamples.h), not as a gesture, and the review has no range to drag for it.
+    void speechPageTeachesTalking()
+    {
+        QCOMPARE(test::runCoart({"synth", "session", "--identity", "3", "--seed", "1", "--markers", "--fps", "15",
+                                 "--natural", "--out", path("natural")}).code, 0);
+        const QString project = path("speech.coart");
+        auto w = window(project);
+        TrainingWizard* z = openWizard(*w);
+        start(z, "eve", "source_videos");
+        const QStringList recorded = {"neutral", "smile", "mouth-open", "eye-blink"};
+        for (const QString& g : gestures_) {
+            QCOMPARE(z->currentId(), z->clipPageId(g.toStdString()));
+            if (recorded.contains(g)) {
+                ui::ClipCapture* c = storeVideo(z, path("natural/" + g + ".mkv"));
+                QVERIFY2(c && c->lastCheck(), qPrintable(g));
+                QVERIFY2(c->lastCheck()->ok(), qPrintable(g + ": " + c->findChild<QLabel*>("checkResult")->text()));
+            }
+            z->next();
+        }
+        QCOMPARE(z->currentId(), z->clipPageId(kSpeechGesture));
+        QCOMPARE(z->currentPage()->title(), QString("Read a sentence aloud"));
+        QVERIFY(z->currentPage()->subTitle().contains("birch canoe"));
+        QCOMPARE(z->currentPage()->findChild<QDoubleSpinBox*>("recordSeconds")->value(), 7.0);
+        ui::ClipCapture* c = storeVideo(z, path("natural/speech.mkv"));
+        QVERIFY(c && c->lastCheck());
+        QVERIFY2(c->lastCheck()->ok(), qPrintable(c->findChild<QLabel*>("checkResult")->text()));
+        QVERIFY(z->session().hasClip(kSpeechGesture));
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::CoarticulationPageId));
+        z->next();
+        auto* review = qobject_cast<ui::ReviewPage*>(z->currentPage());
+        QVERIFY(review && review->isComplete());
+        auto* timeline = review->findChild<ui::RangeTimeline*>("timeline_speech");
+        QVERIFY(timeline);
+        QVERIFY(!timeline->isEnabled()); // every frame of it counts: no range to drag
+        QVERIFY(review->findChild<ui::RangeTimeline*>("timeline_smile")->isEnabled());
+        z->next();
+        QCOMPARE(z->currentId(), int(TrainingWizard::RegionsPageId));
+        z->next();
+        auto* train = qobject_cast<ui::TrainPage*>(z->currentPage());
+        QVERIFY(train);
+        train->folds()->setValue(0);
+        click(train, "train");
+        QVERIFY(train->isComplete());
+        z->next();
+        z->accept();
+
+        const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
+        const ActorModel model = p.models().load(p.models().find(p.actors().find("eve")->id, "default")->id);
+        for (const char* corner : {"mouth-left", "mouth-right"}) {
+            const auto r = std::find_if(model.regions.begin(), model.regions.end(),
+                                        [&](const RegionModel& m) { return m.region == corner; });
+            QVERIFY2(r != model.regions.end(), corner);
+            QVERIFY2(std::any_of(r->entries.begin(), r->entries.end(),
+                                 [](const SignatureEntry& e) { return e.name == kSpeechGesture; }),
+                     corner);
+        }
+        // The speech entries drive the jaw's muscles, never the smile's.
+        const FaceTemplate& t = model.faceTemplate;
+        const std::vector<int> jaw = speechMuscles(t);
+        for (const RegionModel& r : model.regions)
+            for (const SignatureEntry& e : r.entries)
+                if (e.name == kSpeechGesture)
+                    for (int m : e.muscles)
+                        QVERIFY2(std::find(jaw.begin(), jaw.end(), m) != jaw.end(), t.muscles[std::size_t(m)].name.c_str());
+    }
+
     void imageFoldersCoarticulationAndMergedRegions()
     {
         // The same actor's session with the co-articulation gestures; every clip as a folder of PNGs.
@@ -656,6 +738,7 @@ private slots:
             QVERIFY2(c && c->lastCheck() && c->lastCheck()->ok(), qPrintable(g));
             z->next();
         }
+        skipSpeech(z);
         // Co-articulation: a smile with a cheek pinch (paper §5.1.1: the mouth corners learn it as one
         // pseudo-muscle), from the session's "smile-pinch" clip.
         QCOMPARE(z->currentId(), int(TrainingWizard::CoarticulationPageId));

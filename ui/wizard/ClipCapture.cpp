@@ -3,6 +3,7 @@
 
 #include "core/Error.h"
 #include "core/io/LiveSource.h"
+#include "core/model/SpeechGesture.h"
 #include "core/pipeline/ClipWriter.h"
 #include "ui/ProgressTask.h"
 #include "ui/StudioPrompts.h"
@@ -29,6 +30,8 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 /// A gesture's name as the actor reads it: "smile", "smile + cheek-pinch", "neutral face".
 QString spoken(const std::string& gesture)
 {
+    if (gesture == kSpeechGesture)
+        return QObject::tr("sentence read aloud");
     return gesture == "neutral" ? QObject::tr("neutral face") : q(gesture).replace("+", " + ");
 }
 
@@ -47,7 +50,7 @@ ClipCapture::ClipCapture(WizardSession& session, const StudioPrompts& prompts, c
     seconds_ = new QDoubleSpinBox;
     seconds_->setObjectName("recordSeconds");
     seconds_->setRange(1, 30);
-    seconds_->setValue(gesture == "neutral" ? 4 : 3);
+    seconds_->setValue(gesture == "neutral" ? 4 : gesture == kSpeechGesture ? 7 : 3); // two sentences take ≈ 5 s
     seconds_->setSuffix(tr(" s"));
     store_ = new QPushButton;
     store_->setObjectName("storeClip");

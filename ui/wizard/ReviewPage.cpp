@@ -1,6 +1,7 @@
 #include "ui/ProjectDocument.h"
 #include "ui/wizard/ReviewPage.h"
 
+#include "core/model/SpeechGesture.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProgressTask.h"
 #include "ui/StudioPrompts.h"
@@ -89,6 +90,15 @@ void ReviewPage::initializePage()
         for (const cv::Mat& m : c.canonical)
             thumbs.push_back(m.empty() ? QImage() : toQImage(m).scaledToHeight(72));
         timeline->setClip(check.energy, thumbs);
+        rows_->addWidget(timeline);
+        timelines_.push_back(timeline);
+        if (c.gesture == kSpeechGesture) {
+            // Speech is not one gesture with an onset and a peak: every frame in which a region stands out of
+            // its neutral noise is a sample (core/train/SpeechSamples.h), so there is no range to drag.
+            label->setText(head + tr(" — every frame in which the mouth moves is used"));
+            timeline->setEnabled(false);
+            continue;
+        }
         const auto range = c.range ? c.range : check.bounded;
         if (range)
             timeline->setRange(*range);
@@ -99,8 +109,6 @@ void ReviewPage::initializePage()
                 wizard_.prompts().showError(tr("Cannot set the range"), q(e.what()));
             }
         });
-        rows_->addWidget(timeline);
-        timelines_.push_back(timeline);
     }
     rows_->addStretch(1);
     summary_->setText(gestures == 0 ? tr("No gesture is stored yet: go back and record or mark at least one.")

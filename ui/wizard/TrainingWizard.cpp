@@ -1,5 +1,6 @@
 #include "ui/wizard/TrainingWizard.h"
 
+#include "core/model/SpeechGesture.h"
 #include "ui/ProjectDocument.h"
 #include "ui/wizard/ActorPage.h"
 #include "ui/wizard/ClipPage.h"
@@ -27,6 +28,10 @@ TrainingWizard::TrainingWizard(ProjectDocument& document, const StudioPrompts& p
     gestures_.push_back("neutral");
     for (const Gesture& g : document.faceTemplate().gestures)
         gestures_.push_back(g.name);
+    // Reading a sentence aloud (issue 28): the mouth learns talking as talking, never as a smile. Last, because it
+    // is the one clip that is not a single gesture, and optional like the gestures.
+    if (!speechMuscles(document.faceTemplate()).empty())
+        gestures_.push_back(kSpeechGesture);
 
     setPage(ActorPageId, new ActorPage(*this, actor));
     setPage(SourcePageId, new SourcePage(*this));
