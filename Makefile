@@ -32,7 +32,7 @@ DEB_PACKAGES := \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
   libsqlite3-dev zlib1g-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
   liblo-dev libexpat1-dev libmagick++-6.q16-dev \
-  libavformat-dev libavcodec-dev libswresample-dev libavutil-dev \
+  libavformat-dev libavcodec-dev libswresample-dev libswscale-dev libavutil-dev \
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng ffmpeg \
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev \
   xvfb xauth \

@@ -49,6 +49,9 @@ endif()
 # Debian 12 ships pkg-config files only.
 pkg_check_modules(FFMPEG_AUDIO REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswresample libavutil)
 add_library(FFmpeg::audio ALIAS PkgConfig::FFMPEG_AUDIO)
+# Video files (core/media's video-file plugin): FFmpeg's demuxers, decoders and scaler, without OpenCV's videoio.
+pkg_check_modules(FFMPEG_VIDEO REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+add_library(FFmpeg::video ALIAS PkgConfig::FFMPEG_VIDEO)
 pkg_check_modules(POCKETSPHINX REQUIRED IMPORTED_TARGET GLOBAL pocketsphinx sphinxbase)
 # Debian 12's sphinxbase.pc names /usr/include/sphinxbase, which the package does not ship (its headers are under
 # the multiarch folder); CMake refuses an imported target with a missing include folder.

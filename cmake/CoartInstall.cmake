@@ -3,6 +3,7 @@
 #
 #   bin/coart, bin/coart-studio
 #   lib/x86_64-linux-gnu/coart-studio/coart-media.so  the media plugin, loaded on first use (COART_PLUGIN_DIR)
+#   lib/x86_64-linux-gnu/coart-studio/coart-video-file.so  the video-file plugin (FFmpeg alone), the same way
 #   share/coart-studio/characters/NAME/…           the bundled characters (characters/ of the source tree)
 #   share/coart-studio/templates/default.json     the default template (`coart template default`, at build time)
 #   share/doc/coart-studio/                       README, CHANGELOG, docs/ (user guide, CLI reference, formats)
@@ -30,7 +31,7 @@ add_custom_target(coart_data ALL DEPENDS "${COART_STAGE_DATA}/templates/default.
 
 install(TARGETS coart coart-studio RUNTIME DESTINATION bin)
 # A private plugin, not a library others link, in a folder of its own (dpkg-shlibdeps still reads its needs).
-install(TARGETS coart_media LIBRARY DESTINATION "${COART_PLUGIN_DIR}")
+install(TARGETS coart_media coart_video_file LIBRARY DESTINATION "${COART_PLUGIN_DIR}")
 # characters/tools holds the script that drew pip: source, not data.
 install(DIRECTORY characters/ DESTINATION share/coart-studio/characters PATTERN tools EXCLUDE)
 install(FILES "${COART_STAGE_DATA}/templates/default.json" DESTINATION share/coart-studio/templates)

@@ -143,6 +143,8 @@ coart_add_test(test_extract LABEL app SOURCES test_extract.cpp LIBS coart::core 
 add_dependencies(test_extract coart)
 # Frame sources (recorded: seek, truncation; live: GStreamer, real-time files, no camera) and the live pipeline.
 coart_add_test(test_source LABEL core SOURCES test_source.cpp LIBS coart::core Qt6::Core)
+# Video files read with FFmpeg directly (the video-file plugin): OpenCV's frames, rate and count, to the pixel.
+coart_add_test(test_videofile LABEL core SOURCES test_videofile.cpp LIBS coart::core Qt6::Core)
 coart_add_test(test_pipeline LABEL core SOURCES test_pipeline.cpp LIBS coart::core coart::toy Qt6::Core)
 # Takes (coart analyze --take, coart take …) and sessions from one's own footage (coart session …), through the CLI.
 coart_add_test(test_takes LABEL app SOURCES test_takes.cpp LIBS coart::core coart::db Qt6::Core)

@@ -2,7 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/ImageFile.h"
-#include "core/io/VideoBackend.h"
+#include "core/io/VideoFileBackend.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,15 +67,16 @@ private:
 
 class VideoFileSource : public FrameSource {
 public:
-    explicit VideoFileSource(const std::string& path) : path_(path), capture_(media::videoBackend().capture())
+    explicit VideoFileSource(const std::string& path) : path_(path), capture_(media::videoFileBackend().capture())
     {
         if (!capture_->open(path, cv::CAP_FFMPEG) || !capture_->isOpened())
-            throw Error(path + ": neither an image nor a video OpenCV can read");
+            throw Error(path + ": neither an image nor a video the program can read");
         fps_ = capture_->get(cv::CAP_PROP_FPS);
         if (!std::isfinite(fps_) || fps_ <= 0 || fps_ > 1000)
             fps_ = 0;
         const auto fourcc = static_cast<unsigned>(capture_->get(cv::CAP_PROP_FOURCC));
-        for (const char* intra : {"FFV1", "MJPG", "HFYU", "png ", "MPNG"})
+        // Intra-only codecs by the tag OpenCV reports: AVI's and MP4's own, else FFmpeg's name (FFV1 in Matroska).
+        for (const char* intra : {"FFV1", "ffv1", "MJPG", "HFYU", "png ", "MPNG"})
             intraOnly_ |= fourcc == static_cast<unsigned>(media::fourcc(intra[0], intra[1], intra[2], intra[3]));
         const double n = capture_->get(cv::CAP_PROP_FRAME_COUNT);
         count_ = std::isfinite(n) && n > 0 ? static_cast<int>(n) : -1;
@@ -144,7 +145,7 @@ public:
 private:
     static constexpr int kDecodeAhead = 32;
     std::string path_;
-    std::unique_ptr<media::Capture> capture_; // OpenCV's FFmpeg backend, in the media plugin
+    std::unique_ptr<media::Capture> capture_; // FFmpeg, in the video-file plugin (OpenCV's frames)
     cv::Mat first_;
     double fps_ = 0;
     int count_ = -1;

@@ -55,7 +55,8 @@ public:
 };
 
 /// Opens `path`: a folder → its images in name order (files OpenCV cannot decode are skipped); a file → an image
-/// when it decodes as one (recognised by content, not extension), else a video through OpenCV's FFmpeg backend.
+/// when it decodes as one (recognised by content, not extension), else a video read with FFmpeg
+/// (core/io/VideoFileBackend.h: OpenCV's FFmpeg backend's frames, without loading videoio).
 /// Throws coart::Error naming the path when it does not exist, is an empty folder, or is neither image nor video.
 /// A video that stops before the frame count its container states throws from read() (truncated).
 std::unique_ptr<FrameSource> openFrameSource(const std::string& path);

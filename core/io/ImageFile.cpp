@@ -3,6 +3,7 @@
 #include "core/io/JpegCodec.h"
 #include "core/io/PngCodec.h"
 #include "core/io/VideoBackend.h"
+#include "core/io/VideoSignature.h"
 
 #include <algorithm>
 #include <cctype>
@@ -86,7 +87,7 @@ bool writeImage(const std::string& file, const cv::Mat& image, const std::vector
 
 bool canReadImage(const std::string& file)
 {
-    unsigned char head[8] = {};
+    unsigned char head[12] = {};
     std::ifstream in(file, std::ios::binary);
     if (!in)
         return false;
@@ -94,6 +95,8 @@ bool canReadImage(const std::string& file)
     const auto n = static_cast<std::size_t>(in.gcount());
     if (png::isPng(head, n) || jpeg::isJpeg(head, n))
         return true;
+    if (isVideoContainer(head, n)) // no image: a video's first frame need not load imgcodecs to learn that
+        return false;
     return media::videoBackend().haveImageReader(file);
 }
 

@@ -2,7 +2,7 @@
 
 #include "core/Error.h"
 
-#include "core/io/VideoBackend.h"
+#include "core/io/VideoFileBackend.h"
 
 #include <cmath>
 
@@ -10,7 +10,7 @@ namespace coart {
 
 VideoInfo probeVideo(const std::filesystem::path& file)
 {
-    const std::unique_ptr<media::Capture> cap = media::videoBackend().capture();
+    const std::unique_ptr<media::Capture> cap = media::videoFileBackend().capture();
     if (!cap->open(file.string(), cv::CAP_FFMPEG) || !cap->isOpened())
         throw Error(file.string() + ": cannot open as a video");
     VideoInfo info;

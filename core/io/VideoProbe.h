@@ -1,5 +1,5 @@
 #pragma once
-// VideoProbe — what a clip's media is (frame count, frame rate, frame size), read with OpenCV's FFmpeg backend
+// VideoProbe — what a clip's media is (frame count, frame rate, frame size), read with FFmpeg (core/io/VideoFileBackend.h)
 // when a clip is imported (so the project can list clips without decoding them) or added to a session being
 // built (core/model/SessionBuilder.h).
 #include <opencv2/core.hpp>

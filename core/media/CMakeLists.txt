@@ -29,3 +29,21 @@ target_link_libraries(coart_media PRIVATE opencv_core opencv_imgcodecs opencv_vi
 # not a user's first video.
 target_link_options(coart_media PRIVATE -Wl,--no-undefined)
 coart_target_warnings(coart_media)
+
+# The video-file plugin, PREFIX/COART_PLUGIN_DIR/coart-video-file.so (core/io/VideoFileBackend.h): video files
+# read with FFmpeg's libavformat, libavcodec and libswscale directly, OpenCV's FFmpeg backend's frames without
+# videoio: 134 shared libraries under it against the media plugin's 244, so a video's first frame does not load
+# coart-media.so (docs/accuracy-and-benchmarks.md "Start-up"). OpenCV's core only for cv::Mat and cv::rotate.
+add_library(coart_video_file MODULE
+  FfmpegVideoFileBackend.cpp
+  FfmpegHandles.h)
+set_target_properties(coart_video_file PROPERTIES
+  OUTPUT_NAME coart-video-file
+  PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${COART_PLUGIN_DIR}"
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(coart_video_file PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(coart_video_file PRIVATE opencv_core FFmpeg::video)
+target_link_options(coart_video_file PRIVATE -Wl,--no-undefined)
+coart_target_warnings(coart_video_file)

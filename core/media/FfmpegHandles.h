@@ -1,5 +1,5 @@
 #pragma once
-// FfmpegHandles — owners of FFmpeg's C objects for the media plugin's audio .cpp files (never included elsewhere:
+// FfmpegHandles — owners of FFmpeg's C objects for the plugins' FFmpeg .cpp files (audio, video files) (never included elsewhere:
 // FFmpeg's headers stay inside the plugin), so every throw releases what was opened, and FFmpeg's error codes as text.
 extern "C" {
 #include <libavcodec/avcodec.h>
