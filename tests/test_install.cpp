@@ -66,7 +66,7 @@ private slots:
     {
         const QString id = "org.coartstudio.CoArtStudio";
         QStringList files = {
-            "bin/coart", "bin/coart-studio", COART_PLUGIN_DIR "/coart-media.so",
+            "bin/coart", "bin/coart-studio", COART_PLUGIN_DIR "/coart-media.so", COART_PLUGIN_DIR "/coart-video-file.so",
             "share/coart-studio/characters/pip/manifest.json", "share/coart-studio/characters/pip/neutral.svg",
             "share/coart-studio/templates/default.json",
             "share/coart-studio/example/example.coart",
@@ -143,6 +143,12 @@ private slots:
         QVERIFY2(plugin.code == 0, describe(plugin).constData());
         QVERIFY2(plugin.out.contains("libopencv_videoio") && plugin.out.contains("libavformat"), plugin.out.constData());
         QVERIFY2(!plugin.out.contains("not found"), plugin.out.constData());
+        // The video-file plugin has FFmpeg's and none of videoio, imgcodecs or GStreamer (core/io/VideoFileBackend.h).
+        const Run files = run("/lib64/ld-linux-x86-64.so.2", {"--list", usr_ + "/" COART_PLUGIN_DIR "/coart-video-file.so"});
+        QVERIFY2(files.code == 0, describe(files).constData());
+        QVERIFY2(files.out.contains("libavformat") && files.out.contains("libswscale"), files.out.constData());
+        for (const char* lib : {"libopencv_videoio", "libopencv_imgcodecs", "libgstreamer", "libgdal", "not found"})
+            QVERIFY2(!files.out.contains(lib), qPrintable("coart-video-file.so: " + QString(lib) + "\n" + QString::fromUtf8(files.out)));
     }
 
     void oneVersionEverywhere()

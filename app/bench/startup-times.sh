@@ -58,4 +58,6 @@ for f in "$work"/version.json "$work"/align.json "$work"/analyze.json "$work"/vi
   [ -f "$f" ] || continue
   python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["results"][0]; print("%-8s median %.3f s (min %.3f, max %.3f, CPU %.3f s, %d runs)" % (r["command"], r["median"], r["min"], r["max"], r["user"] + r["system"], len(r["times"])))' "$f"
 done
-echo "shared libraries at start: coart $(ldd "$bin/coart" | wc -l), coart-studio $( [ -x "$bin/coart-studio" ] && ldd "$bin/coart-studio" | wc -l); load average $(cut -d' ' -f1-3 /proc/loadavg)"
+studio_libs="not built"
+[ -x "$bin/coart-studio" ] && studio_libs=$(ldd "$bin/coart-studio" | wc -l)
+echo "shared libraries at start: coart $(ldd "$bin/coart" | wc -l), coart-studio $studio_libs; load average $(cut -d' ' -f1-3 /proc/loadavg)"
