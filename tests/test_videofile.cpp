@@ -198,14 +198,12 @@ private slots:
         QVERIFY(!source->read(f));
     }
 
-    // A file that is neither image nor video is named; so is a clip whose video the plugin cannot open.
+    // A file that is neither image nor video, named like a video, is named in the error; the plugin's capture
+    // refuses it and stays closed.
     void notAVideoSaysWhich()
     {
         const QString text = path("notes.mp4");
-        QFile f(text);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("these are notes, not a video\n");
-        f.close();
+        std::ofstream(text.toStdString()) << "these are notes, not a video\n";
         QString why;
         try {
             openFrameSource(text.toStdString());

@@ -2,6 +2,7 @@
 #include "app/coart/Commands.h"
 #include "core/Error.h"
 #include "core/Version.h"
+#include "core/io/FrameHeap.h"
 #include "core/io/PrintableText.h"
 #include "db/SqliteVersion.h"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv)
     // ("File ended prematurely", "moov atom not found") would make it several. A user who wants them sets
     // OPENCV_FFMPEG_LOGLEVEL (FFmpeg's levels: 16 errors, 24 warnings) and this leaves it alone.
     setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0); // AV_LOG_QUIET
+    coart::keepHeapForFrames(); // per-frame buffers stay in the heap (core/io/FrameHeap.h)
     CLI::App app{"coart — co-articulation region analysis for control of 2D characters"};
     app.require_subcommand(1);
     app.set_version_flag("--version",

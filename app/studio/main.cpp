@@ -11,6 +11,7 @@
 //       the training wizard driven with the session folder's clips up to PAGE (ui/wizard/WizardScreenshot.h)
 #include "core/Error.h"
 #include "core/Version.h"
+#include "core/io/FrameHeap.h"
 #include "ui/CharacterEditor.h"
 #include "ui/ClipFramePicker.h"
 #include "ui/DiscretisationEditor.h"
@@ -122,6 +123,7 @@ int main(int argc, char** argv)
         if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--version") ||
             !std::strcmp(argv[i], "-v"))
             setenv("QT_QPA_PLATFORM", "offscreen", 0);
+    coart::keepHeapForFrames(); // per-frame buffers stay in the heap (core/io/FrameHeap.h)
     QApplication app(argc, argv);
     QApplication::setApplicationName("CoArt Studio");
     QApplication::setOrganizationName("CoArt");

@@ -28,6 +28,7 @@ coart_core_module(io
   VideoBackend.h VideoBackend.cpp
   VideoFileBackend.h VideoFileBackend.cpp
   VideoSignature.h
+  FrameHeap.h FrameHeap.cpp
   PngCodec.h PngCodec.cpp
   JpegCodec.h JpegCodec.cpp
   ImageFile.h ImageFile.cpp

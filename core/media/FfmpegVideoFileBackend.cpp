@@ -28,6 +28,7 @@ extern "C" {
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -60,7 +61,10 @@ public:
         release();
         if (api != cv::CAP_ANY && api != cv::CAP_FFMPEG)
             return false;
-        av_log_set_level(AV_LOG_QUIET); // a damaged file is reported once, by the caller, naming it
+        // A damaged file is reported once, by the caller, naming it; FFmpeg's own lines only when asked for with
+        // OPENCV_FFMPEG_LOGLEVEL, as for OpenCV's backend (FFmpeg's levels: 16 errors, 24 warnings).
+        const char* level = std::getenv("OPENCV_FFMPEG_LOGLEVEL");
+        av_log_set_level(level && *level ? std::atoi(level) : AV_LOG_QUIET);
         AVFormatContext* input = nullptr;
         if (avformat_open_input(&input, name.c_str(), nullptr, nullptr) < 0)
             return false;
