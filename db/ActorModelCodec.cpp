@@ -111,6 +111,28 @@ public:
         return rm;
     }
 
+    // The mouth's calibration (issue 28), optional: absent, the model has none and analysis keeps the
+    // appearance-only levels, as for every model trained before it existed.
+    MouthCalibration mouthCalibration(const json& mj, const FaceTemplate& t) const
+    {
+        MouthCalibration c;
+        if (!mj.contains("mouth_opening") || mj.at("mouth_opening").is_null())
+            return c;
+        const json& oj = mj.at("mouth_opening");
+        const std::string owho = who_ + ", mouth opening";
+        c.rest = jsonField<double>(oj, "rest", owho);
+        c.noise = jsonField<double>(oj, "noise", owho);
+        for (const json& e : jsonArray(oj, "muscles", owho, true)) {
+            const std::string name = jsonField<std::string>(e, "muscle", owho);
+            const int m = t.muscleIndex(name);
+            if (m < 0 || !(isLipsApartMuscle(name) || isJawDropMuscle(name)))
+                throw Error(owho + ": " + inQuotes(name) + " is not a muscle of the template that opens the mouth");
+            c.muscles.push_back({m, jsonField<double>(e, "full", owho + ", muscle " + inQuotes(name))});
+        }
+        validateMouthCalibration(c, static_cast<int>(t.muscles.size()), owho);
+        return c;
+    }
+
     NormalisationSettings normalisation(const json& nj) const
     {
         NormalisationSettings n;
@@ -231,6 +253,16 @@ EncodedModel encodeActorModel(const ActorModel& m, const std::string& prefix)
             throw Error("cannot encode the neutral reference image");
         normalisation["neutral_reference"] = put(kReferenceBlob, std::move(png));
     }
+    json opening; // null: not calibrated (the markers aligner, models before it existed)
+    if (m.mouthCalibration.calibrated()) {
+        opening = {{"rest", m.mouthCalibration.rest}, {"noise", m.mouthCalibration.noise}, {"muscles", json::array()}};
+        for (const MouthCalibration::Muscle& c : m.mouthCalibration.muscles) {
+            if (c.muscle < 0 || static_cast<std::size_t>(c.muscle) >= m.faceTemplate.muscles.size())
+                throw Error("the mouth opening's muscle index " + std::to_string(c.muscle) + " is not in its template");
+            opening["muscles"].push_back(
+                {{"muscle", m.faceTemplate.muscles[static_cast<std::size_t>(c.muscle)].name}, {"full", c.full}});
+        }
+    }
     out.document = {{"basis", basisKindName(m.basis)},
                     {"template", templateToJson(m.faceTemplate)},
                     {"proposed_template", m.proposedTemplate.regions.empty() ? json() : templateToJson(m.proposedTemplate)},
@@ -238,6 +270,8 @@ EncodedModel encodeActorModel(const ActorModel& m, const std::string& prefix)
                     {"training", m.trainingParameters.is_null() ? json::object() : m.trainingParameters},
                     {"report", m.report.is_null() ? json::object() : m.report},
                     {"regions", regions}};
+    if (!opening.is_null())
+        out.document["mouth_opening"] = opening;
     return out;
 }
 
@@ -258,6 +292,7 @@ ActorModel decodeActorModel(const nlohmann::json& mj, const BlobSource& blobs, c
     if (mj.contains("proposed_template") && !mj.at("proposed_template").is_null())
         m.proposedTemplate = templateFromJson(mj.at("proposed_template"), who + " proposed template");
     m.normalisation = decoder.normalisation(mj.value("normalisation", json()));
+    m.mouthCalibration = decoder.mouthCalibration(mj, m.faceTemplate);
     m.trainingParameters = mj.value("training", json::object());
     m.report = mj.value("report", json::object());
     const json& regions = jsonArray(mj, "regions", who, true);

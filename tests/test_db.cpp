@@ -349,7 +349,9 @@ private slots:
         m.normalisation.reference = cv::Mat(200, 160, CV_8UC1);
         cv::randu(m.normalisation.reference, 0, 256);
         m.report = {{"accuracy", 0.5}, {"weak", {"smile"}}};
+        m.mouthCalibration = {0.05, 0.01, {{16, 0.40}, {17, 0.42}, {18, 0.5}}}; // lips-apart-left/-right, jaw-drop
         const EncodedModel original = encodeActorModel(m);
+        QVERIFY(original.document.contains("mouth_opening"));
         const auto same = [](const EncodedModel& a, const EncodedModel& b, const std::string& prefix) {
             if (a.document.dump() != b.document.dump())
                 return QString::fromStdString("documents differ:\n" + a.document.dump().substr(0, 300) + "\n" +
@@ -401,6 +403,53 @@ private slots:
         importActorPack(other, in(dir, "ann.zip"));
         why = same(original, encodeActorModel(other.models().load(other.models().list().at(0).id)), "");
         QVERIFY2(why.isEmpty(), qPrintable("through the pack: " + why));
+    }
+
+    // The mouth's calibration (issue 28) is an optional field of the model's document: a model without it (the
+    // markers aligner, every model trained before it existed) has none and reads back without, a calibrated one
+    // comes back value for value, and a damaged one is refused with the model and what is wrong.
+    void mouthCalibrationOfOlderModels()
+    {
+        ActorModel m = testing::toyActorModel("ann", 12, 5);
+        const EncodedModel plain = encodeActorModel(m);
+        QVERIFY(!plain.document.contains("mouth_opening"));
+        const BlobSource blobs{[&](const std::string& name, const std::string&) {
+                                   for (const NamedBlob& b : plain.blobs)
+                                       if (b.name == name)
+                                           return b.bytes;
+                                   return std::vector<std::uint8_t>();
+                               },
+                               [](const std::string& name, const std::string&) { return "blob " + name; }};
+        QVERIFY(!decodeActorModel(plain.document, blobs, "ann", "m").mouthCalibration.calibrated());
+        nlohmann::json calibrated = plain.document;
+        calibrated["mouth_opening"] = {{"rest", 0.04}, {"noise", 0.006},
+                                       {"muscles", {{{"muscle", "lips-apart-left"}, {"full", 0.3}},
+                                                    {{"muscle", "jaw-drop"}, {"full", 0.35}}}}};
+        const MouthCalibration back = decodeActorModel(calibrated, blobs, "ann", "m").mouthCalibration;
+        QCOMPARE(back.rest, 0.04);
+        QCOMPARE(back.noise, 0.006);
+        QCOMPARE(back.muscles.size(), std::size_t(2));
+        QCOMPARE(back.muscles[0].muscle, m.faceTemplate.muscleIndex("lips-apart-left"));
+        QCOMPARE(back.muscles[1].full, 0.35);
+        const auto damaged = [&](const char* key, nlohmann::json value, std::initializer_list<std::string> parts) {
+            nlohmann::json d = calibrated;
+            if (std::string(key) == "muscle")
+                d["mouth_opening"]["muscles"][0]["muscle"] = value;
+            else if (std::string(key) == "full")
+                d["mouth_opening"]["muscles"][1]["full"] = value;
+            else
+                d["mouth_opening"][key] = value;
+            return expectError([&] { decodeActorModel(d, blobs, "ann", "model \"m\""); }, parts);
+        };
+        QVERIFY2(damaged("muscle", "smile", {"model \"m\", mouth opening", "\"smile\""}).isEmpty(), "");
+        QVERIFY2(damaged("muscle", "mentalis", {"mouth opening", "not a muscle of the template that opens the mouth"}).isEmpty(), "");
+        QVERIFY2(damaged("full", 0.05, {"mouth opening", "not above the rest"}).isEmpty(), "");
+        QVERIFY2(damaged("noise", -1, {"mouth opening", "noise"}).isEmpty(), "");
+        QVERIFY2(damaged("rest", "wide", {"mouth opening", "\"rest\" has the wrong type"}).isEmpty(), "");
+        QVERIFY2(damaged("muscles", nlohmann::json::array(), {"mouth opening", "non-empty array"}).isEmpty(), "");
+        // The encoder refuses a calibration whose muscle is not in the model's template (one built by hand).
+        m.mouthCalibration = {0.04, 0.006, {{99, 0.3}}};
+        QVERIFY2(expectError([&] { encodeActorModel(m); }, {"mouth opening", "99"}).isEmpty(), "");
     }
 
     // One codec per character (core/render/CharacterCodec.h): the store's document and images and the character

@@ -2,10 +2,13 @@
 // the actor blinks, glances, breathes and talks in the clips of other gestures, as a real actor does, and a
 // clip of one gesture must not take away what another clip taught. One session (markers, so the aligner is the
 // truth's), trained with and without a mouth clip that carries a blink, analysed on an unseen talking
-// performance of the same identity; the behaviours are asserted, never timings.
+// performance of the same identity; and the same session recorded without markers, trained with the landmarks
+// aligner (whose calibrated mouth opening drives the lips, core/analyze/OpeningFusion.h), analysed on the same
+// performance without markers. The behaviours are asserted, never timings.
 #include "core/analyze/BehaviourMetrics.h"
 #include "core/analyze/StreamAnalyzer.h"
 #include "core/model/FaceTemplate.h"
+#include "core/model/MouthCalibration.h"
 #include "core/synth/FaceRenderer.h"
 #include "core/synth/PerformanceGenerator.h"
 #include "core/synth/SessionGenerator.h"
@@ -34,6 +37,26 @@ const nlohmann::json* eyelidEntry(const ActorModel& m, const char* region)
     return nullptr;
 }
 
+// The mean predicted lips-apart over the frames whose true lips are closed (< 0.05), half open (< 0.25) and open.
+struct LipsByTruth {
+    double mean[3] = {0, 0, 0};
+    int frames[3] = {0, 0, 0};
+};
+
+LipsByTruth lipsByTruth(const std::vector<std::vector<double>>& levels, const std::vector<std::vector<double>>& truth)
+{
+    LipsByTruth b;
+    for (std::size_t f = 0; f < truth.size(); ++f) {
+        const double open = (truth[f][16] + truth[f][17]) / 2;
+        const int bin = open < 0.05 ? 0 : open < 0.25 ? 1 : 2;
+        b.mean[bin] += (levels[f][16] + levels[f][17]) / 2;
+        ++b.frames[bin];
+    }
+    for (int i = 0; i < 3; ++i)
+        b.mean[i] /= std::max(1, b.frames[i]);
+    return b;
+}
+
 double gateOf(const ActorModel& m, const char* region)
 {
     const FaceTemplate& t = m.faceTemplate;
@@ -54,14 +77,38 @@ class TestNatural : public QObject {
     ActorModel all_, without_;
     std::string blinkingClip_;
     BehaviourMetrics allBehaviour_, withoutBehaviour_;
+    // Markerless: the session and the performance without the head frame's markers, the landmarks aligner.
+    QTemporaryDir markerlessDir_;
+    std::vector<cv::Mat> markerlessRendered_;
+    std::vector<std::vector<double>> markerlessTruth_, markerlessLevels_;
+    ActorModel markerless_;
+    BehaviourMetrics markerlessBehaviour_;
 
-    std::vector<std::vector<double>> analyse(const ActorModel& model) const
+    static std::vector<std::vector<double>> analyse(const ActorModel& model, const std::vector<cv::Mat>& frames)
     {
         StreamAnalyzer a(model);
         std::vector<std::vector<double>> out;
-        for (std::size_t f = 0; f < rendered_.size(); ++f)
-            out.push_back(a.push(rendered_[f], double(f) / 30).analysis.levels);
+        for (std::size_t f = 0; f < frames.size(); ++f)
+            out.push_back(a.push(frames[f], double(f) / 30).analysis.levels);
         return out;
+    }
+    std::vector<std::vector<double>> analyse(const ActorModel& model) const { return analyse(model, rendered_); }
+
+    static void render(const PerformanceOptions& po, std::vector<cv::Mat>& frames, std::vector<std::vector<double>>& truth)
+    {
+        const FaceRenderer renderer(makeIdentity(po.identity), po.size);
+        for (const SynthFrame& f : planPerformance(po)) {
+            frames.push_back(renderer.render(f));
+            truth.emplace_back(f.levels.begin(), f.levels.end());
+        }
+    }
+
+    static void logBehaviour(const char* what, const BehaviourMetrics& b)
+    {
+        qInfo("%s: %d blinks, both eyes on %d, any on %d, level at closure %.2f; talking %d frames, smile mean %.3f "
+              "max %.2f, lips seen open on %d of %d; lips-apart r %.2f, jaw r %.2f",
+              what, b.blinks.blinks, b.blinks.bothEyes, b.blinks.anyEye, b.blinks.levelAtClosure, b.talking.frames,
+              b.talking.smileMean, b.talking.smileMax, b.talking.openSeen, b.talking.open, b.lipsApartR, b.jawDropR);
     }
 
     ActorModel train(const std::vector<TrainingClip>& clips) const
@@ -110,12 +157,7 @@ private slots:
         po.seconds = 24;
         po.markers = true;
         po.talk = true;
-        performance_ = planPerformance(po);
-        const FaceRenderer renderer(makeIdentity(kIdentity), po.size);
-        for (const SynthFrame& f : performance_) {
-            rendered_.push_back(renderer.render(f));
-            truth_.emplace_back(f.levels.begin(), f.levels.end());
-        }
+        render(po, rendered_, truth_);
 
         all_ = train(clips_);
         std::vector<TrainingClip> fewer;
@@ -125,13 +167,28 @@ private slots:
         without_ = train(fewer);
         allBehaviour_ = evaluateBehaviour(all_.faceTemplate, analyse(all_), truth_);
         withoutBehaviour_ = evaluateBehaviour(without_.faceTemplate, analyse(without_), truth_);
-        for (const auto* b : {&withoutBehaviour_, &allBehaviour_})
-            qInfo("%s: %d blinks, both eyes on %d, any on %d, level at closure %.2f; talking %d frames, smile mean "
-                  "%.3f max %.2f, lips seen open on %d of %d; lips-apart r %.2f, jaw r %.2f",
-                  b == &allBehaviour_ ? "all clips" : ("without " + blinkingClip_).c_str(), b->blinks.blinks,
-                  b->blinks.bothEyes, b->blinks.anyEye, b->blinks.levelAtClosure, b->talking.frames,
-                  b->talking.smileMean, b->talking.smileMax, b->talking.openSeen, b->talking.open, b->lipsApartR,
-                  b->jawDropR);
+        logBehaviour(("without " + blinkingClip_).c_str(), withoutBehaviour_);
+        logBehaviour("all clips", allBehaviour_);
+
+        QVERIFY(markerlessDir_.isValid());
+        so.markers = false;
+        SessionLoadOptions lo;
+        lo.aligner = "landmarks";
+        cv::Mat reference;
+        const std::vector<TrainingClip> markerlessClips = loadSession(
+            generateSession(so, markerlessDir_.path().toStdString()), defaultTemplate(), lo, nullptr, {}, &reference);
+        ActorTrainingOptions o;
+        o.crossValidationFolds = 0;
+        o.proposeRegions = false;
+        o.normalisation = normalisationOf(lo);
+        o.normalisation.reference = reference;
+        markerless_ = trainActor("natural", defaultTemplate(), markerlessClips, o);
+        po.markers = false;
+        render(po, markerlessRendered_, markerlessTruth_);
+        markerlessLevels_ = analyse(markerless_, markerlessRendered_);
+        markerlessBehaviour_ = evaluateBehaviour(markerless_.faceTemplate, markerlessLevels_, markerlessTruth_);
+        logBehaviour("markerless", markerlessBehaviour_);
+        qInfo("markerless mouth opening: %s", markerless_.report["mouth_opening"].dump().c_str());
     }
 
     void aBlinkInAMouthClipDoesNotSilenceTheEyes()
@@ -180,20 +237,38 @@ private slots:
     {
         // The lips' level follows the opening of the performer's mouth: it grows from closed to half open to
         // open lips (the truth's lips-apart in thirds), and goes with it frame by frame.
-        double sum[3] = {0, 0, 0};
-        int n[3] = {0, 0, 0};
-        const std::vector<std::vector<double>> levels = analyse(all_);
-        for (std::size_t f = 0; f < truth_.size(); ++f) {
-            const double open = (truth_[f][16] + truth_[f][17]) / 2;
-            const int bin = open < 0.05 ? 0 : open < 0.25 ? 1 : 2;
-            sum[bin] += (levels[f][16] + levels[f][17]) / 2;
-            ++n[bin];
-        }
-        QVERIFY(n[0] > 30 && n[1] > 30 && n[2] > 30);
-        qInfo("lips-apart read %.3f / %.3f / %.3f on closed / half-open / open lips", sum[0] / n[0], sum[1] / n[1],
-              sum[2] / n[2]);
-        QVERIFY(sum[0] / n[0] < sum[1] / n[1] && sum[1] / n[1] < sum[2] / n[2]);
+        const LipsByTruth b = lipsByTruth(analyse(all_), truth_);
+        QVERIFY(b.frames[0] > 30 && b.frames[1] > 30 && b.frames[2] > 30);
+        qInfo("lips-apart read %.3f / %.3f / %.3f on closed / half-open / open lips", b.mean[0], b.mean[1], b.mean[2]);
+        QVERIFY(b.mean[0] < b.mean[1] && b.mean[1] < b.mean[2]);
         QVERIFY2(allBehaviour_.lipsApartR >= 0.5, qPrintable(QString::number(allBehaviour_.lipsApartR)));
+        // The markers give no landmarks: no calibrated opening, the paper's appearance-only levels.
+        QVERIFY(!all_.mouthCalibration.calibrated());
+    }
+
+    void markerlessLipsFollowTheLips()
+    {
+        // Markerless, the appearance alone read nothing in the mouth and the chin of a natural session (every
+        // lips-apart, jaw-drop and speech entry under its gate, docs/natural-footage.md). The landmarks' inner-lip
+        // opening, calibrated on the neutral clip and the mouth-open gesture, drives the lips and the jaw: they
+        // rise with the truth, the character talks while the performer talks, and it does not smile.
+        const MouthCalibration& c = markerless_.mouthCalibration;
+        QVERIFY(c.calibrated());
+        const FaceTemplate& t = markerless_.faceTemplate;
+        for (const char* m : {"lips-apart-left", "lips-apart-right", "jaw-drop"})
+            QVERIFY2(c.find(t.muscleIndex(m)), m);
+        const LipsByTruth b = lipsByTruth(markerlessLevels_, markerlessTruth_);
+        qInfo("markerless lips-apart read %.3f / %.3f / %.3f on closed / half-open / open lips", b.mean[0], b.mean[1],
+              b.mean[2]);
+        QVERIFY(b.frames[0] > 30 && b.frames[1] > 30 && b.frames[2] > 30);
+        QVERIFY(b.mean[0] < 0.05);
+        QVERIFY(b.mean[0] < b.mean[1] && b.mean[1] < b.mean[2]);
+        const BehaviourMetrics& m = markerlessBehaviour_;
+        QVERIFY2(m.lipsApartR >= 0.8 && m.jawDropR >= 0.8,
+                 qPrintable(QString("lips r %1, jaw r %2").arg(m.lipsApartR).arg(m.jawDropR)));
+        QVERIFY2(m.talking.openSeen >= m.talking.open * 8 / 10,
+                 qPrintable(QString("%1 of %2").arg(m.talking.openSeen).arg(m.talking.open)));
+        QVERIFY2(m.talking.smileMean <= 0.03, qPrintable(QString::number(m.talking.smileMean)));
     }
 };
 

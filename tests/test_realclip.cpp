@@ -16,6 +16,7 @@
 // her eyes shut and a frown, hands over her face, then a laugh with a quick blink, her eyes closing at the end) is
 // trained from ranges marked in it with `coart session`, as a user would: what the eyes do on frames no range
 // covers is the test.
+#include "core/analyze/BehaviourMetrics.h"
 #include "core/model/FrameRange.h"
 #include "tests/support/CoartProcess.h"
 #include "tests/support/CsvTable.h"
@@ -75,6 +76,7 @@ struct PexelsTraining {
     QString project;
     std::map<QString, double> peak;
     std::map<QString, coart::FrameRange> trained;
+    QJsonObject report; ///< `coart train --json`'s
 };
 
 PexelsTraining trainPexels(const QTemporaryDir& dir, const char* eyeRange)
@@ -106,7 +108,8 @@ PexelsTraining trainPexels(const QTemporaryDir& dir, const char* eyeRange)
                                  "--aligner", "landmarks", "--json", "--folds", "0"});
     t.code = train.code;
     t.err = train.err;
-    for (const auto& r : QJsonDocument::fromJson(train.out).object()["regions"].toArray())
+    t.report = QJsonDocument::fromJson(train.out).object();
+    for (const auto& r : t.report["regions"].toArray())
         for (const auto& e : r.toObject()["entries"].toArray()) {
             const QJsonObject o = e.toObject();
             const QString entry = o["entry"].toString();
@@ -266,7 +269,13 @@ private slots:
         };
         QCOMPARE(maxOver("eyelid-left", t.trained.at("eyelid-left")), 0.0);
         QCOMPARE(maxOver("eyelid-right", t.trained.at("eyelid-right")), 0.0);
-        QCOMPARE(maxOver("jaw-drop", t.trained.at("jaw-drop")), 0.0);
+        // The jaw's appearance stays under its gate too, but the landmarks' mouth opening drives it (issue 28), and
+        // training says so: on its own training frames the jaw opens.
+        QVERIFY2(t.err.contains("jaw-drop from clip \"mouth-open\" stays below the region's neutral gate (its "
+                                "strongest frame reaches"), t.err.constData());
+        QVERIFY2(t.err.contains("its appearance will never report it, the landmarks' mouth opening will"),
+                 t.err.constData());
+        QVERIFY(maxOver("jaw-drop", t.trained.at("jaw-drop")) > 0.5);
         QVERIFY(maxOver("zygomaticus-major-left", t.trained.at("zygomaticus-major-left")) > 0.5);
         QVERIFY(maxOver("zygomaticus-major-right", t.trained.at("zygomaticus-major-right")) > 0.5);
     }
@@ -331,6 +340,80 @@ private slots:
                  "the laugh's blink reaches one eye of the character only");
         QVERIFY(open.both <= 0.05 * open.frames);
         QVERIFY(open.either <= 0.1 * open.frames);
+    }
+
+    void lipsFollowTheLips()
+    {
+        // Issue 28, "lips follow the lips". Trained with the landmarks aligner, the model calibrates the actress's
+        // inner-lip opening (at rest: the neutral range; open: the widest frame of the laugh's mouth-open gesture)
+        // and analysis reads lips-apart and jaw-drop from it (core/analyze/OpeningFusion.h); the appearance alone
+        // followed the opening with r 0.11 and never read the jaw. The test is the frames no range covers (0-228,
+        // the crying with hands over the face; 283-414, the laugh going on): there the levels must follow the
+        // opening the landmarks measure. This is partly circular — the levels are read from that opening — so what
+        // it checks is the calibration and the fusion: the levels are the opening, clipped at rest (rest + 3 noise
+        // spreads) and at the trained full opening, and smoothed as the mouth is (TemporalFilter), whatever the
+        // region's appearance classifier says; an r of 0.7 (the issue's goal figure) leaves room for the clipping
+        // and the smoothing's lag, and fails when the levels do not come from the opening (0.11 before).
+        const QString video = pexelsClip();
+        if (!QFile::exists(video))
+            QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const PexelsTraining t = trainPexels(dir, "415:471");
+        QVERIFY2(t.code == 0, t.err.constData());
+        const QJsonObject opening = t.report["mouth_opening"].toObject();
+        QStringList calibrated;
+        for (const auto& m : opening["muscles"].toArray()) {
+            calibrated << m.toObject()["muscle"].toString();
+            QCOMPARE(m.toObject()["clip"].toString(), QString("mouth-open"));
+            QVERIFY(m.toObject()["full"].toDouble() > opening["rest"].toDouble() + 3 * opening["noise"].toDouble());
+        }
+        qInfo("mouth opening calibrated: %s", QJsonDocument(opening).toJson(QJsonDocument::Compact).constData());
+        QCOMPARE(calibrated, (QStringList{"lips-apart-left", "lips-apart-right", "jaw-drop"}));
+
+        using coart::test::runCoart;
+        const auto analyze = runCoart({"analyze", t.project, video, "--actor", "wolf", "--out", dir.filePath("c.csv"),
+                                       "--opening", dir.filePath("o.csv")});
+        QVERIFY2(analyze.code == 0, analyze.err.constData());
+        const coart::test::CsvTable o = coart::test::readCsvTable(dir.filePath("o.csv"));
+        const coart::test::CsvTable curves = coart::test::readCsvTable(dir.filePath("c.csv"));
+        QCOMPARE(o.rows.size(), 472);
+        QCOMPARE(curves.rows.size(), 472);
+        struct Agreement {
+            std::vector<double> opening, lips, jaw, smile;
+        };
+        Agreement all, heldOut;
+        int jawFires = 0;
+        for (int f = 0; f < 472; ++f) {
+            if (o.rows[f][o.column["opening"]].isEmpty())
+                continue; // no landmarks on this frame
+            const bool covered = (f >= 229 && f <= 282) || f >= 415;
+            for (Agreement* a : {&all, covered ? nullptr : &heldOut}) {
+                if (!a)
+                    continue;
+                a->opening.push_back(o.value(f, "opening"));
+                a->lips.push_back((o.value(f, "lips-apart-left") + o.value(f, "lips-apart-right")) / 2);
+                a->jaw.push_back(o.value(f, "jaw-drop"));
+                a->smile.push_back(std::max(curves.value(f, "zygomaticus-major-left"),
+                                            curves.value(f, "zygomaticus-major-right")));
+            }
+            jawFires += !covered && o.value(f, "jaw-drop") > 0;
+        }
+        using coart::pearsonR;
+        qInfo("lips against the opening: all %zu frames lips-apart r %.2f, jaw-drop r %.2f; held out %zu frames "
+              "lips-apart r %.2f, jaw-drop r %.2f, jaw-drop above 0 on %d", all.opening.size(),
+              pearsonR(all.lips, all.opening), pearsonR(all.jaw, all.opening), heldOut.opening.size(),
+              pearsonR(heldOut.lips, heldOut.opening), pearsonR(heldOut.jaw, heldOut.opening), jawFires);
+        QVERIFY(heldOut.opening.size() >= 350);
+        QVERIFY(pearsonR(all.lips, all.opening) >= 0.7);
+        QVERIFY(pearsonR(heldOut.lips, heldOut.opening) >= 0.7);
+        QVERIFY(pearsonR(heldOut.jaw, heldOut.opening) >= 0.7);
+        QVERIFY(jawFires > 0);
+        // At rest the lips stay closed: the neutral range reads lips-apart 0 on all but the frames dlib jitters on.
+        int closedAtRest = 0;
+        for (int f = 229; f <= 240; ++f)
+            closedAtRest += o.value(f, "lips-apart-left") == 0 && o.value(f, "lips-apart-right") == 0;
+        QVERIFY2(closedAtRest >= 10, qPrintable(QString::number(closedAtRest)));
     }
 };
 

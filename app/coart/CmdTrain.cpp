@@ -5,6 +5,7 @@
 #include "db/ActorModels.h"
 #include "db/Project.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -63,17 +64,24 @@ void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>
     std::cout << "trained in " << seconds << " s\n";
 }
 
-/// On stderr, with or without --json: each muscle the neutral gate holds even on its own training frames.
-void warnBelowGate(const nlohmann::json& report)
+/// On stderr, with or without --json: each muscle the neutral gate holds even on its own training frames. A muscle
+/// the calibrated mouth opening drives (core/analyze/OpeningFusion.h) is still read, from the landmarks.
+void warnBelowGate(const ActorModel& model)
 {
-    for (const auto& r : report["regions"])
-        for (const auto& e : r.value("entries", nlohmann::json::array()))
-            if (e.contains("peak_over_gate") && e["peak_over_gate"].get<double>() <= 1.0)
-                std::cerr << "warning: " << r["region"].get<std::string>() << ": " << e["entry"].get<std::string>()
-                          << " from clip \"" << e["clip"].get<std::string>() << "\" stays below the region's neutral gate "
-                          << "(its strongest frame reaches " << e["peak_over_gate"].get<double>()
-                          << " of it): analysis will never report it; record a stiller neutral clip or a fuller "
-                          << "gesture\n";
+    for (const auto& r : model.report["regions"])
+        for (const auto& e : r.value("entries", nlohmann::json::array())) {
+            if (!e.contains("peak_over_gate") || e["peak_over_gate"].get<double>() > 1.0)
+                continue;
+            const std::vector<int> muscles = e.value("muscles", std::vector<int>());
+            const bool measured = !muscles.empty() && std::all_of(muscles.begin(), muscles.end(), [&](int m) {
+                return model.mouthCalibration.find(m) != nullptr;
+            });
+            std::cerr << "warning: " << r["region"].get<std::string>() << ": " << e["entry"].get<std::string>()
+                      << " from clip \"" << e["clip"].get<std::string>() << "\" stays below the region's neutral gate "
+                      << "(its strongest frame reaches " << e["peak_over_gate"].get<double>() << " of it): "
+                      << (measured ? "its appearance will never report it, the landmarks' mouth opening will\n"
+                                   : "analysis will never report it; record a stiller neutral clip or a fuller gesture\n");
+        }
 }
 
 } // namespace
@@ -162,7 +170,7 @@ void addTrainCommand(CLI::App& app)
             std::cout << model.report.dump(2) << "\n";
         else
             printReport(model.report, clipReport, seconds);
-        warnBelowGate(model.report);
+        warnBelowGate(model);
     });
 }
 

@@ -37,7 +37,9 @@ double mean(const std::vector<double>& levels, const std::vector<std::size_t>& m
     return muscles.empty() ? 0 : v / double(muscles.size());
 }
 
-double pearson(const std::vector<double>& a, const std::vector<double>& b)
+} // namespace
+
+double pearsonR(const std::vector<double>& a, const std::vector<double>& b)
 {
     if (a.empty())
         return std::numeric_limits<double>::quiet_NaN();
@@ -55,6 +57,8 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b)
     }
     return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : std::numeric_limits<double>::quiet_NaN();
 }
+
+namespace {
 
 // The speech muscles (SpeechGesture.h) of the mouth regions (the lips) and of the chin (the jaw).
 struct SpeechMuscles {
@@ -149,8 +153,8 @@ BehaviourMetrics evaluateBehaviour(const FaceTemplate& t, const std::vector<std:
     }
     if (m.talking.frames)
         m.talking.smileMean /= m.talking.frames;
-    m.lipsApartR = lips.empty() ? 0 : pearson(lipsPredicted, lipsTrue);
-    m.jawDropR = jaw.empty() ? 0 : pearson(jawPredicted, jawTrue);
+    m.lipsApartR = lips.empty() ? 0 : pearsonR(lipsPredicted, lipsTrue);
+    m.jawDropR = jaw.empty() ? 0 : pearsonR(jawPredicted, jawTrue);
     return m;
 }
 
@@ -166,8 +170,8 @@ OpeningAgreement lipsAgainstOpening(const FaceTemplate& t, const std::vector<Cur
         }
     OpeningAgreement a;
     a.frames = static_cast<int>(opening.size());
-    a.lipsR = pearson(lips, opening);
-    a.jawR = pearson(jaw, opening);
+    a.lipsR = pearsonR(lips, opening);
+    a.jawR = pearsonR(jaw, opening);
     return a;
 }
 

@@ -54,6 +54,9 @@ struct OpeningAgreement {
 };
 OpeningAgreement lipsAgainstOpening(const FaceTemplate& t, const std::vector<CurveFrame>& frames);
 
+/// Pearson's r of two curves of the same length; NaN when either is constant or they are empty.
+double pearsonR(const std::vector<double>& a, const std::vector<double>& b);
+
 /// {"blinks": {count, full, both_eyes, any_eye, level_at_closure}, "talking": {frames, smile_mean, smile_max,
 /// smile_frames, open_frames, open_seen}, "lips_apart_r", "jaw_drop_r"} (fractions of the blinks, open_seen a
 /// fraction of open_frames; r null when undefined).

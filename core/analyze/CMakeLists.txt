@@ -3,9 +3,9 @@
 coart_core_module(analyze DEPS io lipsync model face SOURCES
   CoarticulationSeparation.h CoarticulationSeparation.cpp
   FrameAnalyzer.h FrameAnalyzer.cpp
+  OpeningFusion.h OpeningFusion.cpp
   Evaluation.h Evaluation.cpp
   BehaviourMetrics.h BehaviourMetrics.cpp
-  MouthOpening.h MouthOpening.cpp
   TemporalFilter.h TemporalFilter.cpp
   Curves.h Curves.cpp
   OpenFaceCsv.h OpenFaceCsv.cpp

@@ -1,6 +1,7 @@
 #include "core/analyze/FrameAnalyzer.h"
 
 #include "core/Error.h"
+#include "core/analyze/OpeningFusion.h"
 #include "core/io/EnumNames.h"
 #include "core/model/RegionMask.h"
 
@@ -35,6 +36,8 @@ FrameAnalyzer::FrameAnalyzer(ActorModel model, SeparationMode mode, LevelRule le
                     throw Error("region \"" + rm.region + "\": entry \"" + e.name + "\" names unknown muscle " +
                                 std::to_string(m));
     }
+    validateMouthCalibration(model_.mouthCalibration, static_cast<int>(t.muscles.size()),
+                             "actor \"" + model_.actor + "\"");
     partners_.assign(t.muscles.size(), std::vector<bool>(t.muscles.size(), false));
     for (const Gesture& g : t.gestures)
         for (int m : g.muscles)
@@ -54,7 +57,7 @@ FrameAnalysis FrameAnalyzer::neutral() const
     return a;
 }
 
-FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
+FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised, double mouthOpening) const
 {
     FrameAnalysis a = neutral();
     Eigen::VectorXd x;
@@ -76,6 +79,7 @@ FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
     }
     if (!nearGate.empty())
         readPartners(nearGate, a);
+    followMouthOpening(model_, mouthOpening, a);
     return a;
 }
 

@@ -1,7 +1,7 @@
 #include "core/analyze/StreamAnalyzer.h"
 
 #include "core/Error.h"
-#include "core/analyze/MouthOpening.h"
+#include "core/face/MouthOpening.h"
 #include "core/io/FrameSource.h"
 
 #include <chrono>
@@ -61,9 +61,9 @@ CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* 
         // Hold the last pose; never classify garbage.
         out.analysis = filter_.lost();
     } else {
-        const FrameAnalysis raw = analyzer_.analyze(face.normalised);
-        out.analysis = options_.smooth ? filter_.update(raw) : raw;
         out.mouthOpening = innerLipOpening(face.points);
+        const FrameAnalysis raw = analyzer_.analyze(face.normalised, out.mouthOpening);
+        out.analysis = options_.smooth ? filter_.update(raw) : raw;
     }
     if (times)
         *times = {ms(start, alignedAt), ms(alignedAt, Clock::now())};

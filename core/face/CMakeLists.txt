@@ -11,4 +11,5 @@ coart_core_module(face DEPS io model PRIVATE_LIBS dlib::dlib opencv_video SOURCE
   Lighting.h Lighting.cpp
   OneEuroFilter.h OneEuroFilter.cpp
   Transform2D.h Transform2D.cpp
-  FramingHints.h FramingHints.cpp)
+  FramingHints.h FramingHints.cpp
+  MouthOpening.h MouthOpening.cpp)

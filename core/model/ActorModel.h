@@ -3,6 +3,7 @@
 // the masks actually used, the normalisation settings (aligner, lighting, canonical size) and one RegionModel per
 // region. Stored in the project file as versioned blobs (db/), produced by core/train, consumed by core/analyze.
 #include "core/model/FaceTemplate.h"
+#include "core/model/MouthCalibration.h"
 #include "core/model/RegionModel.h"
 
 #include <nlohmann/json.hpp>
@@ -38,6 +39,10 @@ struct ActorModel {
     /// Region masks proposed from the actor's own difference images (§3), for the studio to review and merge;
     /// empty regions when no proposal was made. Training uses faceTemplate, which may be this proposal.
     FaceTemplate proposedTemplate;
+    /// Landmarks aligner: the actor's inner-lip opening at rest and at the full actuation of each muscle that opens
+    /// the mouth, calibrated in training; analysis reads those muscles from it (core/analyze/OpeningFusion.h).
+    /// Empty for the markers aligner and for models trained before issue 28's "lips follow the lips".
+    MouthCalibration mouthCalibration;
 };
 
 } // namespace coart

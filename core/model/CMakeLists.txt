@@ -14,5 +14,6 @@ coart_core_module(model DEPS io SOURCES
   SessionBuilder.h SessionBuilder.cpp
   TruthCsv.h TruthCsv.cpp
   TransformSmoothing.h TransformSmoothing.cpp
+  MouthCalibration.h MouthCalibration.cpp
   ActorModel.h
   FrameRange.h)

@@ -8,6 +8,7 @@
 #include "core/model/SpeechGesture.h"
 #include "core/train/CrossValidation.h"
 #include "core/train/IncidentalMotion.h"
+#include "core/train/OpeningCalibration.h"
 #include "core/train/SpeechSamples.h"
 
 #include <algorithm>
@@ -295,6 +296,8 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             throw Error("clip \"" + c.name + "\": no frames");
         if (!c.found.empty() && c.found.size() != c.frames.size())
             throw Error("clip \"" + c.name + "\": found flags do not match the frames");
+        if (!c.mouthOpening.empty() && c.mouthOpening.size() != c.frames.size())
+            throw Error("clip \"" + c.name + "\": mouth openings do not match the frames");
         if (!c.found.empty() && std::none_of(c.found.begin(), c.found.end(), [](bool b) { return b; }))
             throw Error("clip \"" + c.name + "\": the face was not found in any frame");
         anyNeutral = anyNeutral || c.gesture == "neutral";
@@ -350,6 +353,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
     json regionsReport = json::array();
     json untrainedRegions = json::array();
     json incidental = json::array(); // frames in which a region moved on its own in a clip that does not train it
+    std::vector<TrainedFrames> trainedFrames; // what each entry was trained on, for the mouth's calibration
 
     const double regionShare = 1.0 / double(t.regions.size());
     for (std::size_t j = 0; j < t.regions.size(); ++j) {
@@ -382,8 +386,10 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             const std::vector<int> muscles = intersect(c.muscles, region.muscles);
             if (muscles.empty())
                 continue;
+            const auto clipIndex = static_cast<std::size_t>(&c - clips.data());
             if (c.gesture == kSpeechGesture) {
                 speech.push_back(&c);
+                trainedFrames.push_back({clipIndex, {0, static_cast<int>(c.frames.size()) - 1}, muscles});
                 continue;
             }
             const ClipSamples s = sampleClip(c, sampler);
@@ -416,6 +422,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             for (std::size_t i = 0; i < cols.size(); ++i)
                 entry.samples.col(static_cast<Eigen::Index>(i)) = s.X.col(cols[i]);
             set.entries.push_back(std::move(entry));
+            trainedFrames.push_back({clipIndex, range, muscles});
             entriesReport.push_back({{"entry", set.entries.back().name},
                                      {"clip", c.name},
                                      {"muscles", muscles},
@@ -496,6 +503,10 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
         regionsReport.push_back(r);
     }
 
+    // The lips measured on the landmarks (issue 28), calibrated on the frames the mouth's entries were trained on.
+    const OpeningCalibrationResult opening = calibrateOpening(t, clips, trainedFrames);
+    model.mouthCalibration = opening.calibration;
+
     // Summary over regions, each figure weighted by the frames it counts.
     json summary = json::object();
     for (const char* key : {"cross_validation", "cross_validation_ica", "cross_validation_pca"})
@@ -507,6 +518,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
                     {"proposed_regions", proposalReport},
                     {"untrained_regions", untrainedRegions},
                     {"incidental_motion", incidental},
+                    {"mouth_opening", opening.report},
                     {"trained_on", o.useProposedRegions ? "proposed regions" : "template regions"}};
     report(1.0, "done");
     return model;

@@ -27,6 +27,9 @@ struct TrainingClip {
     std::vector<bool> found;     ///< per frame: the aligner found the face (empty: all found)
     std::vector<cv::Mat> canonical; ///< optional: the 8-bit canonical frames before lighting (for video characters)
     std::optional<FrameRange> range; ///< a bounded range given by the user or the manifest (overrides detection)
+    /// Optional, per frame: the landmarks' inner-lip opening (core/face/MouthOpening.h; NaN where not measured).
+    /// Empty with the markers aligner; with it, training calibrates the mouth (core/train/OpeningCalibration.h).
+    std::vector<double> mouthOpening;
 };
 
 struct ActorTrainingOptions {

@@ -6,6 +6,7 @@ coart_core_module(train DEPS io model face SOURCES
   BoundedGesture.h BoundedGesture.cpp
   IncidentalMotion.h IncidentalMotion.cpp
   SpeechSamples.h SpeechSamples.cpp
+  OpeningCalibration.h OpeningCalibration.cpp
   CrossValidation.h CrossValidation.cpp
   ActorTrainer.h ActorTrainer.cpp
   RoiProposal.h RoiProposal.cpp

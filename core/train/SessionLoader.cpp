@@ -1,10 +1,13 @@
 #include "core/train/SessionLoader.h"
 
 #include "core/Error.h"
+#include "core/face/MouthOpening.h"
 #include "core/face/NeutralReference.h"
 #include "core/io/FrameSource.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace coart {
 
@@ -47,7 +50,10 @@ TrainingClip loadClip(const SessionManifest& manifest, const SessionClip& sc, co
         clip.frames.push_back(face.lost ? cv::Mat(cv::Mat1f::zeros(t.canonicalSize)) : face.normalised);
         if (keepCanonical)
             clip.canonical.push_back(face.lost ? cv::Mat() : face.canonical);
+        clip.mouthOpening.push_back(face.lost ? std::numeric_limits<double>::quiet_NaN() : innerLipOpening(face.points));
     }
+    if (std::none_of(clip.mouthOpening.begin(), clip.mouthOpening.end(), [](double o) { return std::isfinite(o); }))
+        clip.mouthOpening.clear(); // an aligner without landmarks (the markers)
     if (clip.frames.empty())
         throw Error(who + ": " + manifest.clipPath(sc).string() + " has no frames");
     if (rep.found == 0)

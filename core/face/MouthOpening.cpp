@@ -1,4 +1,4 @@
-#include "core/analyze/MouthOpening.h"
+#include "core/face/MouthOpening.h"
 
 #include <cmath>
 #include <limits>

@@ -1,0 +1,41 @@
+#pragma once
+// MouthCalibration — the actor's own mouth opening, measured on the 68 landmarks (core/face/MouthOpening.h) and
+// calibrated in training (core/train/OpeningCalibration.h): the inner-lip opening at rest (the neutral clip) and,
+// per muscle that opens the mouth (lips apart, jaw drop), the opening at that muscle's full actuation (the widest
+// frame of its trained gesture). Analysis then reads those muscles' levels from the opening of each frame
+// (core/analyze/OpeningFusion.h), beyond the paper's appearance-only levels: a direct observation of the lips,
+// which the landmarks aligner gives on every frame. Empty for the markers aligner and for models trained before
+// it existed, which keep the paper's appearance-only levels.
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace coart {
+
+struct MouthCalibration {
+    /// A muscle of the template (lips-apart-*, jaw-drop) and the opening at its full actuation.
+    struct Muscle {
+        int muscle = -1;
+        double full = 0;
+    };
+    double rest = std::numeric_limits<double>::quiet_NaN(); ///< median opening of the neutral clip
+    double noise = 0;            ///< robust spread of the opening over the neutral clip (1.4826 MAD, floored)
+    std::vector<Muscle> muscles; ///< the calibrated muscles; empty: no calibration
+
+    bool calibrated() const { return !muscles.empty(); }
+    /// The calibrated entry of `muscle`, or null.
+    const Muscle* find(int muscle) const;
+    /// The level of `m` at `opening`: 0 up to the rest's noise band (rest + kRestBand·noise), 1 from m.full on,
+    /// linear between. NaN when `opening` is not finite (no landmarks on that frame).
+    double level(const Muscle& m, double opening) const;
+};
+
+/// How many noise spreads above the rest opening the lips count as apart: the neutral clip's own frames stay
+/// below it (a Gaussian's 3σ, and real lips at rest move less than that between frames).
+inline constexpr double kRestBand = 3.0;
+
+/// Throws coart::Error naming what is wrong (`who` begins the message): a rest or noise that is not finite or
+/// negative, a muscle index outside `muscleCount`, a muscle twice, a full opening not above the rest band.
+void validateMouthCalibration(const MouthCalibration& c, int muscleCount, const std::string& who);
+
+} // namespace coart

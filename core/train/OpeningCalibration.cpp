@@ -1,0 +1,127 @@
+#include "core/train/OpeningCalibration.h"
+
+#include "core/model/SpeechGesture.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coart {
+
+namespace {
+
+// An opening is the inner-lip gap over the eye distance: dlib's points on a still face move it by about 0.005, so
+// a neutral clip that is stiller than that (a synthetic one, a photograph) still gets this much noise.
+constexpr double kNoiseFloor = 0.005;
+constexpr int kMinNeutralFrames = 3;
+
+double median(std::vector<double> v)
+{
+    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+double quantile(std::vector<double> v, double q)
+{
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
+}
+
+bool usable(const TrainingClip& c, std::size_t f)
+{
+    return f < c.mouthOpening.size() && std::isfinite(c.mouthOpening[f]) && (c.found.empty() || c.found[f]);
+}
+
+// The widest opening over a bounded range, each frame the median of itself and its neighbours in the range.
+double widestOver(const TrainingClip& c, FrameRange r)
+{
+    double widest = -1;
+    for (int f = r.first; f <= r.last; ++f) {
+        std::vector<double> near;
+        for (int g = std::max(r.first, f - 1); g <= std::min(r.last, f + 1); ++g)
+            if (usable(c, static_cast<std::size_t>(g)))
+                near.push_back(c.mouthOpening[static_cast<std::size_t>(g)]);
+        if (!near.empty())
+            widest = std::max(widest, median(near));
+    }
+    return widest;
+}
+
+bool opensTheMouth(const FaceTemplate& t, int m)
+{
+    const std::string& name = t.muscles[static_cast<std::size_t>(m)].name;
+    return isLipsApartMuscle(name) || isJawDropMuscle(name);
+}
+
+} // namespace
+
+OpeningCalibrationResult calibrateOpening(const FaceTemplate& t, const std::vector<TrainingClip>& clips,
+                                          const std::vector<TrainedFrames>& trained)
+{
+    OpeningCalibrationResult out;
+    std::vector<double> rest;
+    for (const TrainingClip& c : clips)
+        if (c.gesture == "neutral")
+            for (std::size_t f = 0; f < c.frames.size(); ++f)
+                if (usable(c, f))
+                    rest.push_back(c.mouthOpening[f]);
+    if (rest.size() < static_cast<std::size_t>(kMinNeutralFrames)) {
+        out.report = {{"not_calibrated", rest.empty() ? "the aligner gives no landmarks to measure the lips on"
+                                                      : "fewer than 3 neutral frames with landmarks"}};
+        return out;
+    }
+    MouthCalibration& cal = out.calibration;
+    cal.rest = median(rest);
+    std::vector<double> deviation;
+    for (double o : rest)
+        deviation.push_back(std::abs(o - cal.rest));
+    cal.noise = std::max(kNoiseFloor, 1.4826 * median(deviation));
+    const double closed = cal.rest + kRestBand * cal.noise;
+    nlohmann::json muscles = nlohmann::json::array(), skipped = nlohmann::json::array();
+    for (int m = 0; m < static_cast<int>(t.muscles.size()); ++m) {
+        if (!opensTheMouth(t, m))
+            continue;
+        double full = -1, speech = -1;
+        std::string from;
+        for (const TrainedFrames& e : trained) {
+            if (std::find(e.muscles.begin(), e.muscles.end(), m) == e.muscles.end() || e.clip >= clips.size())
+                continue;
+            const TrainingClip& c = clips[e.clip];
+            if (c.gesture == kSpeechGesture) {
+                std::vector<double> o;
+                for (std::size_t f = 0; f < c.frames.size(); ++f)
+                    if (usable(c, f))
+                        o.push_back(c.mouthOpening[f]);
+                if (!o.empty() && quantile(o, 0.95) > speech)
+                    speech = quantile(o, 0.95);
+            } else if (const double w = widestOver(c, e.range); w > full) {
+                full = w;
+                from = c.name;
+            }
+        }
+        if (full < 0 && speech >= 0) {
+            full = speech;
+            from = kSpeechGesture;
+        }
+        const std::string& name = t.muscles[static_cast<std::size_t>(m)].name;
+        if (full < 0)
+            continue; // the session does not train it
+        if (!(full > closed)) {
+            skipped.push_back({{"muscle", name}, {"full", full},
+                               {"reason", "its widest trained frame does not open the lips past their rest"}});
+            continue;
+        }
+        cal.muscles.push_back({m, full});
+        muscles.push_back({{"muscle", name}, {"full", full}, {"clip", from}});
+    }
+    out.report = {{"rest", cal.rest}, {"noise", cal.noise}, {"muscles", muscles}};
+    if (!skipped.empty())
+        out.report["skipped"] = skipped;
+    if (!cal.calibrated()) {
+        out.report["not_calibrated"] = "no trained gesture opens the mouth past its rest";
+        cal = MouthCalibration{};
+    }
+    return out;
+}
+
+} // namespace coart

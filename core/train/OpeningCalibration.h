@@ -1,0 +1,39 @@
+#pragma once
+// OpeningCalibration — training's calibration of the actor's mouth opening (core/model/MouthCalibration.h): the
+// landmarks' inner-lip opening (core/face/MouthOpening.h) of every training frame against what the session says
+// the mouth does there. At rest: the neutral clip's frames (their median, and their robust spread as the noise).
+// At full actuation of each muscle that opens the mouth (lips apart, jaw drop): the widest frame of the bounded
+// gestures trained for it (paper §5: a bounded gesture ends at the first frame of maximum actuation, the frame
+// whose level is 1), its openings median-filtered over 3 frames so one misplaced landmark does not set it; a
+// muscle trained only from speech takes the speech clip's 95th percentile (speech is levelled against its widest
+// frame then, core/train/SpeechSamples.h).
+#include "core/model/FaceTemplate.h"
+#include "core/model/FrameRange.h"
+#include "core/model/MouthCalibration.h"
+#include "core/train/ActorTrainer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace coart {
+
+/// The frames one entry was trained on: clip `clip` of the session, its frames `range`, actuating `muscles`.
+struct TrainedFrames {
+    std::size_t clip = 0;
+    FrameRange range;
+    std::vector<int> muscles;
+};
+
+struct OpeningCalibrationResult {
+    MouthCalibration calibration; ///< empty when the clips carry no openings or the mouth never opens past rest
+    nlohmann::json report;        ///< {"rest", "noise", "muscles": [{"muscle", "full", "clip"}], "not_calibrated"}
+};
+
+/// `trained`: every entry training made (bounded gestures and speech alike); only those of lips-apart-* and
+/// jaw-drop muscles count. A clip's `mouthOpening` (TrainingClip) gives the openings; without them (the markers
+/// aligner) the result is empty, and its report says why.
+OpeningCalibrationResult calibrateOpening(const FaceTemplate& t, const std::vector<TrainingClip>& clips,
+                                          const std::vector<TrainedFrames>& trained);
+
+} // namespace coart
