@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 namespace {
 
@@ -126,6 +127,19 @@ PexelsTraining trainPexels(const QTemporaryDir& dir, const char* eyeRange)
 
 class TestRealClip : public QObject {
     Q_OBJECT
+
+    QTemporaryDir closingEyesDir_;
+    std::optional<PexelsTraining> closingEyes_;
+
+    /// The Pexels session with the eyes trained from where the actress closes them slowly while smiling, at the end
+    /// (415-471), trained once for the slots that analyse it.
+    const PexelsTraining& closingEyes()
+    {
+        if (!closingEyes_)
+            closingEyes_ = trainPexels(closingEyesDir_, "415:471");
+        return *closingEyes_;
+    }
+
 private slots:
     void smileRisesInTheSecondHalf()
     {
@@ -291,7 +305,7 @@ private slots:
             QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        const PexelsTraining t = trainPexels(dir, "415:471");
+        const PexelsTraining& t = closingEyes();
         QVERIFY2(t.code == 0, t.err.constData());
         // Measured: 2.02 / 1.88, detected 418-449 and 417-449; no warning names an eyelid.
         QVERIFY(t.peak.at("eyelid-left") > 1.5 && t.peak.at("eyelid-right") > 1.5);
@@ -357,10 +371,10 @@ private slots:
         const QString video = pexelsClip();
         if (!QFile::exists(video))
             QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
+        const PexelsTraining& t = closingEyes();
+        QVERIFY2(t.code == 0, t.err.constData());
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        const PexelsTraining t = trainPexels(dir, "415:471");
-        QVERIFY2(t.code == 0, t.err.constData());
         const QJsonObject opening = t.report["mouth_opening"].toObject();
         QStringList calibrated;
         for (const auto& m : opening["muscles"].toArray()) {
@@ -409,11 +423,13 @@ private slots:
         QVERIFY(pearsonR(heldOut.lips, heldOut.opening) >= 0.7);
         QVERIFY(pearsonR(heldOut.jaw, heldOut.opening) >= 0.7);
         QVERIFY(jawFires > 0);
-        // At rest the lips stay closed: the neutral range reads lips-apart 0 on all but the frames dlib jitters on.
+        // At rest the lips stay closed. The neutral range (229-240) follows the crying's wide-open mouth, which
+        // closes on frame 227 (opening 0.28 → 0.10): the mouth's smoothing (TemporalFilter, half the level each
+        // frame) fades it out over the first frames, and from 233 on (0.5⁶ < 0.02) the lips read closed.
         int closedAtRest = 0;
-        for (int f = 229; f <= 240; ++f)
-            closedAtRest += o.value(f, "lips-apart-left") == 0 && o.value(f, "lips-apart-right") == 0;
-        QVERIFY2(closedAtRest >= 10, qPrintable(QString::number(closedAtRest)));
+        for (int f = 233; f <= 240; ++f)
+            closedAtRest += o.value(f, "lips-apart-left") < 0.02 && o.value(f, "lips-apart-right") < 0.02;
+        QVERIFY2(closedAtRest == 8, qPrintable(QString::number(closedAtRest)));
     }
 };
 

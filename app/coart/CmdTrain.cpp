@@ -58,6 +58,17 @@ void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>
                 std::cout << " (" << n << " read as " << entry << ")";
         std::cout << ": " << i["action"].get<std::string>() << "\n";
     }
+    // Issue 28: the lips measured on the landmarks, calibrated for this actor (or why not).
+    if (const nlohmann::json o = report.value("mouth_opening", nlohmann::json()); o.contains("not_calibrated")) {
+        std::cout << "  mouth opening: not calibrated (" << o["not_calibrated"].get<std::string>()
+                  << "); the lips are read by their appearance\n";
+    } else if (o.contains("rest")) {
+        std::cout << "  mouth opening: rest " << o["rest"].get<double>() << " (noise " << o["noise"].get<double>() << ")";
+        for (const auto& m : o["muscles"])
+            std::cout << ", " << m["muscle"].get<std::string>() << " full at " << m["full"].get<double>() << " ("
+                      << m["clip"].get<std::string>() << ")";
+        std::cout << ": these muscles follow the landmarks' inner-lip opening\n";
+    }
     for (const auto& [key, s] : report["summary"].items())
         std::cout << key << ": accuracy " << s["accuracy"].get<double>() << ", actuation MAE "
                   << s["actuation_mae"].get<double>() << " over " << s["held_out"] << " held-out frames\n";

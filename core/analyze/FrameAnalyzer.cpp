@@ -1,7 +1,6 @@
 #include "core/analyze/FrameAnalyzer.h"
 
 #include "core/Error.h"
-#include "core/analyze/OpeningFusion.h"
 #include "core/io/EnumNames.h"
 #include "core/model/RegionMask.h"
 
@@ -57,7 +56,7 @@ FrameAnalysis FrameAnalyzer::neutral() const
     return a;
 }
 
-FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised, double mouthOpening) const
+FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised) const
 {
     FrameAnalysis a = neutral();
     Eigen::VectorXd x;
@@ -79,7 +78,6 @@ FrameAnalysis FrameAnalyzer::analyze(const cv::Mat& normalised, double mouthOpen
     }
     if (!nearGate.empty())
         readPartners(nearGate, a);
-    followMouthOpening(model_, mouthOpening, a);
     return a;
 }
 

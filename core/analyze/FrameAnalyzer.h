@@ -9,7 +9,6 @@
 
 #include <opencv2/core.hpp>
 
-#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,11 +42,8 @@ public:
     explicit FrameAnalyzer(ActorModel model, SeparationMode mode = SeparationMode::Single,
                            LevelRule level = LevelRule::Nearest);
 
-    /// `normalised`: the lighting-normalised canonical frame (CV_32FC1 of the model's canonical size);
-    /// `mouthOpening`: the frame's inner-lip opening on the landmarks (core/face/MouthOpening.h), NaN when not
-    /// measured. With a model that calibrated it, the muscles that open the mouth follow it (OpeningFusion.h).
-    FrameAnalysis analyze(const cv::Mat& normalised,
-                          double mouthOpening = std::numeric_limits<double>::quiet_NaN()) const;
+    /// `normalised`: the lighting-normalised canonical frame (CV_32FC1 of the model's canonical size).
+    FrameAnalysis analyze(const cv::Mat& normalised) const;
     /// All muscles relaxed, every region neutral: the state before the first frame.
     FrameAnalysis neutral() const;
 

@@ -18,6 +18,11 @@
 //   state becomes the opening's — neutral when the lips are measured at rest, else the region's entry for that
 //   muscle at the training state nearest the measured level.
 // Frames without landmarks (a lost face, the markers aligner) and models without the calibration are unchanged.
+//
+// StreamAnalyzer applies it after the temporal filter, so the measured muscles follow the lips frame by frame: the
+// mouth's smoothing (half the new level each frame) and its two-frame switch exist for the appearance's jitter
+// between muscles, and on the synthetic talker (5 syllables a second, 6 frames each) they cut lips-apart against
+// the truth from r 0.69 to 0.56. The opening needs no such filter: inside the rest's noise band it reads 0.
 #include "core/analyze/FrameAnalyzer.h"
 
 namespace coart {

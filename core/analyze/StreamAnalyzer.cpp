@@ -1,6 +1,7 @@
 #include "core/analyze/StreamAnalyzer.h"
 
 #include "core/Error.h"
+#include "core/analyze/OpeningFusion.h"
 #include "core/face/MouthOpening.h"
 #include "core/io/FrameSource.h"
 
@@ -61,9 +62,11 @@ CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* 
         // Hold the last pose; never classify garbage.
         out.analysis = filter_.lost();
     } else {
-        out.mouthOpening = innerLipOpening(face.points);
-        const FrameAnalysis raw = analyzer_.analyze(face.normalised, out.mouthOpening);
+        const FrameAnalysis raw = analyzer_.analyze(face.normalised);
         out.analysis = options_.smooth ? filter_.update(raw) : raw;
+        out.mouthOpening = innerLipOpening(face.points);
+        // After the filter: the measured muscles follow the lips without the mouth's smoothing lag (OpeningFusion.h).
+        followMouthOpening(analyzer_.model(), out.mouthOpening, out.analysis);
     }
     if (times)
         *times = {ms(start, alignedAt), ms(alignedAt, Clock::now())};

@@ -19,8 +19,11 @@ double MouthCalibration::level(const Muscle& m, double opening) const
 {
     if (!std::isfinite(opening))
         return std::numeric_limits<double>::quiet_NaN();
-    const double closed = rest + kRestBand * noise;
-    return std::clamp((opening - closed) / (m.full - closed), 0.0, 1.0);
+    // A gate, as the regions' neutral gate: inside the rest's noise band the lips are closed; past it the level is
+    // the opening's share of the way from rest to full, so a half-open mouth reads a half level.
+    if (opening <= rest + kRestBand * noise)
+        return 0.0;
+    return std::clamp((opening - rest) / (m.full - rest), 0.0, 1.0);
 }
 
 void validateMouthCalibration(const MouthCalibration& c, int muscleCount, const std::string& who)

@@ -25,8 +25,8 @@ struct MouthCalibration {
     bool calibrated() const { return !muscles.empty(); }
     /// The calibrated entry of `muscle`, or null.
     const Muscle* find(int muscle) const;
-    /// The level of `m` at `opening`: 0 up to the rest's noise band (rest + kRestBand·noise), 1 from m.full on,
-    /// linear between. NaN when `opening` is not finite (no landmarks on that frame).
+    /// The level of `m` at `opening`: 0 inside the rest's noise band (up to rest + kRestBand·noise), else
+    /// (opening − rest) / (m.full − rest) clamped to 1. NaN when `opening` is not finite (no landmarks on that frame).
     double level(const Muscle& m, double opening) const;
 };
 
