@@ -364,10 +364,11 @@ private slots:
         // followed the opening with r 0.11 and never read the jaw. The test is the frames no range covers (0-228,
         // the crying with hands over the face; 283-414, the laugh going on): there the levels must follow the
         // opening the landmarks measure. This is partly circular — the levels are read from that opening — so what
-        // it checks is the calibration and the fusion: the levels are the opening, clipped at rest (rest + 3 noise
-        // spreads) and at the trained full opening, and smoothed as the mouth is (TemporalFilter), whatever the
-        // region's appearance classifier says; an r of 0.7 (the issue's goal figure) leaves room for the clipping
-        // and the smoothing's lag, and fails when the levels do not come from the opening (0.11 before).
+        // it checks is the calibration and the fusion: the levels are the opening, gated at rest (0 within 3 noise
+        // spreads of it) and clipped at the trained full opening (the crying opens the mouth wider than the laugh
+        // it was trained from), whatever the region's appearance classifier says. Measured r 0.93 on the held-out
+        // frames; the threshold is the goal figure, 0.7, which leaves room for that clipping on another
+        // clip and fails when the levels do not come from the opening (0.11 before).
         const QString video = pexelsClip();
         if (!QFile::exists(video))
             QSKIP(qPrintable("the real clip " + video + " is absent (../shared is not part of a user's clone)"));
@@ -423,13 +424,13 @@ private slots:
         QVERIFY(pearsonR(heldOut.lips, heldOut.opening) >= 0.7);
         QVERIFY(pearsonR(heldOut.jaw, heldOut.opening) >= 0.7);
         QVERIFY(jawFires > 0);
-        // At rest the lips stay closed. The neutral range (229-240) follows the crying's wide-open mouth, which
-        // closes on frame 227 (opening 0.28 → 0.10): the mouth's smoothing (TemporalFilter, half the level each
-        // frame) fades it out over the first frames, and from 233 on (0.5⁶ < 0.02) the lips read closed.
+        // At rest the lips are closed: on the neutral range (229-240), right after the crying's wide-open mouth
+        // closes (frame 227, opening 0.28 → 0.10), every frame reads lips-apart 0 — the opening stays inside the
+        // rest's noise band, and the measured muscles carry no smoothing lag (measured 12 of 12).
         int closedAtRest = 0;
-        for (int f = 233; f <= 240; ++f)
-            closedAtRest += o.value(f, "lips-apart-left") < 0.02 && o.value(f, "lips-apart-right") < 0.02;
-        QVERIFY2(closedAtRest == 8, qPrintable(QString::number(closedAtRest)));
+        for (int f = 229; f <= 240; ++f)
+            closedAtRest += o.value(f, "lips-apart-left") == 0 && o.value(f, "lips-apart-right") == 0;
+        QVERIFY2(closedAtRest >= 11, qPrintable(QString::number(closedAtRest)));
     }
 };
 
