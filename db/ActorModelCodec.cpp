@@ -129,6 +129,14 @@ public:
                 throw Error(owho + ": " + inQuotes(name) + " is not a muscle of the template that opens the mouth");
             c.muscles.push_back({m, jsonField<double>(e, "full", owho + ", muscle " + inQuotes(name))});
         }
+        if (oj.contains("explained"))
+            for (const json& e : jsonArray(oj, "explained", owho, false)) {
+                const std::string name = jsonField<std::string>(e, "muscle", owho);
+                const int m = t.muscleIndex(name);
+                if (m < 0 || isLipsApartMuscle(name) || isJawDropMuscle(name))
+                    throw Error(owho + ": " + inQuotes(name) + " cannot explain the opening (unknown, or it opens the mouth)");
+                c.explained.push_back({m, jsonField<double>(e, "full", owho + ", explained by " + inQuotes(name))});
+            }
         validateMouthCalibration(c, static_cast<int>(t.muscles.size()), owho);
         return c;
     }
@@ -255,13 +263,19 @@ EncodedModel encodeActorModel(const ActorModel& m, const std::string& prefix)
     }
     json opening; // null: not calibrated (the markers aligner, models before it existed)
     if (m.mouthCalibration.calibrated()) {
-        opening = {{"rest", m.mouthCalibration.rest}, {"noise", m.mouthCalibration.noise}, {"muscles", json::array()}};
-        for (const MouthCalibration::Muscle& c : m.mouthCalibration.muscles) {
-            if (c.muscle < 0 || static_cast<std::size_t>(c.muscle) >= m.faceTemplate.muscles.size())
-                throw Error("the mouth opening's muscle index " + std::to_string(c.muscle) + " is not in its template");
-            opening["muscles"].push_back(
-                {{"muscle", m.faceTemplate.muscles[static_cast<std::size_t>(c.muscle)].name}, {"full", c.full}});
-        }
+        const auto named = [&](const std::vector<MouthCalibration::Muscle>& list) {
+            json out = json::array();
+            for (const MouthCalibration::Muscle& c : list) {
+                if (c.muscle < 0 || static_cast<std::size_t>(c.muscle) >= m.faceTemplate.muscles.size())
+                    throw Error("the mouth opening's muscle index " + std::to_string(c.muscle) + " is not in its template");
+                out.push_back({{"muscle", m.faceTemplate.muscles[static_cast<std::size_t>(c.muscle)].name}, {"full", c.full}});
+            }
+            return out;
+        };
+        opening = {{"rest", m.mouthCalibration.rest},
+                   {"noise", m.mouthCalibration.noise},
+                   {"muscles", named(m.mouthCalibration.muscles)},
+                   {"explained", named(m.mouthCalibration.explained)}};
     }
     out.document = {{"basis", basisKindName(m.basis)},
                     {"template", templateToJson(m.faceTemplate)},

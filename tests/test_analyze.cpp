@@ -2,16 +2,19 @@
 #include "core/Error.h"
 #include "core/analyze/Curves.h"
 #include "core/analyze/FrameAnalyzer.h"
+#include "core/analyze/OpeningFusion.h"
 #include "core/model/RegionClassifier.h"
 #include "core/render/CurvesCsv.h"
 #include "core/synth/ToyRegion.h"
 #include "core/toy/ToyEvaluation.h"
+#include "core/toy/ToyFixtures.h"
 #include "core/train/SignatureBasis.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <fstream>
+#include <limits>
 
 using namespace coart;
 
@@ -282,6 +285,89 @@ private:
     static RegionTrainingSet trainingSet(const ToyRegion& region, std::mt19937_64& rng, int muscles = 2)
     {
         return makeToyTrainingSet(region, 30, 12, 0.01, rng, muscles);
+    }
+
+    void theOpeningDrivesTheLipsAndTheAppearanceTheRest()
+    {
+        // core/analyze/OpeningFusion.h's rules on a toy model of the default template (one entry per muscle).
+        ActorModel m = testing::toyActorModel("ann");
+        const FaceTemplate& t = m.faceTemplate;
+        const int lipsL = t.muscleIndex("lips-apart-left"), lipsR = t.muscleIndex("lips-apart-right"),
+                  jaw = t.muscleIndex("jaw-drop"), smile = t.muscleIndex("zygomaticus-major-left");
+        const auto left = static_cast<std::size_t>(t.regionIndex("mouth-left")),
+                   chin = static_cast<std::size_t>(t.regionIndex("chin"));
+        const auto entryOf = [&](std::size_t region, int muscle) {
+            const auto& entries = m.regions[region].entries;
+            for (std::size_t e = 0; e < entries.size(); ++e)
+                if (entries[e].muscles == std::vector<int>{muscle})
+                    return static_cast<int>(e);
+            return -1;
+        };
+        const auto at = [](const FrameAnalysis& a, int muscle) { return a.levels[static_cast<std::size_t>(muscle)]; };
+        const FrameAnalysis rest = FrameAnalyzer(m).neutral();
+
+        // Without a calibration (markers, older models) nothing changes, whatever the opening.
+        FrameAnalysis a = rest;
+        followMouthOpening(m, 0.3, a);
+        QCOMPARE(a.levels, rest.levels);
+
+        m.mouthCalibration = {0.05, 0.01, {{lipsL, 0.25}, {lipsR, 0.25}, {jaw, 0.45}}, {{smile, 0.15}}};
+        const FrameAnalyzer analyzer(m); // accepts it
+        // No landmarks on the frame: unchanged. Inside the rest's band (0.05 + 3 · 0.01): closed.
+        for (double opening : {std::numeric_limits<double>::quiet_NaN(), 0.075}) {
+            a = rest;
+            followMouthOpening(m, opening, a);
+            QCOMPARE(a.levels, rest.levels);
+            QVERIFY(a.regions[left].neutral() && a.regions[chin].neutral());
+        }
+        // Past it: the opening's share from rest to full, and the neutral regions show the muscle's own entry.
+        a = rest;
+        followMouthOpening(m, 0.15, a);
+        QCOMPARE(at(a, lipsL), 0.5);
+        QCOMPARE(at(a, lipsR), 0.5);
+        QCOMPARE(at(a, jaw), 0.25);
+        QCOMPARE(a.regions[left].entry, entryOf(left, lipsL));
+        QCOMPARE(a.regions[left].level, 0.5);
+        QCOMPARE(a.regions[chin].entry, entryOf(chin, jaw));
+        a = rest;
+        followMouthOpening(m, 0.9, a);
+        QCOMPARE(at(a, lipsL), 1.0);
+        // The appearance's smile stays. At full it stretches the inner lips to 0.15 (its trained gesture): that much
+        // is the smile's, and the jaw stays shut in the chin; beyond it the lips open beside the smile (a laugh).
+        a = rest;
+        a.regions[left] = RegionState{entryOf(left, smile), 2, 1.0, 0.9, 0.8, 5.0};
+        a.levels[static_cast<std::size_t>(smile)] = 1.0;
+        followMouthOpening(m, 0.15, a);
+        QCOMPARE(a.regions[left].entry, entryOf(left, smile));
+        QCOMPARE(at(a, smile), 1.0);
+        QCOMPARE(at(a, lipsL), 0.0);
+        QCOMPARE(at(a, jaw), 0.0);
+        QVERIFY(a.regions[chin].neutral());
+        followMouthOpening(m, 0.25, a);
+        QCOMPARE(at(a, smile), 1.0);
+        QCOMPARE(at(a, lipsL), 0.5); // (0.25 − 0.15) / (0.25 − 0.05)
+        QCOMPARE(a.regions[left].entry, entryOf(left, smile));
+        // A half smile explains half of it.
+        a.levels[static_cast<std::size_t>(smile)] = 0.5;
+        followMouthOpening(m, 0.2, a);
+        QCOMPARE(at(a, lipsL), 0.5); // (0.2 − 0.1) / 0.2
+        // The appearance's jaw with the lips measured closed: the region is neutral.
+        a = rest;
+        a.regions[chin] = RegionState{entryOf(chin, jaw), 4, 0.8, 0.9, 0.8, 5.0};
+        a.levels[static_cast<std::size_t>(jaw)] = 0.8;
+        followMouthOpening(m, 0.06, a);
+        QVERIFY(a.regions[chin].neutral());
+        QCOMPARE(at(a, jaw), 0.0);
+        // A calibration of a muscle the template does not have is refused with the actor's name.
+        m.mouthCalibration.muscles.push_back({99, 0.3});
+        bool refused = false;
+        try {
+            FrameAnalyzer bad(m);
+        } catch (const Error& e) {
+            refused = std::string(e.what()).find("actor \"ann\"") != std::string::npos &&
+                      std::string(e.what()).find("unknown muscle 99") != std::string::npos;
+        }
+        QVERIFY(refused);
     }
 };
 

@@ -349,7 +349,8 @@ private slots:
         m.normalisation.reference = cv::Mat(200, 160, CV_8UC1);
         cv::randu(m.normalisation.reference, 0, 256);
         m.report = {{"accuracy", 0.5}, {"weak", {"smile"}}};
-        m.mouthCalibration = {0.05, 0.01, {{16, 0.40}, {17, 0.42}, {18, 0.5}}}; // lips-apart-left/-right, jaw-drop
+        // lips-apart-left/-right, jaw-drop; the smile's left side explains an opening of 0.2
+        m.mouthCalibration = {0.05, 0.01, {{16, 0.40}, {17, 0.42}, {18, 0.5}}, {{9, 0.2}}};
         const EncodedModel original = encodeActorModel(m);
         QVERIFY(original.document.contains("mouth_opening"));
         const auto same = [](const EncodedModel& a, const EncodedModel& b, const std::string& prefix) {
@@ -424,13 +425,19 @@ private slots:
         nlohmann::json calibrated = plain.document;
         calibrated["mouth_opening"] = {{"rest", 0.04}, {"noise", 0.006},
                                        {"muscles", {{{"muscle", "lips-apart-left"}, {"full", 0.3}},
-                                                    {{"muscle", "jaw-drop"}, {"full", 0.35}}}}};
+                                                    {{"muscle", "jaw-drop"}, {"full", 0.35}}}},
+                                       {"explained", {{{"muscle", "levator-labii-superioris"}, {"full", 0.2}}}}};
         const MouthCalibration back = decodeActorModel(calibrated, blobs, "ann", "m").mouthCalibration;
         QCOMPARE(back.rest, 0.04);
         QCOMPARE(back.noise, 0.006);
         QCOMPARE(back.muscles.size(), std::size_t(2));
         QCOMPARE(back.muscles[0].muscle, m.faceTemplate.muscleIndex("lips-apart-left"));
         QCOMPARE(back.muscles[1].full, 0.35);
+        QCOMPARE(back.explained.size(), std::size_t(1));
+        QCOMPARE(back.explained[0].muscle, m.faceTemplate.muscleIndex("levator-labii-superioris"));
+        nlohmann::json jawExplains = calibrated; // a muscle that opens the mouth explains nothing: it is measured
+        jawExplains["mouth_opening"]["explained"][0]["muscle"] = "jaw-drop";
+        QVERIFY2(expectError([&] { decodeActorModel(jawExplains, blobs, "ann", "m"); }, {"cannot explain"}).isEmpty(), "");
         const auto damaged = [&](const char* key, nlohmann::json value, std::initializer_list<std::string> parts) {
             nlohmann::json d = calibrated;
             if (std::string(key) == "muscle")
@@ -448,7 +455,7 @@ private slots:
         QVERIFY2(damaged("rest", "wide", {"mouth opening", "\"rest\" has the wrong type"}).isEmpty(), "");
         QVERIFY2(damaged("muscles", nlohmann::json::array(), {"mouth opening", "non-empty array"}).isEmpty(), "");
         // The encoder refuses a calibration whose muscle is not in the model's template (one built by hand).
-        m.mouthCalibration = {0.04, 0.006, {{99, 0.3}}};
+        m.mouthCalibration = {0.04, 0.006, {{99, 0.3}}, {}};
         QVERIFY2(expectError([&] { encodeActorModel(m); }, {"mouth opening", "99"}).isEmpty(), "");
     }
 

@@ -39,13 +39,15 @@ void followMouthOpening(const ActorModel& model, double opening, FrameAnalysis& 
     const MouthCalibration& cal = model.mouthCalibration;
     if (!cal.calibrated() || !std::isfinite(opening))
         return;
+    // What the appearance's other active muscles explain of the opening (a smile parts the inner lips too).
+    const double base = cal.explainedOpening(a.levels);
     for (std::size_t j = 0; j < model.regions.size() && j < a.regions.size(); ++j) {
         const RegionModel& rm = model.regions[j];
         double widest = 0;
         bool any = false;
         for (int m : model.faceTemplate.regions[j].muscles)
             if (const MouthCalibration::Muscle* c = cal.find(m)) {
-                const double level = cal.level(*c, opening);
+                const double level = cal.level(*c, opening, base);
                 a.levels[static_cast<std::size_t>(m)] = level;
                 widest = std::max(widest, level);
                 any = true;

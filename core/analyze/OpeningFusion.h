@@ -10,6 +10,12 @@
 // weighted by reliability would give the appearance almost no weight, and it cannot be weighted honestly: training
 // has no held-out frames to measure the appearance's error on (its own frames are read back almost exactly).
 //
+// The opening measured is not all the lips': a smile stretches the inner lips apart, a snarl lifts the upper one.
+// Training keeps, per such muscle, the opening of its gesture at full actuation; the part of a frame's opening that
+// the appearance's active muscles explain (rest + level · (that opening − rest), the largest) is the base the lips'
+// level is read above (MouthCalibration::explainedOpening) — the additive model of co-articulation
+// (CoarticulationSeparation.h), with one member measured.
+//
 // What the appearance keeps: the region's choice among its other muscles. Per region holding a calibrated muscle:
 // - the region's winner is one of the other muscles (a smile, a pinch): it stays as classified, and the calibrated
 //   muscles get the opening's levels beside it — a laugh is a smile with open lips, the co-articulation the single

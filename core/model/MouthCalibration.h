@@ -4,7 +4,9 @@
 // per muscle that opens the mouth (lips apart, jaw drop), the opening at that muscle's full actuation (the widest
 // frame of its trained gesture). Analysis then reads those muscles' levels from the opening of each frame
 // (core/analyze/OpeningFusion.h), beyond the paper's appearance-only levels: a direct observation of the lips,
-// which the landmarks aligner gives on every frame. Empty for the markers aligner and for models trained before
+// which the landmarks aligner gives on every frame. The other gestures move the inner lips too (a smile stretches
+// them apart, a snarl lifts the upper one): per such muscle, the opening at its full actuation, so that the part of
+// a frame's opening the appearance's active muscles explain is not read as the lips parting. Empty for the markers aligner and for models trained before
 // it existed, which keep the paper's appearance-only levels.
 #include <limits>
 #include <string>
@@ -21,13 +23,20 @@ struct MouthCalibration {
     double rest = std::numeric_limits<double>::quiet_NaN(); ///< median opening of the neutral clip
     double noise = 0;            ///< robust spread of the opening over the neutral clip (1.4826 MAD, floored)
     std::vector<Muscle> muscles; ///< the calibrated muscles; empty: no calibration
+    /// Other muscles whose gesture opens the inner lips past the rest's noise band, each with that opening (`full`:
+    /// the widest frame of its trained gesture, the muscle at level 1).
+    std::vector<Muscle> explained;
 
     bool calibrated() const { return !muscles.empty(); }
+    /// The opening the other muscles at `levels` (one per template muscle) explain: the rest, or for each explaining
+    /// muscle rest + level · (its full − rest), the largest.
+    double explainedOpening(const std::vector<double>& levels) const;
     /// The calibrated entry of `muscle`, or null.
     const Muscle* find(int muscle) const;
-    /// The level of `m` at `opening`: 0 inside the rest's noise band (up to rest + kRestBand·noise), else
-    /// (opening − rest) / (m.full − rest) clamped to 1. NaN when `opening` is not finite (no landmarks on that frame).
-    double level(const Muscle& m, double opening) const;
+    /// The level of `m` at `opening` beyond `base` (the rest, or explainedOpening): 0 inside the noise band above
+    /// the base (up to base + kRestBand·noise), else (opening − base) / (m.full − rest) clamped to 1. NaN when
+    /// `opening` is not finite (no landmarks on that frame).
+    double level(const Muscle& m, double opening, double base) const;
 };
 
 /// How many noise spreads above the rest opening the lips count as apart: the neutral clip's own frames stay
@@ -35,7 +44,8 @@ struct MouthCalibration {
 inline constexpr double kRestBand = 3.0;
 
 /// Throws coart::Error naming what is wrong (`who` begins the message): a rest or noise that is not finite or
-/// negative, a muscle index outside `muscleCount`, a muscle twice, a full opening not above the rest band.
+/// negative, a muscle index outside `muscleCount`, a muscle twice (in either list), a full opening not above the
+/// rest band.
 void validateMouthCalibration(const MouthCalibration& c, int muscleCount, const std::string& who);
 
 } // namespace coart

@@ -77,10 +77,34 @@ OpeningCalibrationResult calibrateOpening(const FaceTemplate& t, const std::vect
         deviation.push_back(std::abs(o - cal.rest));
     cal.noise = std::max(kNoiseFloor, 1.4826 * median(deviation));
     const double closed = cal.rest + kRestBand * cal.noise;
-    nlohmann::json muscles = nlohmann::json::array(), skipped = nlohmann::json::array();
+    nlohmann::json muscles = nlohmann::json::array(), skipped = nlohmann::json::array(),
+                   explained = nlohmann::json::array();
+    // The regions of the lips and the jaw: only their other muscles explain an opening, by co-articulating with
+    // them (paper §5.1.1). A gesture elsewhere (a brow raise) leaves the lips alone, and the words a natural clip
+    // of it carries (issue 28) would otherwise be taken for what the brows do to the mouth.
+    std::vector<int> mouthRegions;
+    for (int m = 0; m < static_cast<int>(t.muscles.size()); ++m)
+        if (opensTheMouth(t, m))
+            mouthRegions.push_back(t.regionOfMuscle(m));
     for (int m = 0; m < static_cast<int>(t.muscles.size()); ++m) {
-        if (!opensTheMouth(t, m))
+        if (!opensTheMouth(t, m)) {
+            if (std::find(mouthRegions.begin(), mouthRegions.end(), t.regionOfMuscle(m)) == mouthRegions.end())
+                continue;
+            // What another gesture does to the inner lips at its full actuation (a smile stretches them apart).
+            double widest = -1;
+            std::string from;
+            for (const TrainedFrames& e : trained)
+                if (e.clip < clips.size() && std::find(e.muscles.begin(), e.muscles.end(), m) != e.muscles.end())
+                    if (const double w = widestOver(clips[e.clip], e.range); w > widest) {
+                        widest = w;
+                        from = clips[e.clip].name;
+                    }
+            if (widest > closed) {
+                cal.explained.push_back({m, widest});
+                explained.push_back({{"muscle", t.muscles[static_cast<std::size_t>(m)].name}, {"full", widest}, {"clip", from}});
+            }
             continue;
+        }
         double full = -1, speech = -1;
         std::string from;
         for (const TrainedFrames& e : trained) {
@@ -114,7 +138,7 @@ OpeningCalibrationResult calibrateOpening(const FaceTemplate& t, const std::vect
         cal.muscles.push_back({m, full});
         muscles.push_back({{"muscle", name}, {"full", full}, {"clip", from}});
     }
-    out.report = {{"rest", cal.rest}, {"noise", cal.noise}, {"muscles", muscles}};
+    out.report = {{"rest", cal.rest}, {"noise", cal.noise}, {"muscles", muscles}, {"explained", explained}};
     if (!skipped.empty())
         out.report["skipped"] = skipped;
     if (!cal.calibrated()) {

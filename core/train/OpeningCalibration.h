@@ -6,7 +6,9 @@
 // gestures trained for it (paper §5: a bounded gesture ends at the first frame of maximum actuation, the frame
 // whose level is 1), its openings median-filtered over 3 frames so one misplaced landmark does not set it; a
 // muscle trained only from speech takes the speech clip's 95th percentile (speech is levelled against its widest
-// frame then, core/train/SpeechSamples.h).
+// frame then, core/train/SpeechSamples.h). Every other muscle of the lips' and the jaw's regions whose trained
+// gesture opens the inner lips past the rest's noise band (a smile) is kept with the widest opening of its gesture:
+// what it explains of a frame's opening when the appearance reads it.
 #include "core/model/FaceTemplate.h"
 #include "core/model/FrameRange.h"
 #include "core/model/MouthCalibration.h"
@@ -27,7 +29,7 @@ struct TrainedFrames {
 
 struct OpeningCalibrationResult {
     MouthCalibration calibration; ///< empty when the clips carry no openings or the mouth never opens past rest
-    nlohmann::json report;        ///< {"rest", "noise", "muscles": [{"muscle", "full", "clip"}], "not_calibrated"}
+    nlohmann::json report; ///< {"rest", "noise", "muscles"/"explained": [{"muscle", "full", "clip"}], "not_calibrated"}
 };
 
 /// `trained`: every entry training made (bounded gestures and speech alike); only those of lips-apart-* and
