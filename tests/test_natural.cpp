@@ -260,8 +260,8 @@ private slots:
         const LipsByTruth b = lipsByTruth(markerlessLevels_, markerlessTruth_);
         qInfo("markerless lips-apart read %.3f / %.3f / %.3f on closed / half-open / open lips", b.mean[0], b.mean[1],
               b.mean[2]);
-        // Measured: 0.000 / 0.022 / 0.318; lips-apart r 0.82, jaw-drop r 0.84 (the appearance alone: never read);
-        // open lips read open on 47 of 106 frames, smile while talking 0.000.
+        // Measured: 0.000 / 0.016 / 0.283; lips-apart r 0.78, jaw-drop r 0.79 (the appearance alone: never read);
+        // open lips read open on 42 of 106 frames, smile while talking 0.000.
         QVERIFY(b.frames[0] > 30 && b.frames[1] > 30 && b.frames[2] > 30);
         QVERIFY(b.mean[0] < 0.05);
         QVERIFY(b.mean[0] < b.mean[1] && b.mean[1] < b.mean[2]);
