@@ -35,6 +35,8 @@ FrameAnalyzer::FrameAnalyzer(ActorModel model, SeparationMode mode, LevelRule le
                     throw Error("region \"" + rm.region + "\": entry \"" + e.name + "\" names unknown muscle " +
                                 std::to_string(m));
     }
+    validateMouthCalibration(model_.mouthCalibration, static_cast<int>(t.muscles.size()),
+                             "actor \"" + model_.actor + "\"");
     partners_.assign(t.muscles.size(), std::vector<bool>(t.muscles.size(), false));
     for (const Gesture& g : t.gestures)
         for (int m : g.muscles)

@@ -1,7 +1,8 @@
 #include "core/analyze/StreamAnalyzer.h"
 
 #include "core/Error.h"
-#include "core/analyze/MouthOpening.h"
+#include "core/analyze/OpeningFusion.h"
+#include "core/face/MouthOpening.h"
 #include "core/io/FrameSource.h"
 
 #include <chrono>
@@ -64,6 +65,8 @@ CurveFrame StreamAnalyzer::push(const cv::Mat& frame, double time, AlignedFace* 
         const FrameAnalysis raw = analyzer_.analyze(face.normalised);
         out.analysis = options_.smooth ? filter_.update(raw) : raw;
         out.mouthOpening = innerLipOpening(face.points);
+        // After the filter: the measured muscles follow the lips without the mouth's smoothing lag (OpeningFusion.h).
+        followMouthOpening(analyzer_.model(), out.mouthOpening, out.analysis);
     }
     if (times)
         *times = {ms(start, alignedAt), ms(alignedAt, Clock::now())};
