@@ -1,8 +1,8 @@
 # CoArt Studio — top-level Makefile (in the manner of neovim's): thin wrappers around CMake + CTest.
 #   make deps    install the Debian packages the project needs (idempotent, quick when all are present)
-#   make         build Release into build/
+#   make         deps + build Release into build/
 #   make test    deps + build + ctest
-#   make demo    deps + the two programs only (not the tests) + the main job (coart demo)
+#   make demo    demo-deps + the two programs only (not the tests) + the main job (coart demo); NO_GUI=1: coart only
 #   make package deps + build + the Debian package build/coart-studio_VERSION_ARCH.deb, checked by lintian
 #   make startup the programs' start-up times (hyperfine, medians of whole-process runs)
 #   make bench   build + coart-bench, writing build/bench.json
@@ -18,25 +18,34 @@ DEMO_OUT   ?= demo-out
 WERROR     := $(if $(filter true 1 yes,$(CI)),ON,OFF)
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-# help2man writes the man pages at build time; the rest is what test_install checks the install tree with (the
-# desktop entry, the AppStream file, the MIME database through xdg-mime and gio, the bash completion).
-INSTALL_TEST_PACKAGES := \
-  help2man desktop-file-utils appstream shared-mime-info xdg-utils libglib2.0-bin bash-completion
-# Exactly what the build, the tests and the demo use (Debian 12 names).
-DEB_PACKAGES := \
-  cmake ninja-build g++ pkg-config ccache \
+# What the two programs need to build and to run (Debian 12 names): all that `make demo` installs. pocketsphinx-en-us
+# (the lip-sync's speech model), libdlib-data (the landmark model) and the GStreamer plugins (the live source) are
+# read at run time.
+PROGRAM_PACKAGES := \
+  cmake ninja-build g++ pkg-config \
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev \
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good \
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-photo-dev \
   libopencv-video-dev \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
-  libsqlite3-dev zlib1g-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libzip-dev \
-  liblo-dev libexpat1-dev libmagick++-6.q16-dev \
+  libsqlite3-dev zlib1g-dev nlohmann-json3-dev libcli11-dev libzip-dev \
+  liblo-dev libexpat1-dev \
   libavformat-dev libavcodec-dev libswresample-dev libswscale-dev libavutil-dev \
-  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng ffmpeg \
-  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev \
-  xvfb xauth \
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us \
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
+# help2man writes the man pages at build time; the rest is what test_install checks the install tree with (the
+# desktop entry, the AppStream file, the MIME database through xdg-mime and gio, the bash completion).
+INSTALL_TEST_PACKAGES := \
+  help2man desktop-file-utils appstream shared-mime-info xdg-utils libglib2.0-bin bash-completion
+# What the tests, coart-bench and the developer's rebuilds add: Google Benchmark; ImageMagick's PSD writer, eSpeak
+# NG's voices and the ffmpeg program (test data); Xvfb; ccache. On a fresh machine these are a fifth of the
+# packages (128 of 647) and of the time apt takes, and `make demo` uses none of them (docs/accuracy-and-benchmarks.md,
+# "Fresh machine").
+DEV_PACKAGES := \
+  ccache libbenchmark-dev libmagick++-6.q16-dev libespeak-ng-dev espeak-ng ffmpeg xvfb xauth \
   $(INSTALL_TEST_PACKAGES)
+# Exactly what the build, the tests and the demo use.
+DEB_PACKAGES := $(PROGRAM_PACKAGES) $(DEV_PACKAGES)
 # What `make package` adds: dpkg-shlibdeps (dpkg-dev) and `file` for CPack's dependencies, lintian to check the
 # result; `make startup` needs hyperfine.
 PACKAGE_PACKAGES := dpkg-dev file lintian
@@ -60,7 +69,7 @@ SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEB
 FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCOART_BUILD_BENCH=OFF -DCOART_BUILD_TESTS=OFF -DCMAKE_CXX_COMPILER=clang++-14
 
-.PHONY: all configure build deps fuzz-deps package-deps test demo package startup bench soak sanitize tsan fuzz clean
+.PHONY: all configure build deps demo-deps fuzz-deps package-deps test demo package startup bench soak sanitize tsan fuzz clean
 
 # $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
 define install-missing
@@ -82,29 +91,39 @@ all: build
 deps:
 	$(call install-missing,$(DEB_PACKAGES))
 
+demo-deps:
+	$(call install-missing,$(PROGRAM_PACKAGES))
+
 fuzz-deps:
 	$(call install-missing,$(FUZZ_PACKAGES))
 
 package-deps:
 	$(call install-missing,$(PACKAGE_PACKAGES))
 
+# TESTS=OFF (make demo) configures without the tests and coart-bench, which need DEV_PACKAGES; every other target
+# configures them back (a switch regenerates build.ninja, it recompiles nothing).
+TESTS ?= ON
 configure:
-	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCOART_WERROR=$(WERROR) > $(BUILD_DIR).configure.log 2>&1 \
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCOART_WERROR=$(WERROR) \
+	  -DCOART_BUILD_TESTS=$(TESTS) -DCOART_BUILD_BENCH=$(TESTS) > $(BUILD_DIR).configure.log 2>&1 \
 	  || { cat $(BUILD_DIR).configure.log; exit 1; }
 
-build: configure
+# deps first: after `make demo` the packages of the tests are still missing.
+build: deps
+	@$(MAKE) --no-print-directory configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 test: deps
 	@$(MAKE) --no-print-directory build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE soak
 
-# Only what the demo runs: the two programs and the data they read (not the 29 test executables).
+# Only what the demo runs: the two programs and the data they read (not the 29 test executables); with NO_GUI=1,
+# which opens no studio, not the studio either (its widgets are a fifth of the build).
 DEMO_TARGETS := coart coart-studio coart_data
 
-demo: deps
-	@$(MAKE) --no-print-directory configure
-	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(DEMO_TARGETS)
+demo: demo-deps
+	@$(MAKE) --no-print-directory configure TESTS=OFF
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(if $(NO_GUI),$(filter-out coart-studio,$(DEMO_TARGETS)),$(DEMO_TARGETS))
 	$(BUILD_DIR)/bin/coart demo --out $(DEMO_OUT)
 	@if [ -z "$(NO_GUI)" ] && [ -n "$$DISPLAY" ]; then \
 	  echo "opening the studio on $(DEMO_OUT)/demo.coart (NO_GUI=1 skips this)"; \

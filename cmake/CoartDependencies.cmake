@@ -21,10 +21,13 @@ add_library(libzip::zip ALIAS PkgConfig::LIBZIP)
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET GLOBAL liblo>=0.29)
 add_library(liblo::lo ALIAS PkgConfig::LIBLO)
 # Layered art (core/art): expat parses OpenRaster's stack.xml (PSD is read by core/art itself). ImageMagick's
-# Magick++ is only the independent PSD writer of tests/test_art and of the fuzz seeds.
+# Magick++ is only the independent PSD writer of tests/test_art and of the fuzz seeds, so a build of the programs
+# alone (`make demo`: no tests) does not need it.
 find_package(EXPAT REQUIRED)                           # EXPAT::EXPAT
-pkg_check_modules(MAGICKXX REQUIRED IMPORTED_TARGET GLOBAL Magick++)
-add_library(ImageMagick::Magick++ ALIAS PkgConfig::MAGICKXX)
+if(COART_BUILD_TESTS OR COART_FUZZ)
+  pkg_check_modules(MAGICKXX REQUIRED IMPORTED_TARGET GLOBAL Magick++)
+  add_library(ImageMagick::Magick++ ALIAS PkgConfig::MAGICKXX)
+endif()
 if(COART_BUILD_BENCH)
   find_package(benchmark REQUIRED)                     # benchmark::benchmark
 endif()
