@@ -49,8 +49,12 @@ if(HELP2MAN AND GZIP)
   foreach(prog coart coart-studio)
     if(prog STREQUAL "coart")
       set(name "drive 2D characters from a performer's face (command line)")
+      set(version_arg "")
     else()
       set(name "drive 2D characters from a performer's face (the studio)")
+      # The studio's --version says "CoArt Studio 0.1.0", whose first word help2man would take for the program's
+      # name (a page titled COART(1), named "CoArt"); given the version, it names the page after the executable.
+      set(version_arg "--version-string=${COART_FULL_VERSION}")
     endif()
     set(man "${PROJECT_BINARY_DIR}/share/man/man1/${prog}.1")
     # The studio's --help needs no display: QT_QPA_PLATFORM=offscreen keeps a build machine without X working.
@@ -58,7 +62,7 @@ if(HELP2MAN AND GZIP)
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${PROJECT_BINARY_DIR}/share/man/man1"
       COMMAND "${CMAKE_COMMAND}" -E env QT_QPA_PLATFORM=offscreen
               "${HELP2MAN}" --no-info --locale=C.UTF-8 --section=1 --name=${name}
-              --include=${dist}/${prog}.h2m --output=${man} $<TARGET_FILE:${prog}>
+              --include=${dist}/${prog}.h2m ${version_arg} --output=${man} $<TARGET_FILE:${prog}>
       COMMAND "${GZIP}" -9nf "${man}"
       DEPENDS ${prog} "${dist}/${prog}.h2m"
       COMMENT "Writing the man page ${prog}(1) (help2man)" VERBATIM)
@@ -67,5 +71,5 @@ if(HELP2MAN AND GZIP)
   endforeach()
   add_custom_target(coart_man ALL DEPENDS ${mans})
 else()
-  message(STATUS "help2man or gzip not found: no man pages (make deps-package installs help2man)")
+  message(STATUS "help2man or gzip not found: no man pages (make deps installs help2man)")
 endif()

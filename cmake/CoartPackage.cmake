@@ -19,7 +19,10 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # multimedia backend's plugins (Qt Multimedia crashes without them) and Qt's SVG icon engine.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
   "libdlib-data, qt6-qpa-plugins, gstreamer1.0-plugins-base, gstreamer1.0-plugins-good")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "xdg-utils")
+# PocketSphinx's US-English model is read at run time too, by the lip-sync's default recognizer (`coart lipsync`,
+# `--lipsync`): without it they stop with a message naming the package. A recommendation, which apt installs by
+# default, so that a system without lip-sync can leave its 24 MB (37 MB installed) out.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "xdg-utils, pocketsphinx-en-us")
 # CPack puts CPACK_PACKAGE_DESCRIPTION_SUMMARY first (the synopsis), indents these lines and makes the empty ones
 # Debian's " ." paragraph breaks.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "CoArt Studio animates hand-drawn 2D characters with a performer's face. An

@@ -238,6 +238,11 @@ private slots:
         for (const char* page : {"coart", "coart-studio"}) {
             const Run r = run("gzip", {"-dc", usr_ + "/share/man/man1/" + page + ".1.gz"});
             QVERIFY2(r.code == 0 && r.out.contains(".TH") && r.out.contains(coart::kFullVersion), page);
+            // Titled and named after the program (help2man takes the name from --version's first word otherwise:
+            // the studio's "CoArt Studio 0.1.0" made a page COART(1) named "CoArt").
+            const QByteArray name = QByteArray(page);
+            QVERIFY2(r.out.contains(".TH " + name.toUpper() + " \"1\"") && r.out.contains(".SH NAME\n" + name + " \\-"),
+                     page);
         }
         const Run coartPage = run("gzip", {"-dc", usr_ + "/share/man/man1/coart.1.gz"});
         QVERIFY(coartPage.out.contains("analyze") && coartPage.out.contains("demo"));
