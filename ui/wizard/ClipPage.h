@@ -1,7 +1,8 @@
 #pragma once
-// ClipPage — one page of the training wizard per clip to record or mark: the neutral face, then each gesture of
-// the project's template. The instruction (the template's), a reference picture of the gesture at its peak
-// rendered by the synthetic actor, and the ClipCapture that records or marks it, checks it and redoes it.
+// ClipPage — one page of the training wizard per clip to record or mark: the neutral face, each gesture of the
+// project's template, then a sentence read aloud (speech, core/model/SpeechGesture.h). The instruction (the
+// template's), a reference picture of the gesture at its peak rendered by the synthetic actor, and the
+// ClipCapture that records or marks it, checks it and redoes it.
 #include <QWizardPage>
 
 #include <string>
