@@ -96,6 +96,15 @@ bool sameMasks(const FaceTemplate& a, const FaceTemplate& b)
     return true;
 }
 
+/// Whether the model's region `region` has a signature entry named `entry` (a muscle or a pseudo-muscle).
+bool hasEntry(const ActorModel& model, const std::string& region, const std::string& entry)
+{
+    const auto r = std::find_if(model.regions.begin(), model.regions.end(),
+                                [&](const RegionModel& m) { return m.region == region; });
+    return r != model.regions.end() &&
+           std::any_of(r->entries.begin(), r->entries.end(), [&](const SignatureEntry& e) { return e.name == entry; });
+}
+
 /// The project file and its write-ahead log: what "the project's bytes" are while it is open.
 QByteArray projectBytes(const QString& path) { return fileBytes(path) + "|" + fileBytes(path + "-wal"); }
 
@@ -702,14 +711,8 @@ private slots:
 
         const db::Project p = db::Project::open(project.toStdString(), db::Project::Access::ReadOnly);
         const ActorModel model = p.models().load(p.models().find(p.actors().find("eve")->id, "default")->id);
-        for (const char* corner : {"mouth-left", "mouth-right"}) {
-            const auto r = std::find_if(model.regions.begin(), model.regions.end(),
-                                        [&](const RegionModel& m) { return m.region == corner; });
-            QVERIFY2(r != model.regions.end(), corner);
-            QVERIFY2(std::any_of(r->entries.begin(), r->entries.end(),
-                                 [](const SignatureEntry& e) { return e.name == kSpeechGesture; }),
-                     corner);
-        }
+        for (const char* corner : {"mouth-left", "mouth-right"})
+            QVERIFY2(hasEntry(model, corner, kSpeechGesture), corner);
         // The speech entries drive the jaw's muscles, never the smile's.
         const FaceTemplate& t = model.faceTemplate;
         const std::vector<int> jaw = speechMuscles(t);
@@ -790,14 +793,8 @@ private slots:
         QVERIFY(actor);
         const ActorModel model = p.models().load(p.models().find(actor->id, "default")->id);
         QVERIFY(sameMasks(model.faceTemplate, merged));
-        for (const char* corner : {"mouth-left", "mouth-right"}) {
-            const auto r = std::find_if(model.regions.begin(), model.regions.end(),
-                                        [&](const RegionModel& m) { return m.region == corner; });
-            QVERIFY2(r != model.regions.end(), corner);
-            QVERIFY2(std::any_of(r->entries.begin(), r->entries.end(),
-                                 [](const SignatureEntry& e) { return e.name == "smile+cheek-pinch"; }),
-                     corner);
-        }
+        for (const char* corner : {"mouth-left", "mouth-right"})
+            QVERIFY2(hasEntry(model, corner, "smile+cheek-pinch"), corner);
         const Eval e = evaluate(project, "gil");
         qInfo("wizard, image folders + smile+cheek-pinch, merged regions: active-muscle accuracy %.3f, MAE %.3f",
               e.active, e.mae);

@@ -5,7 +5,6 @@
 #include "db/ActorModels.h"
 #include "db/Project.h"
 
-#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -83,10 +82,7 @@ void warnBelowGate(const ActorModel& model)
         for (const auto& e : r.value("entries", nlohmann::json::array())) {
             if (!e.contains("peak_over_gate") || e["peak_over_gate"].get<double>() > 1.0)
                 continue;
-            const std::vector<int> muscles = e.value("muscles", std::vector<int>());
-            const bool measured = !muscles.empty() && std::all_of(muscles.begin(), muscles.end(), [&](int m) {
-                return model.mouthCalibration.find(m) != nullptr;
-            });
+            const bool measured = model.mouthCalibration.drivesAll(e.value("muscles", std::vector<int>()));
             std::cerr << "warning: " << r["region"].get<std::string>() << ": " << e["entry"].get<std::string>()
                       << " from clip \"" << e["clip"].get<std::string>() << "\" stays below the region's neutral gate "
                       << "(its strongest frame reaches " << e["peak_over_gate"].get<double>() << " of it): "

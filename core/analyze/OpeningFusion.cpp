@@ -9,18 +9,12 @@ namespace coart {
 
 namespace {
 
-bool opensTheMouth(const MouthCalibration& c, const SignatureEntry& e)
-{
-    return !e.muscles.empty() &&
-           std::all_of(e.muscles.begin(), e.muscles.end(), [&](int m) { return c.find(m) != nullptr; });
-}
-
 // The region's entry a measured opening is shown as: the gesture's own (lips-apart-left, jaw-drop), else speech.
 int openingEntry(const MouthCalibration& c, const RegionModel& rm)
 {
     int found = -1;
     for (std::size_t e = 0; e < rm.entries.size(); ++e)
-        if (opensTheMouth(c, rm.entries[e]) && (found < 0 || rm.entries[static_cast<std::size_t>(found)].name == kSpeechGesture))
+        if (c.drivesAll(rm.entries[e].muscles) && (found < 0 || rm.entries[static_cast<std::size_t>(found)].name == kSpeechGesture))
             found = static_cast<int>(e);
     return found;
 }
@@ -55,7 +49,7 @@ void followMouthOpening(const ActorModel& model, double opening, FrameAnalysis& 
         if (!any)
             continue;
         RegionState& s = a.regions[j];
-        if (!s.neutral() && !opensTheMouth(cal, rm.entries[static_cast<std::size_t>(s.entry)]))
+        if (!s.neutral() && !cal.drivesAll(rm.entries[static_cast<std::size_t>(s.entry)].muscles))
             continue; // another muscle won the region: it stays, the lips open beside it
         const int entry = s.neutral() ? openingEntry(cal, rm) : s.entry;
         if (widest <= 0 || entry < 0) {

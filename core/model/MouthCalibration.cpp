@@ -15,6 +15,11 @@ const MouthCalibration::Muscle* MouthCalibration::find(int muscle) const
     return nullptr;
 }
 
+bool MouthCalibration::drivesAll(const std::vector<int>& ms) const
+{
+    return !ms.empty() && std::all_of(ms.begin(), ms.end(), [&](int m) { return find(m) != nullptr; });
+}
+
 double MouthCalibration::explainedOpening(const std::vector<double>& levels) const
 {
     double base = rest;

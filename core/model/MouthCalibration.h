@@ -33,6 +33,8 @@ struct MouthCalibration {
     double explainedOpening(const std::vector<double>& levels) const;
     /// The calibrated entry of `muscle`, or null.
     const Muscle* find(int muscle) const;
+    /// Whether the opening drives every one of `muscles` (an entry's: a lips-apart, the jaw, speech); false for none.
+    bool drivesAll(const std::vector<int>& muscles) const;
     /// The level of `m` at `opening` beyond `base` (the rest, or explainedOpening): 0 inside the noise band above
     /// the base (up to base + kRestBand·noise), else (opening − base) / (m.full − rest) clamped to 1. NaN when
     /// `opening` is not finite (no landmarks on that frame).
