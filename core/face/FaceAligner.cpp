@@ -58,7 +58,7 @@ FaceAligner::FaceAligner(AlignerOptions options) : options_(std::move(options))
         reference_.emplace(options_.reference);
 }
 
-cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
+cv::Mat FaceAligner::toGrey(const cv::Mat& frame)
 {
     const std::string who = name() + " aligner: ";
     if (frame.empty())
@@ -71,9 +71,8 @@ cv::Mat FaceAligner::toGrey(const cv::Mat& frame) const
     if (frame.channels() == 1)
         return frame;
     if (frame.channels() == 3) {
-        cv::Mat grey;
-        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-        return grey;
+        cv::cvtColor(frame, grey_, cv::COLOR_BGR2GRAY);
+        return grey_;
     }
     throw Error(who + "the frame has " + std::to_string(frame.channels()) +
                 " channels; it must be grey (1) or BGR (3) — drop the alpha channel first");

@@ -70,6 +70,8 @@ bool smoothsByDefault(const std::string& aligner);
 class FaceAligner {
 public:
     virtual ~FaceAligner() = default;
+    FaceAligner(const FaceAligner&) = delete; // its buffers are its own: one aligner per stream
+    FaceAligner& operator=(const FaceAligner&) = delete;
 
     /// `frame`: CV_8UC1 or CV_8UC3 (BGR), at least 16x16. Throws coart::Error on an empty, too small,
     /// 4-channel or non-8-bit image. A frame with no face is not an error: the result is lost.
@@ -83,8 +85,9 @@ public:
 
 protected:
     explicit FaceAligner(AlignerOptions options);
-    /// Checks the frame (see align()) and returns it as 8-bit grey.
-    cv::Mat toGrey(const cv::Mat& frame) const;
+    /// Checks the frame (see align()) and returns it as 8-bit grey: `frame` itself, or its conversion in a buffer
+    /// that the next call overwrites.
+    cv::Mat toGrey(const cv::Mat& frame);
     /// Fills canonical + normalised from `grey` warped by `transform` (refined onto the reference first, if any).
     void warp(const cv::Mat& grey, AlignedFace& face);
     /// Forget the reference registration's warm start (for reset()).
@@ -94,6 +97,7 @@ protected:
 
 private:
     std::optional<NeutralReference> reference_; ///< options_.reference prepared once, when set
+    cv::Mat grey_; ///< toGrey()'s conversion, allocated once per stream
 };
 
 /// "landmarks" | "markers". Throws coart::Error for another name, bad options, or (landmarks) a missing model.

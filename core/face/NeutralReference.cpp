@@ -25,11 +25,17 @@ constexpr double kMaxCorrection = 0.25;
 /// at 0.8–0.99 (the README's "Speed").
 constexpr double kMinCorrelation = 0.5;
 
+/// `image` as float, blurred, into `f` (its buffer reused when it has the size already).
+void smoothFloat(const cv::Mat& image, cv::Mat& f)
+{
+    image.convertTo(f, CV_32F);
+    cv::GaussianBlur(f, f, {0, 0}, kBlurSigma);
+}
+
 cv::Mat smoothedFloat(const cv::Mat& image)
 {
     cv::Mat f;
-    image.convertTo(f, CV_32F);
-    cv::GaussianBlur(f, f, {0, 0}, kBlurSigma);
+    smoothFloat(image, f);
     return f;
 }
 
@@ -71,18 +77,15 @@ inline float sample(const cv::Mat& image, float x, float y)
     return (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
 }
 
-/// Normalises `v` in place to zero mean and unit variance; false when it is flat.
-bool standardise(std::vector<float>& v)
+/// What maps samples of mean `sum / n` and mean square `sum2 / n` to zero mean and unit variance: x ↦ (x − mean)·scale.
+/// False when they are flat.
+bool standardisation(double sum, double sum2, std::size_t count, float& mean, float& scale)
 {
-    double sum = 0, sum2 = 0;
-    for (float x : v)
-        sum += x, sum2 += double(x) * x;
-    const double n = static_cast<double>(v.size()), mean = sum / n, var = sum2 / n - mean * mean;
+    const double n = static_cast<double>(count), m = sum / n, var = sum2 / n - m * m;
     if (!(var > 1e-6))
         return false;
-    const float m = static_cast<float>(mean), inv = static_cast<float>(1 / std::sqrt(var));
-    for (float& x : v)
-        x = (x - m) * inv;
+    mean = static_cast<float>(m);
+    scale = static_cast<float>(1 / std::sqrt(var));
     return true;
 }
 
@@ -161,11 +164,10 @@ NeutralReference::NeutralReference(const cv::Mat& reference, RegistrationMethod 
 
 cv::Matx23d NeutralReference::registerFrame(const cv::Mat& grey, const cv::Matx23d& imageToCanonical)
 {
-    cv::Mat canonical;
-    cv::warpAffine(grey, canonical, cv::Mat(imageToCanonical), smoothed_.size(), cv::INTER_LINEAR,
+    cv::warpAffine(grey, canonical_, cv::Mat(imageToCanonical), smoothed_.size(), cv::INTER_LINEAR,
                    cv::BORDER_REPLICATE);
     // W maps reference pixels into the current canonical image: current(W x) ≈ reference(x).
-    const Affine W = method_ == RegistrationMethod::Ecc ? registerEcc(canonical) : registerLucasKanade(canonical);
+    const Affine W = method_ == RegistrationMethod::Ecc ? registerEcc(canonical_) : registerLucasKanade(canonical_);
     // Refined image→canonical = W⁻¹ ∘ imageToCanonical.
     return affine(homogeneous(W).inv() * homogeneous(imageToCanonical));
 }
@@ -189,39 +191,45 @@ cv::Matx23d NeutralReference::registerLucasKanade(const cv::Mat& canonical)
     iterations_ = 0;
     if (levels_.empty())
         return Affine::eye();
-    std::vector<cv::Mat> pyramid{smoothedFloat(canonical)};
-    for (std::size_t l = 1; l < levels_.size(); ++l) {
-        cv::Mat down;
-        cv::pyrDown(pyramid.back(), down);
-        pyramid.push_back(down);
-    }
+    // The pyramid's and the samples' buffers are the previous frame's: every frame has the same sizes.
+    pyramid_.resize(levels_.size());
+    smoothFloat(canonical, pyramid_[0]);
+    for (std::size_t l = 1; l < levels_.size(); ++l)
+        cv::pyrDown(pyramid_[l - 1], pyramid_[l]);
     Affine W = warm_ ? previous_ : Affine::eye();
-    std::vector<float> warped;
+    std::vector<float>& warped = warped_;
     double correlation = 0;
     bool ok = true;
     for (int l = static_cast<int>(levels_.size()) - 1; l >= 0 && ok; --l) {
         const Level& level = levels_[static_cast<std::size_t>(l)];
-        const cv::Mat& image = pyramid[static_cast<std::size_t>(l)];
+        const cv::Mat& image = pyramid_[static_cast<std::size_t>(l)];
         Affine w = scaledTranslation(W, level.scale);
         warped.resize(level.points.size());
         for (int it = 0; it < kMaxIterations; ++it) {
             ++iterations_;
             const float a = static_cast<float>(w(0, 0)), b = static_cast<float>(w(0, 1)), c = static_cast<float>(w(0, 2));
             const float d = static_cast<float>(w(1, 0)), e = static_cast<float>(w(1, 1)), f = static_cast<float>(w(1, 2));
+            // I(W(x; p)) at the reference's pixels, with the sums that standardise the samples.
+            double sum = 0, sum2 = 0;
             for (std::size_t i = 0; i < level.points.size(); ++i) {
                 const cv::Point2f& x = level.points[i];
-                warped[i] = sample(image, a * x.x + b * x.y + c, d * x.x + e * x.y + f);
+                const float v = sample(image, a * x.x + b * x.y + c, d * x.x + e * x.y + f);
+                warped[i] = v;
+                sum += v, sum2 += double(v) * v;
             }
-            if (!standardise(warped)) {
+            float mean = 0, scale = 1;
+            if (!standardisation(sum, sum2, warped.size(), mean, scale)) {
                 ok = false;
                 break;
             }
-            // Δp = H⁻¹ Σ SDᵀ [I(W(x; p)) − T(x)] (Baker & Matthews eq. 36), then W ← W ∘ W(Δp)⁻¹.
+            // Δp = H⁻¹ Σ SDᵀ [I(W(x; p)) − T(x)] (Baker & Matthews eq. 36), then W ← W ∘ W(Δp)⁻¹; the samples
+            // standardised in the same pass.
             cv::Vec6d sd = cv::Vec6d::all(0);
             double dot = 0;
             for (std::size_t i = 0; i < level.points.size(); ++i) {
-                const float err = warped[i] - level.values[i];
-                dot += warped[i] * level.values[i];
+                const float v = (warped[i] - mean) * scale;
+                const float err = v - level.values[i];
+                dot += v * level.values[i];
                 const std::array<float, 6>& s = level.steepest[i];
                 for (int k = 0; k < 6; ++k)
                     sd[k] += s[static_cast<std::size_t>(k)] * err;

@@ -73,6 +73,10 @@ private:
     bool warm_ = false;
     cv::Matx23d previous_ = cv::Matx23d::eye(); ///< the last frame's correction W (reference → current canonical)
     int iterations_ = 0;
+    // Per-frame buffers, kept so that a stream allocates them once.
+    cv::Mat canonical_;             ///< the frame warped by the landmark pose
+    std::vector<cv::Mat> pyramid_;  ///< canonical_ blurred, finest first
+    std::vector<float> warped_;     ///< a level's samples
 };
 
 /// The pixel-wise mean of 8-bit canonical frames (empty entries are skipped): the reference a session's neutral clip

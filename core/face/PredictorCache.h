@@ -58,6 +58,13 @@ public:
         dlib::matrix<float, 0, 1> current = initial_;
         std::vector<float> features;
         const std::size_t n = static_cast<std::size_t>(initial_.size());
+        // A cascade's trees depend on its features only, so all their leaves are found first and then added in
+        // dlib's order (the same sums, to the bit), each leaf fetched a few trees before it is added. Walked and
+        // added tree after tree, every leaf (n floats somewhere in the mapping's 66 MB) was a cache miss the fit
+        // waited for, one after another: in the live pipeline, whose other work evicts them between frames, the
+        // fit took twice BM_LandmarkFit's time.
+        std::vector<const float*> leaf(trees_);
+        float* const sum = &current(0);
         for (std::uint32_t c = 0; c < cascades_; ++c) {
             dlib::impl::extract_feature_pixel_values(img, rect, current, initial_, anchors_[c], deltas_[c], features);
             for (std::uint32_t t = 0; t < trees_; ++t) {
@@ -69,9 +76,14 @@ public:
                 std::size_t i = 0;
                 while (i < splits_)
                     i = features[idx1[i]] - features[idx2[i]] > thresh[i] ? 2 * i + 1 : 2 * i + 2;
-                const float* leaf = leaves_ + (tree * (splits_ + 1) + (i - splits_)) * n;
+                leaf[t] = leaves_ + (tree * (splits_ + 1) + (i - splits_)) * n;
+            }
+            for (std::uint32_t t = 0; t < trees_; ++t) {
+                if (t + kLeafPrefetch < trees_)
+                    prefetch(leaf[t + kLeafPrefetch], n);
+                const float* l = leaf[t];
                 for (std::size_t k = 0; k < n; ++k)
-                    current(static_cast<long>(k)) += leaf[k];
+                    sum[k] += l[k];
             }
         }
         const dlib::point_transform_affine toImage = dlib::impl::unnormalizing_tform(rect);
@@ -83,6 +95,18 @@ public:
 
 private:
     MappedShapePredictor() = default;
+
+    /// How many trees ahead a leaf is fetched: enough to cover a read from memory.
+    static constexpr std::uint32_t kLeafPrefetch = 8;
+    /// Asks for the `count` floats at `p` to be brought into the cache.
+    static void prefetch(const float* p, std::size_t count)
+    {
+        const char* begin = reinterpret_cast<const char*>(p);
+        const char* end = reinterpret_cast<const char*>(p + count);
+        for (const char* line = begin; line < end; line += 64)
+            __builtin_prefetch(line);
+        __builtin_prefetch(end - 1);
+    }
 
     void* map_ = nullptr;
     std::size_t length_ = 0;
