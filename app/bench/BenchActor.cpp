@@ -17,6 +17,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <ctime>
 #include <filesystem>
 
 namespace {
@@ -91,19 +92,37 @@ void BM_AnalyzeFrame(benchmark::State& state)
 }
 BENCHMARK(BM_AnalyzeFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+double processCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 // The whole per-frame pipeline: StreamAnalyzer (align + lighting + 9 regions + smoothing) and a 512x512 character
-// with every region's states, like BM_CompositeFrame's, from the model's own template.
+// with every region's states, like BM_CompositeFrame's, from the model's own template. The counters split each
+// frame's CPU time into the analysis and the composite; they count the whole process's, OpenCV's worker threads
+// included, where Google Benchmark's CPU column counts the benchmark's thread only. What the composite costs
+// depends on the levels it is given, which differ between the two benchmarks' faces, so it is the analysis_ms of
+// BM_FramePipeline and BM_FramePipeline/landmarks that compares the aligners alone.
 void framePipeline(benchmark::State& state, const ActorModel& model, const std::vector<cv::Mat>& frames)
 {
     const Character c = testing::flatCharacter(model.faceTemplate, {512, 512}, "bench");
     const Compositor compositor(c);
     StreamAnalyzer stream(model);
     std::size_t i = 0;
+    double analysis = 0, composite = 0;
     for (auto _ : state) {
+        const double start = processCpuMs();
         const CurveFrame out = stream.push(frames[i % frames.size()], 0.0);
+        const double analysed = processCpuMs();
         benchmark::DoNotOptimize(compositor.compose(characterMix(c, out.analysis.levels, BlendMode::Linear)));
+        composite += processCpuMs() - analysed;
+        analysis += analysed - start;
         ++i;
     }
+    state.counters["analysis_ms"] = benchmark::Counter(analysis, benchmark::Counter::kAvgIterations);
+    state.counters["composite_ms"] = benchmark::Counter(composite, benchmark::Counter::kAvgIterations);
 }
 
 void BM_FramePipeline(benchmark::State& state)
