@@ -3,6 +3,7 @@
 #include "core/synth/ToyRegion.h"
 #include "core/toy/ToyEvaluation.h"
 #include "core/train/FastIca.h"
+#include "core/train/GatedEntries.h"
 #include "core/train/Pca.h"
 #include "core/train/SignatureBasis.h"
 
@@ -310,6 +311,34 @@ private:
         const ToyRegion region({16, 16}, 2, 4);
         std::mt19937_64 rng(2);
         return makeToyTrainingSet(region, 20, 15, 0.01, rng);
+    }
+    // The entries the neutral gate holds even on their own training frames (peak_over_gate ≤ 1): a lips-apart
+    // entry is measured when the calibrated mouth opening drives its muscle, and only then (coart train says so,
+    // the wizard's report then does not offer to redo its clip); an entry above its gate is not listed.
+    void gatedEntriesKnowWhatTheOpeningReads()
+    {
+        ActorModel m;
+        m.report = nlohmann::json::parse(R"({"regions": [
+            {"region": "mouth-left", "entries": [
+                {"entry": "smile-left", "clip": "smile", "muscles": [3], "peak_over_gate": 1.7},
+                {"entry": "lips-apart-left", "clip": "mouth-open", "muscles": [10], "peak_over_gate": 0.6}]},
+            {"region": "nose", "entries": [
+                {"entry": "snarl", "clip": "snarl", "muscles": [5], "peak_over_gate": 0.9}]}]})");
+        std::vector<GatedEntry> g = gatedEntries(m);
+        QCOMPARE(g.size(), std::size_t(2));
+        QCOMPARE(g[0].entry, std::string("lips-apart-left"));
+        QCOMPARE(g[0].clip, std::string("mouth-open"));
+        QCOMPARE(g[0].region, std::string("mouth-left"));
+        QCOMPARE(g[0].peakOverGate, 0.6);
+        QCOMPARE(g[1].entry, std::string("snarl"));
+        QVERIFY(!g[0].measured && !g[1].measured); // no calibration: the markers aligner, an older model
+        m.mouthCalibration.rest = 0.02;
+        m.mouthCalibration.muscles = {{10, 0.2}};
+        g = gatedEntries(m);
+        QCOMPARE(g.size(), std::size_t(2));
+        QVERIFY(g[0].measured);
+        QVERIFY(!g[1].measured);
+        QVERIFY(gatedEntries(ActorModel{}).empty());
     }
 };
 

@@ -1,6 +1,7 @@
 // coart train — train an actor from a session manifest and store the model in the project (paper §5).
 #include "app/coart/Commands.h"
 #include "core/Error.h"
+#include "core/train/GatedEntries.h"
 #include "core/train/SessionLoader.h"
 #include "db/ActorModels.h"
 #include "db/Project.h"
@@ -78,17 +79,12 @@ void printReport(const nlohmann::json& report, const std::vector<ClipLoadReport>
 /// the calibrated mouth opening drives (core/analyze/OpeningFusion.h) is still read, from the landmarks.
 void warnBelowGate(const ActorModel& model)
 {
-    for (const auto& r : model.report["regions"])
-        for (const auto& e : r.value("entries", nlohmann::json::array())) {
-            if (!e.contains("peak_over_gate") || e["peak_over_gate"].get<double>() > 1.0)
-                continue;
-            const bool measured = model.mouthCalibration.drivesAll(e.value("muscles", std::vector<int>()));
-            std::cerr << "warning: " << r["region"].get<std::string>() << ": " << e["entry"].get<std::string>()
-                      << " from clip \"" << e["clip"].get<std::string>() << "\" stays below the region's neutral gate "
-                      << "(its strongest frame reaches " << e["peak_over_gate"].get<double>() << " of it): "
-                      << (measured ? "its appearance will never report it, the landmarks' mouth opening will\n"
-                                   : "analysis will never report it; record a stiller neutral clip or a fuller gesture\n");
-        }
+    for (const GatedEntry& g : gatedEntries(model))
+        std::cerr << "warning: " << g.region << ": " << g.entry << " from clip \"" << g.clip
+                  << "\" stays below the region's neutral gate (its strongest frame reaches " << g.peakOverGate
+                  << " of it): "
+                  << (g.measured ? "its appearance will never report it, the landmarks' mouth opening will\n"
+                                 : "analysis will never report it; record a stiller neutral clip or a fuller gesture\n");
 }
 
 } // namespace

@@ -8,6 +8,7 @@ coart_core_module(train DEPS io model face SOURCES
   SpeechSamples.h SpeechSamples.cpp
   OpeningCalibration.h OpeningCalibration.cpp
   CrossValidation.h CrossValidation.cpp
+  GatedEntries.h GatedEntries.cpp
   ActorTrainer.h ActorTrainer.cpp
   RoiProposal.h RoiProposal.cpp
   SessionLoader.h SessionLoader.cpp

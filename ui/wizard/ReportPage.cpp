@@ -1,5 +1,6 @@
 #include "ui/wizard/ReportPage.h"
 
+#include "core/train/GatedEntries.h"
 #include "core/train/GestureCheck.h"
 #include "ui/wizard/ActuationPlot.h"
 #include "ui/wizard/TrainingWizard.h"
@@ -101,14 +102,17 @@ void ReportPage::initializePage()
     const nlohmann::json& report = s.model()->report;
     // Entry → the clip (gesture) it was trained from, and the worst held-out accuracy of each gesture.
     std::map<std::string, double> worst;
-    std::map<std::string, std::string> gated; // clip → the region whose neutral gate holds one of its muscles
+    // Clip → the region whose neutral gate holds one of its muscles for good: not a lips-apart or jaw-drop clip
+    // whose muscles the calibrated mouth opening reads anyway (redoing it fuller would change nothing the preview
+    // shows).
+    std::map<std::string, std::string> gated;
+    for (const GatedEntry& g : gatedEntries(*s.model()))
+        if (!g.measured)
+            gated.emplace(g.clip, g.region);
     for (const auto& r : report["regions"]) {
         std::map<std::string, std::string> clipOf;
-        for (const auto& e : r.value("entries", nlohmann::json::array())) {
+        for (const auto& e : r.value("entries", nlohmann::json::array()))
             clipOf[e["entry"].get<std::string>()] = e["clip"].get<std::string>();
-            if (e.value("peak_over_gate", 2.0) <= 1.0)
-                gated.emplace(e["clip"].get<std::string>(), r["region"].get<std::string>());
-        }
         if (!r.contains("cross_validation"))
             continue;
         for (const auto& [entry, cv] : r["cross_validation"]["per_entry"].items()) {
