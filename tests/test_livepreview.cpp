@@ -41,7 +41,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDesktopServices>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -51,8 +50,10 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSlider>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -75,15 +76,6 @@ QByteArray readAll(const QString& path)
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
-
-/// Takes the URLs QDesktopServices would open (the test registers it for file: URLs).
-class UrlCatcher : public QObject {
-    Q_OBJECT
-public:
-    QList<QUrl> urls;
-public slots:
-    void open(const QUrl& url) { urls << url; }
-};
 
 } // namespace
 
@@ -506,14 +498,49 @@ private slots:
         QVERIFY(!document->project().takes().find("busy"));
     }
 
-    // Render… and Export Curves… say what they wrote; the studio's message offers to open it or its folder.
+    // Render… and Export Curves… say what they wrote; the studio's message offers to open it or its folder in the
+    // desktop's program for it — the real xdg-open, configured as a desktop is, with a desktop entry whose program
+    // writes down what it was given — and says so, naming the folder, when no program can open it (xdg-open ends
+    // with "no method available", and the button used to do nothing at all).
     void theWrittenMessageOpensTheFileOrItsFolder()
     {
+        if (QStandardPaths::findExecutable("xdg-open").isEmpty())
+            QSKIP("xdg-open (xdg-utils) is not installed");
+        const QString xdg = path("xdg"), opened = path("xdg/opened.txt");
+        QVERIFY(QDir().mkpath(xdg + "/data/applications") && QDir().mkpath(xdg + "/config"));
+        const auto write = [](const QString& file, const QString& text) {
+            QFile f(file);
+            return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text.toUtf8()) == text.toUtf8().size();
+        };
+        QVERIFY(write(xdg + "/opener.sh", "#!/bin/sh\necho \"$1\" >> " + opened + "\n"));
+        QVERIFY(QFile::setPermissions(xdg + "/opener.sh", QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner));
+        QVERIFY(write(xdg + "/data/applications/coart-test-opener.desktop",
+                      "[Desktop Entry]\nType=Application\nName=Opener\nExec=" + xdg +
+                          "/opener.sh %f\nMimeType=inode/directory;\n"));
+        QVERIFY(write(xdg + "/config/mimeapps.list", "[Default Applications]\ninode/directory=coart-test-opener.desktop\n"));
+        // xdg-open's generic mode (no desktop environment named) looks the entry up through mimeapps.list when there
+        // is a display; BROWSER names no program, so that no browser this machine may have opens the folder.
+        const QList<QByteArray> names{"XDG_DATA_HOME", "XDG_CONFIG_HOME", "XDG_DATA_DIRS", "XDG_CONFIG_DIRS",
+                                      "XDG_CURRENT_DESKTOP", "DISPLAY", "BROWSER"};
+        QList<QPair<QByteArray, QByteArray>> saved;
+        for (const QByteArray& n : names)
+            saved << qMakePair(n, qgetenv(n.constData()));
+        const auto restore = qScopeGuard([&] {
+            for (const auto& [n, v] : saved)
+                v.isNull() ? qunsetenv(n.constData()) : qputenv(n.constData(), v);
+        });
+        qputenv("XDG_DATA_HOME", (xdg + "/data").toLocal8Bit());
+        qputenv("XDG_CONFIG_HOME", (xdg + "/config").toLocal8Bit());
+        qputenv("XDG_DATA_DIRS", (xdg + "/none").toLocal8Bit());
+        qputenv("XDG_CONFIG_DIRS", (xdg + "/none").toLocal8Bit());
+        qunsetenv("XDG_CURRENT_DESKTOP");
+        qputenv("DISPLAY", ":97");
+        qputenv("BROWSER", "coart-test-no-browser");
+        const auto openedPaths = [&] { return QString::fromUtf8(readAll(opened)).trimmed().split('\n'); };
+
         QWidget parent;
         parent.show();
         const ui::StudioPrompts prompts = ui::StudioPrompts::dialogs(&parent);
-        UrlCatcher catcher;
-        QDesktopServices::setUrlHandler("file", &catcher, "open");
         const QString video = path("written.mp4");
         QFile f(video);
         QVERIFY(f.open(QIODevice::WriteOnly));
@@ -524,15 +551,39 @@ private slots:
         QVERIFY(box && box->isVisible());
         QVERIFY(box->text().contains(video));
         box->findChild<QPushButton*>("showWrittenFolder")->click();
-        QCOMPARE(catcher.urls, QList<QUrl>{QUrl::fromLocalFile(dir_.path())});
+        QTRY_COMPARE_WITH_TIMEOUT(openedPaths(), QStringList{dir_.path()}, 20000);
         QDir().mkpath(path("take-frames"));
-        prompts.showWritten("Take rendered", "frames", path("take-frames"));
-        QTRY_VERIFY(parent.findChildren<QMessageBox*>("writtenMessage").size() == 1);
-        box = parent.findChild<QMessageBox*>("writtenMessage");
+        // The one message shown (the one before closed itself when its button was clicked).
+        const auto showFrames = [&]() -> QMessageBox* {
+            prompts.showWritten("Take rendered", "frames", path("take-frames"));
+            (void)QTest::qWaitFor([&] { return parent.findChildren<QMessageBox*>("writtenMessage").size() == 1; });
+            const auto shown = parent.findChildren<QMessageBox*>("writtenMessage");
+            return shown.size() == 1 ? shown.first() : nullptr;
+        };
+        box = showFrames();
+        QVERIFY(box);
         QVERIFY(!box->findChild<QPushButton*>("showWrittenFolder")); // a folder opens as itself
         box->findChild<QPushButton*>("openWritten")->click();
-        QCOMPARE(catcher.urls.last(), QUrl::fromLocalFile(path("take-frames")));
-        QDesktopServices::unsetUrlHandler("file");
+        QTRY_COMPARE_WITH_TIMEOUT(openedPaths(), QStringList({dir_.path(), path("take-frames")}), 20000);
+
+        // No program for folders any more (xdg-mime also finds an entry by its MimeType line): the click says so,
+        // naming the folder and why.
+        QVERIFY(QFile::remove(xdg + "/config/mimeapps.list"));
+        QVERIFY(QFile::remove(xdg + "/data/applications/coart-test-opener.desktop"));
+        box = showFrames();
+        QVERIFY(box);
+        box->findChild<QPushButton*>("openWritten")->click();
+        const auto error = [&]() -> QString {
+            for (QMessageBox* m : parent.findChildren<QMessageBox*>())
+                if (m->icon() == QMessageBox::Warning)
+                    return m->text();
+            return {};
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(!error().isEmpty(), 20000);
+        QVERIFY2(error().startsWith(path("take-frames") + ": no program opened it (") &&
+                     error().contains("no method available"),
+                 qPrintable(error()));
+        QCOMPARE(openedPaths().size(), 2);
     }
 
     void pausedVideoStepsAndScrubs()

@@ -28,6 +28,7 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QUndoView>
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
@@ -485,6 +486,11 @@ private slots:
         QCOMPARE(w.project()->characters().load(pip).featherPixels, edited); // nothing written, nothing lost
         QVERIFY(!undo->isEnabled());            // an undo would write the file too
         QVERIFY(!importPack->isEnabled());      // and so would every import
+        // The history stays in view, greyed out (not an empty list, as if the step were gone).
+        auto* history = w.findChild<QUndoView*>("undoView");
+        QVERIFY(history && !history->isEnabled());
+        QCOMPARE(history->model()->rowCount(), 2); // "<opened>" and the feather step
+        QCOMPARE(history->model()->index(1, 0).data().toString(), doc.undoStack()->text(0));
         QVERIFY(w.windowTitle().contains("[read-only]"));
         QVERIFY(!w.noticeBar()->isHidden() && w.noticeBar()->text().contains("read-only"));
         QCOMPARE(doc.checkFile(), FileCheck::Unchanged); // said once
@@ -493,6 +499,8 @@ private slots:
         setWritable(true);
         QCOMPARE(doc.checkFile(), FileCheck::Unchanged);
         QVERIFY(undo->isEnabled() && importPack->isEnabled());
+        QVERIFY(history->isEnabled() && history->group());
+        QCOMPARE(history->model()->rowCount(), 2);
         QVERIFY(!w.windowTitle().contains("[read-only]"));
         QVERIFY(doc.push(new coart::ui::SetFeatherCommand(doc, pip, edited + 2)));
         QCOMPARE(w.project()->characters().load(pip).featherPixels, edited + 2);

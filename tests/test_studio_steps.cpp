@@ -73,8 +73,9 @@ private:
         QVERIFY2(tree.childNames(a) == actors, qPrintable(where + tree.childNames(a).join(",")));
         QVERIFY2(tree.childNames(c) == characters, qPrintable(where + tree.childNames(c).join(",")));
         QVERIFY2(tree.childNames(t) == takes, qPrintable(where + tree.childNames(t).join(",")));
-        QCOMPARE(c.siblingAtColumn(1).data().toString(), QString("%1 character(s)").arg(characters.size()));
-        QCOMPARE(t.siblingAtColumn(1).data().toString(), QString("%1 take(s)").arg(takes.size()));
+        QCOMPARE(c.siblingAtColumn(1).data().toString(),
+                 QString(characters.size() == 1 ? "%1 character" : "%1 characters").arg(characters.size()));
+        QCOMPARE(t.siblingAtColumn(1).data().toString(), QString(takes.size() == 1 ? "%1 take" : "%1 takes").arg(takes.size()));
         // Each actor's models and sessions, each session's clips.
         for (int i = 0; i < actors.size(); ++i) {
             const auto actor = p.actors().list()[std::size_t(i)];

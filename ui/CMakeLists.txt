@@ -8,6 +8,7 @@ coart_target_warnings(coart_ui)
 target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
   StudioPrompts.h StudioPrompts.cpp
+  ExternalOpen.h ExternalOpen.cpp
   NameOnlyIconProvider.h NameOnlyIconProvider.cpp
   NoticeBar.h NoticeBar.cpp
   UnmatchedLayersPanel.h UnmatchedLayersPanel.cpp

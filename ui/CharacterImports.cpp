@@ -5,6 +5,7 @@
 #include "core/art/LayeredImage.h"
 #include "core/render/CharacterEditing.h"
 #include "db/VideoExtraction.h"
+#include "ui/Counted.h"
 #include "ui/MainWindow.h"
 #include "ui/ProgressTask.h"
 #include "ui/ProjectDocument.h"
@@ -170,8 +171,8 @@ void extractStatesFromVideo(MainWindow& w)
             const QString fill = QObject::tr("Fill only the empty states");
             const QString choice = w.prompts().choose(
                 QObject::tr("Replace drawn states?"),
-                QObject::tr("%n state(s) of \"%1\" hold art that the frames of clip \"%2\" would replace.", nullptr,
-                            drawn)
+                counted(drawn, QObject::tr("%1 state of \"%2\" holds art that the frames of clip \"%3\" would replace."),
+                        QObject::tr("%1 states of \"%2\" hold art that the frames of clip \"%3\" would replace."))
                     .arg(q(before.name), clip),
                 {fill, replace});
             if (choice.isEmpty())

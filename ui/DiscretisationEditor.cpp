@@ -6,6 +6,7 @@
 #include "core/render/SampleArt.h"
 #include "db/ProjectEntities.h"
 #include "ui/ClipFramePicker.h"
+#include "ui/Counted.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StateSlot.h"
@@ -248,7 +249,7 @@ bool DiscretisationEditor::dropFiles(int muscle, int firstState, const QStringLi
             row.push_back(std::move(s));
     }
     return document_.push(new SetMuscleSamplesCommand(document_, character_, region, muscle, std::move(row),
-                                                      tr("Fill %1 from %n file(s)", nullptr, int(files.size()))
+                                                      counted(static_cast<qint64>(files.size()), tr("Fill %2 from %1 file"), tr("Fill %2 from %1 files"))
                                                           .arg(q(document_.faceTemplate().muscles[std::size_t(muscle)].name))));
 }
 

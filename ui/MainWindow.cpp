@@ -9,6 +9,7 @@
 #include "db/SqliteVersion.h"
 #include "ui/CharacterEditor.h"
 #include "ui/CharacterImports.h"
+#include "ui/Counted.h"
 #include "ui/FileMenu.h"
 #include "ui/LivePreview.h"
 #include "ui/NoticeBar.h"
@@ -99,10 +100,10 @@ MainWindow::MainWindow(QWidget* parent)
     templateView_->setHeaderLabels({tr("Region / muscle"), tr("Effect")});
     templateView_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     QDockWidget* templateDock = dock(this, "templateDock", tr("Template"), templateView_, Qt::LeftDockWidgetArea);
-    auto* undoView = new QUndoView(undoGroup_, this);
-    undoView->setObjectName("undoView");
-    undoView->setEmptyLabel(tr("<opened>"));
-    QDockWidget* undoDock = dock(this, "undoDock", tr("Undo History"), undoView, Qt::LeftDockWidgetArea);
+    undoView_ = new QUndoView(undoGroup_, this);
+    undoView_->setObjectName("undoView");
+    undoView_->setEmptyLabel(tr("<opened>"));
+    QDockWidget* undoDock = dock(this, "undoDock", tr("Undo History"), undoView_, Qt::LeftDockWidgetArea);
     log_ = new QPlainTextEdit(this);
     log_->setObjectName("logView");
     log_->setReadOnly(true);
@@ -165,6 +166,8 @@ void MainWindow::releaseDocument()
     closeViews();
     projectTree_->setDocument(nullptr);
     if (document_) {
+        undoView_->setGroup(undoGroup_); // it may show the stack itself (a read-only file)
+        undoView_->setEnabled(true);
         undoGroup_->removeStack(document_->undoStack());
         log(tr("closed %1").arg(document_->path()));
         document_.reset();
@@ -354,9 +357,16 @@ void MainWindow::showProject(std::unique_ptr<db::Project> project, bool readOnly
         notice_->showNotice(text);
     });
     connect(document_.get(), &ProjectDocument::revisited, this, &MainWindow::showRevisited);
-    // A file made read-only while open: no undo or redo either (each would write it), and the title says so.
+    // A file made read-only while open: no undo or redo either (each would write it), and the title says so. The
+    // history stays in view, greyed: the steps are still there and come back when the file is writable again (with
+    // no active stack the view showed an empty history, as if the work were gone).
     connect(document_.get(), &ProjectDocument::writableChanged, this, [this](bool writable) {
         undoGroup_->setActiveStack(writable ? document_->undoStack() : nullptr);
+        if (writable)
+            undoView_->setGroup(undoGroup_);
+        else
+            undoView_->setStack(document_->undoStack());
+        undoView_->setEnabled(writable);
         updateTitle();
         updateActions();
         fileMenu_->updateActions();
@@ -411,11 +421,12 @@ void MainWindow::updateStatus()
     if (!document_)
         return;
     const db::Project& p = document_->project();
-    statusBar()->showMessage(tr("%1: %2 actors, %3 clips, %4 characters")
-                                 .arg(document_->path())
-                                 .arg(p.actors().list().size())
-                                 .arg(p.clips().listAll().size())
-                                 .arg(p.characters().list().size()));
+    statusBar()->showMessage(
+        tr("%1: %2, %3, %4")
+            .arg(document_->path(),
+                 counted(static_cast<qint64>(p.actors().list().size()), tr("%1 actor"), tr("%1 actors")),
+                 counted(static_cast<qint64>(p.clips().listAll().size()), tr("%1 clip"), tr("%1 clips")),
+                 counted(static_cast<qint64>(p.characters().list().size()), tr("%1 character"), tr("%1 characters"))));
 }
 
 void MainWindow::reportError(const QString& title, const QString& file, const QString& text)

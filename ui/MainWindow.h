@@ -25,6 +25,7 @@ class QPlainTextEdit;
 class QStackedWidget;
 class QTreeWidget;
 class QUndoGroup;
+class QUndoView;
 
 namespace coart::ui {
 
@@ -136,6 +137,7 @@ private:
     QDockWidget* unmatchedDock_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
+    QUndoView* undoView_ = nullptr; ///< the Undo History dock
     QMenu* viewMenu_ = nullptr;
     StudioPrompts prompts_;
     std::unique_ptr<ProjectDocument> document_;

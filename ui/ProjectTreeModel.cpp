@@ -1,6 +1,7 @@
 #include "ui/ProjectTreeModel.h"
 
 #include "db/Project.h"
+#include "ui/Counted.h"
 #include "ui/ProjectDocument.h"
 #include "ui/commands/EntityCommands.h"
 
@@ -106,22 +107,22 @@ ProjectTreeModel::Group groupOf(db::EntityKind kind)
     }
 }
 
-/// What a heading shows: "Actors" with "2 actor(s)".
+/// What a heading shows: "Actors" with "2 actors".
 void labelGroup(Node& n, ProjectTreeModel::Group g)
 {
     const int count = static_cast<int>(n.children.size());
     switch (g) {
     case ProjectTreeModel::Group::Actors:
         n.name = QObject::tr("Actors");
-        n.detail = QObject::tr("%n actor(s)", nullptr, count);
+        n.detail = counted(count, QObject::tr("%1 actor"), QObject::tr("%1 actors"));
         break;
     case ProjectTreeModel::Group::Characters:
         n.name = QObject::tr("Characters");
-        n.detail = QObject::tr("%n character(s)", nullptr, count);
+        n.detail = counted(count, QObject::tr("%1 character"), QObject::tr("%1 characters"));
         break;
     case ProjectTreeModel::Group::Takes:
         n.name = QObject::tr("Takes");
-        n.detail = QObject::tr("%n take(s)", nullptr, count);
+        n.detail = counted(count, QObject::tr("%1 take"), QObject::tr("%1 takes"));
         break;
     }
 }

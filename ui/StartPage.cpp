@@ -2,11 +2,11 @@
 
 #include "core/Version.h"
 #include "core/io/DataPaths.h"
+#include "ui/ExternalOpen.h"
 #include "ui/MainWindow.h"
 #include "ui/RecentProjects.h"
 
 #include <QAction>
-#include <QDesktopServices>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -15,7 +15,6 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QStandardPaths>
-#include <QUrl>
 #include <QVBoxLayout>
 
 namespace coart::ui {
@@ -148,10 +147,9 @@ bool openUserGuide(MainWindow& window)
         window.prompts().showError(QObject::tr("User Guide"), QObject::tr("%1: the user guide is not installed").arg(guide));
         return false;
     }
-    if (!QDesktopServices::openUrl(QUrl::fromLocalFile(guide))) {
-        window.prompts().showError(QObject::tr("User Guide"), QObject::tr("%1: no program to show it (xdg-open failed)").arg(guide));
-        return false;
-    }
+    openExternally(guide, &window, [&window](const QString& message) {
+        window.prompts().showError(QObject::tr("User Guide"), message);
+    });
     return true;
 }
 

@@ -38,7 +38,7 @@ bool openExampleProject(MainWindow& window);
 QString exampleProjectCopy();
 
 /// Opens the installed user guide (docDir()/user-guide.md) with the desktop's viewer; false, with a message, when
-/// it is not installed or nothing can show it.
+/// it is not installed. When no program can show it, a message says so once xdg-open has given up.
 bool openUserGuide(MainWindow& window);
 
 } // namespace coart::ui

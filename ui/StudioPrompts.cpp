@@ -1,8 +1,8 @@
 #include "ui/StudioPrompts.h"
 
+#include "ui/ExternalOpen.h"
 #include "ui/NameOnlyIconProvider.h"
 
-#include <QDesktopServices>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -13,7 +13,6 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QTreeView>
-#include <QUrl>
 
 namespace coart::ui {
 
@@ -96,23 +95,25 @@ StudioPrompts StudioPrompts::dialogs(QWidget* parent)
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->open();
     };
-    p.showWritten = [parent](const QString& title, const QString& text, const QString& path) {
+    p.showWritten = [parent, showError = p.showError](const QString& title, const QString& text, const QString& path) {
         auto* box = new QMessageBox(QMessageBox::Information, title, text, QMessageBox::Close, parent);
         box->setObjectName("writtenMessage");
         box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setTextInteractionFlags(Qt::TextSelectableByMouse); // the path can be copied, whatever opens it
         const QFileInfo written(path);
+        // xdg-open runs as the window's child: the box may be closed before it ends, and it reports a failure.
+        const auto open = [parent, title, showError](const QString& what) {
+            openExternally(what, parent, [title, showError](const QString& message) { showError(title, message); });
+        };
         // A folder (PNG frames) opens as itself; a file opens in its program, and its folder shows it.
-        auto* open = box->addButton(written.isDir() ? QObject::tr("Open Folder") : QObject::tr("Open"),
-                                    QMessageBox::AcceptRole);
-        open->setObjectName("openWritten");
-        QObject::connect(open, &QPushButton::clicked, box,
-                         [path] { QDesktopServices::openUrl(QUrl::fromLocalFile(path)); });
+        auto* openButton = box->addButton(written.isDir() ? QObject::tr("Open Folder") : QObject::tr("Open"),
+                                          QMessageBox::AcceptRole);
+        openButton->setObjectName("openWritten");
+        QObject::connect(openButton, &QPushButton::clicked, box, [open, path] { open(path); });
         if (!written.isDir()) {
             auto* folder = box->addButton(QObject::tr("Show in Folder"), QMessageBox::ActionRole);
             folder->setObjectName("showWrittenFolder");
-            QObject::connect(folder, &QPushButton::clicked, box, [written] {
-                QDesktopServices::openUrl(QUrl::fromLocalFile(written.absolutePath()));
-            });
+            QObject::connect(folder, &QPushButton::clicked, box, [open, written] { open(written.absolutePath()); });
         }
         box->open();
     };

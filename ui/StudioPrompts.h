@@ -35,7 +35,8 @@ struct StudioPrompts {
 
     /// The real dialogs, parented to `parent`. Errors show in a window-modal message box that does not block the
     /// caller (QMessageBox::open), so a failed step returns at once and leaves the window as it was; so does the
-    /// message that a file was written, whose Open and Show in Folder buttons go through QDesktopServices.
+    /// message that a file was written, whose Open and Show in Folder buttons go through xdg-open (ui/ExternalOpen.h)
+    /// and say so when nothing opened.
     static StudioPrompts dialogs(QWidget* parent);
 };
 

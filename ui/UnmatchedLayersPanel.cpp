@@ -1,6 +1,7 @@
 #include "ui/UnmatchedLayersPanel.h"
 
 #include "core/io/ImageFile.h"
+#include "ui/Counted.h"
 #include "ui/ImageConvert.h"
 
 #include <QDateTime>
@@ -105,8 +106,9 @@ int UnmatchedLayersPanel::showLayers(const LayeredImage& art, const std::vector<
         item->setData(kFileRole, file);
         item->setIcon(QIcon(QPixmap::fromImage(toQImage(layer->image))));
     }
-    title_->setText(tr("<b>%n unmatched layer(s)</b> of %1 — drag one onto a state slot to use it", nullptr,
-                       static_cast<int>(unmatched.size()))
+    title_->setText(counted(static_cast<qint64>(unmatched.size()),
+                            tr("<b>%1 unmatched layer</b> of %2 — drag it onto a state slot to use it"),
+                            tr("<b>%1 unmatched layers</b> of %2 — drag one onto a state slot to use it"))
                         .arg(source));
     return static_cast<int>(unmatched.size());
 }

@@ -1,5 +1,6 @@
 #include "ui/wizard/ActorPage.h"
 
+#include "ui/Counted.h"
 #include "ui/ProjectDocument.h"
 #include "ui/StudioPrompts.h"
 #include "ui/wizard/TrainingWizard.h"
@@ -36,10 +37,10 @@ ActorPage::ActorPage(TrainingWizard& wizard, const QString& actor) : wizard_(wiz
         const auto& p = wizard_.session().document().project();
         const auto a = p.actors().find(name_->currentText().trimmed().toStdString());
         about_->setText(!a ? tr("A new actor.")
-                           : tr("%1 has %2 trained model(s); a new session adds to them (a model of the same "
-                                "name is replaced).")
-                                 .arg(name_->currentText())
-                                 .arg(p.models().list(a->id).size()));
+                           : tr("%1 has %2; a new session adds to them (a model of the same name is replaced).")
+                                 .arg(name_->currentText(),
+                                      counted(static_cast<qint64>(p.models().list(a->id).size()),
+                                              tr("%1 trained model"), tr("%1 trained models"))));
         emit completeChanged();
     });
 }
@@ -77,9 +78,9 @@ bool ActorPage::validatePage()
         return true;
     const auto clips = p.clips().list(open->session);
     if (wizard_.prompts().confirm(tr("Resume the session?"),
-                                  tr("%1 has an unfinished training session (%2) with %3 clip(s) stored. Resume it?")
-                                      .arg(QString::fromStdString(name), QString::fromStdString(open->name))
-                                      .arg(clips.size()))) {
+                                  tr("%1 has an unfinished training session (%2) with %3 stored. Resume it?")
+                                      .arg(QString::fromStdString(name), QString::fromStdString(open->name),
+                                           counted(static_cast<qint64>(clips.size()), tr("%1 clip"), tr("%1 clips"))))) {
         s.resume(*open);
         resumed_ = true;
     }

@@ -2,6 +2,7 @@
 
 #include "core/train/GatedEntries.h"
 #include "core/train/GestureCheck.h"
+#include "ui/Counted.h"
 #include "ui/wizard/ActuationPlot.h"
 #include "ui/wizard/TrainingWizard.h"
 #include "ui/wizard/WizardSession.h"
@@ -182,7 +183,7 @@ void ReportPage::initializePage()
     if (!report["untrained_regions"].empty())
         text += tr(" Untrained regions (no gesture recorded for them): %1.")
                     .arg(q(report["untrained_regions"].dump()).remove('"').remove('[').remove(']'));
-    text += weak_.isEmpty() ? tr(" No weak gesture.") : tr(" %1 weak gesture(s): redo them below.").arg(weak_.size());
+    text += weak_.isEmpty() ? tr(" No weak gesture.") : counted(weak_.size(), tr(" %1 weak gesture: redo it below."), tr(" %1 weak gestures: redo them below."));
     summary_->setText(text);
 }
 

@@ -2,6 +2,7 @@
 #include "ui/wizard/ReviewPage.h"
 
 #include "core/model/SpeechGesture.h"
+#include "ui/Counted.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProgressTask.h"
 #include "ui/StudioPrompts.h"
@@ -113,8 +114,10 @@ void ReviewPage::initializePage()
     rows_->addStretch(1);
     summary_->setText(gestures == 0 ? tr("No gesture is stored yet: go back and record or mark at least one.")
                       : warnings == 0
-                          ? tr("%1 gesture clip(s), all good.").arg(gestures)
-                          : tr("%1 gesture clip(s); %2 with a warning (go back to redo, or train anyway).").arg(gestures).arg(warnings));
+                          ? counted(gestures, tr("%1 gesture clip, good."), tr("%1 gesture clips, all good."))
+                          : tr("%1; %2 with a warning (go back to redo, or train anyway).")
+                                .arg(counted(gestures, tr("%1 gesture clip"), tr("%1 gesture clips")))
+                                .arg(warnings));
     emit completeChanged();
 }
 
