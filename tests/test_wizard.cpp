@@ -696,8 +696,20 @@ private slots:
         QVERIFY(review && review->isComplete());
         auto* timeline = review->findChild<ui::RangeTimeline*>("timeline_speech");
         QVERIFY(timeline);
-        QVERIFY(!timeline->isEnabled()); // every frame of it counts: no range to drag
-        QVERIFY(review->findChild<ui::RangeTimeline*>("timeline_smile")->isEnabled());
+        // Every frame of it counts: the range is the whole clip, and a drag at its end moves nothing.
+        QVERIFY(timeline->isWholeClip());
+        QCOMPARE(timeline->range().first, 0);
+        QCOMPARE(timeline->range().last, timeline->frameCount() - 1);
+        timeline->resize(600, 96);
+        const auto at = [&](int f) { return QPoint(int(timeline->xOfFrame(f)), timeline->height() / 2); };
+        const int last = timeline->frameCount() - 1, middle = timeline->frameCount() / 2;
+        QTest::mousePress(timeline, Qt::LeftButton, {}, at(last));
+        QMouseEvent move(QEvent::MouseMove, QPointF(at(middle)), timeline->mapToGlobal(QPointF(at(middle))), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(timeline, &move);
+        QTest::mouseRelease(timeline, Qt::LeftButton, {}, at(middle));
+        QCOMPARE(timeline->range().last, last);
+        QVERIFY(!review->findChild<ui::RangeTimeline*>("timeline_smile")->isWholeClip());
         z->next();
         QCOMPARE(z->currentId(), int(TrainingWizard::RegionsPageId));
         z->next();

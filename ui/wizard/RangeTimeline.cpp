@@ -36,6 +36,15 @@ void RangeTimeline::setRange(const FrameRange& range)
     update();
 }
 
+void RangeTimeline::setWholeClip(bool whole)
+{
+    whole_ = whole;
+    if (whole)
+        range_ = {0, std::max(0, frameCount() - 1)};
+    drag_ = Drag::None;
+    update();
+}
+
 QRectF RangeTimeline::plotRect() const { return QRectF(2 * kThumb + 12, 4, width() - 2 * kThumb - 16, height() - 8); }
 
 double RangeTimeline::xOfFrame(int f) const
@@ -58,7 +67,7 @@ void RangeTimeline::paintEvent(QPaintEvent*)
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
     const QRectF r = plotRect();
-    // Thumbnails of the onset and the peak.
+    // Thumbnails of the onset and the peak (of the first and last frames of a clip used whole).
     for (int k = 0; k < 2; ++k) {
         const int f = k == 0 ? range_.first : range_.last;
         const QRectF box(4 + k * (kThumb + 4), 4, kThumb, height() - 20);
@@ -66,7 +75,8 @@ void RangeTimeline::paintEvent(QPaintEvent*)
             p.drawImage(box, frames_[std::size_t(f)].scaled(box.size().toSize(), Qt::KeepAspectRatio));
         p.setPen(palette().text().color());
         p.drawText(QRectF(box.left(), height() - 16, kThumb, 14), Qt::AlignCenter,
-                   k == 0 ? tr("onset %1").arg(f) : tr("peak %1").arg(f));
+                   whole_ ? (k == 0 ? tr("first %1") : tr("last %1")).arg(f)
+                          : (k == 0 ? tr("onset %1") : tr("peak %1")).arg(f));
     }
     p.fillRect(QRectF(xOfFrame(range_.first) - r.width() / std::max(1, frameCount()) / 2, r.top(),
                       xOfFrame(range_.last) - xOfFrame(range_.first) + r.width() / std::max(1, frameCount()), r.height()),
@@ -86,6 +96,8 @@ void RangeTimeline::paintEvent(QPaintEvent*)
     p.setPen(QPen(QColor(30, 90, 200), 1.6));
     p.drawPath(path);
     for (int f : {range_.first, range_.last}) {
+        if (whole_)
+            break; // nothing to drag
         p.setPen(QPen(QColor(220, 80, 0), 2));
         p.drawLine(QPointF(xOfFrame(f), r.top()), QPointF(xOfFrame(f), r.bottom()));
     }
@@ -95,7 +107,7 @@ void RangeTimeline::mousePressEvent(QMouseEvent* e)
 {
     const double x = e->position().x();
     const double toFirst = std::abs(x - xOfFrame(range_.first)), toLast = std::abs(x - xOfFrame(range_.last));
-    if (std::min(toFirst, toLast) > kGrab) {
+    if (whole_ || std::min(toFirst, toLast) > kGrab) {
         drag_ = Drag::None;
         return;
     }

@@ -97,7 +97,7 @@ void ReviewPage::initializePage()
             // Speech is not one gesture with an onset and a peak: every frame in which a region stands out of
             // its neutral noise is a sample (core/train/SpeechSamples.h), so there is no range to drag.
             label->setText(head + tr(" — every frame in which the mouth moves is used"));
-            timeline->setEnabled(false);
+            timeline->setWholeClip(true);
             continue;
         }
         const auto range = c.range ? c.range : check.bounded;
