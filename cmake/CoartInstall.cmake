@@ -43,7 +43,11 @@ install(FILES README.md CHANGELOG.md DESTINATION share/doc/coart-studio)
 # a user would with the command line — a synthetic actor's training session, the actor trained from it, the bundled
 # pip imported, an unseen performance analysed and recorded as a take — and that performance's video beside it for
 # the live preview. Grey video at 15 fps keeps the clips inside the project small (13 MB, against 73 MB for the
-# demo's colour session at 30 fps) and the build step at about 10 s.
+# demo's colour session at 30 fps) and the build step at about 10 s. The take carries a voice, so that pip talks
+# as well as emotes: dist/example/voice.flac, the words "Hello, I am Pip. Every drawing of my mouth follows your
+# voice: watch me talk." spoken by espeak-ng (`espeak-ng -v en-us -s 150 -w voice.wav "…"`, then `ffmpeg -i
+# voice.wav -ar 16000 -ac 1 -c:a flac voice.flac`), its mouth cues made by the phonetic recogniser, which needs
+# no speech model at build time (docs/lipsync.md).
 set(example_work "${PROJECT_BINARY_DIR}/example-work")
 set(example_dir "${COART_STAGE_DATA}/example")
 add_custom_command(OUTPUT "${example_dir}/example.coart" "${example_dir}/performance.mkv"
@@ -55,12 +59,15 @@ add_custom_command(OUTPUT "${example_dir}/example.coart" "${example_dir}/perform
           --folds 0
   COMMAND coart character import "${example_work}/example.coart" "${PROJECT_SOURCE_DIR}/characters/pip"
   COMMAND coart analyze "${example_work}/example.coart" "${example_work}/performance/performance.mkv"
-          --actor synth-3 --take performance
+          --actor synth-3 --take performance --audio "${PROJECT_SOURCE_DIR}/dist/example/voice.flac" --lipsync
+          --recognizer phonetic
   COMMAND "${CMAKE_COMMAND}" -E make_directory "${example_dir}"
+  # A -wal or -shm left beside an older example (a program that opened it in place) must not meet the new file.
+  COMMAND "${CMAKE_COMMAND}" -E rm -f "${example_dir}/example.coart-wal" "${example_dir}/example.coart-shm"
   COMMAND "${CMAKE_COMMAND}" -E copy "${example_work}/example.coart" "${example_dir}/example.coart"
   COMMAND "${CMAKE_COMMAND}" -E copy "${example_work}/performance/performance.mkv" "${example_dir}/performance.mkv"
   COMMAND "${CMAKE_COMMAND}" -E rm -rf "${example_work}"
-  DEPENDS coart
+  DEPENDS coart "${PROJECT_SOURCE_DIR}/dist/example/voice.flac"
   COMMENT "Making the example project (coart synth, train, character import, analyze --take)"
   VERBATIM)
 add_custom_target(coart_example ALL DEPENDS "${example_dir}/example.coart")

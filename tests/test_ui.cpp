@@ -2,6 +2,7 @@
 // project, a drawing opened with the studio.
 #include "core/io/DataPaths.h"
 #include "db/Project.h"
+#include "db/TakeAudio.h"
 #include "tests/support/ScriptedPrompts.h"
 #include "ui/MainWindow.h"
 #include "ui/OpenWithArt.h"
@@ -75,6 +76,13 @@ private slots:
         QVERIFY(w.project()->characters().find("pip"));
         QVERIFY(!w.project()->takes().list().empty());
         QVERIFY(!w.project()->models().list().empty());
+        // Its take talks: a voice stored with it, and the mouth cues the voice gives pip.
+        const auto take = w.project()->takes().find("performance");
+        QVERIFY(take);
+        const coart::db::TakeAudioStore audio(w.project()->connection());
+        const auto sound = audio.info(take->id);
+        QVERIFY(sound && sound->duration() > 5.0);
+        QVERIFY2(audio.cueCount(take->id) > 20, qPrintable(QString::number(audio.cueCount(take->id))));
         QVERIFY(!list->isVisible()); // a project is open: the centre gives the next steps instead
 
         // Closed, the start page comes back with the example among the recent projects; activating one opens it.
