@@ -11,6 +11,7 @@
 
 #include <QImage>
 #include <QListWidget>
+#include <QStatusBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -83,6 +84,10 @@ private slots:
         const auto sound = audio.info(take->id);
         QVERIFY(sound && sound->duration() > 5.0);
         QVERIFY2(audio.cueCount(take->id) > 20, qPrintable(QString::number(audio.cueCount(take->id))));
+        // The status line counts what the file holds, in English (it said "1 actors").
+        QCOMPARE(w.statusBar()->currentMessage(),
+                 coart::ui::exampleProjectCopy() +
+                     QString(": 1 actor, %1 clips, 1 character, 1 take").arg(w.project()->clips().listAll().size()));
         QVERIFY(!list->isVisible()); // a project is open: the centre gives the next steps instead
 
         // Closed, the start page comes back with the example among the recent projects; activating one opens it.

@@ -422,11 +422,12 @@ void MainWindow::updateStatus()
         return;
     const db::Project& p = document_->project();
     statusBar()->showMessage(
-        tr("%1: %2, %3, %4")
+        tr("%1: %2, %3, %4, %5")
             .arg(document_->path(),
                  counted(static_cast<qint64>(p.actors().list().size()), tr("%1 actor"), tr("%1 actors")),
                  counted(static_cast<qint64>(p.clips().listAll().size()), tr("%1 clip"), tr("%1 clips")),
-                 counted(static_cast<qint64>(p.characters().list().size()), tr("%1 character"), tr("%1 characters"))));
+                 counted(static_cast<qint64>(p.characters().list().size()), tr("%1 character"), tr("%1 characters")),
+                 counted(static_cast<qint64>(p.takes().list().size()), tr("%1 take"), tr("%1 takes"))));
 }
 
 void MainWindow::reportError(const QString& title, const QString& file, const QString& text)
