@@ -4,6 +4,7 @@
 #include "db/Project.h"
 #include "db/TakeAudio.h"
 #include "tests/support/ScriptedPrompts.h"
+#include "ui/GuideViewer.h"
 #include "ui/MainWindow.h"
 #include "ui/OpenWithArt.h"
 #include "ui/RecentProjects.h"
@@ -11,13 +12,16 @@
 
 #include <QImage>
 #include <QListWidget>
-#include <QStatusBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTextBlock>
+#include <QTextBrowser>
 #include <QTreeWidget>
+#include <QtTest>
 
 class TestUi : public QObject {
     Q_OBJECT
@@ -132,6 +136,46 @@ private slots:
         QCOMPARE(prompts.errors.size(), 1);
         const auto drawn = w.project()->characters().find("drawn");
         QVERIFY(drawn);
+    }
+    // Help ▸ User Guide shows the installed guide in the studio's own window, rendered from its Markdown with its
+    // pictures; a link to another page follows there, Back returns (a desktop may open a .md file with a text
+    // editor, a terminal program or nothing at all).
+    void theUserGuideOpensInTheStudio()
+    {
+        coart::ui::MainWindow w;
+        coart::test::ScriptedPrompts prompts;
+        prompts.install(w);
+        w.show();
+        QAction* guide = w.findChild<QAction*>("actionUserGuide");
+        QVERIFY(guide);
+        guide->trigger();
+        QVERIFY2(prompts.errors.isEmpty(), qPrintable(prompts.errors.join("\n")));
+        auto* viewer = w.findChild<coart::ui::GuideViewer*>("guideViewer");
+        QVERIFY(viewer && viewer->isVisible());
+        QTextBrowser* b = viewer->browser();
+        QVERIFY(b->source().toLocalFile().endsWith("user-guide.md"));
+        const QString text = b->document()->toPlainText();
+        QVERIFY2(text.contains("A first run") && !text.contains("## A first run"), qPrintable(text.left(300))); // rendered
+        // Its pictures load from beside it.
+        const QVariant picture =
+            b->loadResource(QTextDocument::ImageResource, b->source().resolved(QUrl("images/studio-take.png")));
+        QVERIFY(picture.isValid() && !picture.value<QByteArray>().isEmpty());
+        // A link to a section (a GitHub heading anchor, as the pages use) scrolls to it.
+        const int top = b->verticalScrollBar()->value();
+        emit b->anchorClicked(QUrl("#training-an-actor-the-studios-wizard"));
+        QVERIFY2(b->verticalScrollBar()->value() > top + 500, qPrintable(QString::number(b->verticalScrollBar()->value())));
+        const QTextCursor heading = b->cursorForPosition(QPoint(4, 4));
+        QVERIFY2(heading.block().text().startsWith("Training an actor"), qPrintable(heading.block().text()));
+        // A link to the CLI reference follows in the same window; Back returns.
+        emit b->anchorClicked(QUrl("cli.md"));
+        QVERIFY(b->source().toLocalFile().endsWith("cli.md"));
+        QVERIFY(b->document()->toPlainText().contains("coart analyze"));
+        QVERIFY(b->isBackwardAvailable());
+        b->backward();
+        QVERIFY(b->source().toLocalFile().endsWith("user-guide.md"));
+        // Asked again, the same window comes back.
+        guide->trigger();
+        QCOMPARE(w.findChildren<coart::ui::GuideViewer*>().size(), 1);
     }
 };
 

@@ -9,6 +9,7 @@ target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
   StudioPrompts.h StudioPrompts.cpp
   ExternalOpen.h ExternalOpen.cpp
+  GuideViewer.h GuideViewer.cpp
   NameOnlyIconProvider.h NameOnlyIconProvider.cpp
   NoticeBar.h NoticeBar.cpp
   UnmatchedLayersPanel.h UnmatchedLayersPanel.cpp

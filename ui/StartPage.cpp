@@ -2,7 +2,7 @@
 
 #include "core/Version.h"
 #include "core/io/DataPaths.h"
-#include "ui/ExternalOpen.h"
+#include "ui/GuideViewer.h"
 #include "ui/MainWindow.h"
 #include "ui/RecentProjects.h"
 
@@ -147,9 +147,17 @@ bool openUserGuide(MainWindow& window)
         window.prompts().showError(QObject::tr("User Guide"), QObject::tr("%1: the user guide is not installed").arg(guide));
         return false;
     }
-    openExternally(guide, &window, [&window](const QString& message) {
-        window.prompts().showError(QObject::tr("User Guide"), message);
-    });
+    // One viewer per window, raised again when it is asked for again.
+    auto* viewer = window.findChild<GuideViewer*>("guideViewer");
+    if (!viewer)
+        viewer = new GuideViewer(&window);
+    if (!viewer->showPage(guide)) {
+        window.prompts().showError(QObject::tr("User Guide"), QObject::tr("%1: cannot be read").arg(guide));
+        return false;
+    }
+    viewer->show();
+    viewer->raise();
+    viewer->activateWindow();
     return true;
 }
 

@@ -37,8 +37,8 @@ bool openExampleProject(MainWindow& window);
 /// The user's copy of the example project (in QStandardPaths' AppDataLocation).
 QString exampleProjectCopy();
 
-/// Opens the installed user guide (docDir()/user-guide.md) with the desktop's viewer; false, with a message, when
-/// it is not installed. When no program can show it, a message says so once xdg-open has given up.
+/// Shows the installed user guide (docDir()/user-guide.md) in the studio's guide window (ui/GuideViewer.h); false,
+/// with a message, when it is not installed or cannot be read.
 bool openUserGuide(MainWindow& window);
 
 } // namespace coart::ui
