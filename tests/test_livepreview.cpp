@@ -347,6 +347,18 @@ private slots:
         }
         QVERIFY(differing > 0); // the performance moves the character
         QCOMPARE(player->plot()->points(9).size(), qsizetype(kFrames));
+        // The plot and its legend list the muscles the take moves, and only those (19 entries did not fit).
+        int listed = 0, quiet = 0;
+        for (int m = 0; m < static_cast<int>(take.frames.front().levels.size()); ++m) {
+            double peak = 0;
+            for (const auto& f : take.frames)
+                peak = std::max(peak, f.levels[std::size_t(m)]);
+            const bool acts = peak >= ui::LivePlot::kActsInTake;
+            QCOMPARE(player->plot()->isMuscleListed(m), acts);
+            QCOMPARE(player->plot()->isMuscleVisible(m), acts);
+            (acts ? listed : quiet) += 1;
+        }
+        QVERIFY2(listed > 0 && quiet > 0, qPrintable(QString("%1 listed, %2 quiet").arg(listed).arg(quiet)));
         // The slider scrubs; Play moves on by itself and stops at the end.
         auto* slider = player->findChild<QSlider*>();
         QVERIFY(slider);

@@ -79,6 +79,7 @@ void LivePlot::setMuscles(const std::vector<std::string>& names)
 {
     chart()->removeAllSeries();
     series_.clear();
+    listed_.assign(names.size(), true);
     marker_ = nullptr;
     const std::vector<QPen> pens = musclePens(names);
     for (std::size_t m = 0; m < names.size(); ++m) {
@@ -102,10 +103,20 @@ void LivePlot::setCurves(const std::vector<CurveFrame>& frames)
     for (std::size_t m = 0; m < series_.size(); ++m) {
         QList<QPointF> points;
         points.reserve(static_cast<qsizetype>(frames.size()));
+        double peak = 0;
         for (const CurveFrame& f : frames)
-            if (m < f.analysis.levels.size())
+            if (m < f.analysis.levels.size()) {
                 points.append({f.time, f.analysis.levels[m]});
+                peak = std::max(peak, f.analysis.levels[m]);
+            }
         series_[m]->replace(points); // one repaint, not one per point
+        // A muscle the whole take never moves is left out, line and legend entry: the legend lists those that act
+        // (all 19 entries did not fit beside a take's plot, and the ones cut off could not be turned on).
+        const bool acts = peak >= kActsInTake;
+        listed_[m] = acts;
+        series_[m]->setVisible(acts);
+        for (QLegendMarker* marker : chart()->legend()->markers(series_[m]))
+            marker->setVisible(acts);
     }
     x_->setRange(0, frames.empty() ? window_ : std::max(frames.back().time, 1e-3));
 }
@@ -184,6 +195,12 @@ QPixmap LivePlot::key(int muscle) const
 }
 
 void LivePlot::setLegendVisible(bool visible) { chart()->legend()->setVisible(visible); }
+
+bool LivePlot::isMuscleListed(int muscle) const
+{
+    // Not QLegendMarker::isVisible(): that is its item's, which the legend's layout also hides when it does not fit.
+    return muscle >= 0 && muscle < static_cast<int>(listed_.size()) && listed_[static_cast<std::size_t>(muscle)];
+}
 
 bool LivePlot::isMuscleVisible(int muscle) const
 {

@@ -24,18 +24,25 @@ class LivePlot : public QChartView {
 public:
     explicit LivePlot(QWidget* parent = nullptr);
 
+    /// The level a muscle must reach somewhere in a take (setCurves) to be plotted and listed.
+    static constexpr double kActsInTake = 0.05;
+
     /// One line per muscle, named; clears the plot.
     void setMuscles(const std::vector<std::string>& names);
     /// Adds a frame at its time; the x axis follows the newest `window` seconds, older points are dropped.
     void append(const CurveFrame& frame);
     void clear();
-    /// A whole recording at once (a take): every frame's levels, the x axis spanning its duration.
+    /// A whole recording at once (a take): every frame's levels, the x axis spanning its duration. A muscle that
+    /// never reaches kActsInTake in it is hidden, its line and its legend entry.
     void setCurves(const std::vector<CurveFrame>& frames);
     /// A vertical line at `seconds` (the frame a take player shows); outside the legend.
     void setMarker(double seconds);
     void setWindow(double seconds) { window_ = seconds; }
     void setMuscleVisible(int muscle, bool visible);
     bool isMuscleVisible(int muscle) const;
+    /// Whether `muscle` has an entry in the legend (struck out when its line is hidden; none when a take never
+    /// moves it).
+    bool isMuscleListed(int muscle) const;
     /// The pen of a muscle's line (its colour and dash), for a key drawn elsewhere (the preview's meters).
     QPen pen(int muscle) const;
     /// A small picture of that pen, for a check box or a list: the key of a line.
@@ -51,6 +58,7 @@ signals:
 
 private:
     std::vector<QLineSeries*> series_;
+    std::vector<bool> listed_; ///< per muscle: has a legend entry (setCurves leaves out a take's quiet ones)
     QLineSeries* marker_ = nullptr;
     QValueAxis* x_ = nullptr;
     QValueAxis* y_ = nullptr;
