@@ -2,6 +2,7 @@
 #include "ui/wizard/ReviewPage.h"
 
 #include "core/model/SpeechGesture.h"
+#include "ui/Counted.h"
 #include "ui/ImageConvert.h"
 #include "ui/ProgressTask.h"
 #include "ui/StudioPrompts.h"
@@ -96,7 +97,7 @@ void ReviewPage::initializePage()
             // Speech is not one gesture with an onset and a peak: every frame in which a region stands out of
             // its neutral noise is a sample (core/train/SpeechSamples.h), so there is no range to drag.
             label->setText(head + tr(" — every frame in which the mouth moves is used"));
-            timeline->setEnabled(false);
+            timeline->setWholeClip(true);
             continue;
         }
         const auto range = c.range ? c.range : check.bounded;
@@ -113,8 +114,10 @@ void ReviewPage::initializePage()
     rows_->addStretch(1);
     summary_->setText(gestures == 0 ? tr("No gesture is stored yet: go back and record or mark at least one.")
                       : warnings == 0
-                          ? tr("%1 gesture clip(s), all good.").arg(gestures)
-                          : tr("%1 gesture clip(s); %2 with a warning (go back to redo, or train anyway).").arg(gestures).arg(warnings));
+                          ? counted(gestures, tr("%1 gesture clip, good."), tr("%1 gesture clips, all good."))
+                          : tr("%1; %2 with a warning (go back to redo, or train anyway).")
+                                .arg(counted(gestures, tr("%1 gesture clip"), tr("%1 gesture clips")))
+                                .arg(warnings));
     emit completeChanged();
 }
 
