@@ -246,6 +246,40 @@ private slots:
         QVERIFY(!all_.mouthCalibration.calibrated());
     }
 
+    void markerlessWordsStayOutOfTheMouthsRest()
+    {
+        // The words a natural clip of another gesture carries (a brow raise, a blink) are the lips' own motion. The
+        // mouth regions' first model, whose gate the markerless registration had already raised, read them as "not
+        // the region's own motion" and they went back into the regions' rest, raising the gate and the whitening
+        // over every mouth muscle. Markerless, the landmarks measure the lips apart on them: they stay out.
+        int words = 0;
+        for (const auto& i : markerless_.report.value("incidental_motion", nlohmann::json::array()))
+            if (i["region"] == "mouth-left" || i["region"] == "mouth-right" || i["region"] == "chin")
+                if (i.contains("read_as") && i["read_as"].contains("the lips apart (landmarks)")) {
+                    QVERIFY(i["action"].get<std::string>().rfind("left out", 0) == 0);
+                    words += i["read_as"]["the lips apart (landmarks)"].get<int>();
+                }
+        qInfo("markerless: %d frames of words left out of the mouth regions' rest", words);
+        QVERIFY(words >= 30);
+        // What that buys: the frown's and the pinch's strongest training frames reach further past their gate.
+        // Measured (identity 6): the frown 0.90 / 0.89 and the pinch 0.76 / 0.76 of the mouth regions' gates with the
+        // words kept, 1.44 / 1.46 and 1.31 / 1.37 without them.
+        int entries = 0;
+        for (const char* region : {"mouth-left", "mouth-right"})
+            for (const auto& r : markerless_.report["regions"])
+                if (r["region"] == region)
+                    for (const auto& e : r["entries"]) {
+                        const std::string entry = e["entry"].get<std::string>();
+                        if (entry.rfind("depressor", 0) != 0 && entry.rfind("buccinator", 0) != 0)
+                            continue;
+                        const double peak = e["peak_over_gate"].get<double>();
+                        qInfo("markerless %s: %s reaches %.2f of its gate", region, entry.c_str(), peak);
+                        QVERIFY2(peak > 1.0, qPrintable(QString::fromStdString(entry)));
+                        ++entries;
+                    }
+        QCOMPARE(entries, 4);
+    }
+
     void markerlessLipsFollowTheLips()
     {
         // Markerless, the appearance alone read nothing in the mouth and the chin of a natural session (every

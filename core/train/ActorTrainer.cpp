@@ -88,15 +88,20 @@ struct HeldBack {
     Eigen::VectorXd x;
     bool neutral;       // from the neutral clip (else from another gesture's clip)
     std::size_t report; // its run's entry in the report's "incidental_motion"
+    bool lipsApart;     // the landmarks measure the lips apart on this frame (a region of the lips or the jaw only)
 };
+
+// What resolveIncidental's report says a frame was read as when the landmarks measured the lips apart on it.
+constexpr const char* kLipsApartReading = "the lips apart (landmarks)";
 
 // A region's samples at rest from the clips `take` accepts (the neutral clip, or the gestures that do not train
 // the region), without the frames in which the region moves on its own (IncidentalMotion.h): those are held back
 // in `held`, and each run of them is reported with the clip's frame numbers.
+// `lips`: the lips' rest opening for a region of the lips or the jaw (null for the others, or without landmarks).
 template <typename Predicate>
 Eigen::MatrixXd restSamples(const std::vector<TrainingClip>& clips, const RegionSampler& sampler, Predicate take,
                             const NeutralEnergy* neutral, const RestSpread* reference, const std::string& region,
-                            json& incidental, std::vector<HeldBack>& held)
+                            const OpeningRest* lips, json& incidental, std::vector<HeldBack>& held)
 {
     std::vector<Eigen::MatrixXd> parts;
     for (const auto& c : clips) {
@@ -117,20 +122,36 @@ Eigen::MatrixXd restSamples(const std::vector<TrainingClip>& clips, const Region
                                   {"region", region},
                                   {"frames", {s.frameIndex[static_cast<std::size_t>(r.first)], s.frameIndex[static_cast<std::size_t>(r.last)]}},
                                   {"from", c.gesture == "neutral" ? "neutral samples" : "rest samples"}});
+            const auto lipsApart = [&](int t) {
+                return lips && clipOpening(c, static_cast<std::size_t>(s.frameIndex[static_cast<std::size_t>(t)])) >
+                                   lips->closed();
+            };
             // Incidental motion comes and goes within the clip (a blink, a word). Motion that lasts to the end of
             // another gesture's clip is that gesture's share of the region (a laugh narrowing the eyes), what its
-            // rest samples are for: it stays.
+            // rest samples are for: it stays — but for the words said during it, which the landmarks measure.
             if (c.gesture != "neutral" && r.last + 1 == static_cast<int>(s.X.cols())) {
+                int words = 0;
+                for (int t = r.first; t <= r.last; ++t) {
+                    if (lipsApart(t)) {
+                        held.push_back({s.X.col(t), false, incidental.size() - 1, true});
+                        ++words;
+                    } else {
+                        sustained.push_back(s.X.col(t));
+                    }
+                }
+                if (words > 0) {
+                    // resolveIncidental reports the run, its words read as the lips apart, the rest of it kept
+                    incidental.back()["sustained"] = r.last - r.first + 1 - words;
+                    continue;
+                }
                 incidental.back()["count"] = 0;
                 incidental.back()["returned"] = r.last - r.first + 1;
                 incidental.back()["action"] = "kept in the region's rest samples: it lasts to the clip's end (the "
                                               "clip's gesture reaching into the region)";
-                for (int t = r.first; t <= r.last; ++t)
-                    sustained.push_back(s.X.col(t));
                 continue;
             }
             for (int t = r.first; t <= r.last; ++t)
-                held.push_back({s.X.col(t), c.gesture == "neutral", incidental.size() - 1});
+                held.push_back({s.X.col(t), c.gesture == "neutral", incidental.size() - 1, lipsApart(t)});
         }
         appendColumns(parts.back(), sustained);
     }
@@ -144,6 +165,14 @@ Eigen::MatrixXd restSamples(const std::vector<TrainingClip>& clips, const Region
 // kOwnMotionScore and a gate statistic of at least kOwnMotionGates times its gate — stay out; the others go back
 // to the rest they came from. Clearly, because what the region does only faintly at rest (a laugh narrowing the
 // eyes a little, on the Pexels clip) is better held by the gate than reported (test_realclip's open eyes).
+// In a region of the lips or the jaw, a frame on which the landmarks measure the lips apart (past the neutral
+// clip's rest band, OpeningCalibration.h) is a word whatever the first model reads: it stays out too. The first
+// model cannot be trusted with words: on a natural session, markerless, its mouth regions' gate already sat over
+// the words of the other clips (the registration's shift in the snarl clip, docs/natural-footage.md), so they read
+// as "not the region's own motion", went back into the rest, and raised the gate and the whitening over every mouth
+// muscle — the frown and the pinch stayed below it (0.63–0.74 of the gate, identity 3). Inside a run that lasts
+// to the clip's end as well: the snarl clip's words, and the frames in which its lifted lip parts the lips, are
+// not what the mouth looks like at rest (a held-out snarl still reads no mouth muscle).
 // Each run's report says which.
 constexpr double kOwnMotionScore = 0.6, kOwnMotionGates = 2.0;
 
@@ -157,6 +186,10 @@ void resolveIncidental(RegionTrainingSet& set, const std::vector<HeldBack>& held
     std::map<std::size_t, std::map<std::string, int>> own; // report entry → the entries its frames were read as
     std::map<std::size_t, int> back;
     for (const HeldBack& h : held) {
+        if (h.lipsApart) {
+            ++own[h.report][kLipsApartReading];
+            continue;
+        }
         const RegionState st = classifyRegion(first, h.x);
         if (!st.neutral() && st.score >= kOwnMotionScore && st.energy >= kOwnMotionGates * first.gate.threshold) {
             ++own[h.report][first.entries[static_cast<std::size_t>(st.entry)].name];
@@ -178,7 +211,8 @@ void resolveIncidental(RegionTrainingSet& set, const std::vector<HeldBack>& held
             ownFrames += n;
         }
         r["count"] = ownFrames;
-        r["returned"] = back[i];
+        r["returned"] = back[i] + r.value("sustained", 0);
+        r.erase("sustained");
         r["read_as"] = readAs;
         r["action"] = ownFrames > 0 ? "left out of the region's " + r["from"].get<std::string>() +
                                           " (gate, noise whitening" + (r["from"] == "neutral samples" ? ", mean)" : ")")
@@ -355,6 +389,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
     json incidental = json::array(); // frames in which a region moved on its own in a clip that does not train it
     std::vector<TrainedFrames> trainedFrames; // what each entry was trained on, for the mouth's calibration
 
+    const OpeningRest lipsAtRest = openingAtRest(clips); // the lips at rest, from the neutral clip's landmarks
     const double regionShare = 1.0 / double(t.regions.size());
     for (std::size_t j = 0; j < t.regions.size(); ++j) {
         const Region& region = t.regions[j];
@@ -373,8 +408,12 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
         // (resolveIncidental).
         std::vector<HeldBack> held;
         const std::size_t firstIncidental = incidental.size();
+        bool lipsRegion = false; // a region of the lips or the jaw: the landmarks measure its own motion
+        for (int m : region.muscles)
+            lipsRegion = lipsRegion || opensTheMouth(t, m);
+        const OpeningRest* lips = lipsRegion && lipsAtRest.measured() ? &lipsAtRest : nullptr;
         set.neutral = restSamples(clips, sampler, [](const TrainingClip& c) { return c.gesture == "neutral"; }, nullptr,
-                                  nullptr, region.name, incidental, held);
+                                  nullptr, region.name, lips, incidental, held);
         const NeutralEnergy neutral = neutralEnergy(set.neutral);
         const RestSpread neutralSpread = restSpread(set.neutral);
 
@@ -462,7 +501,7 @@ ActorModel trainActor(const std::string& actor, const FaceTemplate& projectTempl
             set.rest = restSamples(
                 clips, sampler,
                 [&](const TrainingClip& c) { return c.gesture != "neutral" && intersect(c.muscles, region.muscles).empty(); },
-                &neutral, &neutralSpread, region.name, incidental, held);
+                &neutral, &neutralSpread, region.name, lips, incidental, held);
         resolveIncidental(set, held, o.basis, incidental);
 
         RegionTrainingReport rep;

@@ -47,36 +47,56 @@ double widestOver(const TrainingClip& c, FrameRange r)
     return widest;
 }
 
+} // namespace
+
 bool opensTheMouth(const FaceTemplate& t, int m)
 {
     const std::string& name = t.muscles[static_cast<std::size_t>(m)].name;
     return isLipsApartMuscle(name) || isJawDropMuscle(name);
 }
 
-} // namespace
-
-OpeningCalibrationResult calibrateOpening(const FaceTemplate& t, const std::vector<TrainingClip>& clips,
-                                          const std::vector<TrainedFrames>& trained)
+double clipOpening(const TrainingClip& c, std::size_t f)
 {
-    OpeningCalibrationResult out;
+    return usable(c, f) ? c.mouthOpening[f] : std::numeric_limits<double>::quiet_NaN();
+}
+
+OpeningRest openingAtRest(const std::vector<TrainingClip>& clips)
+{
     std::vector<double> rest;
     for (const TrainingClip& c : clips)
         if (c.gesture == "neutral")
             for (std::size_t f = 0; f < c.frames.size(); ++f)
                 if (usable(c, f))
                     rest.push_back(c.mouthOpening[f]);
-    if (rest.size() < static_cast<std::size_t>(kMinNeutralFrames)) {
-        out.report = {{"not_calibrated", rest.empty() ? "the aligner gives no landmarks to measure the lips on"
-                                                      : "fewer than 3 neutral frames with landmarks"}};
+    OpeningRest out;
+    if (rest.size() < static_cast<std::size_t>(kMinNeutralFrames))
+        return out;
+    out.rest = median(rest);
+    std::vector<double> deviation;
+    for (double o : rest)
+        deviation.push_back(std::abs(o - out.rest));
+    out.noise = std::max(kNoiseFloor, 1.4826 * median(deviation));
+    return out;
+}
+
+OpeningCalibrationResult calibrateOpening(const FaceTemplate& t, const std::vector<TrainingClip>& clips,
+                                          const std::vector<TrainedFrames>& trained)
+{
+    OpeningCalibrationResult out;
+    const OpeningRest lips = openingAtRest(clips);
+    if (!lips.measured()) {
+        bool any = false;
+        for (const TrainingClip& c : clips)
+            for (std::size_t f = 0; c.gesture == "neutral" && f < c.frames.size(); ++f)
+                any = any || usable(c, f);
+        out.report = {{"not_calibrated", !any ? "the aligner gives no landmarks to measure the lips on"
+                                              : "fewer than 3 neutral frames with landmarks"}};
         return out;
     }
     MouthCalibration& cal = out.calibration;
-    cal.rest = median(rest);
-    std::vector<double> deviation;
-    for (double o : rest)
-        deviation.push_back(std::abs(o - cal.rest));
-    cal.noise = std::max(kNoiseFloor, 1.4826 * median(deviation));
-    const double closed = cal.rest + kRestBand * cal.noise;
+    cal.rest = lips.rest;
+    cal.noise = lips.noise;
+    const double closed = lips.closed();
     nlohmann::json muscles = nlohmann::json::array(), skipped = nlohmann::json::array(),
                    explained = nlohmann::json::array();
     // The regions of the lips and the jaw: only their other muscles explain an opening, by co-articulating with

@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace coart {
@@ -31,6 +33,23 @@ struct OpeningCalibrationResult {
     MouthCalibration calibration; ///< empty when the clips carry no openings or the mouth never opens past rest
     nlohmann::json report; ///< {"rest", "noise", "muscles"/"explained": [{"muscle", "full", "clip"}], "not_calibrated"}
 };
+
+/// The lips at rest, from the neutral clip alone: its median opening and the robust spread of its openings
+/// (1.4826 × their median absolute deviation, at least the landmarks' own noise on a still face).
+struct OpeningRest {
+    double rest = std::numeric_limits<double>::quiet_NaN(); ///< NaN: fewer than 3 neutral frames carry an opening
+    double noise = 0;
+    bool measured() const { return std::isfinite(rest); }
+    /// The widest opening that is still the lips at rest (kRestBand noise spreads above the rest).
+    double closed() const { return rest + kRestBand * noise; }
+};
+OpeningRest openingAtRest(const std::vector<TrainingClip>& clips);
+
+/// Frame f's opening in clip c, NaN where it is not measured (no landmarks, a lost face, the markers aligner).
+double clipOpening(const TrainingClip& c, std::size_t f);
+
+/// Whether muscle m opens the mouth (a lips-apart, the jaw drop): the muscles the opening calibrates.
+bool opensTheMouth(const FaceTemplate& t, int m);
 
 /// `trained`: every entry training made (bounded gestures and speech alike); only those of lips-apart-* and
 /// jaw-drop muscles count. A clip's `mouthOpening` (TrainingClip) gives the openings; without them (the markers
