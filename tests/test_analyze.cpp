@@ -313,19 +313,13 @@ private:
 
         m.mouthCalibration = {0.05, 0.01, {{lipsL, 0.25}, {lipsR, 0.25}, {jaw, 0.45}}, {{smile, 0.15}}};
         const FrameAnalyzer analyzer(m); // accepts it
-        // No landmarks on the frame: unchanged. Inside the rest's band (0.05 + 2 · 0.01): closed.
-        for (double opening : {std::numeric_limits<double>::quiet_NaN(), 0.065}) {
+        // No landmarks on the frame: unchanged. Inside the rest's band (0.05 + 3 · 0.01): closed.
+        for (double opening : {std::numeric_limits<double>::quiet_NaN(), 0.075}) {
             a = rest;
             followMouthOpening(m, opening, a);
             QCOMPARE(a.levels, rest.levels);
             QVERIFY(a.regions[left].neutral() && a.regions[chin].neutral());
         }
-        // Lips just parted, 2.5 noise spreads above the rest, read open (a band of 3 spreads held them closed: on the
-        // synthetic talker the lips at true level 0.2–0.35 read closed, docs/natural-footage.md).
-        a = rest;
-        followMouthOpening(m, 0.075, a);
-        QVERIFY(std::abs(at(a, lipsL) - 0.125) < 1e-12); // (0.075 − 0.05) / (0.25 − 0.05)
-        QCOMPARE(a.regions[left].entry, entryOf(left, lipsL));
         // Past it: the opening's share from rest to full, and the neutral regions show the muscle's own entry.
         a = rest;
         followMouthOpening(m, 0.15, a);

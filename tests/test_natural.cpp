@@ -263,7 +263,7 @@ private slots:
         QVERIFY(words >= 30);
         // What that buys: the frown's and the pinch's strongest training frames reach further past their gate.
         // Measured (identity 6): the frown 0.90 / 0.89 and the pinch 0.76 / 0.76 of the mouth regions' gates with the
-        // words kept, 1.44 / 1.46 and 1.31 / 1.37 without them.
+        // words kept, 1.25 / 1.27 and 1.14 / 1.19 without them.
         int entries = 0;
         for (const char* region : {"mouth-left", "mouth-right"})
             for (const auto& r : markerless_.report["regions"])
@@ -295,7 +295,7 @@ private slots:
         qInfo("markerless lips-apart read %.3f / %.3f / %.3f on closed / half-open / open lips", b.mean[0], b.mean[1],
               b.mean[2]);
         // Measured: 0.000 / 0.016 / 0.283; lips-apart r 0.78, jaw-drop r 0.79 (the appearance alone: never read);
-        // open lips read open on 42 of 106 frames (51 with the rest band at 2 noise spreads), smile while talking 0.000.
+        // open lips read open on 42 of 106 frames, smile while talking 0.000.
         QVERIFY(b.frames[0] > 30 && b.frames[1] > 30 && b.frames[2] > 30);
         QVERIFY(b.mean[0] < 0.05);
         QVERIFY(b.mean[0] < b.mean[1] && b.mean[1] < b.mean[2]);
@@ -304,9 +304,9 @@ private slots:
         const BehaviourMetrics& m = markerlessBehaviour_;
         QVERIFY2(m.lipsApartR >= 0.7 && m.jawDropR >= 0.7,
                  qPrintable(QString("lips r %1, jaw r %2").arg(m.lipsApartR).arg(m.jawDropR)));
-        // Some lips just parted (true level 0.2-0.3) still lie inside the rest's noise band of this actor's neutral
-        // clip, which breathes and moves (noise 0.009 of an opening from rest 0.039 to full 0.153: the band of 2
-        // spreads is the first sixth of the range), so they read closed; what opens wider reads open.
+        // The lips just parted (true level 0.2-0.3) lie inside the rest's noise band of this actor's neutral clip,
+        // which breathes and moves (noise 0.009 of an opening from rest 0.039 to full 0.153: the band is the first
+        // quarter of the range), so they read closed; what opens wider reads open.
         QVERIFY2(m.talking.openSeen >= m.talking.open / 3,
                  qPrintable(QString("%1 of %2").arg(m.talking.openSeen).arg(m.talking.open)));
         QVERIFY2(m.talking.smileMean <= 0.03, qPrintable(QString::number(m.talking.smileMean)));

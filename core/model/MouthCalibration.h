@@ -41,13 +41,9 @@ struct MouthCalibration {
     double level(const Muscle& m, double opening, double base) const;
 };
 
-/// How many noise spreads above the rest opening the lips count as apart. 2, not 3: the noise is floored at
-/// dlib's spread on a still face (OpeningCalibration.h), above what a still synthetic or real mouth moves, and a band
-/// of 3 held lips just parted (true level 0.2–0.35, a fifth to a quarter of the way to full) closed — on the
-/// synthetic talker (identities 3 and 7, markerless) it cost 9–77 frames x regions of active-muscle accuracy,
-/// while 2 spreads read no more neutral frames open on identity 7 and 0.6–0.9 % more on identity 3
-/// (docs/natural-footage.md). Training uses the same band for the lips at rest.
-inline constexpr double kRestBand = 2.0;
+/// How many noise spreads above the rest opening the lips count as apart: the neutral clip's own frames stay
+/// below it (a Gaussian's 3σ, and real lips at rest move less than that between frames).
+inline constexpr double kRestBand = 3.0;
 
 /// Throws coart::Error naming what is wrong (`who` begins the message): a rest or noise that is not finite or
 /// negative, a muscle index outside `muscleCount`, a muscle twice (in either list), a full opening not above the
