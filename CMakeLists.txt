@@ -35,6 +35,7 @@ include(CoartDependencies)
 include(CoartWarnings)
 include(CoartSanitizers)
 include(CoartVersion)
+include(CoartPrecompiledHeaders)
 
 enable_testing()
 
