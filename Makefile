@@ -3,7 +3,7 @@
 #   make         deps + build Release into build/
 #   make test    deps + build + ctest
 #   make demo    demo-deps + the two programs only (not the tests) + the main job (coart demo); NO_GUI=1: coart only
-#   make package deps + build + the Debian package build/coart-studio_VERSION_ARCH.deb, checked by lintian
+#   make package demo-deps + the programs and their data (not the tests) + build/coart-studio_VERSION_ARCH.deb, lintian
 #   make startup the programs' start-up times (hyperfine, medians of whole-process runs)
 #   make bench   build + coart-bench, writing build/bench.json
 #   make sanitize  the whole suite with AddressSanitizer + UBSan in build-sanitize/ (README "Hardening")
@@ -18,13 +18,13 @@ DEMO_OUT   ?= demo-out
 WERROR     := $(if $(filter true 1 yes,$(CI)),ON,OFF)
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-# What the two programs need to build and to run (Debian 12 names): all that `make demo` installs. pocketsphinx-en-us
-# (the lip-sync's speech model), libdlib-data (the landmark model) and the GStreamer plugins (the live source) are
-# read at run time.
+# What the two programs need to build and to run the demo (Debian 12 names): all that `make demo` installs.
+# pocketsphinx-en-us (the lip-sync's speech model), libdlib-data (the landmark model) and GStreamer's base plugins
+# are read at run time.
 PROGRAM_PACKAGES := \
   cmake ninja-build g++ pkg-config \
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev \
-  gstreamer1.0-plugins-base gstreamer1.0-plugins-good \
+  gstreamer1.0-plugins-base \
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-photo-dev \
   libopencv-video-dev \
   libeigen3-dev libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev libpng-dev \
@@ -33,6 +33,9 @@ PROGRAM_PACKAGES := \
   libavformat-dev libavcodec-dev libswresample-dev libswscale-dev libavutil-dev \
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us \
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
+# What the programs read at run time beyond the demo: GStreamer's good plugins, for a camera or a stream as the
+# live source (45 packages of their own on a fresh system, which the demo never opens).
+LIVE_PACKAGES := gstreamer1.0-plugins-good
 # help2man writes the man pages at build time; the rest is what test_install checks the install tree with (the
 # desktop entry, the AppStream file, the MIME database through xdg-mime and gio, the bash completion).
 INSTALL_TEST_PACKAGES := \
@@ -44,11 +47,11 @@ INSTALL_TEST_PACKAGES := \
 DEV_PACKAGES := \
   ccache libbenchmark-dev libmagick++-6.q16-dev libespeak-ng-dev espeak-ng ffmpeg xvfb xauth \
   $(INSTALL_TEST_PACKAGES)
-# Exactly what the build, the tests and the demo use.
-DEB_PACKAGES := $(PROGRAM_PACKAGES) $(DEV_PACKAGES)
-# What `make package` adds: dpkg-shlibdeps (dpkg-dev) and `file` for CPack's dependencies, lintian to check the
-# result; `make startup` needs hyperfine.
-PACKAGE_PACKAGES := dpkg-dev file lintian
+# Exactly what the build, the tests, the demo and the live source use.
+DEB_PACKAGES := $(PROGRAM_PACKAGES) $(LIVE_PACKAGES) $(DEV_PACKAGES)
+# What `make package` adds to PROGRAM_PACKAGES: help2man for the man pages it ships, dpkg-shlibdeps (dpkg-dev) and
+# `file` for CPack's dependencies, lintian to check the result; `make startup` needs hyperfine.
+PACKAGE_PACKAGES := help2man dpkg-dev file lintian
 STARTUP_PACKAGES := hyperfine
 # What `make fuzz` adds: clang 14 and its runtime libraries (libFuzzer, the sanitizers' clang runtime).
 # `make sanitize` needs nothing more: GCC's libasan and libubsan come with g++.
@@ -71,6 +74,12 @@ FUZZ_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO
 
 .PHONY: all configure build deps demo-deps fuzz-deps package-deps test demo package startup bench soak sanitize tsan fuzz clean
 
+# dpkg's --force-unsafe-io: no fsync of every unpacked file before it is renamed into place. On a fresh system
+# installing the demo's 462 packages is bound by those writes (docs/accuracy-and-benchmarks.md, "Fresh machine");
+# what a crash in the middle risks is a package to reinstall, as with any interrupted apt run. DPKG_IO= turns it off.
+DPKG_IO ?= --force-unsafe-io
+APT_OPTIONS := --no-install-recommends $(if $(DPKG_IO),-o Dpkg::Options::=$(DPKG_IO))
+
 # $(call install-missing,PACKAGES): apt-get install those of PACKAGES that are not installed.
 define install-missing
 	@missing=""; \
@@ -80,7 +89,7 @@ define install-missing
 	if [ -n "$$missing" ]; then \
 	  echo "make: installing$$missing"; \
 	  $(SUDO) apt-get update -qq && \
-	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y $(APT_OPTIONS) $$missing; \
 	else \
 	  echo "make: all $(words $(1)) Debian packages present"; \
 	fi
@@ -134,9 +143,12 @@ soak: deps
 	@$(MAKE) --no-print-directory build
 	cd $(BUILD_DIR) && ctest --output-on-failure -V -L soak
 
-# The .deb (cmake/CoartPackage.cmake), then lintian: errors fail the target, warnings are shown.
-package: deps package-deps
-	@$(MAKE) --no-print-directory build
+# The .deb (cmake/CoartPackage.cmake), then lintian: errors fail the target, warnings are shown. Configured like
+# `make demo`, without the tests and coart-bench, so that only what the package installs is built (CPack builds
+# `all` first); `make test` configures them back and builds them.
+package: demo-deps package-deps
+	@$(MAKE) --no-print-directory configure TESTS=OFF
+	cmake --build $(BUILD_DIR) -j $(JOBS)
 	cd $(BUILD_DIR) && cpack -G DEB
 	lintian --fail-on error $(BUILD_DIR)/coart-studio_*.deb
 

@@ -4,7 +4,8 @@
 # Debian policy asks of every package (copyright, a compressed changelog), so lintian finds no errors.
 set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGE_NAME "coart-studio")
-set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+# The one version (cmake/CoartVersion.cmake): with the git revision from a checkout, in a form dpkg accepts.
+set(CPACK_PACKAGE_VERSION "${COART_FULL_VERSION}")
 set(CPACK_PACKAGE_VENDOR "The CoArt Studio developers")
 set(CPACK_PACKAGE_CONTACT "CoArt Studio maintainers <maintainers@users.noreply.coartstudio.example>")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")

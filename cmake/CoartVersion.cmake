@@ -1,7 +1,17 @@
 # The one version: project(VERSION) in the top-level CMakeLists.txt, plus the git revision when the source is a
-# git checkout — "0.1.0+g8fd40ac" ("….dirty" with uncommitted changes to tracked files), or "0.1.0" from a
-# tarball. core/Version.h carries both (coart --version, coart-studio --version, Help ▸ About, a new project's
-# created_by); the package and the AppStream release use PROJECT_VERSION.
+# git checkout — "0.1.0~git20261222.143005.c1b5d4e" ("….dirty" with uncommitted changes to tracked files), or
+# "0.1.0" from a tarball. core/Version.h carries it (coart --version, coart-studio --version, Help ▸ About, a new
+# project's created_by), and so do the Debian package's Version field and its changelog; the AppStream release
+# is PROJECT_VERSION.
+#
+# The revision's form is a Debian version's, so the package can carry the same string (dpkg --validate-version):
+#   - "~": dpkg sorts it before the release, "0.1.0~git… < 0.1.0". project(VERSION) names the release being
+#     prepared (CHANGELOG.md's entries are "Unreleased", no release is tagged), so a checkout's package is a
+#     snapshot on the way to it, and the release's package upgrades it (with "+" apt would take it for a
+#     downgrade).
+#   - the commit's date and time (UTC, committer's, not the build's: the same commit gives the same version):
+#     successive snapshots sort in commit order, which a hash alone does not;
+#   - the abbreviated hash names the commit.
 #
 # The revision is read when CMake configures; a commit or checkout re-runs the configure step (the git HEAD and
 # its reflog are configure dependencies), and `make build` configures every time, so it does not go stale.
@@ -19,7 +29,10 @@ if(GIT_FOUND)
     file(REAL_PATH "${PROJECT_SOURCE_DIR}" src)
   endif()
   if(rc EQUAL 0 AND rev AND top STREQUAL src)
-    set(COART_GIT_REVISION "g${rev}")
+    execute_process(COMMAND "${CMAKE_COMMAND}" -E env TZ=UTC0
+                            "${GIT_EXECUTABLE}" log -1 --format=%cd --date=format-local:%Y%m%d.%H%M%S HEAD
+      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE when OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    set(COART_GIT_REVISION "git${when}.${rev}")
     execute_process(COMMAND "${GIT_EXECUTABLE}" diff --quiet HEAD --
       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" RESULT_VARIABLE dirty ERROR_QUIET)
     if(NOT dirty EQUAL 0)
@@ -35,7 +48,7 @@ if(GIT_FOUND)
   endif()
 endif()
 if(COART_GIT_REVISION)
-  set(COART_FULL_VERSION "${PROJECT_VERSION}+${COART_GIT_REVISION}")
+  set(COART_FULL_VERSION "${PROJECT_VERSION}~${COART_GIT_REVISION}")
 else()
   set(COART_FULL_VERSION "${PROJECT_VERSION}")
 endif()

@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -163,6 +164,38 @@ private slots:
         QFile metainfo(usr_ + "/share/metainfo/org.coartstudio.CoArtStudio.metainfo.xml");
         QVERIFY(metainfo.open(QIODevice::ReadOnly));
         QVERIFY(metainfo.readAll().contains(QByteArray("<release version=\"") + coart::kVersion + "\""));
+    }
+
+    // The package's Version is the programs' version (cmake/CoartVersion.cmake): CPack's configuration has it, the
+    // installed Debian changelog names it, dpkg accepts it, and a checkout's snapshot sorts before the release.
+    void packageVersionIsTheProgramsVersion()
+    {
+        QFile config(COART_BUILD_DIR "/CPackConfig.cmake");
+        QVERIFY2(config.open(QIODevice::ReadOnly), qPrintable(config.fileName()));
+        const QByteArray line = QByteArray("set(CPACK_PACKAGE_VERSION \"") + coart::kFullVersion + "\")";
+        QVERIFY2(config.readAll().contains(line), line.constData());
+
+        const Run changelog = run("gzip", {"-dc", usr_ + "/share/doc/coart-studio/changelog.gz"});
+        QVERIFY2(changelog.code == 0, describe(changelog).constData());
+        const QByteArray entry = QByteArray("coart-studio (") + coart::kFullVersion + ") ";
+        QVERIFY2(changelog.out.startsWith(entry), changelog.out.left(200).constData());
+
+        const QString revision = QString::fromUtf8(coart::kRevision);
+        if (!revision.isEmpty()) {
+            // The commit's UTC date and time, then its hash: successive snapshots sort in commit order.
+            static const QRegularExpression form("^git[0-9]{8}\\.[0-9]{6}\\.[0-9a-f]{7,}(\\.dirty)?$");
+            QVERIFY2(form.match(revision).hasMatch(), qPrintable(revision));
+            QCOMPARE(QByteArray(coart::kFullVersion), QByteArray(coart::kVersion) + "~" + revision.toUtf8());
+        }
+        const QString dpkg = QStandardPaths::findExecutable("dpkg");
+        if (dpkg.isEmpty())
+            QSKIP("dpkg not found: the version's form is not checked");
+        const Run valid = run(dpkg, {"--validate-version", coart::kFullVersion});
+        QVERIFY2(valid.code == 0, describe(valid).constData());
+        if (!revision.isEmpty()) {
+            const Run before = run(dpkg, {"--compare-versions", coart::kFullVersion, "lt", coart::kVersion});
+            QVERIFY2(before.code == 0, qPrintable(QString("%1 does not sort before %2").arg(coart::kFullVersion, coart::kVersion)));
+        }
     }
 
     void desktopEntryValidates()
