@@ -45,6 +45,12 @@ function(coart_target_pch target)
   if(NOT COART_USE_PCH)
     return()
   endif()
+  # GCC 12 loses the system-header status of libstdc++'s code that comes from a precompiled header and reports
+  # the false -Wstringop-overflow of its string concatenation (the family of CoartWarnings.cmake's -Wrestrict,
+  # GCC bug 105329) in project code: a warning flag, the code generated is the same.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-stringop-overflow)
+  endif()
   if(P_REUSE_FROM)
     target_precompile_headers(${target} REUSE_FROM ${P_REUSE_FROM})
   else()
