@@ -145,10 +145,12 @@ soak: deps
 
 # The .deb (cmake/CoartPackage.cmake), then lintian: errors fail the target, warnings are shown. Configured like
 # `make demo`, without the tests and coart-bench, so that only what the package installs is built (CPack builds
-# `all` first); `make test` configures them back and builds them.
+# `all` first); `make test` configures them back and builds them. The file's name has the version, which a
+# checkout's revision changes with every commit: the older ones are removed first, so lintian checks this one.
 package: demo-deps package-deps
 	@$(MAKE) --no-print-directory configure TESTS=OFF
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+	rm -f $(BUILD_DIR)/coart-studio_*.deb
 	cd $(BUILD_DIR) && cpack -G DEB
 	lintian --fail-on error $(BUILD_DIR)/coart-studio_*.deb
 
