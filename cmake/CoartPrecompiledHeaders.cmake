@@ -46,10 +46,12 @@ function(coart_target_pch target)
     return()
   endif()
   # GCC 12 loses the system-header status of libstdc++'s code that comes from a precompiled header and reports
-  # the false -Wstringop-overflow of its string concatenation (the family of CoartWarnings.cmake's -Wrestrict,
-  # GCC bug 105329) in project code: a warning flag, the code generated is the same.
+  # the false -Wstringop-overflow and -Warray-bounds of its string concatenation's memcpy (the family of
+  # CoartWarnings.cmake's -Wrestrict, GCC bug 105329) in project code: core/model/TruthCsv.cpp and
+  # core/render/CharacterFolder.cpp, which build without a warning when the same headers are not precompiled.
+  # Warning flags only, the code generated is the same; the builds without PCH (ccache's, CI's) keep both.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-stringop-overflow)
+    target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
   endif()
   if(P_REUSE_FROM)
     target_precompile_headers(${target} REUSE_FROM ${P_REUSE_FROM})
