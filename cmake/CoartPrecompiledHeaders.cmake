@@ -6,8 +6,8 @@
 # A precompiled header parses them once per group of targets that share the compiler flags GCC checks a PCH
 # against (definitions, -fPIC):
 #   - coart_io's, reused by every other core module and by coart::db (no definitions, no -fPIC);
-#   - coart_svg's, reused by coart (Qt Gui's definitions and -fPIC);
-#   - coart_ui's, with the studio's most used Qt Widgets headers (Qt Widgets' definitions).
+#   - coart_svg's, reused by coart (Qt Gui's definitions and -fPIC).
+# The studio's widgets (coart_ui) have none yet: `make demo NO_GUI=1`, which was measured, does not build them.
 # CMake adds -Winvalid-pch, so with COART_WERROR a PCH that GCC refused would fail the build rather than be
 # silently ignored.
 #
@@ -34,14 +34,11 @@ set(COART_PCH_HEADERS
   <algorithm> <array> <chrono> <cmath> <cstdint> <filesystem> <functional> <map> <memory> <optional> <sstream>
   <string> <vector>
   <Eigen/Core> <nlohmann/json.hpp> <opencv2/core.hpp> <opencv2/imgproc.hpp>)
-set(COART_PCH_WIDGETS_HEADERS
-  <QString> <QStringList> <QFileInfo> <QImage> <QPainter> <QWidget> <QLabel> <QPushButton> <QComboBox>
-  <QVBoxLayout> <QHBoxLayout> <QGridLayout>)
 
-#   coart_target_pch(target [WIDGETS] [REUSE_FROM other]): target's precompiled header — its own (with the Qt
-#   Widgets headers when WIDGETS), or other's, which must have the same definitions and -fPIC.
+#   coart_target_pch(target [REUSE_FROM other]): target's precompiled header — its own, or other's, which must
+#   have the same definitions and -fPIC.
 function(coart_target_pch target)
-  cmake_parse_arguments(P "WIDGETS" "REUSE_FROM" "" ${ARGN})
+  cmake_parse_arguments(P "" "REUSE_FROM" "" ${ARGN})
   if(NOT COART_USE_PCH)
     return()
   endif()
@@ -57,8 +54,5 @@ function(coart_target_pch target)
     target_precompile_headers(${target} REUSE_FROM ${P_REUSE_FROM})
   else()
     target_precompile_headers(${target} PRIVATE ${COART_PCH_HEADERS})
-    if(P_WIDGETS)
-      target_precompile_headers(${target} PRIVATE ${COART_PCH_WIDGETS_HEADERS})
-    endif()
   endif()
 endfunction()

@@ -5,7 +5,6 @@ set_target_properties(coart_ui PROPERTIES AUTOMOC ON)
 # coart::synth: the training wizard's reference pictures are the synthetic actor at each gesture's peak.
 target_link_libraries(coart_ui PUBLIC coart::core coart::art coart::db coart::svg coart::pipeline coart::synth Qt6::Widgets Qt6::Gui Qt6::Charts)
 coart_target_warnings(coart_ui)
-coart_target_pch(coart_ui WIDGETS)
 target_sources(coart_ui PRIVATE
   MainWindow.h MainWindow.cpp
   StudioPrompts.h StudioPrompts.cpp
