@@ -35,7 +35,6 @@ include(CoartDependencies)
 include(CoartWarnings)
 include(CoartSanitizers)
 include(CoartVersion)
-include(CoartPrecompiledHeaders)
 
 enable_testing()
 

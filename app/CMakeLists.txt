@@ -23,8 +23,6 @@ target_sources(coart PRIVATE
 # synthetic actor) for `coart demo` and `coart synth`.
 target_link_libraries(coart PRIVATE coart::core coart::db coart::svg coart::toy CLI11::CLI11)
 coart_target_warnings(coart)
-# coart_svg's precompiled header: coart has its Qt Gui definitions (cmake/CoartPrecompiledHeaders.cmake).
-coart_target_pch(coart REUSE_FROM coart_svg)
 target_sources(coart PRIVATE coart/CmdOscMapping.cpp) # live output over OSC (core/live)
 # Characters from layered drawings (core/art) and from an actor's clips (db/VideoExtraction).
 target_sources(coart PRIVATE coart/CmdCharacterLayered.cpp coart/CmdCharacterExtract.cpp)

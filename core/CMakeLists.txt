@@ -26,13 +26,6 @@ function(coart_core_module name)
   endforeach()
   target_link_libraries(${target} PUBLIC ${M_LIBS} PRIVATE ${M_PRIVATE_LIBS})
   coart_target_warnings(${target})
-  # Precompiled headers (cmake/CoartPrecompiledHeaders.cmake): coart_io's, for every module without Qt.
-  # coart_svg has one of its own (Qt Gui's definitions), which coart reuses.
-  if(name STREQUAL "io" OR name STREQUAL "svg")
-    coart_target_pch(${target})
-  else()
-    coart_target_pch(${target} REUSE_FROM coart_io)
-  endif()
   # The layer check (see above): built with everything else, so an undeclared dependency breaks `make build`.
   add_executable(${target}_layer_check "${PROJECT_SOURCE_DIR}/core/LayerCheck.cpp")
   set_target_properties(${target}_layer_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/layer-check")

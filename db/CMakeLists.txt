@@ -4,7 +4,6 @@ add_library(coart::db ALIAS coart_db)
 # zlib: MatrixBlob's and the clips' CRC-32.
 target_link_libraries(coart_db PUBLIC coart::core PRIVATE SQLite::SQLite3 ZLIB::ZLIB)
 coart_target_warnings(coart_db)
-coart_target_pch(coart_db REUSE_FROM coart_io)
 target_sources(coart_db PRIVATE
   SqliteVersion.h SqliteVersion.cpp
   ActorModels.h ActorModels.cpp

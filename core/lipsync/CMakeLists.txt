@@ -18,6 +18,3 @@ coart_core_module(lipsync DEPS audio
   MouthCueFile.h MouthCueFile.cpp
   MouthCueEdits.h MouthCueEdits.cpp
   LipSync.h LipSync.cpp)
-# sphinxbase's prim_type.h declares global int64/uint64 typedefs that clash with OpenCV's (opencv2/core/hal/
-# interface.h): the one file that includes PocketSphinx must not see the precompiled OpenCV header.
-set_source_files_properties(PocketSphinxRecognizer.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
