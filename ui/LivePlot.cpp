@@ -164,6 +164,7 @@ void LivePlot::setMuscleVisible(int muscle, bool visible)
     if (muscle < 0 || muscle >= static_cast<int>(series_.size()))
         return;
     series_[static_cast<std::size_t>(muscle)]->setVisible(visible);
+    listed_[static_cast<std::size_t>(muscle)] = true; // the entry shows, struck out or not
     const QList<QLegendMarker*> markers = chart()->legend()->markers(series_[static_cast<std::size_t>(muscle)]);
     for (QLegendMarker* marker : markers) {
         marker->setVisible(true);
